@@ -1,0 +1,33 @@
+# Two commands for a fresh machine with Python 3.11:
+#   make cell   set up .venv from the pinned requirements, install the five packages, run the cell
+#   make test   same set-up, then the whole test suite
+PYTHON ?= python3.11
+VENV := .venv
+PY := $(VENV)/bin/python
+PKGS := src/needle_model src/needle_controller src/stereo_tracker src/viper_driver src/sim_phantom
+STAMP := $(VENV)/.installed
+
+.PHONY: cell test setup bench clean
+
+$(VENV)/bin/python:
+	$(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install --quiet --upgrade pip
+
+$(STAMP): requirements.txt $(VENV)/bin/python $(foreach p,$(PKGS),$(p)/setup.py $(p)/package.xml)
+	$(VENV)/bin/pip install --quiet -r requirements.txt
+	$(VENV)/bin/pip install --quiet --no-deps $(foreach p,$(PKGS),-e $(p))
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+cell: $(STAMP)
+	$(VENV)/bin/needle_demo
+
+test: $(STAMP)
+	$(PY) -m pytest -q test
+
+bench: $(STAMP)
+	$(PY) scripts/bench_model.py --json bench_model.json
+
+clean:
+	rm -rf $(VENV) build install log

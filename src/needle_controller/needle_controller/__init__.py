@@ -1,0 +1,1 @@
+"""Hybrid needle steering control law (paper section III)."""

@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>needle_controller</name>
+  <version>0.1.0</version>
+  <description>Hybrid needle steering control law (paper section III)</description>
+  <maintainer email="cell@needle-cell.invalid">Needle cell engineers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>task</exec_depend>
+  <exec_depend>hierarchy,</exec_depend>
+  <exec_depend>sliding</exec_depend>
+  <exec_depend>mode,</exec_depend>
+  <exec_depend>duty</exec_depend>
+  <exec_depend>cycling:python3-numpy</exec_depend>
+  <exec_depend>needle_model</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

@@ -1,0 +1,1 @@
+"""Needle-tissue virtual-springs model (paper section II), Jacobians, K_T estimator, kinematic model, model-update node."""

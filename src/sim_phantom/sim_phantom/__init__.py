@@ -1,0 +1,1 @@
+"""Simulated gelatin phantom."""

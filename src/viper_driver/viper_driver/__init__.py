@@ -1,0 +1,1 @@
+"""Adept Viper S650 kinematics and simulated driver node."""
