@@ -1,0 +1,108 @@
+"""Rotations and frames on plain numpy arrays (no classes, no rclpy).
+
+Conventions: a rotation is a 3x3 matrix whose columns are the frame's x, y, z axes
+in the world frame. A twist is [v, w] (6,), linear first. Body-frame twists move a
+pose (p, R) as p += R v dt, R = R exp([w] dt).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def skew(w: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
+
+
+def exp_so3(w: np.ndarray) -> np.ndarray:
+    """Rodrigues' formula, accurate for small and large angles."""
+    w = np.asarray(w, dtype=float)
+    th = math.sqrt(float(w @ w))
+    K = skew(w)
+    if th < 1e-8:
+        return np.eye(3) + K + 0.5 * K @ K
+    return np.eye(3) + math.sin(th) / th * K + (1.0 - math.cos(th)) / (th * th) * K @ K
+
+
+def log_so3(R: np.ndarray) -> np.ndarray:
+    """Rotation vector of R (angle in [0, pi])."""
+    c = max(-1.0, min(1.0, 0.5 * (np.trace(R) - 1.0)))
+    th = math.acos(c)
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if th < 1e-6:
+        return 0.5 * v
+    if math.pi - th < 1e-6:
+        # near pi: axis from the symmetric part
+        B = 0.5 * (R + np.eye(3))
+        axis = np.sqrt(np.clip(np.diag(B), 0.0, None))
+        k = int(np.argmax(axis))
+        axis = B[:, k] / max(axis[k], 1e-300)
+        axis /= np.linalg.norm(axis)
+        if axis @ v < 0:
+            axis = -axis
+        return th * axis
+    return th / (2.0 * math.sin(th)) * v
+
+
+def rot_axis(axis: str, angle: float) -> np.ndarray:
+    e = {'x': np.array([1.0, 0, 0]), 'y': np.array([0, 1.0, 0]), 'z': np.array([0, 0, 1.0])}[axis]
+    return exp_so3(e * angle)
+
+
+def minimal_rotation(t0: np.ndarray, t1: np.ndarray) -> np.ndarray:
+    """The rotation of least angle carrying unit vector t0 onto unit vector t1."""
+    v = np.cross(t0, t1)
+    c = float(t0 @ t1)
+    if c < -1.0 + 1e-12:
+        raise ValueError('minimal rotation undefined for opposite vectors')
+    K = skew(v)
+    return np.eye(3) + K + K @ K / (1.0 + c)
+
+
+def transport_frame(R0: np.ndarray, tangents: np.ndarray) -> np.ndarray:
+    """Carry frame R0 (z = tangents[0]) along a curve without torsion.
+
+    ``tangents`` (M, 3) are unit tangents at successive points; the frame is turned at
+    each step by the minimal rotation between consecutive tangents (discrete
+    rotation-minimising frame). Returns the frame at the last tangent. Plain floats in
+    the loop: it runs every model iteration and numpy call overhead dominates there.
+    """
+    x0, x1, x2 = (float(v) for v in R0[:, 0])
+    tz = tangents.tolist()
+    ax, ay, az = tz[0]
+    for bx, by, bz in tz[1:]:
+        # minimal rotation of vector x about v = a x b: x' = x + v x x + v x (v x x) / (1 + c)
+        vx, vy, vz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+        c = ax * bx + ay * by + az * bz
+        wx, wy, wz = vy * x2 - vz * x1, vz * x0 - vx * x2, vx * x1 - vy * x0
+        ux, uy, uz = vy * wz - vz * wy, vz * wx - vx * wz, vx * wy - vy * wx
+        f = 1.0 / (1.0 + c)
+        x0, x1, x2 = x0 + wx + f * ux, x1 + wy + f * uy, x2 + wz + f * uz
+        ax, ay, az = bx, by, bz
+    z = np.array([ax, ay, az])
+    x = np.array([x0, x1, x2])
+    x -= (x @ z) * z
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
+def orthonormalize(R: np.ndarray) -> np.ndarray:
+    u, _, vt = np.linalg.svd(R)
+    Q = u @ vt
+    if np.linalg.det(Q) < 0:
+        u[:, -1] *= -1
+        Q = u @ vt
+    return Q
+
+
+def plane_basis(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two orthonormal vectors spanning the plane normal to each row of n (K, 3)."""
+    n = np.atleast_2d(n)
+    k = np.argmin(np.abs(n), axis=1)
+    ref = np.zeros_like(n)
+    ref[np.arange(len(n)), k] = 1.0
+    e1 = np.cross(n, ref)
+    e1 /= np.linalg.norm(e1, axis=1)[:, None]
+    e2 = np.cross(n, e1)
+    return e1, e2
