@@ -91,6 +91,22 @@ def pattern(n_springs: int):
     return R, C, band_r, base_len, len(tmpl_r)
 
 
+@lru_cache(maxsize=64)
+def _template(n_springs: int) -> np.ndarray:
+    """Junction-block values with the constant entries already in place, (N, 57)."""
+    N = n_springs
+    t = np.zeros((N, 57))
+    for j in range(3):
+        t[:, 5 * j] = 1.0                    # C0: c0 of left
+        t[:, 5 * j + 4] = -1.0               # C0: c0 of right
+        t[:, 15 + 4 * j] = 1.0               # C1: c1 of left
+        t[:, 15 + 4 * j + 3] = -1.0          # C1: c1 of right
+        t[:, 27 + 3 * j] = 2.0               # C2: c2 of left
+        t[:, 27 + 3 * j + 2] = -2.0          # C2: c2 of right
+    t.setflags(write=False)
+    return t
+
+
 def junction_values(lam: np.ndarray, kappa: np.ndarray, e1: np.ndarray, e2: np.ndarray,
                     n: np.ndarray) -> np.ndarray:
     """Non-zero values of all junction blocks, (N, 57), in ``pattern`` order.
@@ -98,19 +114,24 @@ def junction_values(lam: np.ndarray, kappa: np.ndarray, e1: np.ndarray, e2: np.n
     lam: (N,) left segment length / H; kappa: (N,) K_i H^3 / (6 EI); e1, e2, n: (N, 3).
     """
     N = lam.shape[0]
-    one = np.ones(N)
+    v = _template(N).copy()
     l2 = lam * lam
     l3 = l2 * lam
-    c0 = np.stack([one, lam, l2, l3, -one], axis=1)            # 5 per axis
-    c1 = np.stack([one, 2 * lam, 3 * l2, -one], axis=1)        # 4 per axis
-    c2 = np.stack([2 * one, 6 * lam, -2 * one], axis=1)        # 3 per axis
-    blocks = [np.tile(c0, (1, 3)), np.tile(c1, (1, 3)), np.tile(c2, (1, 3))]
-    for e in (e1, e2):
-        blocks.append(-e)
-        blocks.append(e)
-        blocks.append(kappa[:, None] * e)
-    blocks.append(n)
-    return np.concatenate(blocks, axis=1)
+    for j in range(3):
+        v[:, 5 * j + 1] = lam
+        v[:, 5 * j + 2] = l2
+        v[:, 5 * j + 3] = l3
+        v[:, 15 + 4 * j + 1] = 2.0 * lam
+        v[:, 15 + 4 * j + 2] = 3.0 * l2
+        v[:, 27 + 3 * j + 1] = 6.0 * lam
+    v[:, 36:39] = -e1
+    v[:, 39:42] = e1
+    v[:, 42:45] = kappa[:, None] * e1
+    v[:, 45:48] = -e2
+    v[:, 48:51] = e2
+    v[:, 51:54] = kappa[:, None] * e2
+    v[:, 54:57] = n
+    return v
 
 
 def assemble_values(lam, kappa, normals, p_base, t_base, H, EI, f_tip_vec, m_tip_vec):
@@ -124,16 +145,15 @@ def assemble_values(lam, kappa, normals, p_base, t_base, H, EI, f_tip_vec, m_tip
     rhs = np.zeros(n)
     rhs[0:3] = p_base
     rhs[3:6] = H * t_base
-    parts = [np.ones(6)]
+    vals = np.empty(6 + 57 * N + 9)
+    vals[:6] = 1.0
     if N:
         e1, e2 = plane_basis(normals)
-        parts.append(junction_values(lam[:N], kappa, e1, e2, normals).ravel())
+        vals[6:6 + 57 * N] = junction_values(lam[:N], kappa, e1, e2, normals).ravel()
     else:
         e1 = e2 = np.zeros((0, 3))
     lt = lam[N]
-    parts.append(np.ones(3))
-    parts.append(np.tile([2.0, 6.0 * lt], 3))
-    vals = np.concatenate(parts)
+    vals[6 + 57 * N:] = (1.0, 1.0, 1.0, 2.0, 6.0 * lt, 2.0, 6.0 * lt, 2.0, 6.0 * lt)
     rhs[n - 6:n - 3] = -f_tip_vec * H ** 3 / (6.0 * EI)
     rhs[n - 3:] = -m_tip_vec * H ** 2 / EI
     return vals, rhs, e1, e2

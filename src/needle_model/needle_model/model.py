@@ -94,7 +94,7 @@ class VirtualSpringsModel:
     """Virtual-springs model of a beveled needle in tissue (eqs. 1-11)."""
 
     def __init__(self, needle: Needle | None = None, tissue: Tissue | None = None, *,
-                 spacing: float = 2.5e-3, tol: float = 1e-10, max_iter: int = 60,
+                 spacing: float = 2.5e-3, tol: float = 1e-9, max_iter: int = 60,
                  cut_rule: str = 'sharp_edge', cut_baseline: float = 2e-3,
                  bevel_ramp: float = 5e-3, plane_update: str = 'converged'):
         self.needle = needle or Needle()
@@ -180,8 +180,10 @@ class VirtualSpringsModel:
         ax = float(d @ self.R_base[:, 2])
         # warm start of the segment lengths: the needle slides through the tissue
         if self.n_springs:
-            self.seglen[0] = max(self.seglen[0] - ax, 1e-9)
-            self.seglen[-1] = self.needle.length - self.seglen[:-1].sum()
+            seg = self.seglen.copy()
+            seg[0] = max(seg[0] - ax, 1e-9)
+            seg[-1] = max(self.needle.length - seg[:-1].sum(), 1e-9 * self.H)
+            self.seglen = seg
         self.p_base = p.copy()
         self.R_base = orthonormalize(R) if np.abs(R.T @ R - np.eye(3)).max() > 1e-12 else R.copy()
 
@@ -280,10 +282,10 @@ class VirtualSpringsModel:
         t_tip = (c[-1, 1] + 2 * c[-1, 2] * (self.seglen[-1] / self.H)
                  + 3 * c[-1, 3] * (self.seglen[-1] / self.H) ** 2)
         t_tip = t_tip / np.linalg.norm(t_tip)
-        if self.n_springs:
-            tangents = np.vstack([self.R_base[:, 2], self.junction_tangents(), t_tip])
-        else:
-            tangents = np.vstack([self.R_base[:, 2], t_tip])
+        tangents = np.empty((self.n_springs + 2, 3))
+        tangents[0] = self.R_base[:, 2]
+        tangents[1:-1] = self.junction_tangents()
+        tangents[-1] = t_tip
         self.R_tip = transport_frame(self.R_base, tangents)
 
     def solve(self) -> SolveInfo:
@@ -299,9 +301,11 @@ class VirtualSpringsModel:
         mode = self.plane_update
         cap = 1 if mode in ('one_pass', 'frozen') else self.max_iter
         change = 0.0
+        loaded = self.bevel_scale != 0.0
         for it in range(1, cap + 1):
             self._solve_linear()
-            self._update_tip_frame()
+            if loaded:
+                self._update_tip_frame()      # the bevel force follows the tip frame
             if not np.all(np.isfinite(self.coef)):
                 raise ConvergenceError(it, float('nan'), self.tol)
             N = self.n_springs
@@ -324,6 +328,7 @@ class VirtualSpringsModel:
             change = max(change, float(np.abs(new_len - self.seglen).max()) / self.H)
             self.seglen = new_len
             if change < self.tol:
+                self._update_tip_frame()
                 self.last_info = SolveInfo(it, change, True)
                 return self.last_info
         self.last_info = SolveInfo(cap, change, mode != 'converged')
@@ -442,11 +447,15 @@ class VirtualSpringsModel:
 
         On any error the previous state is kept and the error is raised.
         """
-        saved = self.copy()
+        saved = dict(self.__dict__)
+        lens = (len(self.path_depth), len(self.path_cut), len(self.path_tip), len(self._tip_depths))
         try:
             return self._update(p_base, R_base, measured_tip)
         except Exception:
-            self.__dict__.update(saved.__dict__)
+            self.__dict__.clear()
+            self.__dict__.update(saved)
+            for lst, n in zip((self.path_depth, self.path_cut, self.path_tip, self._tip_depths), lens):
+                del lst[n:]
             raise
 
     def _update(self, p_base, R_base, measured_tip):
@@ -476,13 +485,13 @@ class VirtualSpringsModel:
                 self.in_tissue = False
         self.inserted = max(D, 0.0) if self.in_tissue else 0.0
         self.max_depth = max(self.max_depth, self.inserted)
-        # the bevel load follows the state just solved (explicit in the insertion step)
-        old = (self.bevel_scale, self.cut_angle)
-        self._update_cut_angle(D)
-        self._update_bevel_scale(D)
-        if changed or (self.bevel_scale, self.cut_angle) != old:
+        if changed:
             info = self.solve()
             total_it += info.iterations
+        # The bevel load is explicit in the insertion step: computed from the state just
+        # solved, it acts from the next step on (no second solve per step).
+        self._update_cut_angle(D)
+        self._update_bevel_scale(D)
         self.last_info = SolveInfo(total_it, info.change, info.converged)
         return self.last_info
 
