@@ -1,0 +1,308 @@
+"""Manipulation Jacobian tJb (eq. 12) and the gradient of d_m (eq. 16).
+
+Columns are base screws in the needle-base frame, [v_x, v_y, v_z, w_x, w_y, w_z];
+rows are the tip screw in the tip frame. Two methods:
+
+* ``fast``: five of the six base motions (two lateral translations, two lateral
+  rotations, the roll about the shaft) change only the right-hand side of the linear
+  system (the base rows and the direction of the bevel load), so one LU factorisation
+  gives their sensitivities for five right-hand sides at once, with the spring planes
+  and segment lengths held at their converged values. A few sensitivity passes then
+  add, to first order, what the plane and length updates of ``solve`` would change:
+  each pass differentiates the residual of the equations along the current planes /
+  lengths sensitivity and solves again with the same factors. Insertion (v_z) moves the
+  needle through the springs, changing the geometry: that column is a forward
+  difference with one warm-started solve.
+* ``fd``: every column by full re-solves of perturbed copies (central differences,
+  insertion forwards, NUMERICS.md section 3). The reference.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import banded
+from .frames import exp_so3, log_so3, transport_frame
+
+COLS = ('v_x', 'v_y', 'v_z', 'w_x', 'w_y', 'w_z')
+RHS_COLS = (0, 1, 3, 4, 5)
+
+
+def _moved(model, col: int, eps: float):
+    m = model.copy()
+    tw = np.zeros(6)
+    tw[col] = eps
+    p = m.p_base + m.R_base @ tw[:3]
+    R = m.R_base @ exp_so3(tw[3:])
+    m.set_base_pose(p, R)
+    return m
+
+
+def _tip_screw(R0, p0, p1, R1, dt):
+    return np.concatenate([R0.T @ (p1 - p0) / dt, log_so3(R0.T @ R1) / dt])
+
+
+def _insertion_column(model, eps, tol=None):
+    p0, R0 = model.tip_pose()
+    dm0 = model.mean_displacement()
+    m = _moved(model, 2, eps)
+    m.tol = model.tol if tol is None else tol
+    m.solve()
+    p1, R1 = m.tip_pose()
+    return _tip_screw(R0, p0, p1, R1, eps), (m.mean_displacement() - dm0) / eps
+
+
+def jacobian_fd(model, eps: float = 1e-6, eps_ins: float = 1e-6):
+    """Reference: full re-solve for every column. Returns (J (6, 6), grad_dm (6,))."""
+    J = np.zeros((6, 6))
+    g = np.zeros(6)
+    p0, R0 = model.tip_pose()
+    for col in range(6):
+        if col == 2:
+            J[:, 2], g[2] = _insertion_column(model, eps_ins, min(model.tol, 1e-12))
+            continue
+        res = []
+        for s in (+1, -1):
+            m = _moved(model, col, s * eps)
+            m.tol = min(model.tol, 1e-12)
+            m.solve()
+            res.append((m.tip_pose(), m.mean_displacement()))
+        (pp, Rp), dp = res[0]
+        (pm, Rm), dmn = res[1]
+        J[:3, col] = R0.T @ (pp - pm) / (2 * eps)
+        J[3:, col] = (log_so3(R0.T @ Rp) - log_so3(R0.T @ Rm)) / (2 * eps)
+        g[col] = (dp - dmn) / (2 * eps)
+    return J, g
+
+
+def _tip_frame_of(model, coef, R_base, lam_last):
+    c = coef
+    t_tip = c[-1, 1] + 2 * c[-1, 2] * lam_last + 3 * c[-1, 3] * lam_last ** 2
+    t_tip = t_tip / np.linalg.norm(t_tip)
+    tj = c[1:, 1, :]
+    tj = tj / np.linalg.norm(tj, axis=1)[:, None]
+    tangents = np.vstack([R_base[:, 2], tj, t_tip])
+    return transport_frame(R_base, tangents)
+
+
+def _tip_point(coef, lam_last):
+    u = lam_last
+    c = coef[-1]
+    return c[0] + c[1] * u + c[2] * u * u + c[3] * u ** 3
+
+
+class _Linearisation:
+    """First-order model of one pass of ``VirtualSpringsModel.solve`` about its fixed point.
+
+    Directions are stacked on a leading axis K. ``dc`` has shape (K, S, 4, 3) (S = N+1
+    segments), ``dn`` (K, N, 3), ``dL`` (K, S).
+    """
+
+    def __init__(self, model):
+        self.m = model
+        self.c = model.coef
+        self.N = model.n_springs
+        self.H = model.H
+        self.L = model.seglen
+        self.lam = self.L / self.H
+        w = model.weights()
+        self.kappa = model.k_t * w * self.H ** 3 / (6.0 * model.EI)
+        self.dkappa_dL = model.k_t * self.H ** 3 / (6.0 * model.EI)   # last spring only
+        N = self.N
+        c = self.c
+        if N:
+            self.n = model.normals
+            from .frames import plane_basis
+            self.e1, self.e2 = plane_basis(self.n)
+            self.el = c[1:, 0, :] - model.rest                       # c0_{i+1} - p0_i
+            q = (c[1:, 3, :] - c[:-1, 3, :]) + self.kappa[:, None] * self.el
+            self.qn = np.einsum('ij,ij->i', q, self.n)
+            c1 = c[1:, 1, :]
+            self.c1norm = np.linalg.norm(c1, axis=1)
+        from .model import _GL_W, _GL_X
+        self.gx, self.gw = _GL_X, _GL_W
+        u = self.lam[:, None] * self.gx[None, :]
+        d = c[:, 1, None, :] + 2 * c[:, 2, None, :] * u[..., None] + 3 * c[:, 3, None, :] * (u * u)[..., None]
+        self.u = u
+        self.sp = d                                                   # H S'(u), (S, 4, 3)
+        self.speed = np.linalg.norm(d, axis=2)                       # H |S'|
+        self.dspeed_du = None
+
+    def residual_derivative(self, dn, dL):
+        """d(A x - b) for plane and length changes at fixed x, (K, n)."""
+        K = dn.shape[0]
+        N = self.N
+        c = self.c
+        S = N + 1
+        out = np.zeros((K, 12 * S))
+        dlam = dL / self.H
+        if N:
+            lam = self.lam[:N]
+            ci = c[:N]
+            blk = out[:, 6:6 + 12 * N].reshape(K, N, 12)
+            dC0 = ci[:, 1] + 2 * lam[:, None] * ci[:, 2] + 3 * (lam ** 2)[:, None] * ci[:, 3]
+            dC1 = 2 * ci[:, 2] + 6 * lam[:, None] * ci[:, 3]
+            dC2 = 6 * ci[:, 3]
+            dl = dlam[:, :N, None]
+            blk[:, :, 0:3] = dl * dC0[None]
+            blk[:, :, 3:6] = dl * dC1[None]
+            blk[:, :, 6:9] = 2.0 * 0 + dl * dC2[None]
+            # shear rows: d(q . e_k) = q . de_k = -(q . n)(dn . e_k)
+            blk[:, :, 9] = -self.qn[None] * np.einsum('kij,ij->ki', dn, self.e1)
+            blk[:, :, 10] = -self.qn[None] * np.einsum('kij,ij->ki', dn, self.e2)
+            # the last spring's stiffness follows the last segment's length
+            dk = self.dkappa_dL * dL[:, N]
+            blk[:, N - 1, 9] += dk * (self.el[N - 1] @ self.e1[N - 1])
+            blk[:, N - 1, 10] += dk * (self.el[N - 1] @ self.e2[N - 1])
+            # plane rows
+            blk[:, :, 11] = np.einsum('kij,ij->ki', dn, self.el)
+        # tip moment rows: 2 c2 + 6 lam c3
+        out[:, 12 * S - 3:] = 6.0 * dlam[:, N, None] * c[N, 3][None]
+        return out
+
+    def normals_derivative(self, dc):
+        if not self.N:
+            return np.zeros((dc.shape[0], 0, 3))
+        d1 = dc[:, 1:, 1, :] / self.c1norm[None, :, None]
+        return d1 - np.einsum('kij,ij->ki', d1, self.n)[..., None] * self.n[None]
+
+    def arc_derivative(self, dc, dL):
+        """d arc_i for coefficient and length changes, (K, S)."""
+        u = self.u
+        du = (dL / self.H)[:, :, None] * self.gx[None, None, :]                      # (K, S, 4)
+        dd = (dc[:, :, None, 1, :] + 2 * dc[:, :, None, 2, :] * u[None, ..., None]
+              + 3 * dc[:, :, None, 3, :] * (u * u)[None, ..., None])
+        c = self.c
+        dd = dd + du[..., None] * (2 * c[None, :, None, 2, :] + 6 * c[None, :, None, 3, :] * u[None, ..., None])
+        dspeed = np.einsum('ksqj,sqj->ksq', dd, self.sp) / self.speed[None]
+        arc_speed = self.speed / self.H                                               # |S'|
+        return (dL * (arc_speed @ self.gw)[None] + (dspeed / self.H) @ self.gw * self.L[None])
+
+    def length_update(self, dc, dL):
+        """Linearised length update of ``solve``."""
+        N = self.N
+        da = self.arc_derivative(dc, dL)
+        new = np.empty_like(dL)
+        new[:, :N] = da[:, :N]
+        dT = -da[:, :N].sum(axis=1)
+        new[:, N] = dL[:, N] + (dT - da[:, N])
+        return new
+
+
+def jacobian_fast(model, eps_ins: float = 1e-6, passes: int = 30, tol: float = 1e-6):
+    """One factorisation, five right-hand sides; insertion forwards. (J, grad_dm).
+
+    ``passes`` caps the sensitivity passes that follow the plane and length updates;
+    they stop when the largest change of the sensitivities falls below ``tol``
+    relative to their size.
+    """
+    N, vals, rhs = model.linear_system()
+    lu = banded.BandedLU(N, vals)
+    n = rhs.size
+    Rb = model.R_base
+    ez = np.array([0.0, 0.0, 1.0])
+    _, _, f, mtip = model.tip_load_vectors()
+    R_tip = model.R_tip
+    B = np.zeros((n, 5))
+    for k, col in enumerate(RHS_COLS):
+        if col < 3:
+            e = np.zeros(3)
+            e[col] = 1.0
+            B[0:3, k] = Rb @ e
+        else:
+            w = np.zeros(3)
+            w[col - 3] = 1.0
+            B[3:6, k] = model.H * (Rb @ np.cross(w, ez))
+    shape = model.coef.shape
+    loaded = f != 0.0 or mtip != 0.0
+    h = 1e-7
+    lam_last = model.seglen[-1] / model.H
+    twists = [np.eye(3)[col - 3] if col >= 3 else np.zeros(3) for col in RHS_COLS]
+
+    rot_p = [Rb @ exp_so3(h * t) for t in twists]
+    rot_m = [Rb @ exp_so3(-h * t) for t in twists]
+
+    def frame_rates(dc, dL):
+        """Tip frames of the +-h perturbed states of every direction (batched tangents)."""
+        out = []
+        dlam = dL[:, N] / model.H
+        for sgn, rots in ((1.0, rot_p), (-1.0, rot_m)):
+            c = model.coef[None] + sgn * h * dc                         # (5, S, 4, 3)
+            lt = (lam_last + sgn * h * dlam)[:, None]
+            t_tip = c[:, -1, 1] + 2 * c[:, -1, 2] * lt + 3 * c[:, -1, 3] * lt ** 2
+            tg = np.empty((5, N + 2, 3))
+            tg[:, 1:-1] = c[:, 1:, 1, :]
+            tg[:, -1] = t_tip
+            tg[:, 1:] /= np.linalg.norm(tg[:, 1:], axis=2)[..., None]
+            for k in range(5):
+                tg[k, 0] = rots[k][:, 2]
+            out.append([transport_frame(rots[k], tg[k]) for k in range(5)])
+        return list(zip(out[0], out[1]))
+
+    def load_rhs(frames):
+        # the bevel load turns with the tip frame (roll, and the frame carried along)
+        Bt = B.copy()
+        for k, (Rp, Rm) in enumerate(frames):
+            dy = (Rp[:, 1] - Rm[:, 1]) / (2 * h)
+            Bt[n - 6:n - 3, k] = -f * dy * model.H ** 3 / (6.0 * model.EI)
+            Bt[n - 3:, k] = -mtip * dy * model.H ** 2 / model.EI
+        return Bt
+    S = N + 1
+    lin = _Linearisation(model)
+    dc = np.zeros((5,) + shape)
+    dL = np.zeros((5, S))
+    Bk = load_rhs(frame_rates(dc, dL)) if loaded else B
+    X = lu.solve(Bk)
+    dc = X.T.reshape((5,) + shape)
+    for it in range(passes):
+        if model.plane_update == 'frozen':
+            break
+        dn = lin.normals_derivative(dc)
+        dL = lin.length_update(dc, dL)
+        r = lin.residual_derivative(dn, dL)
+        if loaded and it < 1:
+            # the load direction's sensitivity is a small term that settles in two
+            # passes; later passes reuse it
+            Bk = load_rhs(frame_rates(dc, dL))
+        X = lu.solve(Bk - r.T)
+        new = X.T.reshape((5,) + shape)
+        delta = np.abs(new - dc).max() / max(np.abs(new).max(), 1e-300)
+        dc = new
+        if delta < tol:
+            break
+    model._jacobian_passes = it + 1 if passes else 0
+    dn = lin.normals_derivative(dc)
+    dL = lin.length_update(dc, dL)
+    J = np.zeros((6, 6))
+    g = np.zeros(6)
+    coef = model.coef
+    lam_last = model.seglen[-1] / model.H
+    el = model.elongations()
+    w = model.weights()
+    nrm = np.linalg.norm(el, axis=1)
+    safe = np.where(nrm > 1e-300, nrm, 1.0)
+    c_last = coef[-1]
+    tan_last = (c_last[1] + 2 * c_last[2] * lam_last + 3 * c_last[3] * lam_last ** 2) / model.H
+    frames = frame_rates(dc, dL)
+    for k, col in enumerate(RHS_COLS):
+        Rp, Rm = frames[k]
+        dtip = _tip_point(dc[k], lam_last) + tan_last * dL[k, N]
+        J[:3, col] = R_tip.T @ dtip
+        J[3:, col] = (log_so3(R_tip.T @ Rp) - log_so3(R_tip.T @ Rm)) / (2 * h)
+        if w.size:
+            de = dc[k, 1:, 0, :]
+            dw = np.zeros_like(w)
+            dw[-1] = dL[k, N]
+            num = float(w @ nrm)
+            den = float(w.sum())
+            dnum = float(w @ (np.einsum('ij,ij->i', el, de) / safe) + dw @ nrm)
+            g[col] = dnum / den - num * dw.sum() / den ** 2
+    J[:, 2], g[2] = _insertion_column(model, eps_ins)
+    return J, g
+
+
+def jacobian(model, method: str = 'fast'):
+    if method == 'fast':
+        return jacobian_fast(model)
+    if method == 'fd':
+        return jacobian_fd(model)
+    raise ValueError(f"jacobian method must be 'fast' or 'fd', got {method!r}")
