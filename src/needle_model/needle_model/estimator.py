@@ -1,0 +1,163 @@
+"""K_T estimator: fit the tissue stiffness so the model shape matches a measured shape.
+
+Gauss-Newton on theta = log K_T, bounded, with residuals scaled by the measurement
+noise (NUMERICS.md section 3: residuals left in metres stop early). Residual of a
+measured point: its offset from the nearest point of the model needle, with the
+component along the needle removed (a point anywhere along the shaft constrains only
+the lateral shape). The sensitivity of the shape to K_T comes from the same banded
+factorisation as the solve: K_T enters the spring rows and the bevel load linearly.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import banded
+from .errors import InvalidInput, InvalidParameter
+
+
+@dataclass
+class FitResult:
+    k_t: float
+    std: float              # standard deviation of the estimate, N/m^2
+    residual_rms: float     # RMS lateral residual, m
+    iterations: int
+    converged: bool
+    at_bound: bool
+
+
+def _samples(model, step=2e-4):
+    """Uniform arc-length samples of the needle: (segment index, local u) and points."""
+    L = model.needle.length
+    s = np.linspace(0.0, L, max(int(L / step), 8) + 1)
+    edges = np.concatenate([[0.0], np.cumsum(model.seglen)])
+    k = np.clip(np.searchsorted(edges, s, side='right') - 1, 0, model.seglen.size - 1)
+    u = (s - edges[k]) / model.H
+    return k, u
+
+
+def _eval(coef, k, u):
+    c = coef[k]
+    uu = u[:, None]
+    return c[:, 0] + c[:, 1] * uu + c[:, 2] * uu ** 2 + c[:, 3] * uu ** 3
+
+
+def _nearest(model, pts):
+    """For each point: (sample a, fraction t, nearest point q, unit tangent)."""
+    k, u = _samples(model)
+    shape = _eval(model.coef, k, u)
+    d = pts[:, None, :] - shape[None, :, :]
+    idx = np.argmin(np.einsum('ijk,ijk->ij', d, d), axis=1)
+    out = []
+    for i, p in enumerate(pts):
+        cands = []
+        for a in (max(idx[i] - 1, 0), min(idx[i], len(shape) - 2)):
+            s0, s1 = shape[a], shape[a + 1]
+            v = s1 - s0
+            t = float(np.clip((p - s0) @ v / max(v @ v, 1e-300), 0.0, 1.0))
+            q = s0 + t * v
+            cands.append((float((p - q) @ (p - q)), a, t, q, v / max(np.linalg.norm(v), 1e-300)))
+        out.append(min(cands, key=lambda c: c[0])[1:])
+    return out, (k, u)
+
+
+def _shape_sensitivity(model):
+    """d coef / d K_T with the planes and lengths held (one banded solve)."""
+    N, vals, rhs = model.linear_system()
+    k = model.k_t
+    if k <= 0:
+        return np.zeros_like(model.coef)
+    x = model.coef.ravel()
+    n = rhs.size
+    r = np.zeros(n)
+    if N:
+        from .frames import plane_basis
+        e1, e2 = plane_basis(model.normals)
+        kappa = k * model.weights() * model.H ** 3 / (6.0 * model.EI)
+        el = model.coef[1:, 0, :] - model.rest
+        base = 6 + 12 * np.arange(N)
+        r[base + 9] = kappa / k * np.einsum('ij,ij->i', e1, el)
+        r[base + 10] = kappa / k * np.einsum('ij,ij->i', e2, el)
+    # the bevel load is proportional to K_T: d rhs / dK = rhs_tip / K
+    r[n - 6:] = -rhs[n - 6:] / k
+    dx = banded.solve_banded(N, vals, -r)
+    return dx.reshape(model.coef.shape)
+
+
+def residuals(model, pts, sigma, with_jacobian=True):
+    near, (k, u) = _nearest(model, pts)
+    r = np.zeros((len(pts), 3))
+    J = np.zeros((len(pts), 3))
+    if with_jacobian:
+        dshape = _eval(_shape_sensitivity(model), k, u)
+    for i, (a, t, q, tg) in enumerate(near):
+        P = np.eye(3) - np.outer(tg, tg)
+        r[i] = P @ (pts[i] - q) / sigma
+        if with_jacobian:
+            dq = (1 - t) * dshape[a] + t * dshape[a + 1]
+            J[i] = -P @ dq * model.k_t / sigma          # d r / d log K_T
+    return r.ravel(), J.ravel()
+
+
+def fit_stiffness(model, points, sigma: float, k0: float | None = None,
+                  bounds=(1.0, 1e9), max_iter: int = 30, step_tol: float = 1e-6) -> FitResult:
+    """Fit K_T of ``model`` (a VirtualSpringsModel, left unchanged) to ``points`` (M, 3).
+
+    ``sigma`` is the measurement noise (m). Returns the estimate, its standard deviation
+    (from the Gauss-Newton normal equation, scaled by the residual when it exceeds the
+    noise), the RMS lateral residual and whether it converged.
+    """
+    pts = np.asarray(points, dtype=float)
+    if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) == 0:
+        raise InvalidInput(f'measured shape must be a non-empty (M, 3) array, got {pts.shape}')
+    if not np.all(np.isfinite(pts)):
+        raise InvalidInput('measured shape contains NaN or infinite values')
+    if not (isinstance(sigma, (int, float)) and math.isfinite(sigma) and sigma > 0):
+        raise InvalidParameter('sigma', sigma, 'sigma > 0 (m)')
+    lo, hi = math.log(bounds[0]), math.log(bounds[1])
+    m = model.copy()
+    th = math.log(min(max(k0 if k0 is not None else max(m.k_t, bounds[0]), bounds[0]), bounds[1]))
+    m.set_k_t(math.exp(th))
+    m.solve()
+    r, J = residuals(m, pts, sigma)
+    cost = float(r @ r)
+    converged = False
+    it = 0
+    for it in range(1, max_iter + 1):
+        jj = float(J @ J)
+        if jj <= 1e-300:
+            break
+        step = -float(J @ r) / jj
+        # damped: at most a factor e^2 per iteration
+        step = max(-2.0, min(2.0, step))
+        accepted = False
+        for _ in range(12):
+            th_new = min(max(th + step, lo), hi)
+            m.set_k_t(math.exp(th_new))
+            m.solve()
+            r_new, J_new = residuals(m, pts, sigma)
+            c_new = float(r_new @ r_new)
+            if c_new <= cost * (1 + 1e-12):
+                accepted = True
+                break
+            step *= 0.5
+        if not accepted:
+            m.set_k_t(math.exp(th))
+            m.solve()
+            converged = True
+            break
+        moved = abs(th_new - th)
+        th, r, J, cost = th_new, r_new, J_new, c_new
+        if moved < step_tol or (th in (lo, hi) and moved == 0.0):
+            converged = True
+            break
+    jj = float(J @ J)
+    dof = max(len(r) - 1, 1)
+    scale = max(1.0, cost / dof)
+    std_th = math.sqrt(scale / jj) if jj > 0 else float('inf')
+    k = math.exp(th)
+    lateral = r.reshape(-1, 3) * sigma
+    rms = float(np.sqrt(np.mean(np.einsum('ij,ij->i', lateral, lateral))))
+    return FitResult(k, k * std_th, rms, it, converged, th <= lo + 1e-12 or th >= hi - 1e-12)
