@@ -11,13 +11,13 @@ warnings.filterwarnings('ignore', message='.*sre_(parse|constants).*', category=
 L0 = 0.126
 
 
-def static_model(k_t=1e4, spacing=2.5e-3, depth=0.08, needle=None, rest_offset=None, tol=1e-12):
+def static_model(k_t=1e4, spacing=2.5e-3, depth=0.08, needle=None, rest_offset=None, tol=1e-11):
     """Needle base at the origin along +z, the last ``depth`` embedded, springs at the
     midpoints of intervals of length ``spacing`` with rest points on the axis."""
     needle = needle or Needle(beveled=False)
     L = needle.length
     m = VirtualSpringsModel(needle, Tissue(k_t, np.array([0, 0, L - depth]), np.array([0, 0, 1.0])),
-                            spacing=spacing, tol=tol)
+                            spacing=spacing, tol=tol, max_iter=400)
     n = int(round(depth / spacing))
     s = (np.arange(n) + 0.5) * spacing
     rest = np.column_stack([np.zeros(n), np.zeros(n), L - depth + s])

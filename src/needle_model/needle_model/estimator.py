@@ -21,7 +21,8 @@ from .errors import InvalidInput, InvalidParameter
 @dataclass
 class FitResult:
     k_t: float
-    std: float              # standard deviation of the estimate, N/m^2
+    std: float              # standard deviation of the estimate, N/m^2 (linearised)
+    std_log: float          # standard deviation of log K_T (the fitted parameter)
     residual_rms: float     # RMS lateral residual, m
     iterations: int
     converged: bool
@@ -160,4 +161,4 @@ def fit_stiffness(model, points, sigma: float, k0: float | None = None,
     k = math.exp(th)
     lateral = r.reshape(-1, 3) * sigma
     rms = float(np.sqrt(np.mean(np.einsum('ij,ij->i', lateral, lateral))))
-    return FitResult(k, k * std_th, rms, it, converged, th <= lo + 1e-12 or th >= hi - 1e-12)
+    return FitResult(k, k * std_th, std_th, rms, it, converged, th <= lo + 1e-12 or th >= hi - 1e-12)

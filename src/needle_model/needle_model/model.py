@@ -146,6 +146,7 @@ class VirtualSpringsModel:
         self.bevel_scale = 0.0
         self.R_tip = np.eye(3)
         self.last_info = SolveInfo(0, 0.0, True)
+        self.overrun = False
         self._solve_straight()
 
     # ------------------------------------------------------------------ set-up
@@ -321,6 +322,7 @@ class VirtualSpringsModel:
                 target = L - arc[:N].sum()
                 # a tip withdrawn behind its last plane: keep a tiny last segment, the
                 # insertion logic then removes that spring
+                self.overrun = target < 1e-9 * self.H
                 target = max(target, 1e-9 * self.H)
                 new_len[N] = self.seglen[N] * target / arc[N] if arc[N] > 1e-300 else target
             else:
@@ -475,9 +477,13 @@ class VirtualSpringsModel:
         changed = False
         if self.in_tissue:
             self._record_path(D, measured_tip)
-            while self.n_springs and D < self.depth[-1]:
+            while self.n_springs and (D < self.depth[-1] or self.overrun):
+                # withdrawn past the last spring (or pulled out of its plane)
                 self._remove_last_spring()
-                changed = True
+                self.overrun = False
+                info = self.solve()
+                total_it += info.iterations
+                D = self._depth_of_tip()
             while D >= self.next_spring_depth():
                 self._add_spring(self.next_spring_depth(), D)
                 changed = True
@@ -566,7 +572,8 @@ class VirtualSpringsModel:
         return force, moment
 
     def internal_base_load(self) -> tuple[np.ndarray, np.ndarray]:
-        """Shear force and bending moment of the beam itself at the base (from S''', S'').
+        """The holder's load on the needle read from the beam itself at the base: the
+        lateral shear EI S''' and the bending moment -EI t x S''.
 
         Independent of ``base_reaction``: used to check equilibrium.
         """
@@ -576,7 +583,7 @@ class VirtualSpringsModel:
         t = self.R_base[:, 2]
         shear = self.EI * s3
         shear = shear - (shear @ t) * t
-        moment = self.EI * np.cross(t, s2)
+        moment = -self.EI * np.cross(t, s2)
         return shear, moment
 
     def length(self) -> float:
