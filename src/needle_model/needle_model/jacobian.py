@@ -74,16 +74,6 @@ def jacobian_fd(model, eps: float = 1e-6, eps_ins: float = 1e-6):
     return J, g
 
 
-def _tip_frame_of(model, coef, R_base, lam_last):
-    c = coef
-    t_tip = c[-1, 1] + 2 * c[-1, 2] * lam_last + 3 * c[-1, 3] * lam_last ** 2
-    t_tip = t_tip / np.linalg.norm(t_tip)
-    tj = c[1:, 1, :]
-    tj = tj / np.linalg.norm(tj, axis=1)[:, None]
-    tangents = np.vstack([R_base[:, 2], tj, t_tip])
-    return transport_frame(R_base, tangents)
-
-
 def _tip_point(coef, lam_last):
     u = lam_last
     c = coef[-1]
@@ -125,7 +115,6 @@ class _Linearisation:
         self.u = u
         self.sp = d                                                   # H S'(u), (S, 4, 3)
         self.speed = np.linalg.norm(d, axis=2)                       # H |S'|
-        self.dspeed_du = None
 
     def residual_derivative(self, dn, dL):
         """d(A x - b) for plane and length changes at fixed x, (K, n)."""
@@ -145,7 +134,7 @@ class _Linearisation:
             dl = dlam[:, :N, None]
             blk[:, :, 0:3] = dl * dC0[None]
             blk[:, :, 3:6] = dl * dC1[None]
-            blk[:, :, 6:9] = 2.0 * 0 + dl * dC2[None]
+            blk[:, :, 6:9] = dl * dC2[None]
             # shear rows: d(q . e_k) = q . de_k = -(q . n)(dn . e_k)
             blk[:, :, 9] = -self.qn[None] * np.einsum('kij,ij->ki', dn, self.e1)
             blk[:, :, 10] = -self.qn[None] * np.einsum('kij,ij->ki', dn, self.e2)

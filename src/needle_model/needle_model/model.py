@@ -278,16 +278,20 @@ class VirtualSpringsModel:
         speed = np.linalg.norm(d, axis=2) / self.H
         return (speed @ _GL_W) * self.seglen
 
-    def _update_tip_frame(self):
-        c = self.coef
-        t_tip = (c[-1, 1] + 2 * c[-1, 2] * (self.seglen[-1] / self.H)
-                 + 3 * c[-1, 3] * (self.seglen[-1] / self.H) ** 2)
-        t_tip = t_tip / np.linalg.norm(t_tip)
-        tangents = np.empty((self.n_springs + 2, 3))
-        tangents[0] = self.R_base[:, 2]
-        tangents[1:-1] = self.junction_tangents()
+    def tip_frame_for(self, coef, R_base, lam_last) -> np.ndarray:
+        """Tip frame of shape ``coef`` (last segment of length lam_last * H), carried from
+        base frame R_base along the junction tangents without torsion."""
+        c = coef[-1]
+        t_tip = c[1] + 2 * c[2] * lam_last + 3 * c[3] * lam_last ** 2
+        tangents = np.empty((coef.shape[0] + 1, 3))
+        tangents[0] = R_base[:, 2]
+        tangents[1:-1] = coef[1:, 1, :]
         tangents[-1] = t_tip
-        self.R_tip = transport_frame(self.R_base, tangents)
+        tangents[1:] /= np.linalg.norm(tangents[1:], axis=1)[:, None]
+        return transport_frame(R_base, tangents)
+
+    def _update_tip_frame(self):
+        self.R_tip = self.tip_frame_for(self.coef, self.R_base, self.seglen[-1] / self.H)
 
     def solve(self) -> SolveInfo:
         """Equilibrium for the current springs and base pose (fixed-point iteration).
