@@ -1,0 +1,380 @@
+"""Synthetic stereo images of the phantom and the needle (no rclpy).
+
+Image model (grey levels from ``scene.cameras``): a uniform bright ``background``, the
+12 edges of the phantom box drawn once per camera in ``edge_grey`` (OpenCV
+anti-aliased lines, 4 fractional bits), the needle as a dark anti-aliased band of grey
+``needle_grey`` and of its projected width, then additive Gaussian noise of std
+``noise_std``, rounded and clipped to 0..255. The gelatin itself is transparent.
+
+Needle band. Each needle point i projects to (u_i, v_i) with width
+``w_i = d_out * f / z_i`` px (z_i its depth, f = sqrt(fx fy)). The projected polyline
+is simplified (Douglas-Peucker, 0.01 px), then every pixel's
+coverage is the exact overlap of the pixel, taken as a unit interval across the line,
+with the band of half-width w/2 around the nearest segment: ``cover(d) =
+max(0, min(d + 1/2, w/2) - max(d - 1/2, -w/2))`` with d the distance to the segment.
+So the darkness integrated across the needle is exactly w (sub-pixel, also for
+w < 1 px), the band is centred on the true projection, joints are round and the two
+ends (base and tip) are cut flat at the true end points (same box filter along the
+axis). Segments union by taking the maximum coverage. Points at or behind the camera
+(depth <= 1 mm) are skipped and split the polyline.
+
+Noise. Fresh, independent, Gaussian noise per image from OpenCV's ziggurat generator
+(``cv2.randn``, about 0.7 ms for 640x480; numpy's ``standard_normal`` takes 3.5 ms),
+seeded from the caller's numpy Generator: each image draws one 31-bit integer from
+``rng`` and reseeds OpenCV's (thread-local) default RNG with it. The images are thus a
+deterministic function of the Generator's state (same seed, same bytes), at the cost
+of reseeding ``cv2.theRNG()`` of the calling thread.
+
+This module imports no rclpy.
+"""
+from __future__ import annotations
+
+import time
+
+import cv2
+import numpy as np
+
+from .cameras import PinholeCamera, stereo_pair
+from .scene import Scene
+
+__all__ = ['StereoRenderer', 'CameraRenderer', 'render_checkerboard', 'bench_render',
+           'needle_coverage']
+
+_Z_NEAR = 1e-3     # m; points nearer than this to the camera plane are skipped
+_SHIFT = 4         # fractional bits of cv2 line coordinates
+_SIMPLIFY_TOL = 0.01  # px
+
+
+# --------------------------------------------------------------------------------------
+# geometry helpers
+
+def _clip_segment_near(a, b, z_near=_Z_NEAR):
+    """Clip a camera-frame segment to z >= z_near; None if wholly behind."""
+    za, zb = a[2], b[2]
+    if za < z_near and zb < z_near:
+        return None
+    if za < z_near or zb < z_near:
+        t = (z_near - za) / (zb - za)
+        c = a + t * (b - a)
+        if za < z_near:
+            a = c
+        else:
+            b = c
+    return a, b
+
+
+def _clip_segment_rect(p, q, xmin, ymin, xmax, ymax):
+    """Liang-Barsky clip of a 2D segment to a rectangle; None if outside."""
+    d = q - p
+    t0, t1 = 0.0, 1.0
+    for pk, qk in ((-d[0], p[0] - xmin), (d[0], xmax - p[0]),
+                   (-d[1], p[1] - ymin), (d[1], ymax - p[1])):
+        if pk == 0.0:
+            if qk < 0.0:
+                return None
+            continue
+        r = qk / pk
+        if pk < 0.0:
+            t0 = max(t0, r)
+        else:
+            t1 = min(t1, r)
+        if t0 > t1:
+            return None
+    return p + t0 * d, p + t1 * d
+
+
+def _simplify(uv, w=None, tol=_SIMPLIFY_TOL):
+    """Indices of the vertices kept by Douglas-Peucker (``cv2.approxPolyDP``, ``tol``
+    px) on the projected polyline. The width is then interpolated linearly between
+    kept vertices; it varies as 1/depth, so on a needle a few per cent over its whole
+    length and the interpolation error is far below ``tol``."""
+    n = len(uv)
+    if n <= 2:
+        return np.arange(n)
+    pts = np.ascontiguousarray(uv, dtype=np.float32)
+    out = cv2.approxPolyDP(pts.reshape(-1, 1, 2), tol, False).reshape(-1, 2)
+    keys = pts.view(np.uint64).ravel()
+    keep = np.isin(keys, np.ascontiguousarray(out).view(np.uint64).ravel())
+    keep[0] = keep[-1] = True
+    return np.flatnonzero(keep)
+
+
+def _box_cover(dist, half):
+    """Overlap of the unit pixel interval centred at ``dist`` (>= 0) with [-half, half]."""
+    return np.clip(np.minimum(dist + 0.5, half) - np.maximum(dist - 0.5, -half), 0.0, 1.0)
+
+
+def needle_coverage(cover, uv, w, flat_start=True, flat_end=True, x_off=0, y_off=0):
+    """Rasterise a polyline band into ``cover`` (float32 HxW, max-combined).
+
+    ``uv`` (n, 2) pixel positions relative to the full image, ``w`` (n,) widths in px;
+    ``cover`` is the sub-image whose pixel (0, 0) is image pixel (x_off, y_off).
+    """
+    h, wd = cover.shape
+    n = len(uv)
+    for s in range(n - 1):
+        a, b = uv[s], uv[s + 1]
+        w0, w1 = float(w[s]), float(w[s + 1])
+        r = 0.5 * max(w0, w1) + 1.0
+        x0 = max(int(np.floor(min(a[0], b[0]) - r)) - x_off, 0)
+        x1 = min(int(np.ceil(max(a[0], b[0]) + r)) - x_off, wd - 1)
+        y0 = max(int(np.floor(min(a[1], b[1]) - r)) - y_off, 0)
+        y1 = min(int(np.ceil(max(a[1], b[1]) + r)) - y_off, h - 1)
+        if x0 > x1 or y0 > y1:
+            continue
+        px = np.arange(x0 + x_off, x1 + x_off + 1, dtype=np.float64)[None, :] - a[0]
+        py = np.arange(y0 + y_off, y1 + y_off + 1, dtype=np.float64)[:, None] - a[1]
+        d = b - a
+        L = float(np.hypot(d[0], d[1]))
+        if L < 1e-9:
+            dist = np.hypot(px, py)
+            cov = _box_cover(dist, 0.5 * max(w0, w1))
+        else:
+            ex, ey = d / L
+            along = px * ex + py * ey
+            perp = np.abs(px * ey - py * ex)
+            t = np.clip(along / L, 0.0, 1.0)
+            half = 0.5 * (w0 + t * (w1 - w0))
+            first, last = s == 0, s == n - 2
+            # round joints at interior vertices: Euclidean distance beyond the ends
+            dist = perp
+            if not (first and flat_start):
+                dist = np.where(along < 0.0, np.hypot(px, py), dist)
+            if not (last and flat_end):
+                dist = np.where(along > L, np.hypot(along - L, perp), dist)
+            cov = _box_cover(dist, half)
+            if first and flat_start:
+                cov = cov * np.clip(along + 0.5, 0.0, 1.0)
+            if last and flat_end:
+                cov = cov * np.clip(L - along + 0.5, 0.0, 1.0)
+        sub = cover[y0:y1 + 1, x0:x1 + 1]
+        np.maximum(sub, cov.astype(np.float32), out=sub)
+
+
+# --------------------------------------------------------------------------------------
+
+class CameraRenderer:
+    """Renderer of one camera: static background (with the box edges) precomputed."""
+
+    def __init__(self, camera: PinholeCamera, scene: Scene):
+        self.camera = camera
+        c = scene.cameras
+        self.background = float(c.background)
+        self.needle_grey = float(c.needle_grey)
+        self.edge_grey = int(c.edge_grey)
+        self.noise_std = float(c.noise_std)
+        self.d_out = float(scene.needle.d_out)
+        H, W = camera.height, camera.width
+        bg = np.full((H, W), int(c.background), np.uint8)
+        for a, b in scene.phantom.edges():
+            self._draw_edge(bg, a, b)
+        self.static = bg.astype(np.float32)
+        self._work = np.empty((H, W), np.float32)
+        self._noise = np.empty((H, W), np.float32)
+
+    def _draw_edge(self, img, a_world, b_world):
+        cam = self.camera
+        seg = _clip_segment_near(cam.to_camera(a_world)[0], cam.to_camera(b_world)[0])
+        if seg is None:
+            return
+        (xa, ya, za), (xb, yb, zb) = seg
+        K = cam.K
+        p = np.array([K[0, 0] * xa / za + K[0, 2], K[1, 1] * ya / za + K[1, 2]])
+        q = np.array([K[0, 0] * xb / zb + K[0, 2], K[1, 1] * yb / zb + K[1, 2]])
+        H, W = img.shape
+        seg2 = _clip_segment_rect(p, q, -4.0, -4.0, W + 3.0, H + 3.0)
+        if seg2 is None:
+            return
+        s = float(1 << _SHIFT)
+        p1 = tuple(int(round(v * s)) for v in seg2[0])
+        p2 = tuple(int(round(v * s)) for v in seg2[1])
+        cv2.line(img, p1, p2, self.edge_grey, 1, cv2.LINE_AA, _SHIFT)
+
+    def needle_runs(self, points_world):
+        """Projected needle as runs of consecutive points in front of the camera:
+        list of (uv (m, 2), width px (m,))."""
+        pts = np.asarray(points_world, dtype=float).reshape(-1, 3)
+        if len(pts) == 0:
+            return []
+        z = self.camera.depth(pts)
+        ok = np.isfinite(z) & (z > _Z_NEAR) & np.all(np.isfinite(pts), axis=1)
+        uv = self.camera.project(pts)
+        w = self.d_out * self.camera.f / np.where(ok, z, 1.0)
+        runs = []
+        idx = np.flatnonzero(ok)
+        if len(idx) == 0:
+            return runs
+        breaks = np.flatnonzero(np.diff(idx) > 1)
+        for r in np.split(idx, breaks + 1):
+            if len(r) >= 2:
+                runs.append((uv[r], w[r]))
+        return runs
+
+    def clean(self, points_world) -> np.ndarray:
+        """Noise-free float32 image (background, edges, needle)."""
+        out = self._work
+        np.copyto(out, self.static)
+        H, W = out.shape
+        for uv, w in self.needle_runs(points_world):
+            keep = _simplify(uv, w)
+            uv, w = uv[keep], w[keep]
+            r = 0.5 * float(w.max()) + 2.0
+            x0 = max(int(np.floor(uv[:, 0].min() - r)), 0)
+            x1 = min(int(np.ceil(uv[:, 0].max() + r)), W - 1)
+            y0 = max(int(np.floor(uv[:, 1].min() - r)), 0)
+            y1 = min(int(np.ceil(uv[:, 1].max() + r)), H - 1)
+            if x0 > x1 or y0 > y1:
+                continue
+            cover = np.zeros((y1 - y0 + 1, x1 - x0 + 1), np.float32)
+            needle_coverage(cover, uv, w, x_off=x0, y_off=y0)
+            roi = out[y0:y1 + 1, x0:x1 + 1]
+            roi += cover * (self.needle_grey - roi)
+        return out
+
+    def render(self, points_world, rng: np.random.Generator) -> np.ndarray:
+        out = self.clean(points_world)
+        if self.noise_std > 0.0:
+            cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
+            cv2.randn(self._noise, 0.0, self.noise_std)
+            out += self._noise
+        out += 0.5
+        np.clip(out, 0.0, 255.0, out=out)
+        return out.astype(np.uint8)
+
+
+class StereoRenderer:
+    """Stereo images of a scene: ``render(needle_points_world (n, 3), rng)`` ->
+    (left, right) uint8 HxW. The needle points are ordered along the needle (base to
+    tip or tip to base); both ends are drawn cut flat."""
+
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        self.left_camera, self.right_camera = stereo_pair(scene)
+        self.left = CameraRenderer(self.left_camera, scene)
+        self.right = CameraRenderer(self.right_camera, scene)
+
+    @property
+    def cameras(self):
+        return self.left_camera, self.right_camera
+
+    def render(self, needle_points_world, rng: np.random.Generator):
+        return (self.left.render(needle_points_world, rng),
+                self.right.render(needle_points_world, rng))
+
+
+# --------------------------------------------------------------------------------------
+# calibration target
+
+def render_checkerboard(camera: PinholeCamera, board_pose, squares=(9, 6), square=0.01,
+                        rng=None, background=200, dark=30, light=230, noise_std=2.0,
+                        margin=1.0, supersample=8):
+    """Image (uint8 HxW) of a planar checkerboard seen by ``camera``.
+
+    The board has ``squares = (nx, ny)`` squares of side ``square`` (m), so
+    (nx - 1) x (ny - 1) inner corners: OpenCV's ``patternSize``. Board frame: origin
+    at the first inner corner, x along the nx squares, y along the ny squares, z the
+    plane normal; inner corner (i, j) is at (i square, j square, 0), i fastest
+    (:func:`checkerboard_corners`). ``board_pose`` (4x4) maps board to world. A light
+    border of ``margin`` squares surrounds the board (the corner detector needs it).
+
+    Anti-aliasing: every square is projected as a polygon (exact: no distortion) and
+    filled hard-edged (cv2.fillPoly, 4 fractional bits) on a ``supersample`` times
+    finer grid over the board's bounding box, which is then box-averaged
+    (cv2.resize INTER_AREA): each pixel gets its area coverage to 1/supersample^2.
+    (OpenCV's own LINE_AA fill dilates polygons by about 0.7 px, unevenly, which moves
+    the corners by up to 0.5 px.) Noise of std ``noise_std`` is added only when a
+    numpy Generator ``rng`` is given. Squares with a corner at or behind the camera
+    are skipped.
+    """
+    nx, ny = int(squares[0]), int(squares[1])
+    S = int(supersample)
+    T = np.asarray(board_pose, dtype=float)
+    H, W = camera.height, camera.width
+    img = np.full((H, W), int(background), np.uint8)
+
+    def poly(x0, y0, x1, y1):
+        pb = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float) * square
+        pw = pb @ T[:3, :2].T + T[:3, 3]
+        if np.any(camera.depth(pw) <= _Z_NEAR):
+            return None
+        return camera.project(pw)
+
+    border = poly(-1 - margin, -1 - margin, nx - 1 + margin, ny - 1 + margin)
+    darks = [poly(i - 1, j - 1, i, j) for j in range(ny) for i in range(nx) if (i + j) % 2 == 0]
+    darks = [p for p in darks if p is not None]
+    polys = ([border] if border is not None else []) + darks
+    if polys:
+        allp = np.vstack(polys)
+        x0 = max(int(np.floor(allp[:, 0].min())) - 1, 0)
+        x1 = min(int(np.ceil(allp[:, 0].max())) + 1, W - 1)
+        y0 = max(int(np.floor(allp[:, 1].min())) - 1, 0)
+        y1 = min(int(np.ceil(allp[:, 1].max())) + 1, H - 1)
+        if x0 <= x1 and y0 <= y1:
+            hi = np.full(((y1 - y0 + 1) * S, (x1 - x0 + 1) * S), int(background), np.uint8)
+            sc = float(1 << _SHIFT)
+
+            def fine(p):  # image pixel coords -> fine-grid coords (fine pixel centres)
+                q = (p - [x0, y0] + 0.5) * S - 0.5
+                q = np.clip(q, -1e5, 1e5)
+                return np.round(q * sc).astype(np.int32)
+
+            if border is not None:
+                cv2.fillPoly(hi, [fine(border)], int(light), cv2.LINE_8, _SHIFT)
+            if darks:
+                cv2.fillPoly(hi, [fine(p) for p in darks], int(dark), cv2.LINE_8, _SHIFT)
+            img[y0:y1 + 1, x0:x1 + 1] = cv2.resize(hi, (x1 - x0 + 1, y1 - y0 + 1),
+                                                   interpolation=cv2.INTER_AREA)
+    if rng is not None and noise_std > 0:
+        f = img.astype(np.float32) + rng.standard_normal(img.shape, dtype=np.float32) * noise_std
+        img = np.clip(f + 0.5, 0, 255).astype(np.uint8)
+    return img
+
+
+def checkerboard_corners(board_pose, squares=(9, 6), square=0.01) -> np.ndarray:
+    """World positions ((nx-1)(ny-1), 3) of the inner corners, OpenCV order."""
+    nx, ny = int(squares[0]), int(squares[1])
+    jj, ii = np.mgrid[0:ny - 1, 0:nx - 1]
+    pb = np.column_stack([ii.ravel() * square, jj.ravel() * square,
+                          np.zeros(ii.size), np.ones(ii.size)])
+    return (pb @ np.asarray(board_pose, float).T)[:, :3]
+
+
+# --------------------------------------------------------------------------------------
+
+def _straight_needle(scene: Scene, depth: float, n: int | None = None) -> np.ndarray:
+    """Points (base to tip) of a straight needle along the insertion axis with its tip
+    ``depth`` past the insertion point (negative: above the surface)."""
+    ins = scene.insertion
+    L = scene.needle.length
+    n = n or int(round(L / scene.physics.spacing)) + 1
+    s = np.linspace(0.0, L, n)
+    tip = ins.point + depth * ins.direction
+    return tip - (L - s)[:, None] * ins.direction
+
+
+def bench_render(n: int = 50, scene: Scene | None = None) -> float:
+    """Median wall time (ms) of one stereo pair (640x480 in the default scene) with a
+    gently bent 253-point needle inserted 60 mm."""
+    if scene is None:
+        from pathlib import Path
+        from .scene import load_scene
+        here = Path(__file__).resolve()
+        for parent in here.parents:
+            cand = parent / 'config' / 'scenes' / 'default.yaml'
+            if cand.exists():
+                scene = load_scene(cand)
+                break
+        else:
+            raise FileNotFoundError('config/scenes/default.yaml not found above ' + str(here))
+    r = StereoRenderer(scene)
+    pts = _straight_needle(scene, 0.06)
+    s = np.linspace(0.0, 1.0, len(pts))
+    pts = pts + np.outer(0.005 * s ** 2, [1.0, 0.0, 0.0])
+    rng = np.random.default_rng(0)
+    r.render(pts, rng)
+    times = []
+    for _ in range(int(n)):
+        t0 = time.perf_counter()
+        r.render(pts, rng)
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times) * 1e3)
