@@ -21,7 +21,7 @@ needle:                  # the paper's 22G biopsy needle (needle_model defaults)
   bevel_angle_deg: 24.0  # bevel angle (deg, 0 < a <= 89)
   beveled: true          # false: symmetric tip, no bevel load
 
-insertion:
+insertion:               # where and how the needle enters the phantom
   point: [0.45, 0.0, 0.22]   # entry point on the phantom surface (m; on the box boundary within 1e-6)
   direction: [0.0, 0.0, -1.0] # insertion direction into the tissue (normalised on load)
   roll_deg: 0.0          # needle roll about its axis at start (deg), sets the bevel direction

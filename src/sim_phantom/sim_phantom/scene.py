@@ -338,7 +338,7 @@ class _Builder:
         d = self.mapping('', d, ('name', 'seed', 'phantom', 'insertion', 'target', 'cameras'),
                          ('needle', 'physics', 'controller'))
         name = self.string('name', d['name'])
-        seed = self.number('seed', d['seed'], 0, 2 ** 63 - 1, integer=True)
+        seed = self.number('seed', d['seed'], 0, 2 ** 32 - 1, integer=True)
         phantom = self.phantom(d['phantom'])
         needle = self.needle(_or_empty(d.get('needle')))
         insertion = self.insertion(d['insertion'], phantom, needle)
@@ -485,12 +485,16 @@ def _join(prefix, k):
     return f'{prefix}.{k}' if prefix else str(k)
 
 
+def _fmt(x) -> str:
+    return str(x) if isinstance(x, int) else f'{x:g}'
+
+
 def _range_text(key, lo, hi, lo_open, hi_open):
     name = key.rsplit('.', 1)[-1]
     if lo is not None and hi is not None:
-        return f'{lo!r} {"<" if lo_open else "<="} {name} {"<" if hi_open else "<="} {hi!r}'
+        return f'{_fmt(lo)} {"<" if lo_open else "<="} {name} {"<" if hi_open else "<="} {_fmt(hi)}'
     if lo is not None:
-        return f'{name} {">" if lo_open else ">="} {lo!r}'
+        return f'{name} {">" if lo_open else ">="} {_fmt(lo)}'
     if hi is not None:
-        return f'{name} {"<" if hi_open else "<="} {hi!r}'
+        return f'{name} {"<" if hi_open else "<="} {_fmt(hi)}'
     return ''
