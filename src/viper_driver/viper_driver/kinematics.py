@@ -306,29 +306,34 @@ def config_from_dict(data: Mapping[str, Any], source: str = '<dict>') -> RobotCo
                            s.vector('direction', 3, -1e6, 1e6),
                            s.number('roll', -2 * math.pi, 2 * math.pi),
                            s.number('standoff', 0.0, 1.0),
-                           s.number('needle_length', 0.0, 1.0, lo_open=True),
-                           prefix='start.')
+                           s.number('needle_length', 0.0, 1.0, lo_open=True))
     s.finish()
     root.finish()
     return RobotConfig(dh=dh, joints=joints, tool=tool, motion=motion, ik=ik,
                        command=command, driver=driver, start=start, source=source)
 
 
+START_KEYS = {f: 'start.' + f for f in ('insertion_point', 'direction', 'roll', 'standoff',
+                                           'needle_length')}
+
+
 def validate_start(insertion_point, direction, roll, standoff, needle_length,
-                   prefix='start_') -> StartSettings:
-    """Check a start-pose request; names in errors are ``prefix + field``."""
+                   keys: Mapping[str, str] = START_KEYS) -> StartSettings:
+    """Check a start-pose request (m, rad); errors name ``keys[field]``
+    (default the config keys ``start.<field>``). The direction is normalised."""
     p = np.asarray(insertion_point, dtype=float).reshape(-1)
     d = np.asarray(direction, dtype=float).reshape(-1)
     if p.shape != (3,) or not np.all(np.isfinite(p)) or np.any(np.abs(p) > 5.0):
-        raise ConfigError(prefix + 'insertion_point', list(p), '3 finite numbers in [-5, 5] m')
+        raise ConfigError(keys['insertion_point'], p.tolist(), '3 finite numbers in [-5, 5] m')
     n = float(np.linalg.norm(d)) if d.shape == (3,) and np.all(np.isfinite(d)) else 0.0
     if n < 1e-9:
-        raise ConfigError(prefix + 'direction', list(d), '3 finite numbers, not all zero')
-    for name, v, lo, hi in ((prefix + 'roll', roll, -2 * math.pi, 2 * math.pi),
-                            (prefix + 'standoff', standoff, 0.0, 1.0),
-                            (prefix + 'needle_length', needle_length, 1e-6, 1.0)):
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and lo <= v <= hi):
-            raise ConfigError(name, v, f'[{lo:g}, {hi:g}]')
+        raise ConfigError(keys['direction'], d.tolist(), '3 finite numbers, not all zero')
+    for name, v, lo, hi in (('roll', roll, -2 * math.pi, 2 * math.pi),
+                            ('standoff', standoff, 0.0, 1.0),
+                            ('needle_length', needle_length, 1e-6, 1.0)):
+        if (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
+                or not lo <= v <= hi):
+            raise ConfigError(keys[name], v, f'[{lo:g}, {hi:g}]')
     return StartSettings(insertion_point=p, direction=d / n, roll=float(roll),
                          standoff=float(standoff), needle_length=float(needle_length))
 
@@ -701,3 +706,11 @@ def start_pose(insertion_point: np.ndarray, direction: np.ndarray = (0.0, 0.0, -
     tip = np.asarray(insertion_point, dtype=float) - standoff * d
     T[:3, 3] = tip - needle_length * d
     return T
+
+
+def start_configuration(cfg: RobotConfig, start: StartSettings | None = None) -> np.ndarray:
+    """Joints (rad) of the start pose ``start`` (default ``cfg.start``), solved by
+    :func:`solve_ik` from the rest pose ``cfg.driver.rest_pose``."""
+    s = cfg.start if start is None else start
+    T = start_pose(s.insertion_point, s.direction, s.roll, s.standoff, s.needle_length)
+    return solve_ik(cfg, T, cfg.driver.rest_pose)

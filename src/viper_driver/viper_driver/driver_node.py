@@ -1,0 +1,308 @@
+"""ROS 2 node ``viper_driver``: the simulated Viper S650 on the graph (wiring only).
+
+Subscribes ``/viper/cmd_twist`` (geometry_msgs/TwistStamped, frame ``needle_base``,
+reliable depth 1). Publishes at ``rate``: ``/joint_states`` (joint_1..joint_6),
+``/viper/needle_base_pose`` (PoseStamped in ``frame_id``, reliable depth 1), and
+``/diagnostics`` (status ``viper_driver``) at the config's ``driver.diagnostics_rate``
+and at once on every change of level or status. Services ``~/stop`` and ``~/enable``
+(std_srvs/Trigger). The robot starts disabled (unless ``start_enabled``) at the IK
+solution of the start pose, solved from the rest pose.
+
+Parameters (defaults from ``robot_config``; ranges in their descriptors):
+``robot_config``, ``rate``, ``command_timeout`` (changeable at run time),
+``start_enabled``, ``start_insertion_point``, ``start_direction``, ``start_roll``,
+``start_standoff``, ``needle_length``, ``frame_id``. A bad value stops the start with
+a message naming the parameter and its range (exit code 2).
+"""
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import sys
+
+import numpy as np
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import PoseStamped, TwistStamped
+from rcl_interfaces.msg import (FloatingPointRange, ParameterDescriptor, ParameterType,
+                                SetParametersResult)
+from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
+                              ParameterUninitializedException)
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.time import Time
+from scipy.spatial.transform import Rotation
+from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
+
+from .driver import Level, SimulatedViper
+from .kinematics import (ConfigError, RobotConfig, UnreachableError, ViperError, load_config,
+                         start_configuration, validate_start, with_overrides)
+
+NODE_NAME = 'viper_driver'
+CONFIG_FILE = 'viper_s650.yaml'
+CONFIG_ENV = 'NEEDLE_CELL_CONFIG_DIR'
+LOG_THROTTLE_S = 1.0
+
+
+class SetupError(ViperError):
+    """The node cannot start: a parameter or the config is bad (message says which)."""
+
+
+def default_config_path() -> str:
+    """``$NEEDLE_CELL_CONFIG_DIR/viper_s650.yaml`` if the variable is set, else the first
+    ``config/viper_s650.yaml`` found walking up from this file ('' if none)."""
+    env = os.environ.get(CONFIG_ENV)
+    if env:
+        return str(pathlib.Path(env) / CONFIG_FILE)
+    for parent in pathlib.Path(__file__).resolve().parents:
+        candidate = parent / 'config' / CONFIG_FILE
+        if candidate.is_file():
+            return str(candidate)
+    return ''
+
+
+def _float_range(lo: float, hi: float) -> list[FloatingPointRange]:
+    return [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
+
+
+def _stamp_seconds(stamp) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+class ViperDriverNode(Node):
+    """The driver node. Raises :class:`SetupError` from the constructor on bad parameters."""
+
+    def __init__(self, **node_kwargs):
+        super().__init__(NODE_NAME, **node_kwargs)
+        self.cfg, q0 = self._load_parameters()
+        self.viper = SimulatedViper(self.cfg, q0)
+        self.frame_id = self.get_parameter('frame_id').value
+
+        reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
+        self.pub_joints = self.create_publisher(JointState, '/joint_states', 10)
+        self.pub_pose = self.create_publisher(PoseStamped, '/viper/needle_base_pose', reliable1)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(TwistStamped, '/viper/cmd_twist', self._on_twist, reliable1)
+        self.create_service(Trigger, '~/stop', self._on_stop)
+        self.create_service(Trigger, '~/enable', self._on_enable)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+        self._last_step = self._now()
+        self._last_key = None            # (level, status) last published
+        self._next_diag = -math.inf
+        self.create_timer(1.0 / self.cfg.driver.rate, self._on_timer)
+        self.get_logger().info(
+            f'simulated Viper S650 ready at q = {np.round(np.degrees(q0), 2).tolist()} deg, '
+            f'{self.cfg.driver.rate:g} Hz, {"enabled" if self.viper.enabled else "disabled (call ~/enable)"}'
+            f', config {self.cfg.source}')
+        self._publish_state(self._last_step, force_diagnostics=True)
+
+    # ------------------------------------------------------------------ parameters
+
+    def _declare(self, name, default, description, ptype, rng=None, read_only=True):
+        desc = ParameterDescriptor(name=name, type=ptype, description=description,
+                                   read_only=read_only)
+        if rng is not None:
+            desc.floating_point_range = _float_range(*rng)
+            description += f' [{rng[0]:g}, {rng[1]:g}]'
+            desc.description = description
+        try:
+            return self.declare_parameter(name, default, desc).value
+        except (InvalidParameterValueException, InvalidParameterTypeException,
+                ParameterUninitializedException):
+            allowed = f'a {PARAMETER_TYPE_NAMES.get(ptype, "value")}'
+            if rng is not None:
+                allowed += f' in [{rng[0]:g}, {rng[1]:g}]'
+            given = getattr(self, '_parameter_overrides', {}).get(name)
+            value = repr(given.value) if given is not None else '?'
+            raise SetupError(f'parameter {name} = {value} is invalid: allowed {allowed}') from None
+
+    def _load_parameters(self) -> tuple[RobotConfig, np.ndarray]:
+        path = self._declare('robot_config', default_config_path(),
+                             f'robot config YAML (default: ${CONFIG_ENV}/{CONFIG_FILE} or '
+                             f'config/{CONFIG_FILE} above the package)', ParameterType.PARAMETER_STRING)
+        if not path:
+            raise SetupError(f'parameter robot_config: no {CONFIG_FILE} found; set robot_config '
+                             f'or {CONFIG_ENV}')
+        try:
+            cfg = load_config(path)
+        except ConfigError as e:
+            raise SetupError(f'robot config {path}: {e}') from None
+        D, S = ParameterType.PARAMETER_DOUBLE, cfg.start
+        rate = self._declare('rate', cfg.driver.rate, 'integration and publishing rate (Hz)',
+                             D, (1.0, 1000.0))
+        timeout = self._declare('command_timeout', cfg.command.timeout,
+                                'watchdog: commands older than this stop the robot (s)', D,
+                                (1e-3, 10.0), read_only=False)
+        enabled = self._declare('start_enabled', cfg.driver.start_enabled,
+                                'accept commands from the start (else call ~/enable)',
+                                ParameterType.PARAMETER_BOOL)
+        A = ParameterType.PARAMETER_DOUBLE_ARRAY
+        point = self._declare('start_insertion_point', S.insertion_point.tolist(),
+                              'insertion point, world frame (m) [3 values, each in [-5, 5]]', A)
+        direction = self._declare('start_direction', S.direction.tolist(),
+                                  'needle axis into the tissue, world frame (normalised) [3 values]', A)
+        roll = self._declare('start_roll', S.roll, 'roll about the needle axis (rad)', D,
+                             (-2 * math.pi, 2 * math.pi))
+        standoff = self._declare('start_standoff', S.standoff,
+                                 'tip distance before the insertion point (m)', D, (0.0, 1.0))
+        length = self._declare('needle_length', S.needle_length,
+                               'needle base to tip (m)', D, (1e-6, 1.0))
+        frame = self._declare('frame_id', cfg.driver.world_frame, 'frame of the published pose',
+                              ParameterType.PARAMETER_STRING)
+        if not frame:
+            raise SetupError('parameter frame_id: empty; allowed a non-empty frame name')
+        keys = {'insertion_point': 'start_insertion_point', 'direction': 'start_direction',
+                'roll': 'start_roll', 'standoff': 'start_standoff', 'needle_length': 'needle_length'}
+        try:
+            start = validate_start(point, direction, roll, standoff, length, keys)
+        except ConfigError as e:
+            raise SetupError(f'parameter {e}') from None
+        cfg = with_overrides(cfg, command={'timeout': timeout},
+                             driver={'rate': rate, 'start_enabled': enabled, 'world_frame': frame,
+                                     'diagnostics_rate': min(cfg.driver.diagnostics_rate, rate)},
+                             start={'insertion_point': start.insertion_point,
+                                    'direction': start.direction, 'roll': start.roll,
+                                    'standoff': start.standoff,
+                                    'needle_length': start.needle_length})
+        try:
+            q0 = start_configuration(cfg)
+        except UnreachableError as e:
+            raise SetupError(f'start pose unreachable (parameters start_insertion_point, '
+                             f'start_direction, start_roll, start_standoff, needle_length): {e}'
+                             ) from None
+        return cfg, q0
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name == 'command_timeout':
+                if p.type_ != p.Type.DOUBLE or not 1e-3 <= p.value <= 10.0:
+                    return SetParametersResult(successful=False,
+                                               reason='command_timeout: allowed a double in [0.001, 10] s')
+        for p in params:
+            if p.name == 'command_timeout':
+                self.viper.command_timeout = float(p.value)
+        return SetParametersResult(successful=True)
+
+    # ------------------------------------------------------------------ callbacks
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _on_twist(self, msg: TwistStamped) -> None:
+        now = self._now()
+        lin, ang = msg.twist.linear, msg.twist.angular
+        twist = (lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
+        reason = self.viper.command(twist, msg.header.frame_id, _stamp_seconds(msg.header.stamp), now)
+        if reason == 'disabled':
+            self.get_logger().info('command ignored: driver disabled (call ~/enable)',
+                                   throttle_duration_sec=LOG_THROTTLE_S)
+        elif reason is not None:
+            self.get_logger().warning(f'command rejected, holding: {reason}',
+                                      throttle_duration_sec=LOG_THROTTLE_S)
+            self._publish_diagnostics(now)
+
+    def _on_timer(self) -> None:
+        now = self._now()
+        # measured period, capped at the timeout (a longer gap stops the robot anyway)
+        dt = min(max(now - self._last_step, 0.0), self.viper.command_timeout)
+        self._last_step = now
+        self.viper.step(dt, now)
+        self._publish_state(now)
+
+    def _on_stop(self, request, response):
+        self.viper.stop()
+        response.success, response.message = True, 'stopped and disabled'
+        self.get_logger().info('stop: robot halted, driver disabled')
+        self._publish_diagnostics(self._now())
+        return response
+
+    def _on_enable(self, request, response):
+        self.viper.enable()
+        response.success, response.message = True, 'enabled: waiting for commands'
+        self.get_logger().info('enabled')
+        self._publish_diagnostics(self._now())
+        return response
+
+    # ------------------------------------------------------------------ output
+
+    def _publish_state(self, now: float, force_diagnostics: bool = False) -> None:
+        stamp = Time(nanoseconds=int(round(now * 1e9))).to_msg()
+        js = JointState()
+        js.header.stamp = stamp
+        js.name = list(self.cfg.joints.names)
+        js.position = self.viper.q.tolist()
+        js.velocity = self.viper.q_dot.tolist()
+        self.pub_joints.publish(js)
+
+        T = self.viper.needle_base_pose()
+        pose = PoseStamped()
+        pose.header.stamp = stamp
+        pose.header.frame_id = self.frame_id
+        p = pose.pose.position
+        p.x, p.y, p.z = (float(v) for v in T[:3, 3])
+        o = pose.pose.orientation
+        o.x, o.y, o.z, o.w = (float(v) for v in Rotation.from_matrix(T[:3, :3]).as_quat())
+        self.pub_pose.publish(pose)
+
+        state = self.viper.state(now)
+        key = (state.level, state.status)
+        if force_diagnostics or key != self._last_key or now >= self._next_diag:
+            if key != self._last_key and state.level is not Level.OK and state.status != 'rejected':
+                self.get_logger().warning(state.message)
+            self._publish_diagnostics(now)
+
+    def _publish_diagnostics(self, now: float) -> None:
+        state = self.viper.state(now)
+        self._last_key = (state.level, state.status)
+        self._next_diag = now + 1.0 / self.cfg.driver.diagnostics_rate
+        result = self.viper.last_result
+        status = DiagnosticStatus(level=bytes([int(state.level)]), name=NODE_NAME,
+                                  message=state.message, hardware_id='viper_s650_simulated')
+        age = state.command_age
+        status.values = [
+            KeyValue(key='enabled', value=str(state.enabled).lower()),
+            KeyValue(key='status', value=state.status),
+            KeyValue(key='last_command_age_s', value=f'{age:.3f}' if math.isfinite(age) else 'none'),
+            KeyValue(key='condition_number',
+                     value=f'{result.condition:.1f}' if result is not None else 'n/a'),
+        ]
+        msg = DiagnosticArray()
+        msg.header.stamp = Time(nanoseconds=int(round(now * 1e9))).to_msg()
+        msg.status = [status]
+        self.pub_diag.publish(msg)
+
+
+PARAMETER_TYPE_NAMES = {
+    ParameterType.PARAMETER_BOOL: 'bool',
+    ParameterType.PARAMETER_DOUBLE: 'double',
+    ParameterType.PARAMETER_STRING: 'string',
+    ParameterType.PARAMETER_DOUBLE_ARRAY: 'double array',
+}
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = ViperDriverNode()
+        rclpy.spin(node)
+    except SetupError as e:
+        rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {e}')
+        code = 2
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.viper.stop()
+            node.destroy_node()
+        rclpy.try_shutdown()
+    sys.exit(code)
+
+
+if __name__ == '__main__':
+    main()
