@@ -8,14 +8,14 @@ anti-aliased lines, 4 fractional bits), the needle as a dark anti-aliased band o
 
 Needle band. Each needle point i projects to (u_i, v_i) with width
 ``w_i = d_out * f / z_i`` px (z_i its depth, f = sqrt(fx fy)). The projected polyline
-is simplified (Douglas-Peucker, 0.01 px), then every pixel's
-coverage is the exact overlap of the pixel, taken as a unit interval across the line,
-with the band of half-width w/2 around the nearest segment: ``cover(d) =
-max(0, min(d + 1/2, w/2) - max(d - 1/2, -w/2))`` with d the distance to the segment.
-So the darkness integrated across the needle is exactly w (sub-pixel, also for
-w < 1 px), the band is centred on the true projection, joints are round and the two
-ends (base and tip) are cut flat at the true end points (same box filter along the
-axis). Segments union by taking the maximum coverage. Points at or behind the camera
+is simplified (Douglas-Peucker, 0.01 px), then every pixel gets its exact area
+coverage by the band of width w around its nearest segment: the pixel square's
+footprint across a line of direction (ex, ey) is the sum of two uniforms of widths
+|ex| and |ey|, whose CDF is a closed-form piecewise quadratic. So the darkness
+integrated across the needle (along any image row or column) is exactly the width
+over the cosine of the angle, sub-pixel and also for w < 1 px, and the band is
+centred on the true projection. Joints are round; the two ends (base and tip) are
+cut flat at the true end points (same footprint along the axis). Segments union by taking the maximum coverage. Points at or behind the camera
 (depth <= 1 mm) are skipped and split the polyline.
 
 Noise. Fresh, independent, Gaussian noise per image from OpenCV's ziggurat generator
@@ -99,16 +99,35 @@ def _simplify(uv, w=None, tol=_SIMPLIFY_TOL):
     return np.flatnonzero(keep)
 
 
-def _box_cover(dist, half):
-    """Overlap of the unit pixel interval centred at ``dist`` (>= 0) with [-half, half]."""
-    return np.clip(np.minimum(dist + 0.5, half) - np.maximum(dist - 0.5, -half), 0.0, 1.0)
+def _footprint_cdf(x, a, b):
+    """CDF at ``x`` of the coordinate, along a unit direction (nx, ny), of a point
+    uniform on a unit pixel centred at 0: the sum of two uniforms of widths
+    ``a = max(|nx|, |ny|)`` and ``b = min(...)`` (a trapezoid; a box for an axis-aligned
+    direction, a triangle at 45 deg)."""
+    t = np.clip(x + 0.5 * (a + b), 0.0, a + b)
+    lo = t * t / (2.0 * a * b)
+    mid = (t - 0.5 * b) / a
+    hi = 1.0 - (a + b - t) ** 2 / (2.0 * a * b)
+    return np.where(t <= b, lo, np.where(t <= a, mid, hi))
+
+
+def _band_cover(dist, half, a, b):
+    """Area of a unit pixel, centred ``dist`` from the centre line, inside a straight
+    band of half-width ``half`` (exact for an infinite band)."""
+    return np.clip(_footprint_cdf(dist + half, a, b) - _footprint_cdf(dist - half, a, b), 0.0, 1.0)
 
 
 def needle_coverage(cover, uv, w, flat_start=True, flat_end=True, x_off=0, y_off=0):
-    """Rasterise a polyline band into ``cover`` (float32 HxW, max-combined).
+    """Rasterise a polyline band into ``cover`` (float32, max-combined): each pixel's
+    area coverage by the band around its nearest segment.
 
-    ``uv`` (n, 2) pixel positions relative to the full image, ``w`` (n,) widths in px;
-    ``cover`` is the sub-image whose pixel (0, 0) is image pixel (x_off, y_off).
+    ``uv`` (n, 2) pixel positions in the full image, ``w`` (n,) widths in px
+    (linear along each segment); ``cover`` is the sub-image whose pixel (0, 0) is
+    image pixel (x_off, y_off). Across a segment the coverage is the exact area
+    overlap of the pixel square with the infinite band (so the darkness integrated
+    across the line is exactly the width, at any angle). Interior joints are round
+    (distance to the end point); the polyline's two ends are cut flat at the end
+    points by the same pixel-footprint factor along the axis.
     """
     h, wd = cover.shape
     n = len(uv)
@@ -127,26 +146,25 @@ def needle_coverage(cover, uv, w, flat_start=True, flat_end=True, x_off=0, y_off
         d = b - a
         L = float(np.hypot(d[0], d[1]))
         if L < 1e-9:
-            dist = np.hypot(px, py)
-            cov = _box_cover(dist, 0.5 * max(w0, w1))
-        else:
-            ex, ey = d / L
-            along = px * ex + py * ey
-            perp = np.abs(px * ey - py * ex)
-            t = np.clip(along / L, 0.0, 1.0)
-            half = 0.5 * (w0 + t * (w1 - w0))
-            first, last = s == 0, s == n - 2
-            # round joints at interior vertices: Euclidean distance beyond the ends
-            dist = perp
-            if not (first and flat_start):
-                dist = np.where(along < 0.0, np.hypot(px, py), dist)
-            if not (last and flat_end):
-                dist = np.where(along > L, np.hypot(along - L, perp), dist)
-            cov = _box_cover(dist, half)
-            if first and flat_start:
-                cov = cov * np.clip(along + 0.5, 0.0, 1.0)
-            if last and flat_end:
-                cov = cov * np.clip(L - along + 0.5, 0.0, 1.0)
+            continue
+        ex, ey = d / L
+        fa = max(abs(ex), abs(ey))
+        fb = max(min(abs(ex), abs(ey)), 1e-9)
+        along = px * ex + py * ey
+        perp = np.abs(px * ey - py * ex)
+        t = np.clip(along / L, 0.0, 1.0)
+        half = 0.5 * (w0 + t * (w1 - w0))
+        first, last = s == 0, s == n - 2
+        dist = perp
+        if not (first and flat_start):
+            dist = np.where(along < 0.0, np.hypot(px, py), dist)
+        if not (last and flat_end):
+            dist = np.where(along > L, np.hypot(along - L, perp), dist)
+        cov = _band_cover(dist, half, fa, fb)
+        if first and flat_start:
+            cov = cov * _footprint_cdf(along, fa, fb)
+        if last and flat_end:
+            cov = cov * _footprint_cdf(L - along, fa, fb)
         sub = cover[y0:y1 + 1, x0:x1 + 1]
         np.maximum(sub, cov.astype(np.float32), out=sub)
 
@@ -211,7 +229,11 @@ class CameraRenderer:
         return runs
 
     def clean(self, points_world) -> np.ndarray:
-        """Noise-free float32 image (background, edges, needle)."""
+        """Noise-free float32 image (background, edges, needle): a new array."""
+        return self._compose(points_world).copy()
+
+    def _compose(self, points_world) -> np.ndarray:
+        """Noise-free image in the work buffer (overwritten by the next call)."""
         out = self._work
         np.copyto(out, self.static)
         H, W = out.shape
@@ -232,7 +254,7 @@ class CameraRenderer:
         return out
 
     def render(self, points_world, rng: np.random.Generator) -> np.ndarray:
-        out = self.clean(points_world)
+        out = self._compose(points_world)
         if self.noise_std > 0.0:
             cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
             cv2.randn(self._noise, 0.0, self.noise_std)

@@ -1,0 +1,350 @@
+"""Cameras and rendering: projection against OpenCV, the CameraInfo convention, the
+needle's darkness, width and ends, noise, determinism, checkerboards, speed."""
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from sim_phantom.cameras import PinholeCamera, look_at_rotation, stereo_pair
+from sim_phantom.render import (StereoRenderer, bench_render, checkerboard_corners,
+                                render_checkerboard)
+from sim_phantom.scene import CameraSpec, load_scene
+
+SCENES = Path(__file__).resolve().parents[1] / 'config' / 'scenes'
+
+
+@pytest.fixture(scope='module')
+def scene():
+    return load_scene(SCENES / 'default.yaml')
+
+
+@pytest.fixture(scope='module')
+def renderer(scene):
+    return StereoRenderer(scene)
+
+
+def needle_points(scene, depth, bend=0.0, n=253):
+    """Base-to-tip points of the needle with its tip ``depth`` past the entry point
+    along the insertion axis, bent by ``bend`` (m, at the tip, quadratic) along x."""
+    ins, L = scene.insertion, scene.needle.length
+    s = np.linspace(0.0, L, n)
+    p = ins.point + depth * ins.direction - (L - s)[:, None] * ins.direction
+    return p + np.outer(bend * (s / L) ** 2, [1.0, 0.0, 0.0])
+
+
+def random_cameras(rng, k=5):
+    for _ in range(k):
+        pos = rng.uniform(-1, 1, 3)
+        look = pos + rng.normal(size=3)
+        up = rng.normal(size=3)
+        yield PinholeCamera(CameraSpec('c', width=800, height=600, fx=rng.uniform(300, 2000),
+                                       fy=rng.uniform(300, 2000), cx=rng.uniform(300, 500),
+                                       cy=rng.uniform(200, 400), position=pos, look_at=look, up=up))
+
+
+def points_in_front(cam, rng, n=200):
+    """World points 0.1-2 m in front of the camera, spread over its field of view."""
+    pc = np.column_stack([rng.uniform(-0.5, 0.5, n), rng.uniform(-0.4, 0.4, n), np.ones(n)])
+    pc *= rng.uniform(0.1, 2.0, n)[:, None]
+    return (pc - cam.t_cw) @ cam.R_cw   # inverse of R p + t
+
+
+# --------------------------------------------------------------------------------- cameras
+
+def test_projection_equals_cv2_project_points(scene):
+    rng = np.random.default_rng(0)
+    cams = list(stereo_pair(scene)) + list(random_cameras(rng))
+    for cam in cams:
+        X = points_in_front(cam, rng)
+        rvec, _ = cv2.Rodrigues(cam.R_cw)
+        ref, _ = cv2.projectPoints(X, rvec, cam.t_cw, cam.K, cam.D)
+        np.testing.assert_allclose(cam.project(X), ref.reshape(-1, 2), rtol=0, atol=1e-9)
+        np.testing.assert_allclose(cam.depth(X), (X @ cam.R_cw.T + cam.t_cw)[:, 2], atol=1e-15)
+
+
+def test_camera_frame_is_opencv_z_forward_x_right_y_down(scene):
+    for spec in (scene.cameras.left, scene.cameras.right):
+        cam = PinholeCamera(spec)
+        R = cam.R_cw
+        np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-15)
+        assert np.linalg.det(R) == pytest.approx(1.0)
+        np.testing.assert_allclose(cam.project(spec.look_at[None]), [[spec.cx, spec.cy]], atol=1e-9)
+        assert cam.depth(spec.look_at[None])[0] == pytest.approx(np.linalg.norm(spec.look_at - spec.position))
+        above, right = cam.project(np.array([spec.look_at + [0, 0, 0.01], spec.look_at + [0.01, 0, 0]]))
+        assert above[1] < spec.cy - 10 and abs(above[0] - spec.cx) < 1e-9   # world up = image up
+        assert right[0] > spec.cx + 10   # seen from -y, world +x is image right
+        np.testing.assert_allclose(cam.t_cw, -R @ spec.position)
+    left, right = stereo_pair(scene)
+    assert left.position[0] < right.position[0]   # the left camera is on the left
+    with pytest.raises(ValueError):
+        look_at_rotation([0, 0, 0], [0, 0, 1], [0, 0, 2])
+
+
+def test_camera_info_p_is_the_world_to_pixel_projection(scene):
+    rng = np.random.default_rng(1)
+    for cam in list(stereo_pair(scene)) + list(random_cameras(rng, 2)):
+        info = cam.camera_info_dict()
+        assert set(info) == {'width', 'height', 'distortion_model', 'd', 'k', 'r', 'p'}
+        assert (info['width'], info['height']) == (cam.width, cam.height)
+        assert info['distortion_model'] == 'plumb_bob' and info['d'] == [0.0] * 5
+        assert all(type(v) is float for k in 'dkrp' for v in info[k])
+        np.testing.assert_array_equal(np.reshape(info['k'], (3, 3)), cam.K)
+        np.testing.assert_array_equal(np.reshape(info['r'], (3, 3)), np.eye(3))
+        P = np.reshape(info['p'], (3, 4))
+        X = points_in_front(cam, rng)
+        h = np.column_stack([X, np.ones(len(X))]) @ P.T
+        np.testing.assert_allclose(h[:, :2] / h[:, 2:], cam.project(X), atol=1e-9)
+        np.testing.assert_allclose(h[:, 2], cam.depth(X), atol=1e-12)
+        # the extrinsics come back from P = K [R | t]
+        Rt = np.linalg.solve(np.reshape(info['k'], (3, 3)), P)
+        np.testing.assert_allclose(Rt[:, :3], cam.R_cw, atol=1e-12)
+
+
+def test_triangulating_with_the_two_p_matrices_gives_world_points(scene):
+    left, right = stereo_pair(scene)
+    X = needle_points(scene, 0.06, bend=0.01, n=20)
+    Pl = np.reshape(left.camera_info_dict()['p'], (3, 4))
+    Pr = np.reshape(right.camera_info_dict()['p'], (3, 4))
+    h = cv2.triangulatePoints(Pl, Pr, left.project(X).T, right.project(X).T)
+    np.testing.assert_allclose((h[:3] / h[3]).T, X, atol=1e-9)
+
+
+@pytest.mark.parametrize('name', ['default', 'short'])
+def test_whole_box_and_needle_are_inside_both_images(name):
+    s = load_scene(SCENES / f'{name}.yaml')
+    start = needle_points(s, -s.insertion.standoff)
+    deepest = needle_points(s, s.physics.max_depth)
+    for cam in stereo_pair(s):
+        for pts in (s.phantom.corners(), start, deepest, s.target[None]):
+            assert cam.in_image(pts, margin=10).all(), cam.name
+        # the view is about horizontal and converges on the needle axis
+        assert abs(cam.R_cw[2, 2]) < 1e-12 and cam.R_cw[2, 1] > 0.9
+
+
+# --------------------------------------------------------------------------------- needle
+
+def along(pts, lo=0.1, hi=0.9):
+    k = len(pts)
+    return pts[int(lo * k):int(hi * k)]
+
+
+def test_needle_is_dark_where_it_projects_and_background_10px_away(scene, renderer):
+    pts = needle_points(scene, 0.06, bend=0.006)
+    imgs = renderer.render(pts, np.random.default_rng(3))
+    for img, r in zip(imgs, (renderer.left, renderer.right)):
+        static = r.static
+        uv = r.camera.project(along(pts))
+        iu, iv = np.rint(uv).astype(int).T
+        dark = static[iv, iu] - img[iv, iu]
+        assert dark.mean() > 50 and dark.min() > 30, dark.mean()
+        for off in (-10, 10):   # the needle is about vertical in both images
+            side = img[iv, iu + off].astype(float) - static[iv, iu + off]
+            assert abs(side.mean()) < 0.7 and np.abs(side).max() < 12
+
+
+def row_widths(r, img, pts, halfwin=6):
+    """Per image row across the needle: (measured width, expected width, centroid
+    error), the width as the integral of darkness / contrast times cos(image tilt)."""
+    cam = r.camera
+    uv = cam.project(pts)
+    w = scene_d_out(r) * cam.f / cam.depth(pts)
+    rows = np.arange(int(np.ceil(uv[:, 1].min())) + 3, int(np.floor(uv[:, 1].max())) - 3)
+    order = np.argsort(uv[:, 1])
+    uc = np.interp(rows, uv[order, 1], uv[order, 0])
+    wc = np.interp(rows, uv[order, 1], w[order])
+    du = np.gradient(uv[order, 0], uv[order, 1])
+    cos = 1.0 / np.sqrt(1.0 + np.interp(rows, uv[order, 1], du) ** 2)
+    out = []
+    for v, u0, we, c in zip(rows, uc, wc, cos):
+        us = np.arange(int(round(u0)) - halfwin, int(round(u0)) + halfwin + 1)
+        cov = (r.static[v, us] - img[v, us].astype(float)) / (r.static[v, us] - r.needle_grey)
+        out.append((cov.sum() * c, we, (cov * us).sum() / cov.sum() - u0))
+    return np.array(out)
+
+
+def scene_d_out(r):
+    return r.d_out
+
+
+def test_rendered_width_matches_the_projected_diameter(scene, renderer):
+    pts = needle_points(scene, 0.06, bend=0.006)
+    imgs = renderer.render(pts, np.random.default_rng(4))
+    for img, r in zip(imgs, (renderer.left, renderer.right)):
+        m = row_widths(r, img, pts)
+        assert m[:, 0].mean() == pytest.approx(m[:, 1].mean(), rel=0.20)
+        assert 1.2 < m[:, 1].mean() < 1.4   # d_out f / z at 0.65 m
+        m = row_widths(r, r.clean(pts), pts)   # noise-free: exact area coverage
+        np.testing.assert_allclose(m[:, 0], m[:, 1], rtol=0.01)
+        # centred on the projection: the centroid of area-sampled pixels has a bias
+        # periodic in the sub-pixel phase (up to ~0.09 px at 1.3 px wide), zero mean
+        assert abs(m[:, 2].mean()) < 0.01 and np.abs(m[:, 2]).max() < 0.1
+
+
+def test_coverage_equals_a_supersampled_reference(scene, renderer):
+    """Pixel darkness = area of the pixel inside the needle band, against 64 x 64
+    point samples per pixel of the distance to the unsimplified polyline."""
+    pts = needle_points(scene, 0.06, bend=0.008)
+    r = renderer.right
+    cam = r.camera
+    uv = cam.project(pts)
+    w = r.d_out * cam.f / cam.depth(pts)
+    img = r.clean(pts)
+    k = 64
+    sub = (np.arange(k) + 0.5) / k - 0.5
+    for i in (60, 121, 190):   # rows through three needle points
+        v0 = int(round(uv[i, 1]))
+        u0 = int(round(uv[i, 0]))
+        near = slice(max(i - 12, 0), i + 12)
+        a, b, wa = uv[near][:-1], uv[near][1:], w[near][:-1]
+        for v in (v0 - 1, v0, v0 + 1):
+            for u in range(u0 - 3, u0 + 4):
+                q = np.stack(np.meshgrid(u + sub, v + sub), -1).reshape(-1, 1, 2)
+                d = b - a
+                t = np.clip(((q - a) * d).sum(-1) / (d * d).sum(-1), 0, 1)
+                dist = np.linalg.norm(q - (a + t[..., None] * d), axis=-1)
+                ref = (dist <= wa / 2).any(axis=1).mean()
+                got = (r.static[v, u] - img[v, u]) / (r.static[v, u] - r.needle_grey)
+                assert got == pytest.approx(ref, abs=0.02), (i, u, v)
+
+
+def test_width_and_centre_of_an_oblique_needle(scene, renderer):
+    # a straight needle tilted 35 deg in the image plane, closer to the left camera
+    c = np.array([0.45, -0.02, 0.25])
+    d = np.array([np.sin(np.radians(35)), 0.0, -np.cos(np.radians(35))])
+    pts = c + np.outer(np.linspace(-0.06, 0.06, 200), d)
+    r = renderer.left
+    m = row_widths(r, r.clean(pts), pts, halfwin=8)
+    np.testing.assert_allclose(m[:, 0], m[:, 1], rtol=0.01)
+    assert abs(m[:, 2].mean()) < 0.01 and np.abs(m[:, 2]).max() < 0.1
+
+
+def test_needle_ends_are_cut_flat_at_the_true_end_points(scene, renderer):
+    # a straight vertical needle: total darkness / contrast = projected length x width
+    pts = needle_points(scene, 0.03)
+    for r in (renderer.left, renderer.right):
+        img = r.clean(pts)
+        cov = (r.static - img) / (r.static - r.needle_grey)
+        uv = r.camera.project(pts)
+        w = r.d_out * r.camera.f / r.camera.depth(pts)
+        length = np.hypot(*(uv[-1] - uv[0]))
+        per_row = cov.sum(axis=1)
+        assert per_row.sum() / w.mean() == pytest.approx(length, abs=0.05)
+        v_tip = uv[-1, 1]   # below the tip row nothing
+        assert per_row[int(np.ceil(v_tip + 0.5)) + 1:].max() < 1e-6
+        assert per_row[:int(np.floor(uv[0, 1] - 0.5)) - 1].max() < 1e-6
+
+
+def test_thin_needle_keeps_its_integrated_darkness(scene):
+    """Sub-pixel widths (< 1 px) still integrate to the projected width."""
+    from dataclasses import replace
+    s = replace(scene, needle=replace(scene.needle, d_out=0.3e-3, d_in=0.1e-3))
+    r = StereoRenderer(s).left
+    pts = needle_points(s, 0.05, bend=0.004)
+    m = row_widths(r, r.clean(pts), pts)
+    assert m[:, 1].mean() == pytest.approx(0.55, abs=0.02)
+    np.testing.assert_allclose(m[:, 0], m[:, 1], rtol=0.01)
+
+
+def test_points_behind_the_camera_are_skipped(scene, renderer):
+    cam = renderer.left.camera
+    behind = cam.position - 0.1 * cam.R_cw[2]
+    front = scene.insertion.point
+    through = behind + np.outer(np.linspace(0, 1, 50), front - behind)
+    img = renderer.left.clean(through)   # the visible part is drawn, no error
+    assert (img < renderer.left.static - 50).any()
+    away = np.array([behind, behind - [0, 0.05, 0], behind - [0.02, 0.1, 0]])
+    np.testing.assert_array_equal(renderer.left.clean(away), renderer.left.static)
+    np.testing.assert_array_equal(renderer.left.clean(np.empty((0, 3))), renderer.left.static)
+
+
+def test_box_edges_are_drawn(scene, renderer):
+    for r in (renderer.left, renderer.right):
+        for a, b in scene.phantom.edges():
+            u, v = np.rint(r.camera.project(((a + b) / 2)[None])[0]).astype(int)
+            patch = r.static[v - 1:v + 2, u - 1:u + 2]
+            assert patch.min() <= (scene.cameras.background + scene.cameras.edge_grey) / 2
+
+
+# --------------------------------------------------------------------------------- noise
+
+def test_images_are_deterministic_for_a_seed(scene, renderer):
+    pts = needle_points(scene, 0.04, bend=0.003)
+    a = renderer.render(pts, np.random.default_rng(7))
+    b = StereoRenderer(scene).render(pts, np.random.default_rng(7))
+    c = renderer.render(pts, np.random.default_rng(8))
+    for x, y, z in zip(a, b, c):
+        assert x.dtype == np.uint8 and x.shape == (480, 640)
+        assert x.tobytes() == y.tobytes()
+        assert x.tobytes() != z.tobytes()
+    assert a[0].tobytes() != a[1].tobytes()
+    rng = np.random.default_rng(7)
+    first = renderer.render(pts, rng)
+    second = renderer.render(pts, rng)   # the next frame has fresh noise
+    assert first[0].tobytes() != second[0].tobytes()
+
+
+def test_noise_is_gaussian_with_the_scene_std_and_independent(scene, renderer):
+    rng = np.random.default_rng(9)
+    left, right = renderer.render(np.empty((0, 3)), rng)
+    left2, _ = renderer.render(np.empty((0, 3)), rng)
+    sl = (slice(20, 200), slice(20, 620))   # above the box: plain background
+    n = left[sl].astype(float) - renderer.left.static[sl]
+    n2 = left2[sl].astype(float) - renderer.left.static[sl]
+    nr = right[sl].astype(float) - renderer.right.static[sl]
+    std = np.sqrt(scene.cameras.noise_std ** 2 + 1 / 12)   # plus rounding
+    assert n.mean() == pytest.approx(0.0, abs=0.02)
+    assert n.std() == pytest.approx(std, rel=0.02)
+    z = n / n.std()
+    assert (z ** 4).mean() - 3.0 == pytest.approx(0.0, abs=0.1)   # Gaussian kurtosis
+    for other in (n[:, 1:], n[1:, :], n2, nr):   # neighbours, next frame, other camera
+        a = n[:other.shape[0], :other.shape[1]]
+        assert abs(np.corrcoef(a.ravel(), other.ravel())[0, 1]) < 0.01
+
+
+# --------------------------------------------------------------------------------- checkerboard
+
+def board_pose(yaw_deg, pitch_deg, centre):
+    R0 = np.column_stack([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])   # facing the -y side
+    Rz = cv2.Rodrigues(np.array([0, 0, np.radians(yaw_deg)]))[0]
+    Rx = cv2.Rodrigues(np.array([np.radians(pitch_deg), 0, 0]))[0]
+    T = np.eye(4)
+    T[:3, :3] = Rz @ Rx @ R0
+    T[:3, 3] = centre - T[:3, :3] @ [0.035, 0.02, 0.0]   # board centre at ``centre``
+    return T
+
+
+@pytest.mark.parametrize('yaw,pitch,y', [(0, 0, -0.2), (25, 10, -0.2), (-35, -15, -0.1), (10, 30, 0.0)])
+def test_checkerboard_corners_are_found_where_they_project(scene, yaw, pitch, y):
+    T = board_pose(yaw, pitch, np.array([0.45, y, 0.228]))
+    for k, cam in enumerate(stereo_pair(scene)):
+        img = render_checkerboard(cam, T, squares=(9, 6), square=0.01,
+                                  rng=np.random.default_rng(k))
+        ok, corners = cv2.findChessboardCorners(img, (8, 5))
+        assert ok, (cam.name, yaw, pitch)
+        corners = cv2.cornerSubPix(img, corners, (5, 5), (-1, -1),
+                                   (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 50, 1e-4))
+        c = corners.reshape(-1, 2)
+        true = cam.project(checkerboard_corners(T, (9, 6), 0.01))
+        if np.linalg.norm(c[0] - true[0]) > np.linalg.norm(c[0] - true[-1]):
+            c = c[::-1]   # OpenCV may report the grid from either end
+        err = np.linalg.norm(c - true, axis=1)
+        assert err.max() < 0.3, (cam.name, err.max())
+
+
+def test_checkerboard_without_noise_is_deterministic_and_clean(scene):
+    cam = stereo_pair(scene)[0]
+    T = board_pose(15, 5, np.array([0.45, -0.2, 0.228]))
+    a = render_checkerboard(cam, T)
+    b = render_checkerboard(cam, T)
+    assert a.dtype == np.uint8 and a.shape == (480, 640) and a.tobytes() == b.tobytes()
+    assert set(np.unique(a[:5, :5])) == {200}   # untouched background, no noise
+    assert a.min() == 30 and a.max() == 230
+
+
+# --------------------------------------------------------------------------------- speed
+
+def test_render_is_fast_enough():
+    ms = bench_render(20)
+    # target 10 ms per 640x480 pair (about 4 ms measured); lenient for loaded machines
+    assert ms < 25.0, ms
