@@ -147,3 +147,11 @@ def test_bad_parameter_fails_the_start_with_its_name_and_range(ros_graph, params
     assert all(w in log for w in words), log
     assert 'Traceback' not in log
     assert time.monotonic() - t0 < 20.0
+
+
+def test_robot_config_default_comes_from_the_env_var_or_the_repo(monkeypatch, tmp_path):
+    from viper_driver.driver_node import default_config_path
+    monkeypatch.delenv('NEEDLE_CELL_CONFIG_DIR', raising=False)
+    assert pathlib.Path(default_config_path()) == CONFIG
+    monkeypatch.setenv('NEEDLE_CELL_CONFIG_DIR', str(tmp_path))
+    assert pathlib.Path(default_config_path()) == tmp_path / 'viper_s650.yaml'

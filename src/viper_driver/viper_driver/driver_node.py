@@ -46,6 +46,13 @@ CONFIG_FILE = 'viper_s650.yaml'
 CONFIG_ENV = 'NEEDLE_CELL_CONFIG_DIR'
 LOG_THROTTLE_S = 1.0
 
+PARAMETER_TYPE_NAMES = {
+    ParameterType.PARAMETER_BOOL: 'bool',
+    ParameterType.PARAMETER_DOUBLE: 'double',
+    ParameterType.PARAMETER_STRING: 'string',
+    ParameterType.PARAMETER_DOUBLE_ARRAY: 'double array',
+}
+
 
 class SetupError(ViperError):
     """The node cannot start: a parameter or the config is bad (message says which)."""
@@ -274,14 +281,6 @@ class ViperDriverNode(Node):
         msg.header.stamp = Time(nanoseconds=int(round(now * 1e9))).to_msg()
         msg.status = [status]
         self.pub_diag.publish(msg)
-
-
-PARAMETER_TYPE_NAMES = {
-    ParameterType.PARAMETER_BOOL: 'bool',
-    ParameterType.PARAMETER_DOUBLE: 'double',
-    ParameterType.PARAMETER_STRING: 'string',
-    ParameterType.PARAMETER_DOUBLE_ARRAY: 'double array',
-}
 
 
 def main(args=None) -> None:
