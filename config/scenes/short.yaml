@@ -39,7 +39,7 @@ cameras:                 # converging stereo pair on the -y side, looking horizo
   # region from the box bottom (z = 0.12) to the needle base at the standoff position
   # (z = 0.348) fits only from about 0.64 m away, so the pair sits 0.65 m in front of
   # the needle axis (0.66 m from the box centre), baseline 0.15 m along x (13 deg
-  # convergence), at the height of the middle of that region. Margins >= 16 px.
+  # convergence), at the height of the middle of that region. Margins >= 19 px. Needle: 1.28 px wide.
   left:                  # left camera (smaller x; image x = world +x, image up = world +z)
     name: left           # camera name (topic /stereo/left/...)
     width: 640           # image width (px)

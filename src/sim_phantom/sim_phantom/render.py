@@ -15,8 +15,9 @@ footprint across a line of direction (ex, ey) is the sum of two uniforms of widt
 integrated across the needle (along any image row or column) is exactly the width
 over the cosine of the angle, sub-pixel and also for w < 1 px, and the band is
 centred on the true projection. Joints are round; the two ends (base and tip) are
-cut flat at the true end points (same footprint along the axis). Segments union by taking the maximum coverage. Points at or behind the camera
-(depth <= 1 mm) are skipped and split the polyline.
+cut flat at the true end points (same footprint along the axis). Segments union by
+taking the maximum coverage. Points at or behind the camera (depth <= 1 mm) are
+skipped and split the polyline.
 
 Noise. Fresh, independent, Gaussian noise per image from OpenCV's ziggurat generator
 (``cv2.randn``, about 0.7 ms for 640x480; numpy's ``standard_normal`` takes 3.5 ms),
