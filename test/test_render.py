@@ -1,5 +1,7 @@
 """Cameras and rendering: projection against OpenCV, the CameraInfo convention, the
-needle's darkness, width and ends, noise, determinism, checkerboards, speed."""
+camera placement (what is in view), the needle's darkness, width and ends, clipping of
+the shaft that leaves the image, noise, determinism, checkerboards. No speed targets
+here (shared, noisy machine): ``bench_render`` is the benchmark script's."""
 from pathlib import Path
 
 import cv2
@@ -110,16 +112,62 @@ def test_triangulating_with_the_two_p_matrices_gives_world_points(scene):
     np.testing.assert_allclose((h[:3] / h[3]).T, X, atol=1e-9)
 
 
+#: the needle must be seen from this height (15 mm above the surface) downwards
+Z_SEEN = 0.235
+
+
 @pytest.mark.parametrize('name', ['default', 'short'])
-def test_whole_box_and_needle_are_inside_both_images(name):
+def test_box_target_and_needle_below_15mm_above_the_surface_are_in_both_images(name):
+    """The placement of the issue: about 0.33 m from the phantom, baseline 0.15 m,
+    f = 1200 px, 640x480, converging from the -y side, about horizontal (a slight
+    downward tilt allowed). In both images with >= 5 px margin: the whole box, the
+    target and the needle from z = 0.235 (15 mm above the surface) down to the depth
+    cap. The shaft higher up leaves the image at the top (expected)."""
     s = load_scene(SCENES / f'{name}.yaml')
-    start = needle_points(s, -s.insertion.standoff)
-    deepest = needle_points(s, s.physics.max_depth)
-    for cam in stereo_pair(s):
-        for pts in (s.phantom.corners(), start, deepest, s.target[None]):
-            assert cam.in_image(pts, margin=10).all(), cam.name
-        # the view is about horizontal and converges on the needle axis
-        assert abs(cam.R_cw[2, 2]) < 1e-12 and cam.R_cw[2, 1] > 0.9
+    left, right = stereo_pair(s)
+    assert np.linalg.norm(right.position - left.position) == pytest.approx(0.15)
+    for pts_name, pts in (('start', needle_points(s, -s.insertion.standoff)),
+                          ('deepest', needle_points(s, s.physics.max_depth))):
+        below = pts[pts[:, 2] <= Z_SEEN]
+        assert below[0, 2] > Z_SEEN - 0.5e-3 and len(below) > 20
+        for cam in (left, right):
+            for what, p in (('box', s.phantom.corners()), ('target', s.target[None]),
+                            (pts_name, below), ('z = 0.235', [[0.45, 0.0, Z_SEEN]])):
+                assert cam.in_image(p, margin=5).all(), (name, cam.name, what)
+            # the base is well above the image top: the upper shaft is out of view
+            assert not cam.in_image(pts[:1]).any()
+            assert cam.project(pts[:1])[0, 1] < -0.5
+    for cam in (left, right):
+        assert cam.width == 640 and cam.height == 480 and cam.f == 1200.0
+        assert np.linalg.norm(cam.position - s.phantom.center) == pytest.approx(0.33, abs=0.01)
+        axis = cam.R_cw[2]
+        assert axis[1] > 0.9                         # looks at the phantom from the -y side
+        assert -np.sin(np.radians(10)) <= axis[2] <= 1e-12   # horizontal or slightly down
+    # converging: the two optical axes meet (within 1 mm) near the middle of the box
+    a, b = left.R_cw[2], right.R_cw[2]
+    n = np.cross(a, b)
+    assert np.linalg.norm(n) > np.sin(np.radians(15))   # a real convergence angle
+    gap = abs(np.dot(right.position - left.position, n)) / np.linalg.norm(n)
+    assert gap < 1e-3
+    ta, tb = np.linalg.lstsq(np.column_stack([a, -b]), right.position - left.position,
+                             rcond=None)[0]
+    meet = 0.5 * (left.position + ta * a + right.position + tb * b)
+    assert s.phantom.contains(meet) and np.linalg.norm(meet - s.phantom.center) < 0.01
+
+
+def test_needle_width_and_triangulation_precision_at_the_placement(scene):
+    """What the placement buys: a 2.5 px wide needle and, per px of image noise,
+    <= 0.9 mm along the view (depth) and <= 0.25 mm across, at the surface and the
+    target (the old 0.65 m placement: 1.28 px, 3.4 mm)."""
+    left, right = stereo_pair(scene)
+    for X in (scene.insertion.point, scene.target):
+        for cam in (left, right):
+            assert scene.needle.d_out * cam.f / cam.depth(X[None])[0] == pytest.approx(2.54, abs=0.03)
+        e = 1e-6
+        J = np.vstack([np.column_stack([(cam.project((X + e * d)[None]) - cam.project((X - e * d)[None]))[0] / (2 * e)
+                                        for d in np.eye(3)]) for cam in (left, right)])
+        sigma = np.sqrt(np.diag(np.linalg.inv(J.T @ J)))   # m per px, world x, y, z
+        assert sigma[1] < 0.9e-3 and sigma[0] < 0.25e-3 and sigma[2] < 0.25e-3, sigma
 
 
 # --------------------------------------------------------------------------------- needle
@@ -129,12 +177,17 @@ def along(pts, lo=0.1, hi=0.9):
     return pts[int(lo * k):int(hi * k)]
 
 
+def seen(cam, pts, margin=12):
+    """The points ``margin`` px inside the image (the needle's shaft leaves it)."""
+    return pts[cam.in_image(pts, margin=margin)]
+
+
 def test_needle_is_dark_where_it_projects_and_background_10px_away(scene, renderer):
     pts = needle_points(scene, 0.06, bend=0.006)
     imgs = renderer.render(pts, np.random.default_rng(3))
     for img, r in zip(imgs, (renderer.left, renderer.right)):
         static = r.static
-        uv = r.camera.project(along(pts))
+        uv = r.camera.project(along(seen(r.camera, pts)))
         iu, iv = np.rint(uv).astype(int).T
         dark = static[iv, iu] - img[iv, iu]
         assert dark.mean() > 50 and dark.min() > 30, dark.mean()
@@ -145,8 +198,10 @@ def test_needle_is_dark_where_it_projects_and_background_10px_away(scene, render
 
 def row_widths(r, img, pts, halfwin=6):
     """Per image row across the needle: (measured width, expected width, centroid
-    error), the width as the integral of darkness / contrast times cos(image tilt)."""
+    error), the width as the integral of darkness / contrast times cos(image tilt).
+    Only rows inside the image (the shaft above it is clipped)."""
     cam = r.camera
+    pts = seen(cam, pts, margin=halfwin + 1)
     uv = cam.project(pts)
     w = scene_d_out(r) * cam.f / cam.depth(pts)
     rows = np.arange(int(np.ceil(uv[:, 1].min())) + 3, int(np.floor(uv[:, 1].max())) - 3)
@@ -173,11 +228,12 @@ def test_rendered_width_matches_the_projected_diameter(scene, renderer):
     for img, r in zip(imgs, (renderer.left, renderer.right)):
         m = row_widths(r, img, pts)
         assert m[:, 0].mean() == pytest.approx(m[:, 1].mean(), rel=0.20)
-        assert 1.2 < m[:, 1].mean() < 1.4   # d_out f / z at 0.65 m
+        assert 2.4 < m[:, 1].mean() < 2.7   # d_out f / z at 0.33 m
         m = row_widths(r, r.clean(pts), pts)   # noise-free: exact area coverage
         np.testing.assert_allclose(m[:, 0], m[:, 1], rtol=0.01)
         # centred on the projection: the centroid of area-sampled pixels has a bias
         # periodic in the sub-pixel phase (up to ~0.09 px at 1.3 px wide), zero mean
+        assert len(m) > 200   # the tip region down to 60 mm deep, about 230 rows
         assert abs(m[:, 2].mean()) < 0.01 and np.abs(m[:, 2]).max() < 0.1
 
 
@@ -192,7 +248,8 @@ def test_coverage_equals_a_supersampled_reference(scene, renderer):
     img = r.clean(pts)
     k = 64
     sub = (np.arange(k) + 0.5) / k - 0.5
-    for i in (60, 121, 190):   # rows through three needle points
+    assert cam.in_image(pts[[150, 190, 240]], margin=20).all()
+    for i in (150, 190, 240):   # rows through three needle points in the image
         v0 = int(round(uv[i, 1]))
         u0 = int(round(uv[i, 0]))
         near = slice(max(i - 12, 0), i + 12)
@@ -210,19 +267,23 @@ def test_coverage_equals_a_supersampled_reference(scene, renderer):
 
 def test_width_and_centre_of_an_oblique_needle(scene, renderer):
     # a straight needle tilted 35 deg in the image plane, closer to the left camera
-    c = np.array([0.45, -0.02, 0.25])
+    c = np.array([0.45, -0.02, 0.18])
     d = np.array([np.sin(np.radians(35)), 0.0, -np.cos(np.radians(35))])
-    pts = c + np.outer(np.linspace(-0.06, 0.06, 200), d)
+    pts = c + np.outer(np.linspace(-0.05, 0.05, 200), d)
     r = renderer.left
+    assert r.camera.in_image(pts, margin=20).all()
     m = row_widths(r, r.clean(pts), pts, halfwin=8)
     np.testing.assert_allclose(m[:, 0], m[:, 1], rtol=0.01)
     assert abs(m[:, 2].mean()) < 0.01 and np.abs(m[:, 2]).max() < 0.1
 
 
 def test_needle_ends_are_cut_flat_at_the_true_end_points(scene, renderer):
-    # a straight vertical needle: total darkness / contrast = projected length x width
-    pts = needle_points(scene, 0.03)
+    # a straight vertical 60 mm needle wholly in view: total darkness / contrast =
+    # projected length x width
+    tip = scene.insertion.point + 0.08 * scene.insertion.direction
+    pts = tip - np.outer(np.linspace(0.06, 0.0, 121), scene.insertion.direction)
     for r in (renderer.left, renderer.right):
+        assert r.camera.in_image(pts, margin=10).all()
         img = r.clean(pts)
         cov = (r.static - img) / (r.static - r.needle_grey)
         uv = r.camera.project(pts)
@@ -238,11 +299,11 @@ def test_needle_ends_are_cut_flat_at_the_true_end_points(scene, renderer):
 def test_thin_needle_keeps_its_integrated_darkness(scene):
     """Sub-pixel widths (< 1 px) still integrate to the projected width."""
     from dataclasses import replace
-    s = replace(scene, needle=replace(scene.needle, d_out=0.3e-3, d_in=0.1e-3))
+    s = replace(scene, needle=replace(scene.needle, d_out=0.15e-3, d_in=0.1e-3))
     r = StereoRenderer(s).left
     pts = needle_points(s, 0.05, bend=0.004)
     m = row_widths(r, r.clean(pts), pts)
-    assert m[:, 1].mean() == pytest.approx(0.55, abs=0.02)
+    assert m[:, 1].mean() == pytest.approx(0.545, abs=0.02)
     np.testing.assert_allclose(m[:, 0], m[:, 1], rtol=0.01)
 
 
@@ -256,6 +317,51 @@ def test_points_behind_the_camera_are_skipped(scene, renderer):
     away = np.array([behind, behind - [0, 0.05, 0], behind - [0.02, 0.1, 0]])
     np.testing.assert_array_equal(renderer.left.clean(away), renderer.left.static)
     np.testing.assert_array_equal(renderer.left.clean(np.empty((0, 3))), renderer.left.static)
+
+
+@pytest.mark.parametrize('depth,bend', [(-0.002, 0.0), (0.03, 0.0), (0.09, 0.0), (0.06, 0.008)])
+def test_needle_leaving_the_image_at_the_top_is_clipped(scene, renderer, depth, bend):
+    """The shaft above the image is clipped: the image is that of the needle cut
+    12 mm above the image top (z = 0.25), the band runs out through the top row, and
+    ends only at the tip."""
+    pts = needle_points(scene, depth, bend=bend)
+    cut = pts[pts[:, 2] <= 0.25]
+    rng = np.random.default_rng(5)
+    imgs = renderer.render(pts, rng)   # no error, with noise
+    for img, r in zip(imgs, (renderer.left, renderer.right)):
+        cam = r.camera
+        assert img.shape == (480, 640) and img.dtype == np.uint8
+        assert not cam.in_image(pts[:1]).any() and cam.in_image(pts[-1:], margin=5).all()
+        full, part = r.clean(pts), r.clean(cut)
+        # the same visible piece, so the same simplified polyline: the same image
+        np.testing.assert_allclose(full, part, rtol=0, atol=1e-4)
+        cov = (r.static - full) / (r.static - r.needle_grey)
+        w = r.d_out * cam.f / cam.depth(pts[-1:])[0]
+        u_top = np.interp(-0.5, *cam.project(pts).T[::-1])   # where it leaves (v rises)
+        top = cov[0, int(round(u_top)) - 5:int(round(u_top)) + 6]
+        assert top.sum() == pytest.approx(w, rel=0.05)   # full width through row 0
+        v_tip = cam.project(pts[-1:])[0, 1]
+        per_row = cov.sum(axis=1)
+        assert per_row[int(np.ceil(v_tip + 0.5)) + 1:].max() < 1e-6
+
+
+def test_a_needle_far_outside_or_across_the_image_is_clipped(scene, renderer):
+    for r in (renderer.left, renderer.right):
+        cam = r.camera
+        # wholly above the image (its top 0.1 m higher): nothing drawn
+        above = needle_points(scene, -0.1)
+        assert not cam.in_image(above).any()
+        np.testing.assert_array_equal(r.clean(above), r.static)
+        # a wire across the whole image, its ends hundreds of px outside
+        wire = np.column_stack([np.linspace(0.0, 0.9, 301), np.zeros(301), np.full(301, 0.2)])
+        assert (cam.depth(wire) > 0.1).all()
+        uv = cam.project(wire)
+        assert uv[0, 0] < -500 and uv[-1, 0] > 640 + 300
+        inner = wire[(wire[:, 0] >= 0.3) & (wire[:, 0] <= 0.6)]
+        assert not cam.in_image(inner[[0, -1]]).any()
+        np.testing.assert_allclose(r.clean(wire), r.clean(inner), rtol=0, atol=1e-3)
+        cov = (r.static - r.clean(wire)) / (r.static - r.needle_grey)
+        assert (cov[:, [0, 320, 639]].sum(axis=0) > 1.5).all()   # crosses every column
 
 
 def test_box_edges_are_drawn(scene, renderer):
@@ -288,7 +394,7 @@ def test_noise_is_gaussian_with_the_scene_std_and_independent(scene, renderer):
     rng = np.random.default_rng(9)
     left, right = renderer.render(np.empty((0, 3)), rng)
     left2, _ = renderer.render(np.empty((0, 3)), rng)
-    sl = (slice(20, 200), slice(20, 620))   # above the box: plain background
+    sl = (slice(0, 480), slice(0, 640))   # the static image is integer: noise = image - static
     n = left[sl].astype(float) - renderer.left.static[sl]
     n2 = left2[sl].astype(float) - renderer.left.static[sl]
     nr = right[sl].astype(float) - renderer.right.static[sl]
@@ -314,9 +420,9 @@ def board_pose(yaw_deg, pitch_deg, centre):
     return T
 
 
-@pytest.mark.parametrize('yaw,pitch,y', [(0, 0, -0.2), (25, 10, -0.2), (-35, -15, -0.1), (10, 30, 0.0)])
+@pytest.mark.parametrize('yaw,pitch,y', [(0, 0, 0.0), (25, 10, 0.0), (-35, -15, 0.03), (10, 30, -0.03)])
 def test_checkerboard_corners_are_found_where_they_project(scene, yaw, pitch, y):
-    T = board_pose(yaw, pitch, np.array([0.45, y, 0.228]))
+    T = board_pose(yaw, pitch, np.array([0.45, y, 0.172]))
     for k, cam in enumerate(stereo_pair(scene)):
         img = render_checkerboard(cam, T, squares=(9, 6), square=0.01,
                                   rng=np.random.default_rng(k))
@@ -334,7 +440,7 @@ def test_checkerboard_corners_are_found_where_they_project(scene, yaw, pitch, y)
 
 def test_checkerboard_without_noise_is_deterministic_and_clean(scene):
     cam = stereo_pair(scene)[0]
-    T = board_pose(15, 5, np.array([0.45, -0.2, 0.228]))
+    T = board_pose(15, 5, np.array([0.45, 0.0, 0.172]))
     a = render_checkerboard(cam, T)
     b = render_checkerboard(cam, T)
     assert a.dtype == np.uint8 and a.shape == (480, 640) and a.tobytes() == b.tobytes()
@@ -342,9 +448,10 @@ def test_checkerboard_without_noise_is_deterministic_and_clean(scene):
     assert a.min() == 30 and a.max() == 230
 
 
-# --------------------------------------------------------------------------------- speed
+# --------------------------------------------------------------------------------- benchmark
 
-def test_render_is_fast_enough():
-    ms = bench_render(20)
-    # target 10 ms per 640x480 pair (about 4 ms measured); lenient for loaded machines
-    assert ms < 25.0, ms
+def test_bench_render_runs():
+    """The benchmark entry point works; its speed target lives in the benchmark
+    script, never in a timed test."""
+    ms = bench_render(2)
+    assert np.isfinite(ms) and ms > 0.0

@@ -51,6 +51,14 @@ def test_default_scene_loads_with_the_documented_values():
     for cam in (c.left, c.right):
         assert (cam.width, cam.height, cam.fx, cam.fy, cam.cx, cam.cy) == (640, 480, 1200, 1200, 319.5, 239.5)
     assert np.linalg.norm(c.right.position - c.left.position) == pytest.approx(0.15)
+    # about 0.33 m from the phantom, converging on one point of the needle axis near
+    # the box middle, horizontal (what each image sees: test_render)
+    np.testing.assert_array_equal(c.left.position, [0.375, -0.322, 0.172])
+    np.testing.assert_array_equal(c.right.position, [0.525, -0.322, 0.172])
+    for cam in (c.left, c.right):
+        np.testing.assert_array_equal(cam.look_at, [0.45, 0.0, 0.172])
+        np.testing.assert_array_equal(cam.up, [0.0, 0.0, 1.0])
+        assert np.linalg.norm(cam.position - s.phantom.center) == pytest.approx(0.33, abs=0.01)
     assert s.physics == Physics(spacing=0.5e-3, cut_rule='sharp_edge', max_depth=0.09)
     assert s.controller == {}
     assert s.raw['name'] == 'default'

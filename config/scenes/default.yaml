@@ -35,11 +35,17 @@ cameras:                 # converging stereo pair on the -y side, looking horizo
   background: 200        # background grey level (0..255)
   needle_grey: 40        # needle grey level (0..255)
   edge_grey: 150         # grey level of the phantom box edges (0..255)
-  # Placement: with f = 1200 px at 640x480 (30 x 23 deg field of view) the 0.23 m tall
-  # region from the box bottom (z = 0.12) to the needle base at the standoff position
-  # (z = 0.348) fits only from about 0.64 m away, so the pair sits 0.65 m in front of
-  # the needle axis (0.66 m from the box centre), baseline 0.15 m along x (13 deg
-  # convergence), at the height of the middle of that region. Margins >= 19 px. Needle: 1.28 px wide.
+  # Placement (f = 1200 px at 640x480: 30 x 23 deg field of view, 0.27 mm/px at 0.33 m):
+  # the pair sits 0.322 m in front of the needle axis (0.331 m from the box centre),
+  # baseline 0.15 m along x, both optical axes horizontal and through the same point on
+  # the needle axis 2 mm above the box centre (each turned 13.1 deg inwards, 26 deg
+  # convergence). The whole phantom box is in both images (margin >= 9.4 px, the bottom
+  # front corners), and so is the needle from 15 mm above the surface (z = 0.235,
+  # margin 11.3 px at the top) down to the 90 mm cap and the target. The needle shaft
+  # higher up (above z ~ 0.238, e.g. its base) leaves the image at the top: expected,
+  # the tracker only uses the part near and below the surface. Needle: 2.54 px wide;
+  # triangulation: 0.86 mm along the view (depth) and 0.20 mm across per px of image
+  # noise (0.61 mm per px of disparity), i.e. about 0.09 mm depth at 0.1 px.
   left:                  # left camera (smaller x; image x = world +x, image up = world +z)
     name: left           # camera name (topic /stereo/left/...)
     width: 640           # image width (px)
@@ -48,8 +54,8 @@ cameras:                 # converging stereo pair on the -y side, looking horizo
     fy: 1200.0           # focal length along y (px)
     cx: 319.5            # principal point x (px; pixel centres at integers)
     cy: 239.5            # principal point y (px)
-    position: [0.375, -0.65, 0.228]  # optical centre (m)
-    look_at: [0.45, 0.0, 0.228]      # point on the optical axis (m): on the needle axis
+    position: [0.375, -0.322, 0.172]  # optical centre (m)
+    look_at: [0.45, 0.0, 0.172]       # point on the optical axis (m): on the needle axis
     up: [0.0, 0.0, 1.0]              # world direction that appears up in the image
   right:                 # right camera (larger x)
     name: right          # camera name (topic /stereo/right/...)
@@ -59,8 +65,8 @@ cameras:                 # converging stereo pair on the -y side, looking horizo
     fy: 1200.0           # focal length along y (px)
     cx: 319.5            # principal point x (px)
     cy: 239.5            # principal point y (px)
-    position: [0.525, -0.65, 0.228]  # optical centre (m)
-    look_at: [0.45, 0.0, 0.228]      # point on the optical axis (m)
+    position: [0.525, -0.322, 0.172]  # optical centre (m)
+    look_at: [0.45, 0.0, 0.172]       # point on the optical axis (m), the same for both
     up: [0.0, 0.0, 1.0]              # world direction that appears up in the image
 
 physics:                 # ground-truth needle-tissue simulation

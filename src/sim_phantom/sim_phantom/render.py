@@ -17,7 +17,10 @@ over the cosine of the angle, sub-pixel and also for w < 1 px, and the band is
 centred on the true projection. Joints are round; the two ends (base and tip) are
 cut flat at the true end points (same footprint along the axis). Segments union by
 taking the maximum coverage. Points at or behind the camera (depth <= 1 mm) are
-skipped and split the polyline.
+skipped and split the polyline. Clipping: only the segments within reach of the image
+are drawn (:func:`_visible_pieces`), so a needle whose shaft leaves the image (at
+the top in the shipped scenes, where the cameras see the box and the needle up to
+about 18 mm above the surface) gives exactly the image of its visible part.
 
 Noise. Fresh, independent, Gaussian noise per image from OpenCV's ziggurat generator
 (``cv2.randn``, about 0.7 ms for 640x480; numpy's ``standard_normal`` takes 3.5 ms),
@@ -98,6 +101,28 @@ def _simplify(uv, w=None, tol=_SIMPLIFY_TOL):
     keep = np.isin(keys, np.ascontiguousarray(out).view(np.uint64).ravel())
     keep[0] = keep[-1] = True
     return np.flatnonzero(keep)
+
+
+def _visible_pieces(uv, w, width, height):
+    """Clip a projected run to the image: index arrays of the maximal pieces of
+    consecutive segments whose bounding box comes within reach of the band (half the
+    largest width + 2 px) of the ``width`` x ``height`` image. A segment farther out
+    cannot touch a pixel, so the pieces' ends (cut flat by :func:`needle_coverage`)
+    lie outside that reach and the image is the same as for the whole run; the
+    simplification and the coverage only see the visible part (a needle whose shaft
+    leaves the image, even by far, costs nothing more)."""
+    if len(uv) < 2:
+        return []
+    r = 0.5 * float(np.max(w)) + 2.0
+    a, b = uv[:-1], uv[1:]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    near = ((hi[:, 0] >= -0.5 - r) & (lo[:, 0] <= width - 0.5 + r)
+            & (hi[:, 1] >= -0.5 - r) & (lo[:, 1] <= height - 0.5 + r))
+    seg = np.flatnonzero(near)
+    if len(seg) == 0:
+        return []
+    breaks = np.flatnonzero(np.diff(seg) > 1)
+    return [np.arange(s[0], s[-1] + 2) for s in np.split(seg, breaks + 1)]
 
 
 def _footprint_cdf(x, a, b):
@@ -238,20 +263,25 @@ class CameraRenderer:
         out = self._work
         np.copyto(out, self.static)
         H, W = out.shape
-        for uv, w in self.needle_runs(points_world):
-            keep = _simplify(uv, w)
-            uv, w = uv[keep], w[keep]
-            r = 0.5 * float(w.max()) + 2.0
-            x0 = max(int(np.floor(uv[:, 0].min() - r)), 0)
-            x1 = min(int(np.ceil(uv[:, 0].max() + r)), W - 1)
-            y0 = max(int(np.floor(uv[:, 1].min() - r)), 0)
-            y1 = min(int(np.ceil(uv[:, 1].max() + r)), H - 1)
-            if x0 > x1 or y0 > y1:
-                continue
-            cover = np.zeros((y1 - y0 + 1, x1 - x0 + 1), np.float32)
+        pieces = [(uv[k], w[k]) for uv, w in self.needle_runs(points_world)
+                  for k in _visible_pieces(uv, w, W, H)]
+        if not pieces:
+            return out
+        pieces = [(uv[k], w[k]) for uv, w in pieces for k in (_simplify(uv, w),)]
+        r = max(0.5 * float(w.max()) for _, w in pieces) + 2.0
+        lo = np.min([uv.min(axis=0) for uv, _ in pieces], axis=0)
+        hi = np.max([uv.max(axis=0) for uv, _ in pieces], axis=0)
+        x0 = max(int(np.floor(lo[0] - r)), 0)
+        x1 = min(int(np.ceil(hi[0] + r)), W - 1)
+        y0 = max(int(np.floor(lo[1] - r)), 0)
+        y1 = min(int(np.ceil(hi[1] + r)), H - 1)
+        if x0 > x1 or y0 > y1:
+            return out
+        cover = np.zeros((y1 - y0 + 1, x1 - x0 + 1), np.float32)
+        for uv, w in pieces:   # max-combined: overlapping pieces do not darken twice
             needle_coverage(cover, uv, w, x_off=x0, y_off=y0)
-            roi = out[y0:y1 + 1, x0:x1 + 1]
-            roi += cover * (self.needle_grey - roi)
+        roi = out[y0:y1 + 1, x0:x1 + 1]
+        roi += cover * (self.needle_grey - roi)
         return out
 
     def render(self, points_world, rng: np.random.Generator) -> np.ndarray:
@@ -268,7 +298,8 @@ class CameraRenderer:
 class StereoRenderer:
     """Stereo images of a scene: ``render(needle_points_world (n, 3), rng)`` ->
     (left, right) uint8 HxW. The needle points are ordered along the needle (base to
-    tip or tip to base); both ends are drawn cut flat."""
+    tip or tip to base); both ends are drawn cut flat, and what lies outside an image
+    (the shaft above it, in the shipped scenes) is clipped."""
 
     def __init__(self, scene: Scene):
         self.scene = scene
