@@ -9,7 +9,7 @@ from conftest import static_model
 from needle_model import banded
 from needle_model.errors import ConvergenceError, InvalidInput, InvalidParameter
 from needle_model.estimator import fit_stiffness
-from needle_model.frames import exp_so3, rot_axis
+from needle_model.frames import exp_so3, log_so3, rot_axis
 from needle_model.jacobian import jacobian_fast, jacobian_fd
 from needle_model.kinematic import KinematicModel
 from needle_model.model import Tissue, VirtualSpringsModel
@@ -325,13 +325,31 @@ def test_fast_jacobian_equals_finite_differences(inserted_80mm):
     m = inserted_80mm
     m.tol = 1e-12
     m.solve()
-    Jf, gf = jacobian_fast(m)
+    Jf, gf = jacobian_fast(m, tol=1e-9)
     Jd, gd = jacobian_fd(m)
     scale = np.abs(Jd).max(axis=0)
     assert np.all(np.abs(Jf - Jd).max(axis=0) <= 1e-4 * scale)
     assert np.all(np.abs(gf - gd) <= 1e-4 * np.abs(gd).max())
     # pure insertion moves the tip along its axis at about the insertion speed
     assert Jd[2, 2] == pytest.approx(1.0, abs=0.01)
+    # the fast insertion column is a derivative of the same solve; the forward
+    # difference above carries an O(eps) truncation (6e-5 here): a central difference
+    # of the same solve (the equilibrium has no insertion logic) agrees far closer
+    eps = 1e-6
+    poses = []
+    for sgn in (1.0, -1.0):
+        c = m.copy()
+        c.set_base_pose(m.p_base + sgn * eps * m.R_base[:, 2], m.R_base)
+        c.solve()
+        poses.append(c.tip_pose())
+    (pp, Rp), (pm, Rm) = poses
+    p0, R0 = m.tip_pose()
+    col = np.concatenate([R0.T @ (pp - pm), log_so3(R0.T @ Rp) - log_so3(R0.T @ Rm)]) / (2 * eps)
+    assert np.abs(Jf[:, 2] - col).max() <= 1e-6 * np.abs(col).max()
+    # the default pass tolerance (1e-4) stays within 1e-4 of the converged sensitivities
+    J4, g4 = jacobian_fast(m)
+    assert np.all(np.abs(J4 - Jf).max(axis=0) <= 1e-4 * scale)
+    assert np.all(np.abs(g4 - gf) <= 1e-4 * np.abs(gf).max())
 
 
 # ---------------------------------------------------------------- K_T estimator

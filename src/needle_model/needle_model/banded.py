@@ -26,7 +26,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.linalg import lapack
+from scipy.linalg import blas, lapack
 
 from .frames import plane_basis
 
@@ -169,6 +169,101 @@ def spring_rhs(rhs: np.ndarray, kappa, e1, e2, normals, rest):
     rhs[base + 10] = kappa * np.einsum('ij,ij->i', e2, rest)
     rhs[base + 11] = np.einsum('ij,ij->i', normals, rest)
     return rhs
+
+
+# Columns of a junction block (module docstring order) that depend on the segment
+# length: per coordinate j, lam, lam^2, lam^3 (C0), 2 lam, 3 lam^2 (C1), 6 lam (C2).
+_LAM_COLS = np.array([c for j in range(3)
+                      for c in (5 * j + 1, 5 * j + 2, 5 * j + 3, 15 + 4 * j + 1, 15 + 4 * j + 2,
+                                27 + 3 * j + 1)])
+_GEO_COLS = np.arange(36, 57)        # -e1, e1, kappa e1, -e2, e2, kappa e2, n
+
+
+@lru_cache(maxsize=64)
+def _band_layout(n_springs: int):
+    """Band-storage template with every constant entry in place, and the flat positions
+    (into the band array) of the entries that change between solves."""
+    N = n_springs
+    n = 12 * (N + 1)
+    _, C, band_r, _, _ = pattern(N)
+    flat = band_r * n + C
+    const = np.zeros(6 + 57 * N + 9)
+    const[:6] = 1.0
+    if N:
+        const[6:6 + 57 * N] = _template(N).ravel()
+    const[6 + 57 * N:] = (1.0, 1.0, 1.0, 2.0, 0.0, 2.0, 0.0, 2.0, 0.0)
+    ab = np.zeros((NROW_AB, n))
+    ab.ravel()[flat] = const
+    ab.setflags(write=False)
+    junction = flat[6:6 + 57 * N].reshape(N, 57)
+    lam_idx = junction[:, _LAM_COLS].copy()
+    geo_idx = junction[:, _GEO_COLS].copy()
+    tip_idx = flat[6 + 57 * N + np.array([4, 6, 8])]
+    base = 6 + 12 * np.arange(N)
+    return ab, lam_idx, geo_idx, tip_idx, base
+
+
+def assemble_band(lam, kappa, e1, e2, normals) -> np.ndarray:
+    """The matrix of ``assemble_values`` written straight into LAPACK band storage.
+
+    Only the entries that depend on the segment lengths and the spring planes are
+    written; the constant ones come from a cached template. Same matrix as
+    ``to_band(N, assemble_values(...)[0])`` (checked in the tests), a few times faster.
+    """
+    N = normals.shape[0]
+    tmpl, lam_idx, geo_idx, tip_idx, _ = _band_layout(N)
+    ab = tmpl.copy()
+    flat = ab.ravel()
+    if N:
+        l = lam[:N]
+        l2 = l * l
+        per = np.column_stack((l, l2, l2 * l, 2.0 * l, 3.0 * l2, 6.0 * l))
+        flat[lam_idx] = np.tile(per, 3)
+        k = kappa[:, None]
+        flat[geo_idx] = np.concatenate((-e1, e1, k * e1, -e2, e2, k * e2, normals), axis=1)
+    flat[tip_idx] = 6.0 * lam[N]
+    return ab
+
+
+def band_rhs(N: int, p_base, t_base, H, EI, f_tip_vec, m_tip_vec, kappa, e1, e2, normals, rest):
+    """Right-hand side of the system (the rhs of ``assemble_values`` + ``spring_rhs``)."""
+    n = 12 * (N + 1)
+    rhs = np.zeros(n)
+    rhs[0:3] = p_base
+    rhs[3:6] = H * t_base
+    if N:
+        base = _band_layout(N)[4]
+        rhs[base + 9] = kappa * np.einsum('ij,ij->i', e1, rest)
+        rhs[base + 10] = kappa * np.einsum('ij,ij->i', e2, rest)
+        rhs[base + 11] = np.einsum('ij,ij->i', normals, rest)
+    rhs[n - 6:n - 3] = -f_tip_vec * (H ** 3 / (6.0 * EI))
+    rhs[n - 3:] = -m_tip_vec * (H ** 2 / EI)
+    return rhs
+
+
+def factor_solve(ab: np.ndarray, rhs: np.ndarray):
+    """Factor band matrix ``ab`` in place (dgbtrf) and solve; returns (x, (lu, piv))."""
+    lu, piv, info = lapack.dgbtrf(ab, KL, KU, overwrite_ab=1)
+    if info != 0:
+        raise np.linalg.LinAlgError(f'singular virtual-springs matrix (zero pivot {info})')
+    x, info = lapack.dgbtrs(lu, KL, KU, rhs, piv)
+    if info != 0:
+        raise np.linalg.LinAlgError(f'dgbtrs failed (info {info})')
+    return x, (lu, piv)
+
+
+def lu_solve(lu, rhs: np.ndarray) -> np.ndarray:
+    """Solve with the factors (lu, piv) of ``factor_solve`` (dgbtrs)."""
+    x, info = lapack.dgbtrs(lu[0], KL, KU, rhs, lu[1])
+    if info != 0:
+        raise np.linalg.LinAlgError(f'dgbtrs failed (info {info})')
+    return x
+
+
+def band_matvec(ab: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """A x for A in LAPACK gbtrf band storage (BLAS dgbmv on its rows KL..)."""
+    n = ab.shape[1]
+    return blas.dgbmv(n, n, KL, KU, 1.0, ab[KL:], x)
 
 
 def to_band(N: int, vals: np.ndarray) -> np.ndarray:

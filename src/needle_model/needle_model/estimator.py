@@ -46,22 +46,35 @@ def _eval(coef, k, u):
 
 
 def _nearest(model, pts):
-    """For each point: (sample a, fraction t, nearest point q, unit tangent)."""
+    """Nearest point of the sampled model needle to each measured point, vectorised.
+
+    Returns (a, t, q, tangent), each per point: the chord [a, a+1] of the samples it
+    projects on, the fraction t along it, the nearest point q and the chord's unit
+    tangent; and the samples (k, u).
+    """
     k, u = _samples(model)
     shape = _eval(model.coef, k, u)
     d = pts[:, None, :] - shape[None, :, :]
     idx = np.argmin(np.einsum('ijk,ijk->ij', d, d), axis=1)
-    out = []
-    for i, p in enumerate(pts):
-        cands = []
-        for a in (max(idx[i] - 1, 0), min(idx[i], len(shape) - 2)):
-            s0, s1 = shape[a], shape[a + 1]
-            v = s1 - s0
-            t = float(np.clip((p - s0) @ v / max(v @ v, 1e-300), 0.0, 1.0))
-            q = s0 + t * v
-            cands.append((float((p - q) @ (p - q)), a, t, q, v / max(np.linalg.norm(v), 1e-300)))
-        out.append(min(cands, key=lambda c: c[0])[1:])
-    return out, (k, u)
+    last = len(shape) - 2
+    best = None
+    for a in (np.maximum(idx - 1, 0), np.minimum(idx, last)):   # the two chords at idx
+        s0 = shape[a]
+        v = shape[a + 1] - s0
+        vv = np.maximum(np.einsum('ij,ij->i', v, v), 1e-300)
+        t = np.clip(np.einsum('ij,ij->i', pts - s0, v) / vv, 0.0, 1.0)
+        q = s0 + t[:, None] * v
+        e = pts - q
+        dist = np.einsum('ij,ij->i', e, e)
+        tg = v / np.sqrt(vv)[:, None]
+        if best is None:
+            best = [a, t, q, tg, dist]
+        else:
+            take = dist < best[4]
+            for slot, val in zip(range(4), (a, t, q, tg)):
+                best[slot] = np.where(take.reshape((-1,) + (1,) * (val.ndim - 1)), val, best[slot])
+            best[4] = np.minimum(dist, best[4])
+    return tuple(best[:4]), (k, u)
 
 
 def _shape_sensitivity(model):
@@ -88,17 +101,18 @@ def _shape_sensitivity(model):
 
 
 def residuals(model, pts, sigma, with_jacobian=True):
-    near, (k, u) = _nearest(model, pts)
-    r = np.zeros((len(pts), 3))
-    J = np.zeros((len(pts), 3))
-    if with_jacobian:
-        dshape = _eval(_shape_sensitivity(model), k, u)
-    for i, (a, t, q, tg) in enumerate(near):
-        P = np.eye(3) - np.outer(tg, tg)
-        r[i] = P @ (pts[i] - q) / sigma
-        if with_jacobian:
-            dq = (1 - t) * dshape[a] + t * dshape[a + 1]
-            J[i] = -P @ dq * model.k_t / sigma          # d r / d log K_T
+    """Lateral residuals (M*3,) of the measured points, scaled by sigma, and their
+    derivative with respect to log K_T (M*3,)."""
+    (a, t, q, tg), (k, u) = _nearest(model, pts)
+    lat = pts - q
+    lat -= np.einsum('ij,ij->i', lat, tg)[:, None] * tg          # (I - tg tg^T)(p - q)
+    r = lat / sigma
+    if not with_jacobian:
+        return r.ravel(), np.zeros(r.size)
+    dshape = _eval(_shape_sensitivity(model), k, u)
+    dq = (1 - t)[:, None] * dshape[a] + t[:, None] * dshape[a + 1]
+    dq -= np.einsum('ij,ij->i', dq, tg)[:, None] * tg
+    J = -dq * (model.k_t / sigma)                                  # d r / d log K_T
     return r.ravel(), J.ravel()
 
 
@@ -151,7 +165,12 @@ def fit_stiffness(model, points, sigma: float, k0: float | None = None,
             break
         moved = abs(th_new - th)
         th, r, J, cost = th_new, r_new, J_new, c_new
-        if moved < step_tol or (th in (lo, hi) and moved == 0.0):
+        # stop when the step is below step_tol, or below 1e-3 of the estimate's own
+        # standard deviation (further steps would move it by a negligible fraction of
+        # what the data can tell)
+        jj_new = float(J @ J)
+        std_now = math.sqrt(max(1.0, cost / max(len(r) - 1, 1)) / jj_new) if jj_new > 0 else math.inf
+        if moved < max(step_tol, 1e-3 * std_now) or (th in (lo, hi) and moved == 0.0):
             converged = True
             break
     jj = float(J @ J)

@@ -92,6 +92,31 @@ def transport_frame(R0: np.ndarray, tangents: np.ndarray) -> np.ndarray:
     return np.column_stack([x, y, z])
 
 
+def rotate_frame_to(R: np.ndarray, t_new: np.ndarray) -> np.ndarray:
+    """Turn frame R (z = its tangent) by the minimal rotation taking R's z to unit t_new.
+
+    One step of the transport of ``transport_frame``, in plain floats (O(1)).
+    """
+    ax, ay, az = (float(v) for v in R[:, 2])
+    bx, by, bz = (float(v) for v in t_new)
+    x0, x1, x2 = (float(v) for v in R[:, 0])
+    vx, vy, vz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    c = ax * bx + ay * by + az * bz
+    if c <= -1.0 + 1e-12:
+        raise ValueError('minimal rotation undefined for opposite vectors')
+    wx, wy, wz = vy * x2 - vz * x1, vz * x0 - vx * x2, vx * x1 - vy * x0
+    ux, uy, uz = vy * wz - vz * wy, vz * wx - vx * wz, vx * wy - vy * wx
+    f = 1.0 / (1.0 + c)
+    x0, x1, x2 = x0 + wx + f * ux, x1 + wy + f * uy, x2 + wz + f * uz
+    d = x0 * bx + x1 * by + x2 * bz
+    x0, x1, x2 = x0 - d * bx, x1 - d * by, x2 - d * bz
+    nx = 1.0 / math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
+    x0, x1, x2 = x0 * nx, x1 * nx, x2 * nx
+    return np.array([[x0, by * x2 - bz * x1, bx],
+                     [x1, bz * x0 - bx * x2, by],
+                     [x2, bx * x1 - by * x0, bz]])
+
+
 def orthonormalize(R: np.ndarray) -> np.ndarray:
     u, _, vt = np.linalg.svd(R)
     Q = u @ vt
@@ -111,15 +136,23 @@ def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def plane_basis(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Two orthonormal vectors spanning the plane normal to each row of n (K, 3).
+    """Two orthonormal vectors spanning the plane normal to each unit row of n (K, 3).
 
-    Only the plane matters to the model, so the basis may jump between calls.
+    Branch-free construction of Duff et al. (2017, "Building an orthonormal basis,
+    revisited"): continuous except where n_z changes sign, exact to round-off for unit
+    n. Only the plane matters to the model, so the basis may jump between calls.
     """
-    n = np.atleast_2d(n)
-    k = np.argmin(np.abs(n), axis=1)
-    ref = np.zeros_like(n)
-    ref[np.arange(len(n)), k] = 1.0
-    e1 = cross_rows(n, ref)
-    e1 /= np.sqrt(np.einsum('ij,ij->i', e1, e1))[:, None]
-    e2 = cross_rows(n, e1)
+    n = np.asarray(n, dtype=float).reshape(-1, 3)
+    x, y, z = n[:, 0], n[:, 1], n[:, 2]
+    s = np.where(z >= 0.0, 1.0, -1.0)
+    a = -1.0 / (s + z)
+    b = x * y * a
+    e1 = np.empty_like(n)
+    e2 = np.empty_like(n)
+    e1[:, 0] = 1.0 + s * x * x * a
+    e1[:, 1] = s * b
+    e1[:, 2] = -s * x
+    e2[:, 0] = b
+    e2[:, 1] = s + y * y * a
+    e2[:, 2] = -y
     return e1, e2

@@ -24,7 +24,7 @@ from . import banded
 from .frames import exp_so3, log_so3, transport_frame
 
 COLS = ('v_x', 'v_y', 'v_z', 'w_x', 'w_y', 'w_z')
-RHS_COLS = (0, 1, 3, 4, 5)
+RHS_COLS = (0, 1, 2, 3, 4, 5)
 
 
 def _moved(model, col: int, eps: float):
@@ -95,8 +95,9 @@ class _Linearisation:
         self.L = model.seglen
         self.lam = self.L / self.H
         w = model.weights()
-        self.kappa = model.k_t * w * self.H ** 3 / (6.0 * model.EI)
-        self.dkappa_dL = model.k_t * self.H ** 3 / (6.0 * model.EI)   # last spring only
+        k_s = model.spring_stiffness()
+        self.kappa = k_s * w * self.H ** 3 / (6.0 * model.EI)
+        self.dkappa_dL = (k_s[-1] if k_s.size else model.k_t) * self.H ** 3 / (6.0 * model.EI)   # last spring only
         N = self.N
         c = self.c
         if N:
@@ -115,6 +116,14 @@ class _Linearisation:
         self.u = u
         self.sp = d                                                   # H S'(u), (S, 4, 3)
         self.speed = np.linalg.norm(d, axis=2)                       # H |S'|
+        self.that = d / self.speed[..., None]                         # unit tangents at the nodes
+        Bm = np.empty(u.shape + (3,))
+        Bm[..., 0] = 1.0
+        Bm[..., 1] = 2.0 * u
+        Bm[..., 2] = 3.0 * u * u
+        self.Bm = Bm                                                  # d(H S') / d(c1, c2, c3)
+        self.d2 = 2 * c[:, None, 2, :] + 6 * c[:, None, 3, :] * u[..., None]   # d(H S') / du
+        self.arc_rate = (self.speed / self.H) @ self.gw               # |S'| integrated, (S,)
 
     def residual_derivative(self, dn, dL):
         """d(A x - b) for plane and length changes at fixed x, (K, n)."""
@@ -156,15 +165,10 @@ class _Linearisation:
 
     def arc_derivative(self, dc, dL):
         """d arc_i for coefficient and length changes, (K, S)."""
-        u = self.u
         du = (dL / self.H)[:, :, None] * self.gx[None, None, :]                      # (K, S, 4)
-        dd = (dc[:, :, None, 1, :] + 2 * dc[:, :, None, 2, :] * u[None, ..., None]
-              + 3 * dc[:, :, None, 3, :] * (u * u)[None, ..., None])
-        c = self.c
-        dd = dd + du[..., None] * (2 * c[None, :, None, 2, :] + 6 * c[None, :, None, 3, :] * u[None, ..., None])
-        dspeed = np.einsum('ksqj,sqj->ksq', dd, self.sp) / self.speed[None]
-        arc_speed = self.speed / self.H                                               # |S'|
-        return (dL * (arc_speed @ self.gw)[None] + (dspeed / self.H) @ self.gw * self.L[None])
+        dd = self.Bm[None] @ dc[:, :, 1:, :] + du[..., None] * self.d2[None]         # (K, S, 4, 3)
+        dspeed = np.einsum('ksqj,sqj->ksq', dd, self.that)                           # d(H |S'|)
+        return dL * self.arc_rate[None] + (dspeed @ self.gw) * (self.L / self.H)[None]
 
     def length_update(self, dc, dL):
         """Linearised length update of ``solve``."""
@@ -177,8 +181,8 @@ class _Linearisation:
         return new
 
 
-def jacobian_fast(model, eps_ins: float = 1e-6, passes: int = 30, tol: float = 1e-6):
-    """One factorisation, five right-hand sides; insertion forwards. (J, grad_dm).
+def jacobian_fast(model, passes: int = 30, tol: float = 1e-4):
+    """One factorisation, six right-hand sides, linearised plane/length passes. (J, grad_dm).
 
     ``passes`` caps the sensitivity passes that follow the plane and length updates;
     they stop when the largest change of the sensitivities falls below ``tol``
@@ -191,70 +195,70 @@ def jacobian_fast(model, eps_ins: float = 1e-6, passes: int = 30, tol: float = 1
     ez = np.array([0.0, 0.0, 1.0])
     _, _, f, mtip = model.tip_load_vectors()
     R_tip = model.R_tip
-    B = np.zeros((n, 5))
+    K = len(RHS_COLS)
+    B = np.zeros((n, K))
     for k, col in enumerate(RHS_COLS):
         if col < 3:
-            e = np.zeros(3)
-            e[col] = 1.0
-            B[0:3, k] = Rb @ e
+            B[0:3, k] = Rb[:, col]
         else:
             w = np.zeros(3)
             w[col - 3] = 1.0
             B[3:6, k] = model.H * (Rb @ np.cross(w, ez))
     shape = model.coef.shape
     loaded = f != 0.0 or mtip != 0.0
-    h = 1e-7
+    h = 1e-8
     lam_last = model.seglen[-1] / model.H
-    twists = [np.eye(3)[col - 3] if col >= 3 else np.zeros(3) for col in RHS_COLS]
+    rot_p = [Rb @ exp_so3(h * np.eye(3)[col - 3]) if col >= 3 else Rb for col in RHS_COLS]
 
-    rot_p = [Rb @ exp_so3(h * t) for t in twists]
-    rot_m = [Rb @ exp_so3(-h * t) for t in twists]
-
-    def frame_rates(dc, dL):
-        """Tip frames of the +-h perturbed states of every direction (batched tangents)."""
-        out = []
+    def frame_rates(dc, dL, only_rotations=False):
+        """d R_tip / d(direction) as (K, 3, 3), one-sided over a step h (tangents of all
+        directions batched; one transport each). With only_rotations the translations,
+        whose frame does not move while dc = 0, are skipped."""
+        out = np.zeros((K, 3, 3))
         dlam = dL[:, N] / model.H
-        for sgn, rots in ((1.0, rot_p), (-1.0, rot_m)):
-            c = model.coef[None] + sgn * h * dc                         # (5, S, 4, 3)
-            lt = (lam_last + sgn * h * dlam)[:, None]
-            t_tip = c[:, -1, 1] + 2 * c[:, -1, 2] * lt + 3 * c[:, -1, 3] * lt ** 2
-            tg = np.empty((5, N + 2, 3))
-            tg[:, 1:-1] = c[:, 1:, 1, :]
-            tg[:, -1] = t_tip
-            tg[:, 1:] /= np.linalg.norm(tg[:, 1:], axis=2)[..., None]
-            for k in range(5):
-                tg[k, 0] = rots[k][:, 2]
-            out.append([transport_frame(rots[k], tg[k]) for k in range(5)])
-        return list(zip(out[0], out[1]))
+        c = model.coef[None] + h * dc                                   # (K, S, 4, 3)
+        lt = (lam_last + h * dlam)[:, None]
+        t_tip = c[:, -1, 1] + 2 * c[:, -1, 2] * lt + 3 * c[:, -1, 3] * lt ** 2
+        tg = np.empty((K, N + 2, 3))
+        tg[:, 1:-1] = c[:, 1:, 1, :]
+        tg[:, -1] = t_tip
+        tg[:, 1:] /= np.linalg.norm(tg[:, 1:], axis=2)[..., None]
+        for k, col in enumerate(RHS_COLS):
+            if only_rotations and col < 3:
+                continue
+            tg[k, 0] = rot_p[k][:, 2]
+            out[k] = (transport_frame(rot_p[k], tg[k]) - R_tip) / h
+        return out
 
-    def load_rhs(frames):
+    def load_rhs(rates):
         # the bevel load turns with the tip frame (roll, and the frame carried along)
         Bt = B.copy()
-        for k, (Rp, Rm) in enumerate(frames):
-            dy = (Rp[:, 1] - Rm[:, 1]) / (2 * h)
-            Bt[n - 6:n - 3, k] = -f * dy * model.H ** 3 / (6.0 * model.EI)
-            Bt[n - 3:, k] = -mtip * dy * model.H ** 2 / model.EI
+        dy = rates[:, :, 1].T                                           # (3, K)
+        Bt[n - 6:n - 3] = -f * dy * model.H ** 3 / (6.0 * model.EI)
+        Bt[n - 3:] = -mtip * dy * model.H ** 2 / model.EI
         return Bt
     S = N + 1
     lin = _Linearisation(model)
-    dc = np.zeros((5,) + shape)
-    dL = np.zeros((5, S))
-    Bk = load_rhs(frame_rates(dc, dL)) if loaded else B
+    dc = np.zeros((K,) + shape)
+    dL = np.zeros((K, S))
+    Bk = load_rhs(frame_rates(dc, dL, only_rotations=True)) if loaded else B
     X = lu.solve(Bk)
-    dc = X.T.reshape((5,) + shape)
+    dc = X.T.reshape((K,) + shape)
     for it in range(passes):
         if model.plane_update == 'frozen':
             break
         dn = lin.normals_derivative(dc)
         dL = lin.length_update(dc, dL)
         r = lin.residual_derivative(dn, dL)
-        if loaded and it < 1:
-            # the load direction's sensitivity is a small term that settles in two
-            # passes; later passes reuse it
+        if loaded and it == 1:
+            # the load direction's sensitivity is a small term: taken once from the
+            # first pass's shape sensitivity, then reused
             Bk = load_rhs(frame_rates(dc, dL))
         X = lu.solve(Bk - r.T)
-        new = X.T.reshape((5,) + shape)
-        delta = np.abs(new - dc).max() / max(np.abs(new).max(), 1e-300)
+        new = X.T.reshape((K,) + shape)
+        flat_new = np.abs(new.reshape(K, -1))
+        delta = float((np.abs((new - dc).reshape(K, -1)).max(axis=1)
+                       / np.maximum(flat_new.max(axis=1), 1e-300)).max())   # worst column
         dc = new
         if delta < tol:
             break
@@ -271,12 +275,12 @@ def jacobian_fast(model, eps_ins: float = 1e-6, passes: int = 30, tol: float = 1
     safe = np.where(nrm > 1e-300, nrm, 1.0)
     c_last = coef[-1]
     tan_last = (c_last[1] + 2 * c_last[2] * lam_last + 3 * c_last[3] * lam_last ** 2) / model.H
-    frames = frame_rates(dc, dL)
+    rates = frame_rates(dc, dL)
     for k, col in enumerate(RHS_COLS):
-        Rp, Rm = frames[k]
         dtip = _tip_point(dc[k], lam_last) + tan_last * dL[k, N]
         J[:3, col] = R_tip.T @ dtip
-        J[3:, col] = (log_so3(R_tip.T @ Rp) - log_so3(R_tip.T @ Rm)) / (2 * h)
+        W = R_tip.T @ rates[k]                       # skew: the tip rotation rate, tip frame
+        J[3:, col] = 0.5 * np.array([W[2, 1] - W[1, 2], W[0, 2] - W[2, 0], W[1, 0] - W[0, 1]])
         if w.size:
             de = dc[k, 1:, 0, :]
             dw = np.zeros_like(w)
@@ -285,7 +289,6 @@ def jacobian_fast(model, eps_ins: float = 1e-6, passes: int = 30, tol: float = 1
             den = float(w.sum())
             dnum = float(w @ (np.einsum('ij,ij->i', el, de) / safe) + dw @ nrm)
             g[col] = dnum / den - num * dw.sum() / den ** 2
-    J[:, 2], g[2] = _insertion_column(model, eps_ins)
     return J, g
 
 

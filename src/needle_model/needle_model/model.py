@@ -30,6 +30,7 @@ Choices (README, section "Model choices"):
 """
 from __future__ import annotations
 
+import bisect
 import copy
 import math
 from dataclasses import dataclass, field
@@ -38,13 +39,19 @@ import numpy as np
 
 from . import banded
 from .errors import ConvergenceError, InvalidInput, InvalidParameter
-from .frames import exp_so3, log_so3, orthonormalize, transport_frame
+from .frames import exp_so3, log_so3, orthonormalize, plane_basis, rotate_frame_to, transport_frame
 from .needle import Needle
 
 # 4-point Gauss-Legendre rule on [0, 1] for the arc lengths
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(4)
 _GL_X = 0.5 * (_GL_X + 1.0)
 _GL_W = 0.5 * _GL_W
+
+
+_EYE3 = np.eye(3)
+_ZERO3 = np.zeros(3)
+_EYE3.setflags(write=False)
+_ZERO3.setflags(write=False)
 
 
 def _finite_array(name, value, shape):
@@ -65,14 +72,26 @@ class SolveInfo:
 
 @dataclass
 class Tissue:
-    """Homogeneous tissue: stiffness per unit length K_T and its surface plane.
+    """Tissue: stiffness per unit length K_T and its surface plane.
 
-    ``normal`` points into the tissue.
+    ``normal`` points into the tissue. ``layers`` (optional) is a sequence of
+    (thickness, K_T) pairs stacked from the surface along the cut path; beyond the last
+    one the last stiffness continues, and ``k_t`` is then the first layer's. Without
+    layers the tissue is homogeneous (the cell's own model always is).
     """
 
     k_t: float = 1e4
     surface_point: np.ndarray = field(default_factory=lambda: np.zeros(3))
     normal: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
+    layers: tuple = ()
+
+    def stiffness_at(self, depth) -> np.ndarray:
+        """K_T at depths along the cut path (array in, array out)."""
+        d = np.asarray(depth, dtype=float)
+        if not self.layers:
+            return np.full(d.shape, self.k_t)
+        return self._layer_k[np.searchsorted(self._layer_end, d, side='right').clip(
+            0, len(self._layer_k) - 1)]
 
     def __post_init__(self):
         try:
@@ -82,6 +101,22 @@ class Tissue:
         if not math.isfinite(k) or k < 0.0 or k > 1e10:
             raise InvalidParameter('k_t', self.k_t, '0 <= k_t <= 1e10 N/m^2')
         self.k_t = k
+        if self.layers:
+            lay = []
+            for i, pair in enumerate(self.layers):
+                try:
+                    t, kl = (float(v) for v in pair)
+                except (TypeError, ValueError):
+                    raise InvalidParameter(f'layers[{i}]', pair, '(thickness, k_t) pair') from None
+                if not (math.isfinite(t) and t > 0):
+                    raise InvalidParameter(f'layers[{i}].thickness', t, 'thickness > 0 m')
+                if not (math.isfinite(kl) and 0 <= kl <= 1e10):
+                    raise InvalidParameter(f'layers[{i}].k_t', kl, '0 <= k_t <= 1e10 N/m^2')
+                lay.append((t, kl))
+            self.layers = tuple(lay)
+            self.k_t = lay[0][1]
+            self._layer_end = np.cumsum([t for t, _ in lay])
+            self._layer_k = np.array([kl for _, kl in lay])
         self.surface_point = _finite_array('surface_point', self.surface_point, (3,))
         nrm = _finite_array('normal', self.normal, (3,))
         ln = np.linalg.norm(nrm)
@@ -94,7 +129,7 @@ class VirtualSpringsModel:
     """Virtual-springs model of a beveled needle in tissue (eqs. 1-11)."""
 
     def __init__(self, needle: Needle | None = None, tissue: Tissue | None = None, *,
-                 spacing: float = 2.5e-3, tol: float = 1e-9, max_iter: int = 60,
+                 spacing: float = 2.5e-3, tol: float = 1e-6, max_iter: int = 60,
                  cut_rule: str = 'sharp_edge', cut_baseline: float = 2e-3,
                  bevel_ramp: float = 5e-3, plane_update: str = 'converged'):
         self.needle = needle or Needle()
@@ -147,6 +182,7 @@ class VirtualSpringsModel:
         self.R_tip = np.eye(3)
         self.last_info = SolveInfo(0, 0.0, True)
         self.overrun = False
+        self._pred = None                 # secant predictor state, see _predict
         self._solve_straight()
 
     # ------------------------------------------------------------------ set-up
@@ -170,12 +206,25 @@ class VirtualSpringsModel:
         return self.tissue.k_t
 
     def set_k_t(self, k_t: float):
+        """Set a homogeneous stiffness (drops any layers)."""
         self.tissue = Tissue(k_t, self.tissue.surface_point, self.tissue.normal)
+
+    def spring_stiffness(self) -> np.ndarray:
+        """K_T at each spring (N,): the tissue's value at the spring's depth."""
+        if not self.tissue.layers:
+            return np.full(self.depth.shape, self.tissue.k_t)
+        return self.tissue.stiffness_at(self.depth)
+
+    def tip_stiffness(self) -> float:
+        if not self.tissue.layers:
+            return self.tissue.k_t
+        return float(self.tissue.stiffness_at(max(self.inserted, 0.0)))
 
     def set_base_pose(self, p, R):
         p = _finite_array('base position', p, (3,))
         R = _finite_array('base rotation', R, (3, 3))
-        if abs(np.linalg.det(R) - 1.0) > 1e-6 or np.abs(R.T @ R - np.eye(3)).max() > 1e-6:
+        ortho = float(np.abs(R.T @ R - _EYE3).max())
+        if ortho > 1e-6 or float(np.cross(R[:, 0], R[:, 1]) @ R[:, 2]) < 0.0:
             raise InvalidInput('base rotation is not a rotation matrix')
         d = p - self.p_base
         ax = float(d @ self.R_base[:, 2])
@@ -186,7 +235,7 @@ class VirtualSpringsModel:
             seg[-1] = max(self.needle.length - seg[:-1].sum(), 1e-9 * self.H)
             self.seglen = seg
         self.p_base = p.copy()
-        self.R_base = orthonormalize(R) if np.abs(R.T @ R - np.eye(3)).max() > 1e-12 else R.copy()
+        self.R_base = orthonormalize(R) if ortho > 1e-12 else R.copy()
 
     def set_springs(self, rest_points, depths, inserted_length, entry_point=None):
         """Place springs directly (static scenes, tests): rest points, their depths along
@@ -214,6 +263,7 @@ class VirtualSpringsModel:
         self.entry_point = (self.p_base + (L - inserted_length) * self.R_base[:, 2]
                             if entry_point is None else np.asarray(entry_point, float))
         self.bevel_scale = 0.0
+        self._pred = None
 
     # ------------------------------------------------------------------ weights and loads
     def weights(self) -> np.ndarray:
@@ -234,7 +284,7 @@ class VirtualSpringsModel:
         if self.bevel_scale == 0.0:
             z = np.zeros(3)
             return z, z, 0.0, 0.0
-        f, m = self.needle.tip_load(self.k_t, self.cut_angle)
+        f, m = self.needle.tip_load(self.tip_stiffness(), self.cut_angle)
         f *= self.bevel_scale
         m *= self.bevel_scale
         y = self.R_tip[:, 1]
@@ -244,7 +294,7 @@ class VirtualSpringsModel:
     def _system(self):
         N = self.n_springs
         lam = self.seglen / self.H
-        kappa = self.k_t * self.weights() * self.H ** 3 / (6.0 * self.EI)
+        kappa = self.spring_stiffness() * self.weights() * self.H ** 3 / (6.0 * self.EI)
         fv, mv, _, _ = self.tip_load_vectors()
         vals, rhs, e1, e2 = banded.assemble_values(lam, kappa, self.normals, self.p_base,
                                                    self.R_base[:, 2], self.H, self.EI, fv, mv)
@@ -255,10 +305,35 @@ class VirtualSpringsModel:
         """(N, non-zero values, rhs) of the current linear system, for references."""
         return self._system()
 
-    def _solve_linear(self):
-        N, vals, rhs = self._system()
-        x = banded.solve_banded(N, vals, rhs)
+    def _solve_linear(self, chord=None):
+        """Assemble straight into band storage and solve (the hot path of ``solve``).
+
+        Without ``chord`` the matrix is factored (dgbtrf) and solved. With ``chord`` =
+        (LU, x) from an earlier pass, one step of the chord method: x + LU^-1 (b - A x),
+        the residual taken with the current matrix (BLAS dgbmv). Returns (LU, x, step),
+        step the largest change of x in the chord case (0 otherwise).
+        """
+        N = self.n_springs
+        lam = self.seglen / self.H
+        kappa = self.spring_stiffness() * self.weights() * (self.H ** 3 / (6.0 * self.EI))
+        fv, mv, _, _ = self.tip_load_vectors()
+        if N:
+            e1, e2 = plane_basis(self.normals)
+        else:
+            e1 = e2 = self.normals
+        ab = banded.assemble_band(lam, kappa, e1, e2, self.normals)
+        rhs = banded.band_rhs(N, self.p_base, self.R_base[:, 2], self.H, self.EI, fv, mv,
+                              kappa, e1, e2, self.normals, self.rest)
+        if chord is None:
+            x, lu = banded.factor_solve(ab, rhs)
+            step = 0.0
+        else:
+            lu, x0 = chord
+            dx = banded.lu_solve(lu, rhs - banded.band_matvec(ab, x0))
+            x = x0 + dx
+            step = float(np.abs(dx).max())
         self.coef = x.reshape(N + 1, 4, 3)
+        return lu, x, step
 
     def _solve_straight(self):
         self._solve_linear()
@@ -270,13 +345,16 @@ class VirtualSpringsModel:
         return t / np.linalg.norm(t, axis=1)[:, None]
 
     def arc_lengths(self) -> np.ndarray:
-        c = self.coef
+        """Arc length of every segment (4-point Gauss-Legendre on |S'|)."""
         lam = self.seglen / self.H
-        u = lam[:, None] * _GL_X[None, :]                       # (S, 4)
-        d = (c[:, 1, None, :] + 2 * c[:, 2, None, :] * u[:, :, None]
-             + 3 * c[:, 3, None, :] * (u * u)[:, :, None])       # H * S'(l)
-        speed = np.linalg.norm(d, axis=2) / self.H
-        return (speed @ _GL_W) * self.seglen
+        u = lam[:, None] * _GL_X[None, :]                        # (S, 4)
+        B = np.empty((lam.size, 4, 3))
+        B[:, :, 0] = 1.0
+        B[:, :, 1] = 2.0 * u
+        B[:, :, 2] = 3.0 * u * u
+        d = B @ self.coef[:, 1:, :]                              # H * S'(l), (S, 4, 3)
+        speed = np.sqrt(np.einsum('sgj,sgj->sg', d, d))
+        return (speed @ _GL_W) * lam
 
     def tip_frame_for(self, coef, R_base, lam_last) -> np.ndarray:
         """Tip frame of shape ``coef`` (last segment of length lam_last * H), carried from
@@ -290,8 +368,15 @@ class VirtualSpringsModel:
         tangents[1:] /= np.linalg.norm(tangents[1:], axis=1)[:, None]
         return transport_frame(R_base, tangents)
 
+    def _tip_tangent(self) -> np.ndarray:
+        c = self.coef[-1]
+        u = self.seglen[-1] / self.H
+        t = c[1] + 2.0 * c[2] * u + 3.0 * c[3] * (u * u)
+        return t / math.sqrt(float(t @ t))
+
     def _update_tip_frame(self):
         self.R_tip = self.tip_frame_for(self.coef, self.R_base, self.seglen[-1] / self.H)
+        self.R_tip_base = self.R_base.copy()   # the base frame R_tip was carried from
 
     def solve(self) -> SolveInfo:
         """Equilibrium for the current springs and base pose (fixed-point iteration).
@@ -307,10 +392,17 @@ class VirtualSpringsModel:
         cap = 1 if mode in ('one_pass', 'frozen') else self.max_iter
         change = 0.0
         loaded = self.bevel_scale != 0.0
+        if loaded and not np.array_equal(self.R_base, self.R_tip_base):
+            self._update_tip_frame()          # the base has turned since the last solve
+        chord = None
+        prev_change = math.inf
         for it in range(1, cap + 1):
-            self._solve_linear()
+            lu, x, step = self._solve_linear(chord)
             if loaded:
-                self._update_tip_frame()      # the bevel force follows the tip frame
+                # the bevel force follows the tip frame: within the iteration it is turned
+                # by the minimal rotation of the tip tangent (O(1)); the full torsion-free
+                # transport along the needle is done once, on convergence
+                self.R_tip = rotate_frame_to(self.R_tip, self._tip_tangent())
             if not np.all(np.isfinite(self.coef)):
                 raise ConvergenceError(it, float('nan'), self.tol)
             N = self.n_springs
@@ -331,10 +423,25 @@ class VirtualSpringsModel:
                 new_len[N] = self.seglen[N] * target / arc[N] if arc[N] > 1e-300 else target
             else:
                 new_len = np.array([self.seglen[0] * L / arc[0]])
-            change = max(change, float(np.abs(new_len - self.seglen).max()) / self.H)
+            change = max(change, float(np.abs(new_len - self.seglen).max()) / self.H,
+                         step / self.H)
             self.seglen = new_len
+            # chord passes (old LU) while they contract well, else factor again
+            chord = (lu, x) if N and change < 0.5 * prev_change else None
+            prev_change = change
             if change < self.tol:
-                self._update_tip_frame()
+                if loaded:
+                    # the frame the iteration used must be the torsion-free transport of
+                    # the final shape; if not (a far start), iterate on with it
+                    R_inc = self.R_tip
+                    self._update_tip_frame()
+                    dy = float(np.abs(self.R_tip[:, 1] - R_inc[:, 1]).max())
+                    if dy >= self.tol:
+                        change = prev_change = dy
+                        chord = None
+                        continue
+                else:
+                    self._update_tip_frame()
                 self.last_info = SolveInfo(it, change, True)
                 return self.last_info
         self.last_info = SolveInfo(cap, change, mode != 'converged')
@@ -361,7 +468,7 @@ class VirtualSpringsModel:
         d = self.path_depth
         if not d:
             raise InvalidInput('no cut path recorded yet')
-        k = int(np.searchsorted(d, s))
+        k = bisect.bisect_left(d, s)
         if k <= 0:
             return path[0].copy()
         if k >= len(d):
@@ -397,7 +504,7 @@ class VirtualSpringsModel:
             return
         d = self._tip_depths
         s = D - self.cut_baseline
-        k = int(np.searchsorted(d, s))
+        k = bisect.bisect_left(d, s)
         k = min(max(k, 1), len(d) - 1)
         w = (s - d[k - 1]) / max(d[k] - d[k - 1], 1e-300)
         w = min(max(w, 0.0), 1.0)
@@ -416,6 +523,7 @@ class VirtualSpringsModel:
 
     def _add_spring(self, s_new, D):
         """Split the last segment at depth s_new (tip at depth D) and put a spring there."""
+        self._pred = None
         L_last = self.seglen[-1]
         l_split = L_last - (D - s_new)
         l_split = min(max(l_split, 0.0), L_last)
@@ -438,6 +546,7 @@ class VirtualSpringsModel:
         self.coef = np.concatenate([self.coef, self.coef[-1:]], axis=0)
 
     def _remove_last_spring(self):
+        self._pred = None
         self.seglen = np.concatenate([self.seglen[:-2], [self.seglen[-2] + self.seglen[-1]]])
         self.rest = self.rest[:-1]
         self.depth = self.depth[:-1]
@@ -464,13 +573,46 @@ class VirtualSpringsModel:
                 del lst[n:]
             raise
 
+    def _predict(self, p0, R0):
+        """Secant predictor of the planes and lengths (continuation in the base motion).
+
+        The last update's change of the normals and segment lengths, scaled by the
+        projection of this base step on the last one, starts the fixed point closer to
+        its solution (fewer passes at a steady insertion; the iteration still decides).
+        Returns the state to difference against at the end of this update.
+        """
+        rot = (_ZERO3 if np.array_equal(R0, self.R_base)
+               else log_so3(R0.T @ self.R_base) * self.needle.length)
+        motion = np.concatenate([self.p_base - p0, rot])
+        start = (motion, self.normals.copy(), self.seglen.copy())
+        pred = self._pred
+        if pred is not None and pred[0] == self.n_springs and self.n_springs:
+            _, dn, dseg, prev = pred
+            den = float(prev @ prev)
+            scale = min(max(float(motion @ prev) / den, 0.0), 2.0) if den > 0 else 0.0
+            if scale > 0.0:
+                nrm = self.normals + scale * dn
+                self.normals = nrm / np.sqrt(np.einsum('ij,ij->i', nrm, nrm))[:, None]
+                seg = self.seglen.copy()
+                seg[:-1] = np.maximum(seg[:-1] + scale * dseg[:-1], 1e-9 * self.H)
+                seg[-1] = max(self.needle.length - seg[:-1].sum(), 1e-9 * self.H)
+                self.seglen = seg
+        return start
+
     def _update(self, p_base, R_base, measured_tip):
+        p0, R0 = self.p_base, self.R_base
         if p_base is not None or R_base is not None:
             self.set_base_pose(self.p_base if p_base is None else p_base,
                                self.R_base if R_base is None else R_base)
         if measured_tip is not None:
             measured_tip = _finite_array('measured tip', measured_tip, (3,))
+        motion, n_start, seg_start = self._predict(p0, R0)
+        n_before = self.n_springs
         info = self.solve()
+        if self.n_springs == n_before and n_before:
+            self._pred = (n_before, self.normals - n_start, self.seglen - seg_start, motion)
+        else:
+            self._pred = None
         total_it = info.iterations
         D = self._depth_of_tip()
         self.inserting = D >= self.inserted - 1e-9
@@ -496,6 +638,7 @@ class VirtualSpringsModel:
         self.inserted = max(D, 0.0) if self.in_tissue else 0.0
         self.max_depth = max(self.max_depth, self.inserted)
         if changed:
+            self._pred = None
             info = self.solve()
             total_it += info.iterations
         # The bevel load is explicit in the insertion step: computed from the state just
@@ -552,7 +695,7 @@ class VirtualSpringsModel:
 
     def spring_forces(self) -> np.ndarray:
         """Forces of the springs on the needle, -K_i (p_n,i - p_0,i) (eq. 1)."""
-        return -(self.k_t * self.weights())[:, None] * self.elongations()
+        return -(self.spring_stiffness() * self.weights())[:, None] * self.elongations()
 
     def mean_displacement(self) -> float:
         """d_m of eq. 16: sum l_i |p_n,i - p_0,i| / L_ins."""
