@@ -10,16 +10,8 @@
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
-  <exec_depend>task</exec_depend>
-  <exec_depend>hierarchy,</exec_depend>
-  <exec_depend>sliding</exec_depend>
-  <exec_depend>mode,</exec_depend>
-  <exec_depend>duty</exec_depend>
-  <exec_depend>cycling:python3-numpy</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>needle_model</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

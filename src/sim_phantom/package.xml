@@ -3,7 +3,7 @@
 <package format="3">
   <name>sim_phantom</name>
   <version>0.1.0</version>
-  <description>Simulated gelatin phantom</description>
+  <description>Simulated gelatin phantom: scenes, ground-truth needle physics, stereo rendering, phantom node</description>
   <maintainer email="cell@needle-cell.invalid">Needle cell engineers</maintainer>
   <license>Apache-2.0</license>
 
@@ -12,16 +12,12 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
-  <exec_depend>ground-truth</exec_depend>
-  <exec_depend>needle</exec_depend>
-  <exec_depend>physics</exec_depend>
-  <exec_depend>and</exec_depend>
-  <exec_depend>stereo</exec_depend>
-  <exec_depend>rendering:python3-numpy</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>needle_model</exec_depend>
+  <exec_depend>viper_driver</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

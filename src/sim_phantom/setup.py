@@ -17,5 +17,5 @@ setup(
     maintainer_email='cell@needle-cell.invalid',
     description=open('package.xml').read().split('<description>')[1].split('</description>')[0],
     license='Apache-2.0',
-    entry_points={'console_scripts': []},
+    entry_points={'console_scripts': ['sim_phantom = sim_phantom.phantom_node:main']},
 )

@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Benchmark of the simulated world (issue 3): prints a table and writes JSON.
+
+Median milliseconds of one ground-truth physics step at 80 mm inserted (a camera
+frame of a 1 mm/s insertion, 0.5 mm springs, default scene), of one stereo render at
+640x480 (default cameras, the needle at 80 mm), and of one driver cycle (a base twist
+command accepted, then one 100 Hz integration step with the DLS inverse, saturation
+and limits, and the needle-base pose). The three are interleaved in one loop, so their
+ratios are measured side by side on this shared machine.
+
+Targets: render <= 10 ms per stereo pair, physics step <= 5 ms, driver cycle <= 1 ms.
+JSON keys: physics_step_ms, render_pair_ms, driver_cycle_ms (+ details).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import statistics
+import time
+
+import numpy as np
+
+from sim_phantom.physics import TruthPhysics, start_base_pose
+from sim_phantom.render import StereoRenderer
+from sim_phantom.scene import load_scene
+from viper_driver.driver import SimulatedViper
+from viper_driver.kinematics import load_config, start_configuration
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+TARGETS = {'physics_step_ms': 5.0, 'render_pair_ms': 10.0, 'driver_cycle_ms': 1.0}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--json', default='bench_world.json')
+    ap.add_argument('--reps', type=int, default=60)
+    ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'default.yaml'))
+    args = ap.parse_args(argv)
+
+    scene = load_scene(args.scene)
+    step = 1e-3 / scene.cameras.rate_hz
+    ph = TruthPhysics(scene)
+    p0, R0 = start_base_pose(scene)
+    k = 0
+    t = time.perf_counter()
+    while ph.depth < 0.08:
+        k += 1
+        ph.step(p0 + R0[:, 2] * step * k, R0)
+    setup_s = time.perf_counter() - t
+    renderer = StereoRenderer(scene)
+    rng = np.random.default_rng(scene.seed)
+    pts = ph.shape_points(5e-4)
+
+    cfg = load_config(ROOT / 'config' / 'viper_s650.yaml')
+    viper = SimulatedViper(cfg, start_configuration(cfg))
+    viper.enable()
+    dt = 1.0 / cfg.driver.rate
+
+    physics, render, driver = [], [], []
+    now = 0.0
+    for i in range(args.reps):
+        trial = ph.model.copy()
+        c = time.perf_counter()
+        trial.update(p0 + R0[:, 2] * step * (k + 1), R0)
+        physics.append(time.perf_counter() - c)
+
+        c = time.perf_counter()
+        renderer.render(pts, rng)
+        render.append(time.perf_counter() - c)
+
+        now += dt
+        c = time.perf_counter()
+        viper.command((0.0, 0.0, 1e-3, 0.0, 0.0, 0.01), 'needle_base', now, now)
+        viper.step(dt, now)
+        viper.needle_base_pose()
+        driver.append(time.perf_counter() - c)
+
+    res = {
+        'physics_step_ms': statistics.median(physics) * 1e3,
+        'render_pair_ms': statistics.median(render) * 1e3,
+        'driver_cycle_ms': statistics.median(driver) * 1e3,
+        'details': {
+            'springs_at_80mm': ph.model.n_springs,
+            'spacing_mm': scene.physics.spacing * 1e3,
+            'insertion_steps_to_80mm': k,
+            'insertion_to_80mm_s': setup_s,
+            'physics_iterations': trial.last_info.iterations,
+            'reps': args.reps,
+            'lateral_drift_mm': float(np.linalg.norm(ph.lateral_deviation()) * 1e3),
+        },
+        'targets_ms': TARGETS,
+    }
+    res['met'] = {k: res[k] <= v for k, v in TARGETS.items()}
+    print(f'{"item":<18} {"median ms":>10} {"target ms":>10} {"met":>5}')
+    for key, target in TARGETS.items():
+        print(f'{key:<18} {res[key]:10.3f} {target:10.1f} {"yes" if res["met"][key] else "NO":>5}')
+    print(f'(80 mm inserted: {ph.model.n_springs} springs at {scene.physics.spacing * 1e3:g} mm, '
+          f'drift {res["details"]["lateral_drift_mm"]:.2f} mm towards the bevel)')
+    with open(args.json, 'w') as f:
+        json.dump(res, f, indent=2)
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

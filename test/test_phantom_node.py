@@ -1,0 +1,146 @@
+"""The sim_phantom node with the real viper_driver node, on a private localhost graph.
+
+What arrives on the topics: paired stereo images (same stamp, mono8, the scene's
+size) with CameraInfo whose P projects the true needle tip onto the needle in the
+image; the latched target; the truth following the driver's base pose as the robot
+inserts; a bad base pose rejected with a diagnostic; the /clock mode running faster
+than real time.
+"""
+import pathlib
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image
+from std_srvs.srv import Trigger
+
+from needle_model.ros_common import LATCHED, SENSOR
+from rosgraph import ros_graph  # noqa: F401  (fixture)
+from sim_phantom.scene import load_scene
+
+pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SCENE = load_scene(ROOT / 'config' / 'scenes' / 'default.yaml')
+
+
+def stamp(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def tip_of(msg: PoseArray) -> np.ndarray:
+    p = msg.poses[-1].position
+    return np.array([p.x, p.y, p.z])
+
+
+def status(msg, name='sim_phantom'):
+    return next((s for s in msg.status if s.name == name), None)
+
+
+def test_phantom_renders_the_needle_the_driver_moves(ros_graph):
+    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node')
+    driver = ros_graph.start_module('viper_driver', 'viper_driver.driver_node')
+    probe = ros_graph.probe()
+    left = probe.subscribe('/stereo/left/image_raw', Image, SENSOR)
+    right = probe.subscribe('/stereo/right/image_raw', Image, SENSOR)
+    info = probe.subscribe('/stereo/left/camera_info', CameraInfo, SENSOR)
+    truth = probe.subscribe('/phantom/needle_truth', PoseArray, 10)
+    target = probe.subscribe('/needle/target', PointStamped, LATCHED)
+    diags = probe.subscribe('/diagnostics', DiagnosticArray, 50)
+
+    probe.wait_for(right, timeout=25.0)
+    probe.wait_for(left, timeout=5.0)
+    assert phantom.poll() is None, phantom.log()
+    # --- images: mono8, the scene's size, left and right with the same stamp
+    probe.spin_for(0.5)
+    ls = {stamp(m) for m in left.messages}
+    rs = {stamp(m) for m in right.messages}
+    assert len(ls & rs) >= 0.8 * min(len(ls), len(rs)) > 3
+    img = left.messages[-1]
+    assert img.encoding == 'mono8' and (img.width, img.height) == (640, 480)
+    # --- latched target from the scene
+    t = probe.wait_for(target, timeout=5.0)
+    np.testing.assert_allclose([t.point.x, t.point.y, t.point.z], SCENE.target)
+
+    # --- the camera model projects the true tip onto the dark needle in the image
+    ci = probe.wait_for(info, timeout=5.0)
+    P = np.asarray(ci.p, dtype=float).reshape(3, 4)
+    tr = probe.wait_for(truth, timeout=5.0)
+    tip = tip_of(tr)
+    uvw = P @ np.append(tip - 0.005 * np.array([0, 0, -1.0]), 1.0)   # 5 mm up the shaft
+    u, v = uvw[:2] / uvw[2]
+    pix = np.frombuffer(left.messages[-1].data, np.uint8).reshape(480, 640)
+    patch = pix[int(round(v)) - 1:int(round(v)) + 2, int(round(u)) - 1:int(round(u)) + 2]
+    assert patch.min() < SCENE.cameras.background - 60
+
+    # --- enable the robot, insert: the truth tip goes down into the phantom
+    cmd = probe.publisher('/viper/cmd_twist', TwistStamped, 1, wait_for_subscribers=1)
+    assert probe.call(Trigger, '/viper_driver/enable').success
+    start = tip_of(probe.wait_for(truth, after=len(truth), timeout=5.0))
+
+    def send():
+        m = TwistStamped()
+        m.header.stamp = probe.stamp()
+        m.header.frame_id = 'needle_base'
+        m.twist.linear.z = 0.01               # 10 mm/s along the needle
+        cmd.publish(m)
+    probe.spin_for(1.0, send, 0.02)
+    probe.spin_for(0.3)
+    end = tip_of(probe.wait_for(truth, after=len(truth), timeout=5.0))
+    assert 0.005 < start[2] - end[2] < 0.015
+    d = probe.wait_for(diags, lambda m: status(m) is not None
+                       and float({kv.key: kv.value for kv in status(m).values}['depth_mm']) > 3.0,
+                       timeout=5.0)
+    assert int({kv.key: kv.value for kv in status(d).values}['springs']) > 0
+
+    # --- a bad base pose (wrong frame) is rejected with a diagnostic, the truth holds
+    bad = probe.publisher('/viper/needle_base_pose', PoseStamped, 1)
+    assert probe.call(Trigger, '/viper_driver/stop').success
+    m = PoseStamped()
+    m.header.frame_id = 'camera'
+    m.pose.orientation.w = 1.0
+    n = len(diags)
+    for _ in range(5):
+        bad.publish(m)
+        probe.spin_for(0.05)
+    w = probe.wait_for(diags, lambda m: status(m) is not None and 'rejected' in status(m).message,
+                       after=n, timeout=5.0)
+    assert 'frame_id' in status(w).message
+    held = tip_of(probe.wait_for(truth, after=len(truth), timeout=5.0))
+    np.testing.assert_allclose(held, end, atol=1e-4)
+
+    assert driver.stop() == 0, driver.log()
+    assert phantom.stop() == 0, phantom.log()
+    assert 'Traceback' not in phantom.log()
+
+
+def test_phantom_clock_runs_faster_than_real_time(ros_graph):
+    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
+                                     params={'publish_clock': True, 'speed': 2.0})
+    probe = ros_graph.probe()
+    clock = probe.subscribe('/clock', Clock, 100)
+    images = probe.subscribe('/stereo/left/image_raw', Image, SENSOR)
+    probe.wait_for(clock, timeout=25.0)
+    probe.wait_for(images, timeout=5.0)
+    t0, c0, n0 = probe.now(), clock.messages[-1].clock, len(images)
+    probe.spin_for(2.0)
+    t1, c1 = probe.now(), clock.messages[-1].clock
+    sim = (c1.sec + c1.nanosec * 1e-9) - (c0.sec + c0.nanosec * 1e-9)
+    # faster than real time (the factor reached depends on the machine's load: at most 2)
+    assert 1.2 < sim / (t1 - t0) <= 2.05
+    # frames follow simulated time: about 30 Hz of it
+    frames = len(images) - n0
+    assert 0.6 * 30 * sim < frames < 1.3 * 30 * sim
+    assert phantom.stop() == 0, phantom.log()
+
+
+def test_phantom_refuses_a_bad_scene(ros_graph, tmp_path):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text((ROOT / 'config' / 'scenes' / 'default.yaml').read_text()
+                   .replace('k_t: 20000.0', 'k_t: -5.0'))
+    node = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
+                                  params={'scene': str(bad)})
+    assert node.wait(25.0) == 2
+    assert 'phantom.layers[0].k_t' in node.log()
