@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import banded
+from . import banded, kernels
 from .errors import ConvergenceError, InvalidInput, InvalidParameter
 from .frames import exp_so3, log_so3, orthonormalize, plane_basis, rotate_frame_to, transport_frame
 from .needle import Needle
@@ -386,7 +386,56 @@ class VirtualSpringsModel:
         one so that the needle keeps its total length), carry the tip frame. Stops when
         the largest change (plane angle in rad, length relative to the spacing) is below
         ``tol``; raises ``ConvergenceError`` after ``max_iter`` passes.
+
+        The iteration runs compiled (``kernels.solve_fixed_point``); ``_solve_reference``
+        is the same iteration on numpy / LAPACK, kept as the tests' reference.
         """
+        mode = self.plane_update
+        cap = 1 if mode in ('one_pass', 'frozen') else self.max_iter
+        loaded = self.bevel_scale != 0.0
+        if loaded:
+            f, m = self.needle.tip_load(self.tip_stiffness(), self.cut_angle)
+            f *= self.bevel_scale
+            m *= self.bevel_scale
+            init = not np.array_equal(self.R_base, self.R_tip_base)
+        else:
+            f = m = 0.0
+            init = False
+        seglen = self.seglen.copy()
+        normals = np.ascontiguousarray(self.normals, dtype=float).copy()
+        R_tip = np.array(self.R_tip, dtype=float)
+        coef = np.array(self.coef, dtype=float)
+        if coef.shape != (seglen.size, 4, 3):
+            coef = np.zeros((seglen.size, 4, 3))
+        status, it, change, overrun, transported, info = kernels.solve_fixed_point(
+            seglen, normals, np.ascontiguousarray(self.rest, dtype=float), self.depth,
+            self.spring_stiffness(), self.p_base, self.R_base, R_tip, coef, self.H, self.EI,
+            self.needle.length, self.tol, f, m, cap, mode == 'frozen', loaded, init,
+            mode != 'converged', self.overrun)
+        self.seglen = seglen
+        self.normals = normals
+        self.R_tip = R_tip
+        self.coef = coef
+        self.overrun = overrun
+        if transported:
+            self.R_tip_base = self.R_base.copy()
+        if status == kernels.ST_OK:
+            self.last_info = SolveInfo(it, change, True)
+            return self.last_info
+        if status == kernels.ST_SINGULAR:
+            raise np.linalg.LinAlgError(f'singular virtual-springs matrix (zero pivot {info})')
+        if status == kernels.ST_OPPOSITE:
+            raise ValueError('minimal rotation undefined for opposite vectors')
+        if status == kernels.ST_NONFINITE:
+            raise ConvergenceError(it, float('nan'), self.tol)
+        self.last_info = SolveInfo(cap, change, mode != 'converged')
+        if mode == 'converged':
+            raise ConvergenceError(cap, change, self.tol)
+        return self.last_info
+
+    def _solve_reference(self) -> SolveInfo:
+        """``solve`` on numpy and LAPACK (dgbtrf / dgbtrs, BLAS dgbmv): the reference the
+        compiled iteration is tested against."""
         L = self.needle.length
         mode = self.plane_update
         cap = 1 if mode in ('one_pass', 'frozen') else self.max_iter
