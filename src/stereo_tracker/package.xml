@@ -3,7 +3,7 @@
 <package format="3">
   <name>stereo_tracker</name>
   <version>0.1.0</version>
-  <description>Stereo needle tracking</description>
+  <description>Stereo needle tracking: detection, triangulation, cubic fit with 4 control points, Kalman filter; tracker and capture nodes</description>
   <maintainer email="cell@needle-cell.invalid">Needle cell engineers</maintainer>
   <license>Apache-2.0</license>
 
@@ -12,18 +12,12 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
-  <exec_depend>visualization_msgs</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
-  <exec_depend>detection,</exec_depend>
-  <exec_depend>triangulation,</exec_depend>
-  <exec_depend>cubic</exec_depend>
-  <exec_depend>fit,</exec_depend>
-  <exec_depend>Kalman</exec_depend>
-  <exec_depend>filter;</exec_depend>
-  <exec_depend>capture</exec_depend>
-  <exec_depend>node:python3-numpy</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-filterpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

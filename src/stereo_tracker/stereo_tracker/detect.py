@@ -1,0 +1,362 @@
+"""Needle detection in one image: a thin dark curve on a bright background (no rclpy).
+
+The cell knows where the needle enters the tissue (insertion point and direction, world
+frame). Each camera sees them as an entry pixel ``e`` and an image axis ``a`` (unit);
+the needle runs near that axis, from a little above the entry (the shaft) down to the
+tip. Detection works in a *strip* resampled along the axis (``cv2.remap``, bilinear):
+strip row i is the image line ``e + t_i a + n b`` (``t_i`` = i px along the axis,
+``b`` = a turned by +90 deg, n in [-Ws, Ws] px), so the needle is a dark, nearly
+vertical line in the strip whatever its direction in the image.
+
+1. **Ridge response** across the axis: ``R = (S[n-k] + S[n+k]) / 2 - S[n]`` with k
+   about the needle width, averaged over 3 rows. A dark line gives its contrast; a
+   flat background or an edge running across the strip (the phantom box's top edges
+   near the entry) gives about 0. Threshold: the larger of ``min_snr`` times the
+   noise of R (MAD), ``min_contrast`` grey levels and 35 % of the needle's median
+   response.
+2. **Tracking from the entry**: the first detected row within ``entry_tolerance`` of
+   the entry pixel, then row by row away from it in both directions (down to the tip,
+   up the shaft for ``above_entry``), the best response within 2 px of the previous
+   column, tolerating ``max_gap`` missing rows. Rows above the entry are used by the
+   stereo step to locate the surface crossing; the shape uses only the part past it.
+3. **Sub-pixel centre** per row: the centroid of the darkness (local background from
+   3-px flanks on both sides minus the strip) in a window of +-h px (h = ceil(w/2 + 1)).
+   Linear interpolation in the remap keeps the centroid of the pixel values, and the
+   renderer's exact area coverage makes it the true centre to about 0.02 px.
+4. **Tip** to sub-pixel accuracy along the axis: each row's integrated darkness A is
+   the needle's darkness per row C times the covered fraction of the row, so the tip
+   is ``t_a - 1/2 + sum_{t >= t_a} A(t) / C`` (t_a a few rows before the last detected
+   row, the sum running a few rows past it, C the median A before the end). Laterally
+   the centre line of the last rows is extrapolated linearly.
+5. **Ambiguity**: rows with a second ridge (at least half as strong, outside the
+   needle's window), or a detected line continuing past the tip after a gap, mean two
+   dark curves: the view reports ``ambiguous`` and nothing is measured.
+
+Every failure is a :class:`Detection2D` with ``ok = False``, a ``status``
+(``not_found`` or ``ambiguous``) and a ``reason``; nothing raises on bad pixels.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from .camera import CameraModel
+
+__all__ = ['ImageError', 'to_mono', 'SUPPORTED_ENCODINGS', 'DetectorSettings', 'ViewGeometry',
+           'Detection2D', 'detect_needle']
+
+#: encodings accepted by :func:`to_mono`
+SUPPORTED_ENCODINGS = ('mono8', '8UC1', 'mono16', '16UC1', 'rgb8', 'bgr8', 'rgba8', 'bgra8')
+
+
+class ImageError(ValueError):
+    """An image that cannot be used (unknown encoding, wrong shape, empty)."""
+
+
+def to_mono(image: np.ndarray, encoding: str) -> np.ndarray:
+    """Grey image (HxW uint8, or float32 0..255 for 16-bit input) from an array
+    of the given ROS encoding (HxW or HxWxC). Raises :class:`ImageError`."""
+    enc = (encoding or '').strip()
+    if enc not in SUPPORTED_ENCODINGS:
+        raise ImageError(f'unsupported encoding {encoding!r} (supported: '
+                         f'{", ".join(SUPPORTED_ENCODINGS)})')
+    a = np.asarray(image)
+    if a.size == 0 or a.ndim < 2 or a.shape[0] == 0 or a.shape[1] == 0:
+        raise ImageError(f'empty image (shape {a.shape})')
+    channels = {'rgb8': 3, 'bgr8': 3, 'rgba8': 4, 'bgra8': 4}.get(enc, 1)
+    if channels == 1:
+        if a.ndim == 3 and a.shape[2] == 1:
+            a = a[:, :, 0]
+        if a.ndim != 2:
+            raise ImageError(f'{enc} image must be HxW, got shape {a.shape}')
+    elif a.ndim != 3 or a.shape[2] != channels:
+        raise ImageError(f'{enc} image must be HxWx{channels}, got shape {a.shape}')
+    if enc in ('mono16', '16UC1'):
+        if a.dtype != np.uint16:
+            raise ImageError(f'{enc} image must be uint16, got {a.dtype}')
+        return a.astype(np.float32) * np.float32(255.0 / 65535.0)
+    if a.dtype != np.uint8:
+        raise ImageError(f'{enc} image must be uint8, got {a.dtype}')
+    if channels == 1:
+        return a
+    code = {'rgb8': cv2.COLOR_RGB2GRAY, 'bgr8': cv2.COLOR_BGR2GRAY,
+            'rgba8': cv2.COLOR_RGBA2GRAY, 'bgra8': cv2.COLOR_BGRA2GRAY}[enc]
+    return cv2.cvtColor(np.ascontiguousarray(a), code)
+
+
+@dataclass(frozen=True)
+class DetectorSettings:
+    """Detection settings in world units (converted to pixels per camera)."""
+
+    needle_diameter: float = 0.7e-3      # m
+    search_half_width: float = 0.012     # m, lateral search range around the axis
+    above_entry: float = 0.008           # m of shaft above the entry to follow
+    entry_tolerance: float = 0.003       # m, needle distance from the entry pixel
+    min_contrast: float = 20.0           # grey levels
+    min_snr: float = 6.0                 # ridge response / its noise
+    max_gap: int = 2                     # missing rows tolerated while tracking
+    ambiguous_fraction: float = 0.2      # of the tracked rows with a second ridge
+
+
+@dataclass
+class Detection2D:
+    """One view's needle: rows (px along the axis) ``t``, centres ``n`` (px across),
+    raw image points ``uv`` (m, 2) from the top of the followed shaft to the last
+    row before the tip, darkness per row ``area``, and the tip (``tip_t``, ``tip_uv``).
+    ``ok`` False: ``status`` (``not_found``/``ambiguous``) and ``reason``."""
+
+    ok: bool
+    status: str = 'ok'
+    reason: str = ''
+    t: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    n: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    uv: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    area: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    tip_t: float = math.nan
+    tip_uv: np.ndarray = field(default_factory=lambda: np.full(2, np.nan))
+    contrast: float = math.nan
+    noise: float = math.nan
+    second_ridge_rows: int = 0
+
+
+def _fail(status, reason, **kw) -> Detection2D:
+    return Detection2D(ok=False, status=status, reason=reason, **kw)
+
+
+class ViewGeometry:
+    """The strip of one camera for an insertion point/direction (cached by the tracker).
+
+    ``ok`` False with ``reason`` when the entry is not usable in this camera (behind
+    it, outside the image, or the axis seen end-on).
+    """
+
+    def __init__(self, camera: CameraModel, point, direction, settings: DetectorSettings):
+        self.camera = camera
+        self.settings = settings
+        self.ok, self.reason = True, ''
+        p = np.asarray(point, float)
+        d = np.asarray(direction, float)
+        d = d / np.linalg.norm(d)
+        step = 0.01
+        z = camera.depth(np.array([p, p + step * d]))
+        if not np.all(z > 1e-3):
+            self.ok, self.reason = False, 'the insertion point is behind the camera'
+            return
+        e, e2 = camera.project(np.array([p, p + step * d]))
+        self.entry = e
+        W, H = camera.width, camera.height
+        if not (0.0 <= e[0] <= W - 1 and 0.0 <= e[1] <= H - 1):
+            self.ok, self.reason = False, (f'the insertion point projects outside the image '
+                                           f'at ({e[0]:.1f}, {e[1]:.1f})')
+            return
+        ax = e2 - e
+        px_per_m_axis = np.linalg.norm(ax) / step
+        lateral_px_per_m = camera.f / z[0]
+        if px_per_m_axis < 0.2 * lateral_px_per_m:
+            self.ok, self.reason = False, 'the insertion axis is seen end-on (along the view)'
+            return
+        a = ax / np.linalg.norm(ax)
+        b = np.array([-a[1], a[0]])
+        self.axis, self.perp = a, b
+        self.px_per_m_axis = float(px_per_m_axis)
+        self.px_per_m_lateral = float(lateral_px_per_m)
+        self.width_px = float(settings.needle_diameter * lateral_px_per_m)
+        w = self.width_px
+        self.k = max(2, int(math.ceil(w)))                 # ridge flank offset
+        self.h = max(2, int(math.ceil(0.5 * w + 1.0)))     # centroid window half-width
+        self.f = 3                                          # background flank width
+        self.search = max(3, int(math.ceil(settings.search_half_width * lateral_px_per_m)))
+        self.entry_tol = max(2.0, settings.entry_tolerance * lateral_px_per_m)
+        self.half = self.search + self.h + self.f + 1       # strip half-width (cols)
+        # rows: from above_entry up the shaft to where the axis leaves the image
+        margin = 1.0
+        t_lo, t_hi = -1e9, 1e9
+        for c, lim in ((0, W), (1, H)):
+            if abs(a[c]) > 1e-12:
+                r0 = (margin - e[c]) / a[c]
+                r1 = (lim - 1 - margin - e[c]) / a[c]
+                t_lo, t_hi = max(t_lo, min(r0, r1)), min(t_hi, max(r0, r1))
+        top = -settings.above_entry * px_per_m_axis
+        t0 = int(math.floor(max(t_lo, top)))
+        t1 = int(math.floor(t_hi))
+        if t1 - 0 < 4:
+            self.ok, self.reason = False, 'the insertion axis leaves the image at the entry'
+            return
+        self.t = np.arange(t0, t1 + 1, dtype=float)
+        self.entry_row = -t0
+        n = np.arange(-self.half, self.half + 1, dtype=float)
+        self.n = n
+        mx = e[0] + self.t[:, None] * a[0] + n[None, :] * b[0]
+        my = e[1] + self.t[:, None] * a[1] + n[None, :] * b[1]
+        x0 = max(int(np.floor(mx.min())) - 1, 0)
+        x1 = min(int(np.ceil(mx.max())) + 1, W - 1)
+        y0 = max(int(np.floor(my.min())) - 1, 0)
+        y1 = min(int(np.ceil(my.max())) + 1, H - 1)
+        self.roi = (x0, x1, y0, y1)
+        self.map_x = (mx - x0).astype(np.float32)
+        self.map_y = (my - y0).astype(np.float32)
+
+    def to_image(self, t, n) -> np.ndarray:
+        """Strip coordinates -> raw image pixels (m, 2)."""
+        t = np.asarray(t, float)
+        n = np.asarray(n, float)
+        return self.entry + t[:, None] * self.axis + n[:, None] * self.perp
+
+    def strip(self, mono: np.ndarray) -> np.ndarray:
+        x0, x1, y0, y1 = self.roi
+        roi = np.ascontiguousarray(mono[y0:y1 + 1, x0:x1 + 1], dtype=np.float32)
+        return cv2.remap(roi, self.map_x, self.map_y, cv2.INTER_LINEAR,
+                         borderMode=cv2.BORDER_REPLICATE)
+
+
+def _window_sums(S, rows, centres, h, f):
+    """Background-subtracted darkness in windows of +-h around integer ``centres``:
+    (area, centroid offset) per row. Background: mean of f-px flanks on both sides."""
+    offs = np.arange(-h - f, h + f + 1)
+    cols = centres[:, None] + offs[None, :]
+    vals = S[rows[:, None], cols]
+    flank = np.concatenate([vals[:, :f], vals[:, -f:]], axis=1)
+    bg = flank.mean(axis=1)
+    dark = bg[:, None] - vals[:, f:f + 2 * h + 1]
+    area = dark.sum(axis=1)
+    with np.errstate(divide='ignore', invalid='ignore'):
+        cen = (dark * offs[f:f + 2 * h + 1][None, :]).sum(axis=1) / area
+    return area, cen
+
+
+def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
+    """Detect the needle in a grey image with the strip geometry of its camera."""
+    if not geom.ok:
+        return _fail('not_found', geom.reason)
+    st = geom.settings
+    S = geom.strip(mono)
+    T, N = S.shape
+    k, h, f = geom.k, geom.h, geom.f
+    bg_level = float(np.median(S[::4, ::4]))
+    if bg_level < 2.0 * st.min_contrast:
+        return _fail('not_found', f'image too dark around the needle (median grey {bg_level:.0f})')
+
+    # 1. ridge response, smoothed over 3 rows
+    R = np.full_like(S, -np.inf)
+    R[:, k:N - k] = 0.5 * (S[:, :N - 2 * k] + S[:, 2 * k:]) - S[:, k:N - k]
+    core = R[:, k:N - k]
+    core[:] = cv2.blur(np.ascontiguousarray(core), (1, 3), borderType=cv2.BORDER_REPLICATE)
+    c_lo, c_hi = geom.half - geom.search, geom.half + geom.search
+    Rs = R[:, c_lo:c_hi + 1]
+    sub = Rs[::2, ::3]
+    med = float(np.median(sub))
+    noise = 1.4826 * float(np.median(np.abs(sub - med))) + 1e-6
+    best = Rs.argmax(axis=1)
+    rmax = Rs[np.arange(T), best]
+    thr = max(st.min_snr * noise + med, st.min_contrast)
+    det = rmax > thr
+    if det.sum() >= 5:
+        thr = max(thr, 0.35 * float(np.median(rmax[det])))
+        det = rmax > thr
+    if not det.any():
+        return _fail('not_found', 'no dark line near the insertion axis', noise=noise)
+
+    # 2. follow the line from the entry, both ways
+    i0 = geom.entry_row
+    centre_col = geom.search            # column of the axis in Rs
+    start = None
+    g = st.max_gap + 1
+    for di in sorted(range(-g, g + 1), key=abs):
+        i = i0 + di
+        if 0 <= i < T and det[i] and abs(best[i] - centre_col) <= geom.entry_tol:
+            start = i
+            break
+    if start is None:
+        return _fail('not_found', 'no dark line at the insertion point (needle not inserted, '
+                     'or not where the insertion point says)', noise=noise)
+    ncols = Rs.shape[1]
+    Rl = Rs  # local lookups
+
+    def follow(step):
+        rows, cols = [], []
+        prev = int(best[start])
+        i, gap = start + step, 0
+        while 0 <= i < T:
+            lo, hi = max(prev - 2 - gap, 0), min(prev + 3 + gap, ncols)
+            seg = Rl[i, lo:hi]
+            j = int(seg.argmax())
+            if seg[j] > thr:
+                prev = lo + j
+                rows.append(i)
+                cols.append(prev)
+                gap = 0
+            else:
+                gap += 1
+                if gap > st.max_gap:
+                    break
+            i += step
+        return rows, cols
+
+    up_r, up_c = follow(-1)
+    dn_r, dn_c = follow(+1)
+    rows = np.array(up_r[::-1] + [start] + dn_r, dtype=np.intp)
+    cols = np.array(up_c[::-1] + [int(best[start])] + dn_c, dtype=np.intp)
+    i_end = int(rows[-1])
+    if i_end >= T - 1 - (h + 1):
+        return _fail('not_found', 'the needle reaches the image border: tip out of view',
+                     noise=noise)
+    if i_end - i0 < 2:
+        return _fail('not_found', 'no needle below the insertion point (not inserted yet?)',
+                     noise=noise)
+
+    # 5. ambiguity: a second ridge beside the tracked one, or a line past the tip
+    Rrows = Rs[rows]
+    colidx = np.arange(ncols)[None, :]
+    away = np.abs(colidx - cols[:, None]) > k + h
+    second = np.where(away, Rrows, -np.inf).max(axis=1)
+    n_second = int(np.count_nonzero(second > np.maximum(thr, 0.5 * Rrows[np.arange(len(rows)), cols - 0])))
+    if n_second > max(8, st.ambiguous_fraction * len(rows)):
+        return _fail('ambiguous', f'two dark curves: a second ridge beside the needle in '
+                     f'{n_second} of {len(rows)} rows', noise=noise, second_ridge_rows=n_second)
+    beyond = det[i_end + st.max_gap + 2: i_end + st.max_gap + 42]
+    if np.count_nonzero(beyond) >= 10:
+        return _fail('ambiguous', f'a dark line continues {np.count_nonzero(beyond)} rows past '
+                     'the tip after a gap (two curves or an occluded needle)', noise=noise)
+
+    # 3. sub-pixel centres (strip column = cols + c_lo)
+    scol = cols + c_lo
+    ok = (scol - h - f >= 0) & (scol + h + f < N)
+    area, cen = _window_sums(S, rows[ok], scol[ok], h, f)
+    rows_ok, scol_ok = rows[ok], scol[ok]
+    good = np.isfinite(cen) & (area > 0) & (np.abs(cen) <= h)
+    rows_ok, area, cen, scol_ok = rows_ok[good], area[good], cen[good], scol_ok[good]
+    if len(rows_ok) < 5:
+        return _fail('not_found', 'too few needle rows', noise=noise)
+    t = geom.t[rows_ok]
+    n = geom.n[scol_ok] + cen
+
+    # 4. tip along the axis
+    last = np.flatnonzero(rows_ok <= i_end - 4)[-12:]
+    if len(last) < 3:
+        last = np.arange(max(len(rows_ok) - 4, 0))[-12:]
+    if len(last) < 2:
+        return _fail('not_found', 'needle too short in the image to locate its tip', noise=noise)
+    C = float(np.median(area[last]))
+    if not C > 0:
+        return _fail('not_found', 'needle contrast not measurable near the tip', noise=noise)
+    fit_t, fit_n = t[last], n[last]
+    A = np.vstack([fit_t - fit_t.mean(), np.ones_like(fit_t)]).T
+    slope, icpt = np.linalg.lstsq(A, fit_n, rcond=None)[0]
+    ia = i_end - 3
+    tail_rows = np.arange(ia, min(i_end + 4, T))
+    tail_t = geom.t[tail_rows]
+    tail_n = icpt + slope * (tail_t - fit_t.mean())
+    tail_c = np.rint(tail_n - geom.n[0]).astype(np.intp)
+    if np.any(tail_c - h - f < 0) or np.any(tail_c + h + f >= N):
+        return _fail('not_found', 'tip at the edge of the search strip', noise=noise)
+    tail_area, _ = _window_sums(S, tail_rows, tail_c, h, f)
+    tip_t = float(geom.t[ia] - 0.5 + tail_area.sum() / C)
+    tip_n = float(icpt + slope * (tip_t - fit_t.mean()))
+    keep = t < tip_t - 0.5        # rows wholly on the needle
+    tip_uv = geom.to_image([tip_t], [tip_n])[0]
+    uv = geom.to_image(t[keep], n[keep])
+    return Detection2D(ok=True, t=t[keep], n=n[keep], uv=uv, area=area[keep], tip_t=tip_t,
+                       tip_uv=tip_uv, contrast=C, noise=noise, second_ridge_rows=n_second)

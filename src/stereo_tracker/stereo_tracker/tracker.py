@@ -1,0 +1,453 @@
+"""The stereo needle tracker: frames in, filtered needle shape out (no rclpy).
+
+Pipeline per stereo pair (:meth:`StereoTracker.process`):
+
+1. grey images (``detect.to_mono``: mono8/16, rgb8, bgr8, rgba8, bgra8), checked
+   against their cameras' CameraInfo sizes;
+2. the needle in each view (``detect.detect_needle``), from the projected insertion
+   point towards the tip, shaft above the entry included;
+3. epipolar correspondences and triangulation (``stereo``), points with a reprojection
+   error above ``max_reprojection_error`` px dropped; the two tips triangulated
+   together (their epipolar consistency is checked against
+   ``max_tip_reprojection_error``);
+4. the cubic fit (``shape.fit_curve``) of the points from 3 mm above the surface (the
+   plane through the insertion point normal to the insertion direction) to the tip,
+   cut exactly at the plane (``shape.cut_at_plane``): 4 control points of the visible
+   part from the entry to the tip. The left points are first averaged in blocks of
+   consecutive rows (at most ``MAX_STEREO_POINTS``; ``cv2.triangulatePoints`` costs
+   about 40 us per point);
+5. the Kalman filter with its Mahalanobis gates (``shape.ShapeFilter``).
+
+It never raises on a frame: every call returns a :class:`TrackResult` with a
+``status`` (``ok``, ``rejected``, ``not_found``, ``ambiguous``, ``skipped`` or
+``error``) and a human ``reason``. Only ``ok`` results carry a new estimate to publish.
+Counters (``StereoTracker.counters``): pairs, ok, dropped (unpaired frames), rejected,
+not_found, ambiguous, skipped, errors, restarts.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field, fields, replace
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from .camera import CameraInfoError, CameraModel, fundamental_matrix
+from .detect import DetectorSettings, ImageError, ViewGeometry, detect_needle, to_mono
+from .pairing import SIDES, Frame, StereoPairer
+from .shape import CubicCurve, FilterSettings, ShapeFilter, cut_at_plane, fit_curve
+from .stereo import epipolar_matches, reprojection_errors, triangulate
+
+__all__ = ['ConfigError', 'TrackerConfig', 'PARAMETERS', 'TrackResult', 'StereoTracker',
+           'Frame', 'orientations', 'bench_tracker', 'STATUSES']
+
+MAX_STEREO_POINTS = 40     # left needle points triangulated per pair (block means)
+ABOVE_SURFACE_FIT = 3e-3   # m of shaft above the surface included in the fit, then cut
+STATUSES = ('ok', 'rejected', 'not_found', 'ambiguous', 'skipped', 'error')
+
+
+class ConfigError(ValueError):
+    """A tracker setting out of range (message names it and the range)."""
+
+
+#: name -> (kind, low, high, description); the node declares these as parameters
+PARAMETERS = {
+    'pairing_tolerance': ('double', 0.0, 1.0, 'max stamp difference of a left/right pair (s)'),
+    'needle_diameter': ('double', 1e-5, 0.01, 'needle outer diameter (m)'),
+    'search_half_width': ('double', 1e-4, 0.1, 'lateral search range around the insertion axis (m)'),
+    'above_entry': ('double', 0.0, 0.1, 'needle shaft above the entry followed for robustness (m)'),
+    'entry_tolerance': ('double', 1e-4, 0.05, 'max needle distance from the projected entry (m)'),
+    'min_contrast': ('double', 1.0, 255.0, 'min needle darkness (grey levels)'),
+    'min_snr': ('double', 2.0, 100.0, 'min ridge response / noise'),
+    'max_gap': ('int', 0, 20, 'missing rows tolerated while following the needle'),
+    'max_reprojection_error': ('double', 0.01, 20.0, 'outlier limit of triangulated points (px)'),
+    'max_tip_reprojection_error': ('double', 0.01, 20.0, 'max epipolar mismatch of the two tips (px)'),
+    'min_visible_length': ('double', 0.0, 0.1, 'min tip depth past the surface to track (m)'),
+    'end_weight': ('double', 1.0, 1000.0, 'least-squares weight of the entry and tip points'),
+    'process_noise': ('double', 0.0, 0.1, 'control-point random walk (m/sqrt(s))'),
+    'measurement_noise': ('double', 1e-6, 0.01, 'control-point measurement noise (m)'),
+    'length_process_noise': ('double', 0.0, 10.0, 'visible-length acceleration noise (m/s^2)'),
+    'length_measurement_noise': ('double', 1e-6, 0.01, 'visible-length measurement noise (m)'),
+    'growth_noise': ('double', 0.0, 10.0, 'uncertainty of extrapolated control points (m/m)'),
+    'gate_probability': ('double', 0.5, 0.999999, 'chi-square quantile of the outlier gates'),
+    'max_rejections': ('int', 1, 1000, 'rejections in a row before the filter restarts'),
+    'stale_after': ('double', 0.01, 60.0, 'restart the filter after this long without a good frame (s)'),
+    'shape_points': ('int', 2, 500, 'poses in the published shape (entry to tip)'),
+}
+
+
+@dataclass(frozen=True)
+class TrackerConfig:
+    """Tracker settings (SI units). Defaults: the default scene's insertion."""
+
+    insertion_point: tuple = (0.45, 0.0, 0.22)
+    insertion_direction: tuple = (0.0, 0.0, -1.0)
+    pairing_tolerance: float = 0.002
+    needle_diameter: float = 0.7e-3
+    search_half_width: float = 0.012
+    above_entry: float = 0.008
+    entry_tolerance: float = 0.003
+    min_contrast: float = 20.0
+    min_snr: float = 6.0
+    max_gap: int = 2
+    max_reprojection_error: float = 1.0
+    max_tip_reprojection_error: float = 2.0
+    min_visible_length: float = 1e-3
+    end_weight: float = 10.0
+    process_noise: float = 3e-4
+    measurement_noise: float = 1e-4
+    length_process_noise: float = 0.02
+    length_measurement_noise: float = 1e-4
+    growth_noise: float = 0.3
+    gate_probability: float = 0.999
+    max_rejections: int = 5
+    stale_after: float = 1.0
+    shape_points: int = 21
+
+    def __post_init__(self):
+        for name, (kind, lo, hi, _) in PARAMETERS.items():
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or (
+                    kind == 'int' and not float(v).is_integer()):
+                raise ConfigError(f'{name}: need a{"n integer" if kind == "int" else " number"} '
+                                  f'in [{lo:g}, {hi:g}], got {v!r}')
+            if not (lo <= v <= hi) or not math.isfinite(v):
+                raise ConfigError(f'{name}: {v!r} is out of range [{lo:g}, {hi:g}]')
+        for name in ('insertion_point', 'insertion_direction'):
+            v = np.asarray(getattr(self, name), float).ravel()
+            if v.size != 3 or not np.all(np.isfinite(v)):
+                raise ConfigError(f'{name}: need 3 finite numbers, got {getattr(self, name)!r}')
+            object.__setattr__(self, name, tuple(float(x) for x in v))
+        if np.any(np.abs(self.insertion_point) > 10.0):
+            raise ConfigError(f'insertion_point: {self.insertion_point} has a coordinate '
+                              'outside [-10, 10] m')
+        n = float(np.linalg.norm(self.insertion_direction))
+        if n < 1e-9:
+            raise ConfigError('insertion_direction: must not be zero')
+        object.__setattr__(self, 'insertion_direction',
+                           tuple(float(x) / n for x in self.insertion_direction))
+
+    @classmethod
+    def from_dict(cls, d: dict) -> 'TrackerConfig':
+        names = {f.name for f in fields(cls)}
+        unknown = sorted(set(d) - names)
+        if unknown:
+            raise ConfigError(f'unknown setting(s) {", ".join(unknown)}; allowed: '
+                              f'{", ".join(sorted(names))}')
+        return cls(**d)
+
+    def detector(self) -> DetectorSettings:
+        return DetectorSettings(needle_diameter=self.needle_diameter,
+                                search_half_width=self.search_half_width,
+                                above_entry=self.above_entry, entry_tolerance=self.entry_tolerance,
+                                min_contrast=self.min_contrast, min_snr=self.min_snr,
+                                max_gap=int(self.max_gap))
+
+    def filter(self) -> FilterSettings:
+        return FilterSettings(process_noise=self.process_noise,
+                              measurement_noise=self.measurement_noise,
+                              length_process_noise=self.length_process_noise,
+                              length_measurement_noise=self.length_measurement_noise,
+                              growth_noise=self.growth_noise,
+                              gate_probability=self.gate_probability,
+                              max_rejections=int(self.max_rejections), stale_after=self.stale_after)
+
+
+@dataclass
+class TrackResult:
+    """What one stereo pair gave. ``curve`` is the filtered estimate after this pair
+    (None before the first good one), ``measured`` this pair's own fit; ``points``,
+    ``tangents``, ``tip``, ``tip_tangent`` sample ``curve`` (entry to tip) when
+    ``status == 'ok'``."""
+
+    status: str
+    reason: str = ''
+    stamp: float = math.nan
+    curve: CubicCurve | None = None
+    measured: CubicCurve | None = None
+    points: np.ndarray | None = None
+    tangents: np.ndarray | None = None
+    tip: np.ndarray | None = None
+    tip_tangent: np.ndarray | None = None
+    measured_tip: np.ndarray | None = None
+    fit_rms: float = math.nan
+    n_points: int = 0
+    d2_shape: float = math.nan
+    d2_length: float = math.nan
+    detections: tuple = ()
+    timings_ms: dict = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == 'ok'
+
+
+def _minimal_rotation(a, b) -> Rotation:
+    """Smallest rotation taking unit vector a onto unit vector b."""
+    c = float(np.dot(a, b))
+    if c < -1.0 + 1e-12:
+        axis = np.cross(a, [1.0, 0.0, 0.0])
+        if np.linalg.norm(axis) < 1e-6:
+            axis = np.cross(a, [0.0, 1.0, 0.0])
+        return Rotation.from_rotvec(math.pi * axis / np.linalg.norm(axis))
+    q = np.append(np.cross(a, b), 1.0 + c)
+    return Rotation.from_quat(q / np.linalg.norm(q))
+
+
+def orientations(tangents: np.ndarray, reference) -> np.ndarray:
+    """Quaternions (n, 4, x y z w) whose z axis is each unit tangent (n, 3).
+
+    Built as (smallest rotation reference -> tangent) after a fixed rotation taking z
+    onto ``reference`` (the insertion direction), so the x/y axes stay steady even
+    when the needle points along -z (where the smallest rotation z -> tangent flips).
+    """
+    ref = np.asarray(reference, float)
+    ref = ref / np.linalg.norm(ref)
+    base = _minimal_rotation(np.array([0.0, 0.0, 1.0]), ref)
+    out = np.empty((len(tangents), 4))
+    for i, t in enumerate(np.asarray(tangents, float)):
+        out[i] = (_minimal_rotation(ref, t / np.linalg.norm(t)) * base).as_quat()
+    return out
+
+
+class StereoTracker:
+    """Camera models, pairing, per-pair measurement and the filter (module docstring)."""
+
+    COUNTERS = ('pairs', 'ok', 'dropped', 'rejected', 'not_found', 'ambiguous', 'skipped',
+                'errors', 'restarts')
+
+    def __init__(self, config: TrackerConfig | None = None):
+        self.config = config or TrackerConfig()
+        self.pairer = StereoPairer(self.config.pairing_tolerance)
+        self.filter = ShapeFilter(self.config.filter())
+        self.cameras: dict = {s: None for s in SIDES}
+        self.camera_errors: dict = {s: 'no camera_info received yet' for s in SIDES}
+        self._geom: dict = {s: None for s in SIDES}
+        self._F = None
+        self.counters = {k: 0 for k in self.COUNTERS}
+        self.last_stamp = -math.inf
+        self.last_drop_reason = ''
+        self.last: TrackResult | None = None
+
+    # ------------------------------------------------------------------ configuration
+
+    def reconfigure(self, **changes) -> None:
+        """New settings (validated; ConfigError on a bad one). Geometry is rebuilt;
+        the filter keeps its state unless a filter setting changed."""
+        cfg = replace(self.config, **changes)
+        self.config = cfg
+        self.pairer.tolerance = cfg.pairing_tolerance
+        self._geom = {s: None for s in SIDES}
+        if cfg.filter() != self.filter.settings:
+            self.filter = ShapeFilter(cfg.filter())
+
+    def set_camera_info(self, side: str, info: dict) -> str:
+        """Store a camera's CameraInfo fields; '' if usable, else the reason."""
+        try:
+            cam = CameraModel.from_camera_info(info)
+        except CameraInfoError as e:
+            self.camera_errors[side] = f'{side} camera_info invalid: {e}'
+            self.cameras[side] = None
+            self._geom[side] = None
+            return self.camera_errors[side]
+        if not cam.same_as(self.cameras[side]):
+            self.cameras[side] = cam
+            self._geom[side] = None
+            self._F = None
+        self.camera_errors[side] = ''
+        return ''
+
+    def _geometry(self, side):
+        if self._geom[side] is None:
+            c = self.config
+            self._geom[side] = ViewGeometry(self.cameras[side], c.insertion_point,
+                                            c.insertion_direction, c.detector())
+        return self._geom[side]
+
+    # ------------------------------------------------------------------ frames
+
+    def pair(self, side: str, frame: Frame) -> list:
+        """Pair a frame with the other side's; returns the complete pairs. Frames that
+        can no longer pair are counted as ``dropped``."""
+        pairs, dropped = self.pairer.push(side, frame)
+        for _, _, reason in dropped:
+            self.counters['dropped'] += 1
+            self.last_drop_reason = reason
+        return pairs
+
+    def push(self, side: str, frame: Frame) -> list:
+        """Pair and process at once: the results of the pairs completed by ``frame``."""
+        return [self.process(l, r) for l, r in self.pair(side, frame)]
+
+    def process(self, left: Frame, right: Frame) -> TrackResult:
+        """Measure and filter one stereo pair. Never raises."""
+        self.counters['pairs'] += 1
+        t0 = time.perf_counter()
+        stamp = float(max(left.stamp, right.stamp))
+        try:
+            res = self._process(left, right, stamp)
+        except Exception as e:   # last line of defence: a frame never kills the caller
+            res = TrackResult('error', f'internal error: {type(e).__name__}: {e}', stamp)
+        res.timings_ms['total'] = (time.perf_counter() - t0) * 1e3
+        key = {'ok': 'ok', 'rejected': 'rejected', 'not_found': 'not_found',
+               'ambiguous': 'ambiguous', 'skipped': 'skipped', 'error': 'errors'}[res.status]
+        self.counters[key] += 1
+        self.counters['restarts'] = self.filter.restarts
+        self.last = res
+        return res
+
+    def _process(self, left: Frame, right: Frame, stamp: float) -> TrackResult:
+        cfg = self.config
+        if not math.isfinite(stamp):
+            return TrackResult('skipped', 'non-finite stamp', stamp)
+        if stamp <= self.last_stamp:
+            return TrackResult('skipped', f'stamp {stamp:.6f} out of order (last processed '
+                               f'{self.last_stamp:.6f})', stamp)
+        monos = {}
+        for side, fr in (('left', left), ('right', right)):
+            cam = self.cameras[side]
+            if cam is None:
+                return TrackResult('skipped', self.camera_errors[side] or
+                                   f'no {side} camera_info', stamp)
+            try:
+                mono = to_mono(fr.image, fr.encoding)
+            except ImageError as e:
+                return TrackResult('skipped', f'{side} image: {e}', stamp)
+            if mono.shape != (cam.height, cam.width):
+                return TrackResult('skipped', f'{side} image is {mono.shape[1]}x{mono.shape[0]} '
+                                   f'but its camera_info says {cam.width}x{cam.height}', stamp)
+            monos[side] = mono
+        self.last_stamp = stamp
+        t0 = time.perf_counter()
+        dets = {}
+        for side in SIDES:
+            g = self._geometry(side)
+            d = detect_needle(monos[side], g)
+            if not d.ok:
+                status = 'ambiguous' if d.status == 'ambiguous' else 'not_found'
+                return TrackResult(status, f'{side}: {d.reason}', stamp, curve=self.filter.curve,
+                                   detections=(dets.get('left'), d))
+            dets[side] = d
+        t1 = time.perf_counter()
+        res = self._measure(dets['left'], dets['right'], stamp)
+        t2 = time.perf_counter()
+        res.timings_ms.update(detect=(t1 - t0) * 1e3, stereo_fit=(t2 - t1) * 1e3)
+        res.detections = (dets['left'], dets['right'])
+        if res.status != 'measured':
+            res.curve = self.filter.curve
+            return res
+        out = self.filter.update(res.measured, stamp)
+        res.timings_ms['filter'] = (time.perf_counter() - t2) * 1e3
+        res.d2_shape, res.d2_length = out.d2_shape, out.d2_length
+        res.curve = out.curve
+        if not out.accepted:
+            res.status, res.reason = 'rejected', out.reason
+            return res
+        res.status, res.reason = 'ok', out.reason
+        pts, tans = res.curve.sample(cfg.shape_points)
+        res.points, res.tangents = pts, tans
+        res.tip = res.curve.tip
+        res.tip_tangent = tans[-1]
+        return res
+
+    def _measure(self, dl, dr, stamp) -> TrackResult:
+        cfg = self.config
+        cl, cr = self.cameras['left'], self.cameras['right']
+        if self._F is None:
+            self._F = fundamental_matrix(cl, cr)
+        top = -ABOVE_SURFACE_FIT * self._geometry('left').px_per_m_axis - 2.0
+        sel = dl.t >= top
+        xl = _block_means(cl.ideal_from_raw(dl.uv[sel]), dl.t[sel], MAX_STEREO_POINTS)
+        xr = cr.ideal_from_raw(dr.uv)
+        il, xr_m = epipolar_matches(self._F, xl, xr, dr.t)
+        if len(il) < 4:
+            return TrackResult('not_found', f'only {len(il)} stereo correspondences along the '
+                               'needle (epipolar lines along the needle, or views disagree)', stamp)
+        X = triangulate(cl.P, cr.P, xl[il], xr_m)
+        err = reprojection_errors(cl.P, cr.P, X, xl[il], xr_m)
+        good = err <= cfg.max_reprojection_error
+        X = X[good]
+        tl = cl.ideal_from_raw(dl.tip_uv[None])
+        tr = cr.ideal_from_raw(dr.tip_uv[None])
+        Xtip = triangulate(cl.P, cr.P, tl, tr)
+        etip = float(reprojection_errors(cl.P, cr.P, Xtip, tl, tr)[0])
+        if not etip <= cfg.max_tip_reprojection_error:
+            return TrackResult('not_found', f'the tips seen in the two views do not correspond '
+                               f'(reprojection error {etip:.2f} px > '
+                               f'{cfg.max_tip_reprojection_error:g})', stamp)
+        Xtip = Xtip[0]
+        p = np.asarray(cfg.insertion_point)
+        d = np.asarray(cfg.insertion_direction)
+        h = (X - p) @ d
+        h_tip = float((Xtip - p) @ d)
+        if h_tip < cfg.min_visible_length:
+            return TrackResult('not_found', f'tip only {h_tip * 1e3:.2f} mm past the surface '
+                               f'(min_visible_length {cfg.min_visible_length * 1e3:g} mm)', stamp,
+                               measured_tip=Xtip)
+        use = (h >= -ABOVE_SURFACE_FIT) & (h < h_tip)
+        pts = np.vstack([X[use], Xtip])
+        w = np.ones(len(pts))
+        w[-1] = cfg.end_weight
+        fit = fit_curve(pts, w, direction=d)
+        if fit.curve is None:
+            return TrackResult('not_found', f'shape fit failed: {fit.reason}', stamp,
+                               measured_tip=Xtip)
+        curve = cut_at_plane(fit.curve, p, d)
+        if curve is None:
+            return TrackResult('not_found', 'the fitted needle does not cross the surface near '
+                               'the insertion point', stamp, measured_tip=Xtip)
+        return TrackResult('measured', '', stamp, measured=curve, measured_tip=Xtip,
+                           fit_rms=fit.rms, n_points=fit.n_points)
+
+
+def _block_means(x, t, max_points):
+    """Means of consecutive points (n, 2) in blocks of equal row count so that at most
+    ``max_points`` remain (a light smoothing along the needle; the chord bias of a
+    5-row block on a curve of radius >= 100 px is below 0.01 px)."""
+    n = len(x)
+    b = int(math.ceil(n / max_points))
+    if b <= 1:
+        return x
+    starts = np.arange(0, n, b)
+    counts = np.diff(np.append(starts, n))[:, None]
+    return np.add.reduceat(x, starts, axis=0) / counts
+
+
+def bench_tracker(n: int = 30, scene=None) -> float:
+    """Median wall time (ms) of :meth:`StereoTracker.process` per stereo pair
+    (detection, triangulation, fit and filter) at the default scene's 640x480, for a
+    needle 60 mm in and bent 3 mm, with image noise (4 different noisy pairs cycled)."""
+    from pathlib import Path
+
+    from sim_phantom.render import StereoRenderer
+    from sim_phantom.scene import load_scene
+    if scene is None:
+        for parent in Path(__file__).resolve().parents:
+            cand = parent / 'config' / 'scenes' / 'default.yaml'
+            if cand.exists():
+                scene = load_scene(cand)
+                break
+        else:
+            raise FileNotFoundError('config/scenes/default.yaml not found above ' + __file__)
+    r = StereoRenderer(scene)
+    ins, L = scene.insertion, scene.needle.length
+    s = np.linspace(0.0, L, 600)
+    pts = ins.point + 0.06 * ins.direction - (L - s)[:, None] * ins.direction
+    pts = pts + np.outer(0.003 * (s / L) ** 2, [1.0, 0.0, 0.0])
+    rng = np.random.default_rng(0)
+    images = [r.render(pts, rng) for _ in range(4)]
+    cfg = TrackerConfig(insertion_point=tuple(ins.point), insertion_direction=tuple(ins.direction),
+                        needle_diameter=scene.needle.d_out)
+    tr = StereoTracker(cfg)
+    for side, cam in zip(SIDES, r.cameras):
+        tr.set_camera_info(side, cam.camera_info_dict())
+    times = []
+    for i in range(int(n) + 1):
+        a, b = images[i % len(images)]
+        t = (i + 1) / 30.0
+        t0 = time.perf_counter()
+        tr.process(Frame(a, 'mono8', t), Frame(b, 'mono8', t))
+        if i:
+            times.append(time.perf_counter() - t0)
+    return float(np.median(times) * 1e3)
