@@ -648,6 +648,24 @@ class VirtualSpringsModel:
                 self.seglen = seg
         return start
 
+    def _pred_added(self, pred, n_before):
+        """The secant predictor carried over springs just added at the tip.
+
+        The change of the first solve of this step is the response to the base motion
+        alone; the springs added after it change the count, not that response. The
+        predictor keeps it for the old springs and segments; a new spring gets the last
+        old spring's change of plane, a new (split) segment the change of the last
+        inter-spring segment. None if springs were removed or there was none to extend.
+        """
+        if pred is None or pred[0] != n_before or self.n_springs <= n_before:
+            return None
+        _, dn, dseg, motion = pred
+        k = self.n_springs - n_before
+        dn = np.concatenate([dn, np.repeat(dn[-1:], k, axis=0)])
+        split = dseg[n_before - 1] if n_before >= 2 else 0.0
+        dseg = np.concatenate([dseg[:n_before], np.full(k, split), dseg[-1:]])
+        return (self.n_springs, dn, dseg, motion)
+
     def _update(self, p_base, R_base, measured_tip):
         p0, R0 = self.p_base, self.R_base
         if p_base is not None or R_base is not None:
@@ -662,6 +680,7 @@ class VirtualSpringsModel:
             self._pred = (n_before, self.normals - n_start, self.seglen - seg_start, motion)
         else:
             self._pred = None
+        pred = self._pred
         total_it = info.iterations
         D = self._depth_of_tip()
         self.inserting = D >= self.inserted - 1e-9
@@ -687,9 +706,11 @@ class VirtualSpringsModel:
         self.inserted = max(D, 0.0) if self.in_tissue else 0.0
         self.max_depth = max(self.max_depth, self.inserted)
         if changed:
+            pred = self._pred_added(pred, n_before)
             self._pred = None
             info = self.solve()
             total_it += info.iterations
+            self._pred = pred
         # The bevel load is explicit in the insertion step: computed from the state just
         # solved, it acts from the next step on (no second solve per step).
         self._update_cut_angle(D)
