@@ -19,10 +19,10 @@ vertical line in the strip whatever its direction in the image.
    up the shaft for ``above_entry``), the best response within 2 px of the previous
    column, tolerating ``max_gap`` missing rows. Rows above the entry are used by the
    stereo step to locate the surface crossing; the shape uses only the part past it.
-3. **Sub-pixel centre** per row: the centroid of the darkness (local background from
-   3-px flanks on both sides minus the strip) in a window of +-h px (h = ceil(w/2 + 1)).
-   Linear interpolation in the remap keeps the centroid of the pixel values, and the
-   renderer's exact area coverage makes it the true centre to about 0.02 px.
+3. **Sub-pixel centre** per row: the median of the darkness (local background from
+   3-px flanks on both sides minus the strip) in a window of +-h px (h = ceil(w/2 +
+   1.5)): where the cumulative darkness reaches half its total (``_window_sums``: the
+   centroid would be biased by up to 0.08 px by the pixel integration).
 4. **Tip** to sub-pixel accuracy along the axis: each row's integrated darkness A is
    the needle's darkness per row C times the covered fraction of the row, so the tip
    is ``t_a - 1/2 + sum_{t >= t_a} A(t) / C`` (t_a a few rows before the last detected
@@ -166,7 +166,7 @@ class ViewGeometry:
         self.width_px = float(settings.needle_diameter * lateral_px_per_m)
         w = self.width_px
         self.k = max(2, int(math.ceil(w)))                 # ridge flank offset
-        self.h = max(2, int(math.ceil(0.5 * w + 1.0)))     # centroid window half-width
+        self.h = max(2, int(math.ceil(0.5 * w + 1.5)))     # centre window half-width
         self.f = 3                                          # background flank width
         self.search = max(3, int(math.ceil(settings.search_half_width * lateral_px_per_m)))
         self.entry_tol = max(2.0, settings.entry_tolerance * lateral_px_per_m)
@@ -185,9 +185,16 @@ class ViewGeometry:
         if t1 - 0 < 4:
             self.ok, self.reason = False, 'the insertion axis leaves the image at the entry'
             return
-        self.t = np.arange(t0, t1 + 1, dtype=float)
-        self.entry_row = -t0
-        n = np.arange(-self.half, self.half + 1, dtype=float)
+        # sample on pixel centres where the strip is axis-aligned (the bilinear blur of
+        # half-pixel sampling would bias the centre estimate of a sharp, narrow line)
+        ia, ib = int(np.argmax(np.abs(a))), int(np.argmax(np.abs(b)))
+        dt = (np.round(e[ia]) - e[ia]) / a[ia]
+        dn = (np.round(e[ib]) - e[ib]) / b[ib]
+        dt -= np.round(dt)
+        dn -= np.round(dn)
+        self.t = np.arange(t0, t1 + 1, dtype=float) + dt
+        self.entry_row = int(np.argmin(np.abs(self.t)))
+        n = np.arange(-self.half, self.half + 1, dtype=float) + dn
         self.n = n
         mx = e[0] + self.t[:, None] * a[0] + n[None, :] * b[0]
         my = e[1] + self.t[:, None] * a[1] + n[None, :] * b[1]
@@ -214,7 +221,15 @@ class ViewGeometry:
 
 def _window_sums(S, rows, centres, h, f):
     """Background-subtracted darkness in windows of +-h around integer ``centres``:
-    (area, centroid offset) per row. Background: mean of f-px flanks on both sides."""
+    (area, centre offset) per row. Background: mean of f-px flanks on both sides.
+
+    The centre is the *median* of the darkness (where its cumulative sum, linearly
+    interpolated between sample boundaries, reaches half the area), not the centroid:
+    for a band of width >= 1 px with exact area coverage the cumulative darkness is
+    exactly linear around the centre, so the median is unbiased, while the centroid of
+    pixel-integrated samples is off by up to 0.08 px (w = 1.3 px) or 0.05 px (2.5 px)
+    depending on the sub-pixel phase. For a smooth (real) profile the cumulative sum is
+    nearly linear at its inflection point, the centre, and the median is as good."""
     offs = np.arange(-h - f, h + f + 1)
     cols = centres[:, None] + offs[None, :]
     vals = S[rows[:, None], cols]
@@ -222,8 +237,16 @@ def _window_sums(S, rows, centres, h, f):
     bg = flank.mean(axis=1)
     dark = bg[:, None] - vals[:, f:f + 2 * h + 1]
     area = dark.sum(axis=1)
+    G = np.cumsum(dark, axis=1)                       # at boundaries j - h + 1/2
+    half = 0.5 * area
+    idx = np.argmax(G >= half[:, None], axis=1)       # first boundary at or past half
+    r = np.arange(len(rows))
+    G_hi = G[r, idx]
+    G_lo = np.where(idx > 0, G[r, np.maximum(idx - 1, 0)], 0.0)
     with np.errstate(divide='ignore', invalid='ignore'):
-        cen = (dark * offs[f:f + 2 * h + 1][None, :]).sum(axis=1) / area
+        frac = np.clip((half - G_lo) / (G_hi - G_lo), 0.0, 1.0)
+    cen = idx - h - 0.5 + frac
+    cen = np.where(area > 0, cen, np.nan)
     return area, cen
 
 
