@@ -43,88 +43,136 @@ ST_OK, ST_CAP, ST_NONFINITE, ST_OPPOSITE, ST_SINGULAR = 0, 1, 2, 3, 4
 
 
 # ---------------------------------------------------------------------------- band LU
+# Indices into the flat band array are unsigned (np.uint64): numba then omits the
+# negative-index wrap-around test on every access (a third of the solve time).
+_U = np.uint64
+
+
 @njit(cache=True, fastmath={'contract'})
 def gbtrf(ab, piv):
     """LU with partial pivoting of the band matrix ``ab`` (n, 23) in place (dgbtf2).
 
     The rank-1 update skips zero multipliers as well as the zeros of the pivot row (the
     reference dger skips only the latter): the same arithmetic on the non-zeros, so the
-    same factors, in a quarter of the time on this band. Returns info: 0, or j + 1 for the first zero pivot (column j)."""
+    same factors, in less time on this sparse band. Returns info: 0, or j + 1 for the
+    first zero pivot (column j)."""
     n = ab.shape[0]
+    a = ab.reshape(-1)
+    LD = _U(LDAB)
     # fill-in rows of the first columns (dgbtf2 zeroes them; the assembly also does)
     for j in range(KU + 1, min(KV, n)):
         for i in range(KV - j, KL):
             ab[j, i] = 0.0
     ju = 0
     info = 0
-    rows = np.empty(KL, dtype=np.int64)
+    rows = np.empty(KL, dtype=np.uint64)
     mult = np.empty(KL)
     for j in range(n):
         if j + KV < n:
             for i in range(KL):
-                ab[j + KV, i] = 0.0
+                a[_U(j + KV) * LD + _U(i)] = 0.0
         km = min(KL, n - 1 - j)
+        cj = _U(j) * LD + _U(KV)             # flat index of the diagonal of column j
         jp = 0
-        amax = abs(ab[j, KV])
+        amax = abs(a[cj])
         for i in range(1, km + 1):
-            v = abs(ab[j, KV + i])
+            v = abs(a[cj + _U(i)])
             if v > amax:
                 amax = v
                 jp = i
         piv[j] = j + jp
-        if ab[j, KV + jp] != 0.0:
+        if a[cj + _U(jp)] != 0.0:
             ju = max(ju, min(j + KU + jp, n - 1))
             if jp != 0:
                 for c in range(j, ju + 1):
-                    o = KV + j - c
-                    t = ab[c, o + jp]
-                    ab[c, o + jp] = ab[c, o]
-                    ab[c, o] = t
+                    o = _U(c) * LD + _U(KV + j - c)
+                    t = a[o + _U(jp)]
+                    a[o + _U(jp)] = a[o]
+                    a[o] = t
             if km > 0:
-                r = 1.0 / ab[j, KV]
+                r = 1.0 / a[cj]
                 cnt = 0
                 for i in range(1, km + 1):
-                    v = ab[j, KV + i] * r
-                    ab[j, KV + i] = v
+                    v = a[cj + _U(i)] * r
+                    a[cj + _U(i)] = v
                     if v != 0.0:           # the band is sparse: about 3 of 7 are not
-                        rows[cnt] = i
+                        rows[cnt] = _U(i)
                         mult[cnt] = v
                         cnt += 1
                 if cnt:
                     for c in range(j + 1, ju + 1):
-                        o = KV + j - c
-                        u = ab[c, o]
+                        o = _U(c) * LD + _U(KV + j - c)
+                        u = a[o]
                         if u != 0.0:
                             for q in range(cnt):
-                                ab[c, o + rows[q]] -= mult[q] * u
+                                a[o + rows[q]] -= mult[q] * u
         elif info == 0:
             info = j + 1
     return info
 
 
 @njit(cache=True, fastmath={'contract'})
-def gbtrs(ab, piv, b):
-    """Solve A x = b in place with the factors of ``gbtrf``; b is (K, n), one rhs a row."""
+def gbtrs1(ab, piv, x):
+    """Solve A x = b in place (b given in x, (n,)) with the factors of ``gbtrf`` (dgbtrs)."""
     n = ab.shape[0]
-    for k in range(b.shape[0]):
-        x = b[k]
-        for j in range(n - 1):
-            lm = min(KL, n - 1 - j)
-            p = piv[j]
-            if p != j:
-                t = x[p]
-                x[p] = x[j]
-                x[j] = t
-            xj = x[j]
-            if xj != 0.0:
-                for i in range(1, lm + 1):
-                    x[j + i] -= ab[j, KV + i] * xj
-        for j in range(n - 1, -1, -1):
-            if x[j] != 0.0:
-                x[j] = x[j] / ab[j, KV]
-                t = x[j]
-                for i in range(max(0, j - KV), j):
-                    x[i] -= t * ab[j, KV + i - j]
+    a = ab.reshape(-1)
+    LD = _U(LDAB)
+    for j in range(n - 1):
+        lm = min(KL, n - 1 - j)
+        p = piv[j]
+        if p != j:
+            t = x[p]
+            x[p] = x[j]
+            x[j] = t
+        xj = x[j]
+        if xj != 0.0:
+            cj = _U(j) * LD + _U(KV)
+            for i in range(1, lm + 1):
+                x[_U(j + i)] -= a[cj + _U(i)] * xj
+    for j in range(n - 1, -1, -1):
+        xj = x[j]
+        if xj != 0.0:
+            cj = _U(j) * LD + _U(KV)
+            xj = xj / a[cj]
+            x[j] = xj
+            base = cj - _U(j)
+            for i in range(max(0, j - KV), j):
+                x[_U(i)] -= xj * a[base + _U(i)]
+
+
+@njit(cache=True, fastmath={'contract'})
+def gbtrs(ab, piv, b):
+    """``gbtrs1`` for several right-hand sides, b (n, K) (one rhs a column, rows
+    contiguous: each elimination step works on K values at once)."""
+    n = ab.shape[0]
+    K = b.shape[1]
+    a = ab.reshape(-1)
+    LD = _U(LDAB)
+    for j in range(n - 1):
+        lm = min(KL, n - 1 - j)
+        p = piv[j]
+        if p != j:
+            for k in range(K):
+                t = b[p, k]
+                b[p, k] = b[j, k]
+                b[j, k] = t
+        cj = _U(j) * LD + _U(KV)
+        for i in range(1, lm + 1):
+            l = a[cj + _U(i)]
+            if l != 0.0:
+                for k in range(K):
+                    b[j + i, k] -= l * b[j, k]
+    for j in range(n - 1, -1, -1):
+        cj = _U(j) * LD + _U(KV)
+        d = a[cj]
+        for k in range(K):
+            b[j, k] = b[j, k] / d
+        base = cj - _U(j)
+        for i in range(max(0, j - KV), j):
+            u = a[base + _U(i)]
+            if u != 0.0:
+                for k in range(K):
+                    b[i, k] -= u * b[j, k]
 
 
 # ---------------------------------------------------------------------------- assembly
@@ -417,10 +465,10 @@ def _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H, cfa
         if info != 0:
             return info, 0.0
         x[:] = rhs
-        gbtrs(ab, piv, x.reshape(1, n))
+        gbtrs1(ab, piv, x)
         return 0, 0.0
     residual(lam, kappa, e1, e2, normals, rhs, x, work)
-    gbtrs(ab, piv, work.reshape(1, n))
+    gbtrs1(ab, piv, work)
     step = 0.0
     for i in range(n):
         x[i] += work[i]
