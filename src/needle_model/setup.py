@@ -17,5 +17,6 @@ setup(
     maintainer_email='cell@needle-cell.invalid',
     description=open('package.xml').read().split('<description>')[1].split('</description>')[0],
     license='Apache-2.0',
-    entry_points={'console_scripts': ['needle_demo = needle_model.demo:main']},
+    entry_points={'console_scripts': ['needle_demo = needle_model.demo:main',
+                                    'model_update = needle_model.model_update_node:main']},
 )

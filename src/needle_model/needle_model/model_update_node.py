@@ -1,0 +1,220 @@
+"""ROS 2 node ``model_update``: the cell's needle model kept in step with tracking.
+
+In: ``/needle/tracked/shape`` (geometry_msgs/PoseArray, entry to tip),
+``/needle/tracked/tip`` (PoseStamped), ``/viper/needle_base_pose`` (PoseStamped),
+``/needle/target`` (PointStamped, latched; markers only).
+Out, on every tracked frame (paired tip + shape, the base pose at hand):
+``/needle/model/springs`` (PoseArray, latched: rest points in insertion order, spring i
+at depth (i + 0.5) * spacing along the cut path, orientation = the spring plane's
+normal), ``/needle/model/stiffness`` (std_msgs/Float64, K_T in N/m^2, latched),
+``/needle/model/shape`` (PoseArray, base to tip, orientation = tangent),
+``/needle/model/markers`` (visualization_msgs/MarkerArray for RViz: model, tracked
+shape, springs, target) and ``/diagnostics`` (fit residual, K_T and its standard
+deviation, springs, the reason of any refusal).
+
+The core is ``needle_model.model_update.ModelUpdater``; this file only converts.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Point, PointStamped, Pose, PoseArray, PoseStamped
+from rclpy.node import Node
+from std_msgs.msg import ColorRGBA, Float64
+from visualization_msgs.msg import Marker, MarkerArray
+
+from .model_update import ModelUpdater, UpdaterConfig
+from .needle import Needle
+from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, SetupError, declare, diagnostic,
+                         pose_to_matrix, run_node, stamp_to_sec, tangent_quaternion,
+                         vector3)
+
+NODE_NAME = 'model_update'
+LOG_THROTTLE_S = 1.0
+
+
+def _rgba(r, g, b, a=1.0):
+    return ColorRGBA(r=float(r), g=float(g), b=float(b), a=float(a))
+
+
+class ModelUpdateNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__(NODE_NAME, **kwargs)
+        D = declare
+        spacing = D(self, 'spacing', 2.5e-3, 'tracked-tip advance between springs (m)', (1e-4, 0.05))
+        k0 = D(self, 'k_t_initial', 1e4, 'first K_T estimate (N/m^2)', (1.0, 1e9))
+        sigma = D(self, 'shape_noise', 0.25e-3, 'tracking noise of shape points (m)', (1e-6, 0.01))
+        min_depth = D(self, 'min_fit_depth', 15e-3, 'no K_T fit before this depth (m)', (0.0, 0.1))
+        jump = D(self, 'max_jump_sigma', 5.0, 'gate on a K_T fit (std devs)', (0.5, 100.0))
+        self.pair_tol = D(self, 'pair_tolerance', 0.02, 'tip and shape stamps paired within (s)',
+                          (0.0, 1.0))
+        point = vector3('insertion_point', D(self, 'insertion_point', [0.45, 0.0, 0.22],
+                                             'tissue entry point, world (m)'))
+        direction = vector3('insertion_direction', D(self, 'insertion_direction', [0.0, 0.0, -1.0],
+                                                     'insertion direction into the tissue'))
+        if np.linalg.norm(direction) < 1e-9:
+            raise SetupError('parameter insertion_direction = [0, 0, 0] is invalid: allowed a non-zero vector')
+        geo = {}
+        for name, default, desc, rng in (
+                ('needle_length', 0.126, 'needle free length (m)', (1e-3, 1.0)),
+                ('needle_d_out', 0.70e-3, 'outer diameter (m)', (1e-5, 0.05)),
+                ('needle_d_in', 0.48e-3, 'inner diameter (m)', (0.0, 0.05)),
+                ('needle_young', 200e9, 'Young modulus (Pa)', (1e6, 1e13)),
+                ('needle_bevel_deg', 24.0, 'bevel angle (deg)', (1.0, 89.0))):
+            geo[name] = D(self, name, default, desc, rng)
+        beveled = D(self, 'needle_beveled', True, 'beveled (true) or symmetric tip')
+        self.frame_id = D(self, 'frame_id', 'world', 'frame of every pose')
+        try:
+            needle = Needle(length=geo['needle_length'], d_out=geo['needle_d_out'],
+                            d_in=geo['needle_d_in'], young=geo['needle_young'],
+                            bevel_angle=math.radians(geo['needle_bevel_deg']), beveled=beveled)
+            cfg = UpdaterConfig(spacing=spacing, k0=k0, sigma=sigma, min_fit_depth=min_depth,
+                                max_jump_sigma=jump)
+        except ValueError as e:
+            raise SetupError(f'parameter {e}') from None
+        self.updater = ModelUpdater(needle, point, direction, cfg)
+        self.base = None
+        self.tip = None          # (stamp, p)
+        self.shape = None        # (stamp, points)
+        self.target = None
+        self.refused = 0
+        self.last = None
+
+        self.pub_springs = self.create_publisher(PoseArray, '/needle/model/springs', LATCHED)
+        self.pub_k = self.create_publisher(Float64, '/needle/model/stiffness', LATCHED)
+        self.pub_shape = self.create_publisher(PoseArray, '/needle/model/shape', RELIABLE1)
+        self.pub_markers = self.create_publisher(MarkerArray, '/needle/model/markers', 10)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(PoseArray, '/needle/tracked/shape', self._on_shape, RELIABLE1)
+        self.create_subscription(PoseStamped, '/needle/tracked/tip', self._on_tip, RELIABLE1)
+        self.create_subscription(PoseStamped, '/viper/needle_base_pose', self._on_base, RELIABLE1)
+        self.create_subscription(PointStamped, '/needle/target', self._on_target, LATCHED)
+        self._publish_model(self.get_clock().now().to_msg())
+        self.get_logger().info(f'model update ready: springs every {spacing * 1e3:g} mm, '
+                               f'K_T from {k0:g} N/m^2')
+
+    # ------------------------------------------------------------------ inputs
+    def _refuse(self, why: str):
+        self.refused += 1
+        self.get_logger().warning(why, throttle_duration_sec=LOG_THROTTLE_S)
+        self._publish_diag(self.get_clock().now().to_msg(), WARN, why)
+
+    def _on_base(self, msg: PoseStamped):
+        if msg.header.frame_id != self.frame_id:
+            return self._refuse(f'base pose frame {msg.header.frame_id!r}, expected {self.frame_id!r}: ignored')
+        try:
+            self.base = pose_to_matrix(msg.pose)
+        except ValueError as e:
+            self._refuse(f'base pose ignored: {e}')
+
+    def _on_target(self, msg: PointStamped):
+        self.target = np.array([msg.point.x, msg.point.y, msg.point.z])
+
+    def _on_tip(self, msg: PoseStamped):
+        if msg.header.frame_id != self.frame_id:
+            return self._refuse(f'tracked tip frame {msg.header.frame_id!r}: ignored')
+        p = msg.pose.position
+        tip = np.array([p.x, p.y, p.z])
+        if not np.all(np.isfinite(tip)):
+            return self._refuse('tracked tip not finite: ignored')
+        self.tip = (stamp_to_sec(msg.header.stamp), tip, msg.header.stamp)
+        self._try_frame()
+
+    def _on_shape(self, msg: PoseArray):
+        if msg.header.frame_id != self.frame_id:
+            return self._refuse(f'tracked shape frame {msg.header.frame_id!r}: ignored')
+        pts = np.array([[q.position.x, q.position.y, q.position.z] for q in msg.poses]).reshape(-1, 3)
+        self.shape = (stamp_to_sec(msg.header.stamp), pts)
+        self._try_frame()
+
+    # ------------------------------------------------------------------ processing
+    def _try_frame(self):
+        if self.tip is None or self.shape is None:
+            return
+        t_tip, tip, stamp = self.tip
+        t_shape, pts = self.shape
+        if abs(t_tip - t_shape) > self.pair_tol:
+            return                          # wait for the matching half
+        self.tip = self.shape = None
+        if self.base is None:
+            return self._refuse('no base pose yet: frame skipped')
+        res = self.updater.update(self.base[0], self.base[1], tip, pts)
+        self.last = res
+        if not res.ok:
+            self.refused += 1
+            self.get_logger().warning(res.reason, throttle_duration_sec=LOG_THROTTLE_S)
+        self._publish_model(stamp, res)
+
+    def _publish_model(self, stamp, res=None):
+        m = self.updater.model
+        sp = PoseArray()
+        sp.header.stamp = stamp
+        sp.header.frame_id = self.frame_id
+        for rest, n in zip(m.rest, m.normals):
+            pose = Pose()
+            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in rest)
+            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+             pose.orientation.w) = tangent_quaternion(n)
+            sp.poses.append(pose)
+        self.pub_springs.publish(sp)
+        self.pub_k.publish(Float64(data=float(self.updater.k_t)))
+        shape = PoseArray()
+        shape.header = sp.header
+        L = m.needle.length
+        s = np.linspace(0.0, L, 64)
+        pts = m.point_at(s)
+        tg = np.gradient(pts, axis=0)
+        for p, t in zip(pts, tg):
+            pose = Pose()
+            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
+            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+             pose.orientation.w) = tangent_quaternion(t)
+            shape.poses.append(pose)
+        self.pub_shape.publish(shape)
+        self._publish_markers(stamp, pts)
+        if res is not None:
+            level = OK if res.ok and not res.reason else (WARN if res.ok else ERROR)
+            self._publish_diag(stamp, level, res.reason or 'tracking', res)
+
+    def _publish_markers(self, stamp, model_pts):
+        arr = MarkerArray()
+
+        def line(mid, ns, pts, color, width=0.0007, kind=Marker.LINE_STRIP):
+            mk = Marker()
+            mk.header.stamp = stamp
+            mk.header.frame_id = self.frame_id
+            mk.ns, mk.id, mk.type, mk.action = ns, mid, kind, Marker.ADD
+            mk.scale.x = mk.scale.y = mk.scale.z = width
+            mk.pose.orientation.w = 1.0
+            mk.color = color
+            mk.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in pts]
+            return mk
+        arr.markers.append(line(0, 'model', model_pts, _rgba(0.1, 0.4, 1.0)))
+        if self.updater.model.n_springs:
+            arr.markers.append(line(1, 'springs', self.updater.model.rest, _rgba(1.0, 0.6, 0.0),
+                                    0.001, Marker.SPHERE_LIST))
+        if self.target is not None:
+            arr.markers.append(line(2, 'target', [self.target], _rgba(1.0, 0.0, 0.0), 0.002,
+                                    Marker.SPHERE_LIST))
+        self.pub_markers.publish(arr)
+
+    def _publish_diag(self, stamp, level, message, res=None):
+        u = self.updater
+        values = {'k_t': f'{u.k_t:.1f}', 'k_t_std': f'{u.k_std:.1f}',
+                  'springs': u.model.n_springs, 'depth_mm': f'{u.model.inserted * 1e3:.2f}',
+                  'fits_tried': u.fits_tried, 'fits_rejected': u.fits_rejected,
+                  'frames_refused': self.refused}
+        if res is not None and res.fit is not None:
+            values['fit_residual_mm'] = f'{res.fit.residual_rms * 1e3:.3f}'
+            values['fit_k_t'] = f'{res.fit.k_t:.1f}'
+        self.pub_diag.publish(diagnostic(NODE_NAME, level, message, values, stamp))
+
+
+def main(args=None) -> None:
+    run_node(ModelUpdateNode, NODE_NAME, args)
+
+
+if __name__ == '__main__':
+    main()
