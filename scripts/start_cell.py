@@ -1,0 +1,446 @@
+#!/usr/bin/env python3
+"""Start the whole needle-insertion cell as a ROS 2 graph, run a scene, shut down.
+
+    scripts/start_cell.py [--scene FILE] [--strategy S] [--record DIR] [--duration S]
+                          [--domain-id N] [--speed X] [--json FILE] [--network]
+
+Every node runs as its own process in its own process group (sim_phantom,
+viper_driver, stereo_tracker, model_update, needle_controller; and the recorder with
+--record), discovery limited to this host unless --network. The script waits until
+every node is on the graph and every contract topic is flowing, enables the robot,
+prints the progress once a second (depth, lateral error to the target, K_T estimate,
+controller phase), and ends when the controller reports the scene done (tip past the
+target plane or at its depth cap), after --duration, on Ctrl+C / SIGTERM, or when a
+node dies. Shutdown: the robot is stopped first (~/stop, then its process), then the
+other nodes (SIGINT, SIGTERM, SIGKILL after timeouts), the recorder last so the bag
+holds the end of the run. The final lateral and axial errors of the true tip against
+the target are printed and written with --json (keys lateral_mm, axial_mm,
+exit_reason, ...).
+
+Exit codes:
+  0  the scene ran to its end (done) or to --duration
+  2  bad arguments or configuration (scene, params file, record folder exists)
+  3  the graph did not come up (a node or a contract topic missing in time)
+  4  a node died during the run (its name and last log lines are printed)
+  130 interrupted (Ctrl+C / SIGTERM)
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / 'scripts'))
+
+EXIT_OK, EXIT_CONFIG, EXIT_STARTUP, EXIT_NODE_DIED, EXIT_INTERRUPTED = 0, 2, 3, 4, 130
+STRATEGIES = ('none', 'tip', 'base', 'fused')
+
+# name, python module, executable (console script) -- one process each
+NODES = (
+    ('sim_phantom', 'sim_phantom.phantom_node'),
+    ('viper_driver', 'viper_driver.driver_node'),
+    ('stereo_tracker', 'stereo_tracker.tracker_node'),
+    ('model_update', 'needle_model.model_update_node'),
+    ('needle_controller', 'needle_controller.controller_node'),
+)
+# topics that must flow before the robot is enabled (the rest flow once it moves)
+STARTUP_TOPICS = ('/stereo/left/image_raw', '/stereo/right/image_raw', '/stereo/left/camera_info',
+                  '/stereo/right/camera_info', '/viper/needle_base_pose', '/joint_states',
+                  '/needle/target', '/phantom/needle_truth', '/needle/model/stiffness', '/diagnostics')
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter,
+                                 epilog=__doc__[__doc__.index('Exit codes'):])
+    ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'default.yaml'))
+    ap.add_argument('--strategy', choices=STRATEGIES, default=None,
+                    help="controller strategy (default: the scene's, else fused)")
+    ap.add_argument('--record', default='', help='record a bag into this new folder')
+    ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
+    ap.add_argument('--duration', type=float, default=0.0, help='stop after S s of wall time (0: scene end)')
+    ap.add_argument('--domain-id', type=int, default=None, help='ROS_DOMAIN_ID (default: one from the pid)')
+    ap.add_argument('--speed', type=float, default=1.0, help='simulated time per wall second (> 1: /clock)')
+    ap.add_argument('--json', default='', help='write the final summary here')
+    ap.add_argument('--params', default=str(ROOT / 'config' / 'cell.yaml'), help='node parameters file')
+    ap.add_argument('--log-dir', default='', help='node logs (default: a new temporary folder)')
+    ap.add_argument('--network', action='store_true', help='discover beyond localhost')
+    ap.add_argument('--startup-timeout', type=float, default=60.0)
+    ap.add_argument('--quiet', action='store_true', help='no live progress lines')
+    return ap.parse_args(argv)
+
+
+class ConfigProblem(Exception):
+    pass
+
+
+def scene_parameters(scene, scene_path, strategy: str) -> dict:
+    """Per-node parameters the scene decides (overrides of config/cell.yaml)."""
+    ins, nd = scene.insertion, scene.needle
+    point, direction = [float(v) for v in ins.point], [float(v) for v in ins.direction]
+    needle = {'needle_length': nd.length, 'needle_d_out': nd.d_out, 'needle_d_in': nd.d_in,
+              'needle_young': nd.young, 'needle_bevel_deg': nd.bevel_angle_deg,
+              'needle_beveled': nd.beveled}
+    return {
+        'sim_phantom': {'scene': str(pathlib.Path(scene_path).resolve())},
+        'viper_driver': {'start_insertion_point': point, 'start_direction': direction,
+                         'start_roll': math.radians(ins.roll_deg), 'start_standoff': ins.standoff,
+                         'needle_length': nd.length},
+        'stereo_tracker': {'insertion_point': point, 'insertion_direction': direction,
+                           'needle_diameter': nd.d_out},
+        'model_update': {'insertion_point': point, 'insertion_direction': direction, **needle},
+        'needle_controller': {'strategy': strategy, 'max_depth': scene.physics.max_depth, **needle},
+    }
+
+
+def ros_args(params_file: str, params: dict) -> list[str]:
+    out = ['--ros-args', '--params-file', params_file]
+    for k, v in params.items():
+        if isinstance(v, bool):
+            text = 'true' if v else 'false'
+        elif isinstance(v, (list, tuple)):
+            text = '[' + ','.join(repr(float(x)) for x in v) + ']'
+        elif isinstance(v, float):
+            text = repr(v)
+        else:
+            text = str(v)
+        out += ['-p', f'{k}:={text}']
+    return out
+
+
+class Process:
+    """A node process in its own session/process group, its output in a log file."""
+
+    def __init__(self, name: str, argv: list[str], log_path: pathlib.Path, env: dict):
+        self.name = name
+        self.log_path = log_path
+        self._log = open(log_path, 'wb')
+        self.popen = subprocess.Popen(argv, stdout=self._log, stderr=subprocess.STDOUT, env=env,
+                                      cwd=str(ROOT), start_new_session=True)
+
+    def alive(self) -> bool:
+        return self.popen.poll() is None
+
+    def tail(self, n: int = 15) -> str:
+        try:
+            lines = self.log_path.read_text(errors='replace').splitlines()
+        except OSError:
+            return ''
+        return '\n'.join(lines[-n:])
+
+    def signal(self, sig) -> None:
+        if self.alive():
+            try:
+                os.killpg(self.popen.pid, sig)
+            except ProcessLookupError:
+                pass
+
+    def stop(self, sigint_timeout: float = 5.0, sigterm_timeout: float = 3.0) -> int:
+        for sig, timeout in ((signal.SIGINT, sigint_timeout), (signal.SIGTERM, sigterm_timeout),
+                             (signal.SIGKILL, 5.0)):
+            if not self.alive():
+                break
+            self.signal(sig)
+            try:
+                self.popen.wait(timeout)
+            except subprocess.TimeoutExpired:
+                continue
+        if self.alive():
+            self.popen.wait(5.0)
+        self._log.close()
+        return self.popen.returncode
+
+
+def lateral_axial(tip, tip_R, target):
+    """Errors of the target against the tip axis: (lateral, axial) in m. Axial > 0: the
+    target is still ahead of the tip."""
+    t = tip_R[:, 2]
+    d = np.asarray(target) - np.asarray(tip)
+    ax = float(d @ t)
+    return float(np.linalg.norm(d - ax * t)), ax
+
+
+class Monitor:
+    """The supervisor's rclpy node: watches the graph and the topics that tell progress."""
+
+    def __init__(self, controller_name='needle_controller'):
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from geometry_msgs.msg import PointStamped, PoseArray
+        from needle_model.ros_common import LATCHED, SENSOR, pose_to_matrix
+        from std_msgs.msg import Float64
+        rclpy.init()
+        self.rclpy = rclpy
+        self.node = rclpy.create_node('cell_supervisor')
+        self.pose_to_matrix = pose_to_matrix
+        self.seen: dict[str, int] = {}
+        self.truth = None
+        self.target = None
+        self.k_t = None
+        self.diag: dict[str, dict] = {}
+        self.ctrl = controller_name
+        n = self.node
+        n.create_subscription(PoseArray, '/phantom/needle_truth', self._truth, 10)
+        n.create_subscription(PointStamped, '/needle/target', self._target, LATCHED)
+        n.create_subscription(Float64, '/needle/model/stiffness', self._k, LATCHED)
+        n.create_subscription(DiagnosticArray, '/diagnostics', self._diag, 50)
+        self._watch = {}
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+        self._any_qos = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
+        self.SENSOR = SENSOR
+
+    def _count(self, topic):
+        self.seen[topic] = self.seen.get(topic, 0) + 1
+
+    def _truth(self, msg):
+        self._count('/phantom/needle_truth')
+        p, R = self.pose_to_matrix(msg.poses[-1])
+        self.truth = (p, R)
+
+    def _target(self, msg):
+        self._count('/needle/target')
+        self.target = np.array([msg.point.x, msg.point.y, msg.point.z])
+
+    def _k(self, msg):
+        self._count('/needle/model/stiffness')
+        self.k_t = msg.data
+
+    def _diag(self, msg):
+        self._count('/diagnostics')
+        for st in msg.status:
+            self.diag[st.name] = {'level': st.level[0] if isinstance(st.level, (bytes, bytearray)) else st.level,
+                                  'message': st.message, **{kv.key: kv.value for kv in st.values}}
+
+    def spin(self, seconds: float):
+        end = time.monotonic() + seconds
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                break
+            self.rclpy.spin_once(self.node, timeout_sec=min(left, 0.05))
+
+    def node_names(self) -> set[str]:
+        return set(self.node.get_node_names())
+
+    def call_trigger(self, service: str, timeout: float = 5.0):
+        from std_srvs.srv import Trigger
+        cli = self.node.create_client(Trigger, service)
+        try:
+            if not cli.wait_for_service(timeout_sec=timeout):
+                return None
+            fut = cli.call_async(Trigger.Request())
+            end = time.monotonic() + timeout
+            while not fut.done() and time.monotonic() < end:
+                self.rclpy.spin_once(self.node, timeout_sec=0.05)
+            return fut.result() if fut.done() else None
+        finally:
+            self.node.destroy_client(cli)
+
+    def close(self):
+        self.node.destroy_node()
+        self.rclpy.try_shutdown()
+
+
+def watch_topics(mon: Monitor, topics):
+    """Raw best-effort subscriptions that only count arrivals (any type, any QoS)."""
+    import importlib
+    subs = []
+    types = dict(mon.node.get_topic_names_and_types())
+    for t in topics:
+        if t in mon._watch or t not in types:
+            continue
+        pkg, kind, name = types[t][0].split('/')
+        cls = getattr(importlib.import_module(f'{pkg}.{kind}'), name)
+        mon._watch[t] = mon.node.create_subscription(cls, t, lambda _m, t=t: mon._count(t),
+                                                     mon._any_qos, raw=True)
+        subs.append(t)
+    return subs
+
+
+def main(argv=None) -> int:
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    # ---------------------------------------------------------------- configuration
+    try:
+        from sim_phantom.scene import SceneError, load_scene
+        try:
+            scene = load_scene(args.scene)
+        except (SceneError, OSError) as e:
+            raise ConfigProblem(f'scene: {e}') from None
+        strategy = args.strategy or scene.controller.get('strategy', 'fused')
+        if strategy not in STRATEGIES:
+            raise ConfigProblem(f'scene controller.strategy = {strategy!r}: allowed {", ".join(STRATEGIES)}')
+        if not pathlib.Path(args.params).is_file():
+            raise ConfigProblem(f'--params {args.params}: no such file')
+        if args.record and pathlib.Path(args.record).exists():
+            raise ConfigProblem(f'--record {args.record}: folder exists; nothing overwritten')
+        if not (0.05 <= args.speed <= 50):
+            raise ConfigProblem(f'--speed {args.speed}: allowed 0.05..50')
+        if args.domain_id is not None and not (0 <= args.domain_id <= 101):
+            raise ConfigProblem(f'--domain-id {args.domain_id}: allowed 0..101')
+    except ConfigProblem as e:
+        print(f'start_cell: {e}', file=sys.stderr)
+        return EXIT_CONFIG
+
+    domain = args.domain_id if args.domain_id is not None else 1 + os.getpid() % 100
+    env = dict(os.environ)
+    env['ROS_DOMAIN_ID'] = str(domain)
+    if not args.network:
+        env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    env.pop('RMW_IMPLEMENTATION', None)
+    env['PYTHONUNBUFFERED'] = '1'
+    os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID',) + (() if args.network else ('ROS_AUTOMATIC_DISCOVERY_RANGE',))})
+    log_dir = pathlib.Path(args.log_dir or tempfile.mkdtemp(prefix='needle_cell_'))
+    log_dir.mkdir(parents=True, exist_ok=True)
+
+    per_node = scene_parameters(scene, args.scene, strategy)
+    sim = args.speed != 1.0
+    if sim:
+        per_node['sim_phantom'].update({'publish_clock': True, 'speed': float(args.speed)})
+        for name in per_node:
+            if name != 'sim_phantom':
+                per_node[name]['use_sim_time'] = True
+
+    procs: list[Process] = []
+    summary = {'scene': scene.name, 'strategy': strategy, 'domain_id': domain, 'log_dir': str(log_dir),
+               'lateral_mm': None, 'axial_mm': None, 'exit_reason': None}
+    stop_requested = {'sig': None}
+
+    def on_signal(sig, _frame):
+        stop_requested['sig'] = sig
+    signal.signal(signal.SIGTERM, on_signal)
+    signal.signal(signal.SIGINT, on_signal)
+
+    mon = Monitor()
+    code = EXIT_OK
+    t_start = time.monotonic()
+    try:
+        # ------------------------------------------------------------ start processes
+        if args.record:
+            rec_argv = [sys.executable, str(ROOT / 'scripts' / 'record.py'), args.record,
+                        '--storage', args.storage, '--summary', str(log_dir / 'record_counts.json')]
+            procs.append(Process('recorder', rec_argv, log_dir / 'recorder.log', env))
+        for name, module in NODES:
+            argv = [sys.executable, '-m', module, *ros_args(args.params, per_node.get(name, {}))]
+            procs.append(Process(name, argv, log_dir / f'{name}.log', env))
+        print(f'start_cell: scene {scene.name!r}, strategy {strategy}, domain {domain}, '
+              f'logs {log_dir}', flush=True)
+
+        def dead():
+            return [p for p in procs if not p.alive()]
+
+        # ------------------------------------------------------------ wait for the graph
+        wanted = {n for n, _ in NODES}
+        deadline = time.monotonic() + args.startup_timeout
+        while True:
+            mon.spin(0.2)
+            watch_topics(mon, STARTUP_TOPICS)
+            if dead() or stop_requested['sig']:
+                break
+            up = wanted <= mon.node_names()
+            flowing = all(mon.seen.get(t, 0) > 0 for t in STARTUP_TOPICS)
+            if up and flowing:
+                break
+            if time.monotonic() > deadline:
+                missing_n = sorted(wanted - mon.node_names())
+                missing_t = [t for t in STARTUP_TOPICS if not mon.seen.get(t)]
+                summary['exit_reason'] = f'graph not up in {args.startup_timeout:g} s: nodes missing {missing_n}, topics silent {missing_t}'
+                code = EXIT_STARTUP
+                break
+        if code == EXIT_OK and not dead() and not stop_requested['sig']:
+            res = mon.call_trigger('/viper_driver/enable')
+            if res is None or not res.success:
+                summary['exit_reason'] = 'the driver refused ~/enable'
+                code = EXIT_STARTUP
+            else:
+                print(f'start_cell: graph up in {time.monotonic() - t_start:.1f} s, robot enabled', flush=True)
+        # ------------------------------------------------------------ run
+        t_run = time.monotonic()
+        next_print = t_run
+        while code == EXIT_OK:
+            mon.spin(0.1)
+            gone = dead()
+            if gone:
+                p = gone[0]
+                summary['exit_reason'] = f'node {p.name} died (exit code {p.popen.returncode})'
+                summary['dead_node'] = p.name
+                print(f'start_cell: node {p.name} died (exit {p.popen.returncode}); last log lines:\n'
+                      f'{p.tail()}', file=sys.stderr, flush=True)
+                code = EXIT_NODE_DIED
+                break
+            if stop_requested['sig']:
+                summary['exit_reason'] = f'interrupted ({signal.Signals(stop_requested["sig"]).name})'
+                code = EXIT_INTERRUPTED
+                break
+            ctrl = mon.diag.get('needle_controller', {})
+            if ctrl.get('done') == 'true' or ctrl.get('phase') == 'done':
+                summary['exit_reason'] = f'scene done: {ctrl.get("reason") or ctrl.get("message", "")}'
+                break
+            if args.duration > 0 and time.monotonic() - t_run >= args.duration:
+                summary['exit_reason'] = f'duration {args.duration:g} s reached'
+                break
+            if not args.quiet and time.monotonic() >= next_print:
+                next_print += 1.0
+                print(progress_line(mon, time.monotonic() - t_run), flush=True)
+    finally:
+        # ------------------------------------------------------------ shutdown
+        by_name = {p.name: p for p in procs}
+        try:
+            if 'viper_driver' in by_name and by_name['viper_driver'].alive():
+                mon.call_trigger('/viper_driver/stop', timeout=2.0)
+        except Exception:  # noqa: BLE001 - shutdown goes on
+            pass
+        if mon.truth is not None and mon.target is not None:
+            lat, ax = lateral_axial(*mon.truth, mon.target)
+            summary['lateral_mm'] = lat * 1e3
+            summary['axial_mm'] = ax * 1e3
+            summary['depth_mm'] = float(mon.diag.get('sim_phantom', {}).get('depth_mm', 'nan'))
+        summary['k_t_estimate'] = mon.k_t
+        summary['run_s'] = time.monotonic() - t_start
+        mon.close()
+        order = ['viper_driver'] + [n for n, _ in NODES if n != 'viper_driver'] + ['recorder']
+        for name in order:
+            if name in by_name:
+                by_name[name].stop()
+        for p in procs:
+            if p.popen.returncode not in (0, None, -2, 130) and code == EXIT_OK:
+                summary.setdefault('unclean_exits', {})[p.name] = p.popen.returncode
+        if summary['exit_reason'] is None:
+            summary['exit_reason'] = 'stopped'
+        summary['exit_code'] = code
+        print_summary(summary)
+        if args.json:
+            pathlib.Path(args.json).write_text(json.dumps(summary, indent=2))
+    return code
+
+
+def progress_line(mon: Monitor, t: float) -> str:
+    ph = mon.diag.get('sim_phantom', {})
+    ctrl = mon.diag.get('needle_controller', {})
+    lat = '   -  '
+    if mon.truth is not None and mon.target is not None:
+        lat = f'{lateral_axial(*mon.truth, mon.target)[0] * 1e3:6.2f}'
+    k = f'{mon.k_t:8.0f}' if mon.k_t is not None else '      - '
+    return (f'[{t:6.1f} s] depth {ph.get("depth_mm", "-"):>6} mm  lateral {lat} mm  '
+            f'K_T {k} N/m^2  phase {ctrl.get("phase", "-")}')
+
+
+def print_summary(s: dict) -> None:
+    lat = f'{s["lateral_mm"]:.2f} mm' if s.get('lateral_mm') is not None else 'n/a'
+    ax = f'{s["axial_mm"]:.2f} mm' if s.get('axial_mm') is not None else 'n/a'
+    print(f'start_cell: {s["exit_reason"]}; final lateral error {lat}, axial {ax} '
+          f'(true tip vs target), K_T estimate {s.get("k_t_estimate")}, exit code {s.get("exit_code")}',
+          flush=True)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
