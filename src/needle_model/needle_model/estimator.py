@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import banded
+from . import banded, kernels
 from .errors import InvalidInput, InvalidParameter
 
 
@@ -100,9 +100,36 @@ def _shape_sensitivity(model):
     return dx.reshape(model.coef.shape)
 
 
+def _samples_s(model, step=2e-4):
+    L = model.needle.length
+    return np.linspace(0.0, L, max(int(L / step), 8) + 1)
+
+
+def shape_sensitivity(model):
+    """d coef / d K_T with the planes and lengths held (compiled ``_shape_sensitivity``)."""
+    _, _, f, m = model.tip_load_vectors()
+    dcoef, info = kernels.shape_sensitivity(
+        model.coef, model.seglen, np.ascontiguousarray(model.normals, dtype=float),
+        np.ascontiguousarray(model.rest, dtype=float), model.depth, model.spring_stiffness(),
+        float(model.k_t), model.p_base, model.R_base, np.ascontiguousarray(model.R_tip),
+        model.H, model.EI, float(f), float(m))
+    if info:
+        raise np.linalg.LinAlgError(f'singular virtual-springs matrix (zero pivot {info})')
+    return dcoef
+
+
 def residuals(model, pts, sigma, with_jacobian=True):
     """Lateral residuals (M*3,) of the measured points, scaled by sigma, and their
-    derivative with respect to log K_T (M*3,)."""
+    derivative with respect to log K_T (M*3,). Compiled (``kernels.fit_residuals``);
+    ``residuals_reference`` is the numpy / LAPACK reference."""
+    dcoef = shape_sensitivity(model) if with_jacobian else np.zeros_like(model.coef)
+    return kernels.fit_residuals(model.coef, model.seglen, model.H, _samples_s(model),
+                                 np.ascontiguousarray(pts, dtype=float), float(sigma), dcoef,
+                                 float(model.k_t), bool(with_jacobian))
+
+
+def residuals_reference(model, pts, sigma, with_jacobian=True):
+    """``residuals`` on numpy and LAPACK (the reference)."""
     (a, t, q, tg), (k, u) = _nearest(model, pts)
     lat = pts - q
     lat -= np.einsum('ij,ij->i', lat, tg)[:, None] * tg          # (I - tg tg^T)(p - q)

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import banded
+from . import banded, kernels
 from .frames import exp_so3, log_so3, transport_frame
 
 COLS = ('v_x', 'v_y', 'v_z', 'w_x', 'w_y', 'w_z')
@@ -186,8 +186,24 @@ def jacobian_fast(model, passes: int = 30, tol: float = 1e-4):
 
     ``passes`` caps the sensitivity passes that follow the plane and length updates;
     they stop when the largest change of the sensitivities falls below ``tol``
-    relative to their size.
+    relative to their size. Runs compiled (``kernels.jacobian_fast``);
+    ``jacobian_fast_reference`` is the same computation on numpy / LAPACK.
     """
+    _, _, f, mtip = model.tip_load_vectors()
+    J, g, npass = kernels.jacobian_fast(
+        model.coef, model.seglen, np.ascontiguousarray(model.normals, dtype=float),
+        np.ascontiguousarray(model.rest, dtype=float), model.depth, model.spring_stiffness(),
+        model.k_t, np.ascontiguousarray(model.R_base), np.ascontiguousarray(model.R_tip),
+        model.H, model.EI, float(f), float(mtip), model.plane_update == 'frozen', int(passes),
+        float(tol))
+    if npass < 0:
+        raise np.linalg.LinAlgError(f'singular virtual-springs matrix (zero pivot {-npass})')
+    model._jacobian_passes = npass
+    return J, g
+
+
+def jacobian_fast_reference(model, passes: int = 30, tol: float = 1e-4):
+    """``jacobian_fast`` on numpy and LAPACK: the reference of the compiled kernel."""
     N, vals, rhs = model.linear_system()
     lu = banded.BandedLU(N, vals)
     n = rhs.size
@@ -295,6 +311,8 @@ def jacobian_fast(model, passes: int = 30, tol: float = 1e-4):
 def jacobian(model, method: str = 'fast'):
     if method == 'fast':
         return jacobian_fast(model)
+    if method == 'fast_reference':
+        return jacobian_fast_reference(model)
     if method == 'fd':
         return jacobian_fd(model)
     raise ValueError(f"jacobian method must be 'fast' or 'fd', got {method!r}")

@@ -175,6 +175,70 @@ def gbtrs(ab, piv, b):
                     b[i, k] -= u * b[j, k]
 
 
+@njit(cache=True)
+def compress_lu(ab):
+    """The non-zeros of the factors of ``gbtrf``, column by column, for repeated solves:
+    (lptr, lrow, lval) the multipliers below the diagonal, (uptr, urow, uval) the entries
+    of U above it, diag its diagonal. About 8 of the 22 band entries a column are not
+    zero, so ``solve6`` does a third of the work of ``gbtrs``."""
+    n = ab.shape[0]
+    lptr = np.zeros(n + 1, dtype=np.int64)
+    uptr = np.zeros(n + 1, dtype=np.int64)
+    lrow = np.empty(n * KL, dtype=np.int64)
+    lval = np.empty(n * KL)
+    urow = np.empty(n * KV, dtype=np.int64)
+    uval = np.empty(n * KV)
+    diag = np.empty(n)
+    nl = 0
+    nu = 0
+    for j in range(n):
+        for i in range(1, min(KL, n - 1 - j) + 1):
+            v = ab[j, KV + i]
+            if v != 0.0:
+                lrow[nl] = j + i
+                lval[nl] = v
+                nl += 1
+        lptr[j + 1] = nl
+        diag[j] = ab[j, KV]
+        for i in range(max(0, j - KV), j):
+            v = ab[j, KV + i - j]
+            if v != 0.0:
+                urow[nu] = i
+                uval[nu] = v
+                nu += 1
+        uptr[j + 1] = nu
+    return lptr, lrow, lval, uptr, urow, uval, diag
+
+
+@njit(cache=True, fastmath={'contract'})
+def solve6(piv, lu, b):
+    """``gbtrs`` for six right-hand sides b (n, 6) with the factors of ``compress_lu``
+    (the same operations on the non-zeros, in the same order)."""
+    lptr, lrow, lval, uptr, urow, uval, diag = lu
+    n = b.shape[0]
+    for j in range(n - 1):
+        p = piv[j]
+        if p != j:
+            for k in range(6):
+                t = b[p, k]
+                b[p, k] = b[j, k]
+                b[j, k] = t
+        for q in range(lptr[j], lptr[j + 1]):
+            i = lrow[q]
+            l = lval[q]
+            for k in range(6):
+                b[i, k] -= l * b[j, k]
+    for j in range(n - 1, -1, -1):
+        d = diag[j]
+        for k in range(6):
+            b[j, k] = b[j, k] / d
+        for q in range(uptr[j], uptr[j + 1]):
+            i = urow[q]
+            u = uval[q]
+            for k in range(6):
+                b[i, k] -= u * b[j, k]
+
+
 # ---------------------------------------------------------------------------- assembly
 @njit(cache=True)
 def plane_basis(nrm, e1, e2):
@@ -612,3 +676,533 @@ def solve_linear_system(seglen, normals, rest, depth, ks, p_base, R_base, R_tip,
                            np.empty((N, 3)), np.empty((N, 3)), np.empty(n), np.empty((n, LDAB)),
                            np.empty(n, dtype=np.int64), x, False, np.empty(n))
     return x, info
+
+
+# ---------------------------------------------------------------------------- Jacobian
+@njit(cache=True)
+def weights(depth, last_len, out):
+    """Dual-cell weights l_i of ``VirtualSpringsModel.weights`` into out (N,)."""
+    N = depth.shape[0]
+    if N == 0:
+        return
+    D = depth[N - 1] + last_len
+    prev = 0.0
+    for i in range(N):
+        nxt = 0.5 * (depth[i] + depth[i + 1]) if i < N - 1 else max(D, depth[N - 1])
+        out[i] = nxt - prev
+        prev = nxt
+
+
+@njit(cache=True)
+def exp_so3(wx, wy, wz):
+    """frames.exp_so3 (Rodrigues), as a new (3, 3)."""
+    th = math.sqrt(wx * wx + wy * wy + wz * wz)
+    K = np.zeros((3, 3))
+    K[0, 1] = -wz
+    K[0, 2] = wy
+    K[1, 0] = wz
+    K[1, 2] = -wx
+    K[2, 0] = -wy
+    K[2, 1] = wx
+    KK = np.zeros((3, 3))
+    for i in range(3):
+        for j in range(3):
+            KK[i, j] = K[i, 0] * K[0, j] + K[i, 1] * K[1, j] + K[i, 2] * K[2, j]
+    out = np.eye(3)
+    if th < 1e-8:
+        a = 1.0
+        b = 0.5
+    else:
+        a = math.sin(th) / th
+        b = (1.0 - math.cos(th)) / (th * th)
+    for i in range(3):
+        for j in range(3):
+            out[i, j] += a * K[i, j] + b * KK[i, j]
+    return out
+
+
+@njit(cache=True)
+def transport_tangents(R0, tg, out):
+    """frames.transport_frame: R0 carried along unit tangents tg (M, 3), tg[0] = R0's z."""
+    x0 = R0[0, 0]
+    x1 = R0[1, 0]
+    x2 = R0[2, 0]
+    ax = tg[0, 0]
+    ay = tg[0, 1]
+    az = tg[0, 2]
+    for s in range(1, tg.shape[0]):
+        bx = tg[s, 0]
+        by = tg[s, 1]
+        bz = tg[s, 2]
+        vx = ay * bz - az * by
+        vy = az * bx - ax * bz
+        vz = ax * by - ay * bx
+        c = ax * bx + ay * by + az * bz
+        wx = vy * x2 - vz * x1
+        wy = vz * x0 - vx * x2
+        wz = vx * x1 - vy * x0
+        ux = vy * wz - vz * wy
+        uy = vz * wx - vx * wz
+        uz = vx * wy - vy * wx
+        f = 1.0 / (1.0 + c)
+        x0, x1, x2 = x0 + wx + f * ux, x1 + wy + f * uy, x2 + wz + f * uz
+        ax, ay, az = bx, by, bz
+    d = x0 * ax + x1 * ay + x2 * az
+    x0 -= d * ax
+    x1 -= d * ay
+    x2 -= d * az
+    r = math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
+    x0 /= r
+    x1 /= r
+    x2 /= r
+    out[0, 0] = x0
+    out[1, 0] = x1
+    out[2, 0] = x2
+    out[0, 1] = ay * x2 - az * x1
+    out[1, 1] = az * x0 - ax * x2
+    out[2, 1] = ax * x1 - ay * x0
+    out[0, 2] = ax
+    out[1, 2] = ay
+    out[2, 2] = az
+
+
+@njit(cache=True)
+def _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, only_rotations, out):
+    """d R_tip / d(direction), one-sided over h, (K, 3, 3) (jacobian.frame_rates)."""
+    K = dc.shape[0]
+    S = coef.shape[0]
+    N = S - 1
+    tg = np.empty((S + 1, 3))
+    Rk = np.empty((3, 3))
+    for k in range(K):
+        if only_rotations and k < 3:
+            out[k] = 0.0
+            continue
+        for j in range(3):
+            tg[0, j] = rot_p[k, j, 2]
+        for s in range(1, S):
+            t0 = coef[s, 1, 0] + h * dc[k, s, 1, 0]
+            t1 = coef[s, 1, 1] + h * dc[k, s, 1, 1]
+            t2 = coef[s, 1, 2] + h * dc[k, s, 1, 2]
+            r = math.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
+            tg[s, 0] = t0 / r
+            tg[s, 1] = t1 / r
+            tg[s, 2] = t2 / r
+        lt = lam_last + h * (dL[k, N] / H)
+        for j in range(3):
+            c1 = coef[N, 1, j] + h * dc[k, N, 1, j]
+            c2 = coef[N, 2, j] + h * dc[k, N, 2, j]
+            c3 = coef[N, 3, j] + h * dc[k, N, 3, j]
+            tg[S, j] = c1 + 2.0 * c2 * lt + 3.0 * c3 * lt ** 2
+        r = math.sqrt(tg[S, 0] ** 2 + tg[S, 1] ** 2 + tg[S, 2] ** 2)
+        for j in range(3):
+            tg[S, j] /= r
+        transport_tangents(rot_p[k], tg, Rk)
+        for i in range(3):
+            for j in range(3):
+                out[k, i, j] = (Rk[i, j] - R_tip[i, j]) / h
+
+
+@njit(cache=True)
+def _load_rhs(B, rates, f, mtip, H, EI, out):
+    """The base columns B (n, K) with the bevel load turned by the frame rates."""
+    n = B.shape[0]
+    out[:, :] = B
+    for k in range(B.shape[1]):
+        for j in range(3):
+            dy = rates[k, j, 1]
+            out[n - 6 + j, k] = -f * dy * H ** 3 / (6.0 * EI)
+            out[n - 3 + j, k] = -mtip * dy * H ** 2 / EI
+
+
+@njit(cache=True)
+def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI, f, mtip,
+                  frozen, passes, tol):
+    """``jacobian.jacobian_fast`` compiled: returns (J (6, 6), grad_dm (6,), passes).
+
+    f, mtip: the (ramped) bevel load magnitudes. The linearisation is that of
+    ``jacobian._Linearisation`` (its docstrings); directions k = 0..5 are the base screw
+    components v_x, v_y, v_z, w_x, w_y, w_z.
+    """
+    S = seglen.shape[0]
+    N = S - 1
+    n = 12 * S
+    K = 6
+    h = 1e-8
+    loaded = f != 0.0 or mtip != 0.0
+    # ---- the factorisation of the converged system
+    lam = np.empty(S)
+    for s in range(S):
+        lam[s] = seglen[s] / H
+    cfac = H ** 3 / (6.0 * EI)
+    kappa = np.empty(N)
+    spring_kappa(ks, depth, seglen[N], cfac, kappa)
+    e1 = np.empty((N, 3))
+    e2 = np.empty((N, 3))
+    plane_basis(normals, e1, e2)
+    ab = np.empty((n, LDAB))
+    assemble_band(lam, kappa, e1, e2, normals, ab)
+    piv = np.empty(n, dtype=np.int64)
+    info = gbtrf(ab, piv)
+    J = np.zeros((6, 6))
+    g = np.zeros(6)
+    if info != 0:
+        return J, g, -info
+    # ---- right-hand sides of the six base screws
+    B = np.zeros((n, K))
+    for k in range(3):
+        for j in range(3):
+            B[j, k] = Rb[j, k]
+    for j in range(3):
+        B[3 + j, 3] = H * -Rb[j, 1]            # Rb (e_x x e_z)
+        B[3 + j, 4] = H * Rb[j, 0]             # Rb (e_y x e_z)
+    rot_p = np.empty((K, 3, 3))
+    for k in range(K):
+        if k < 3:
+            rot_p[k] = Rb
+        else:
+            E = exp_so3(h if k == 3 else 0.0, h if k == 4 else 0.0, h if k == 5 else 0.0)
+            for i in range(3):
+                for j in range(3):
+                    rot_p[k, i, j] = Rb[i, 0] * E[0, j] + Rb[i, 1] * E[1, j] + Rb[i, 2] * E[2, j]
+    lam_last = seglen[N] / H
+    # ---- the linearisation (jacobian._Linearisation.__init__)
+    dkappa = (ks[N - 1] if N else k_t) * H ** 3 / (6.0 * EI)
+    el = np.empty((N, 3))
+    qn = np.empty(N)
+    c1n = np.empty(N)
+    for i in range(N):
+        a = 0.0
+        b = 0.0
+        for j in range(3):
+            el[i, j] = coef[i + 1, 0, j] - rest[i, j]
+            q = (coef[i + 1, 3, j] - coef[i, 3, j]) + kappa[i] * el[i, j]
+            a += q * normals[i, j]
+            b += coef[i + 1, 1, j] * coef[i + 1, 1, j]
+        qn[i] = a
+        c1n[i] = math.sqrt(b)
+    Bm = np.empty((S, 4, 3))
+    d2 = np.empty((S, 4, 3))
+    that = np.empty((S, 4, 3))
+    arc_rate = np.zeros(S)
+    for s in range(S):
+        for q in range(4):
+            u = lam[s] * GL_X[q]
+            Bm[s, q, 0] = 1.0
+            Bm[s, q, 1] = 2.0 * u
+            Bm[s, q, 2] = 3.0 * u * u
+            sp = 0.0
+            for j in range(3):
+                dj = coef[s, 1, j] + 2.0 * coef[s, 2, j] * u + 3.0 * coef[s, 3, j] * (u * u)
+                that[s, q, j] = dj
+                sp += dj * dj
+                d2[s, q, j] = 2.0 * coef[s, 2, j] + 6.0 * coef[s, 3, j] * u
+            sp = math.sqrt(sp)
+            for j in range(3):
+                that[s, q, j] /= sp
+            arc_rate[s] += (sp / H) * GL_W[q]
+    # ---- the passes
+    dc = np.zeros((K, S, 4, 3))
+    dL = np.zeros((K, S))
+    dn = np.zeros((K, N, 3))
+    da = np.empty((K, S))
+    rates = np.zeros((K, 3, 3))
+    Bk = np.empty((n, K))
+    X = np.empty((n, K))
+    if loaded:
+        _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, True, rates)
+        _load_rhs(B, rates, f, mtip, H, EI, Bk)
+    else:
+        Bk[:, :] = B
+    X[:, :] = Bk
+    lu = compress_lu(ab)
+    solve6(piv, lu, X)
+    for k in range(K):
+        dck = dc[k].reshape(n)
+        for i in range(n):
+            dck[i] = X[i, k]
+    it = 0
+    for it in range(passes):
+        if frozen:
+            break
+        _normals_derivative(dc, c1n, normals, dn)
+        _length_update(dc, dL, lam, H, Bm, d2, that, arc_rate, da)
+        if loaded and it == 1:
+            _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, False, rates)
+            _load_rhs(B, rates, f, mtip, H, EI, Bk)
+        X[:, :] = Bk
+        _sub_residual_derivative(coef, lam, dn, dL, H, qn, e1, e2, el, dkappa, X)
+        solve6(piv, lu, X)
+        delta = 0.0
+        for k in range(K):
+            dck = dc[k].reshape(n)
+            dmax = 0.0
+            vmax = 0.0
+            for i in range(n):
+                dmax = max(dmax, abs(X[i, k] - dck[i]))
+                vmax = max(vmax, abs(X[i, k]))
+                dck[i] = X[i, k]
+            delta = max(delta, dmax / max(vmax, 1e-300))
+        if delta < tol:
+            break
+    npass = it + 1 if passes else 0
+    _normals_derivative(dc, c1n, normals, dn)
+    _length_update(dc, dL, lam, H, Bm, d2, that, arc_rate, da)
+    # ---- the tip screw and the d_m gradient
+    _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, False, rates)
+    u = lam_last
+    tan_last = np.empty(3)
+    for j in range(3):
+        tan_last[j] = (coef[N, 1, j] + 2.0 * coef[N, 2, j] * u + 3.0 * coef[N, 3, j] * u ** 2) / H
+    w = np.empty(N)
+    weights(depth, seglen[N], w)
+    nrm = np.empty(N)
+    num = 0.0
+    den = 0.0
+    for i in range(N):
+        nrm[i] = math.sqrt(el[i, 0] ** 2 + el[i, 1] ** 2 + el[i, 2] ** 2)
+        num += w[i] * nrm[i]
+        den += w[i]
+    W = np.empty((3, 3))
+    for k in range(K):
+        dtip = np.empty(3)
+        for j in range(3):
+            dtip[j] = (dc[k, N, 0, j] + dc[k, N, 1, j] * u + dc[k, N, 2, j] * u * u
+                       + dc[k, N, 3, j] * u ** 3) + tan_last[j] * dL[k, N]
+        for i in range(3):
+            J[i, k] = R_tip[0, i] * dtip[0] + R_tip[1, i] * dtip[1] + R_tip[2, i] * dtip[2]
+            for j in range(3):
+                W[i, j] = R_tip[0, i] * rates[k, 0, j] + R_tip[1, i] * rates[k, 1, j] \
+                    + R_tip[2, i] * rates[k, 2, j]
+        J[3, k] = 0.5 * (W[2, 1] - W[1, 2])
+        J[4, k] = 0.5 * (W[0, 2] - W[2, 0])
+        J[5, k] = 0.5 * (W[1, 0] - W[0, 1])
+        if N:
+            dnum = 0.0
+            for i in range(N):
+                safe = nrm[i] if nrm[i] > 1e-300 else 1.0
+                dnum += w[i] * ((el[i, 0] * dc[k, i + 1, 0, 0] + el[i, 1] * dc[k, i + 1, 0, 1]
+                                 + el[i, 2] * dc[k, i + 1, 0, 2]) / safe)
+            dnum += dL[k, N] * nrm[N - 1]
+            g[k] = dnum / den - num * dL[k, N] / den ** 2
+    return J, g, npass
+
+
+@njit(cache=True)
+def _normals_derivative(dc, c1n, nrm, out):
+    for k in range(dc.shape[0]):
+        for i in range(nrm.shape[0]):
+            d0 = dc[k, i + 1, 1, 0] / c1n[i]
+            d1 = dc[k, i + 1, 1, 1] / c1n[i]
+            d2 = dc[k, i + 1, 1, 2] / c1n[i]
+            p = d0 * nrm[i, 0] + d1 * nrm[i, 1] + d2 * nrm[i, 2]
+            out[k, i, 0] = d0 - p * nrm[i, 0]
+            out[k, i, 1] = d1 - p * nrm[i, 1]
+            out[k, i, 2] = d2 - p * nrm[i, 2]
+
+
+@njit(cache=True)
+def _length_update(dc, dL, lam, H, Bm, d2, that, arc_rate, da):
+    """dL <- the linearised length update (jacobian._Linearisation.length_update)."""
+    K = dc.shape[0]
+    S = dL.shape[1]
+    N = S - 1
+    for k in range(K):
+        for s in range(S):
+            acc = 0.0
+            for q in range(4):
+                du = (dL[k, s] / H) * GL_X[q]
+                sp = 0.0
+                for j in range(3):
+                    dd = (Bm[s, q, 0] * dc[k, s, 1, j] + Bm[s, q, 1] * dc[k, s, 2, j]
+                          + Bm[s, q, 2] * dc[k, s, 3, j]) + du * d2[s, q, j]
+                    sp += dd * that[s, q, j]
+                acc += sp * GL_W[q]
+            da[k, s] = dL[k, s] * arc_rate[s] + acc * lam[s]
+        tot = 0.0
+        for s in range(N):
+            dL[k, s] = da[k, s]
+            tot += da[k, s]
+        dL[k, N] = dL[k, N] + (-tot - da[k, N])
+
+
+@njit(cache=True)
+def _sub_residual_derivative(coef, lam, dn, dL, H, qn, e1, e2, el, dkappa, X):
+    """X (n, K) -= d(A x - b) for the plane and length changes dn, dL at fixed x
+    (jacobian._Linearisation.residual_derivative)."""
+    K = dL.shape[0]
+    S = dL.shape[1]
+    N = S - 1
+    n = 12 * S
+    for i in range(N):
+        l = lam[i]
+        r0 = 6 + 12 * i
+        for j in range(3):
+            c1 = coef[i, 1, j]
+            c2 = coef[i, 2, j]
+            c3 = coef[i, 3, j]
+            C0 = c1 + 2.0 * l * c2 + 3.0 * l ** 2 * c3
+            C1 = 2.0 * c2 + 6.0 * l * c3
+            C2 = 6.0 * c3
+            for k in range(K):
+                dl = dL[k, i] / H
+                X[r0 + j, k] -= dl * C0
+                X[r0 + 3 + j, k] -= dl * C1
+                X[r0 + 6 + j, k] -= dl * C2
+        for k in range(K):
+            p1 = dn[k, i, 0] * e1[i, 0] + dn[k, i, 1] * e1[i, 1] + dn[k, i, 2] * e1[i, 2]
+            p2 = dn[k, i, 0] * e2[i, 0] + dn[k, i, 1] * e2[i, 1] + dn[k, i, 2] * e2[i, 2]
+            r9 = -qn[i] * p1
+            r10 = -qn[i] * p2
+            if i == N - 1:
+                dk = dkappa * dL[k, N]
+                r9 += dk * (el[i, 0] * e1[i, 0] + el[i, 1] * e1[i, 1] + el[i, 2] * e1[i, 2])
+                r10 += dk * (el[i, 0] * e2[i, 0] + el[i, 1] * e2[i, 1] + el[i, 2] * e2[i, 2])
+            X[r0 + 9, k] -= r9
+            X[r0 + 10, k] -= r10
+            X[r0 + 11, k] -= dn[k, i, 0] * el[i, 0] + dn[k, i, 1] * el[i, 1] + dn[k, i, 2] * el[i, 2]
+    for k in range(K):
+        dl = dL[k, N] / H
+        for j in range(3):
+            X[n - 3 + j, k] -= 6.0 * dl * coef[N, 3, j]
+
+
+# ---------------------------------------------------------------------------- K_T fit
+@njit(cache=True)
+def shape_sensitivity(coef, seglen, normals, rest, depth, ks, k_t, p_base, R_base, R_tip,
+                      H, EI, f, m):
+    """estimator._shape_sensitivity: d coef / d K_T with planes and lengths held, one
+    factor + solve of the system at the current state. Returns (dcoef, info)."""
+    S = seglen.shape[0]
+    N = S - 1
+    n = 12 * S
+    out = np.zeros((S, 4, 3))
+    if k_t <= 0.0:
+        return out, 0
+    cfac = H ** 3 / (6.0 * EI)
+    lam = np.empty(S)
+    for s in range(S):
+        lam[s] = seglen[s] / H
+    kappa = np.empty(N)
+    spring_kappa(ks, depth, seglen[N], cfac, kappa)
+    e1 = np.empty((N, 3))
+    e2 = np.empty((N, 3))
+    plane_basis(normals, e1, e2)
+    ab = np.empty((n, LDAB))
+    assemble_band(lam, kappa, e1, e2, normals, ab)
+    piv = np.empty(n, dtype=np.int64)
+    info = gbtrf(ab, piv)
+    if info != 0:
+        return out, info
+    w = np.empty(N)
+    weights(depth, seglen[N], w)
+    x = out.reshape(n)
+    for i in range(N):
+        kap = k_t * w[i] * H ** 3 / (6.0 * EI)
+        a = 0.0
+        b = 0.0
+        for j in range(3):
+            el = coef[i + 1, 0, j] - rest[i, j]
+            a += e1[i, j] * el
+            b += e2[i, j] * el
+        x[6 + 12 * i + 9] = -(kap / k_t * a)
+        x[6 + 12 * i + 10] = -(kap / k_t * b)
+    # the bevel load is proportional to K_T: d rhs / dK = rhs_tip / K
+    for j in range(3):
+        x[n - 6 + j] = -(-(-f * R_tip[j, 1] * H ** 3 / (6.0 * EI)) / k_t)
+        x[n - 3 + j] = -(-(-m * R_tip[j, 1] * H ** 2 / EI) / k_t)
+    gbtrs1(ab, piv, x)
+    return out, 0
+
+
+@njit(cache=True)
+def fit_residuals(coef, seglen, H, s, pts, sigma, dcoef, k_t, with_jacobian):
+    """estimator.residuals: lateral residuals (M*3,) of the points pts (M, 3) against the
+    needle sampled at arc lengths s, scaled by sigma, and their derivative with respect
+    to log K_T from the shape sensitivity dcoef (estimator._nearest for the matching)."""
+    S = seglen.shape[0]
+    P = s.shape[0]
+    M = pts.shape[0]
+    edges = np.empty(S + 1)
+    edges[0] = 0.0
+    for i in range(S):
+        edges[i + 1] = edges[i] + seglen[i]
+    kk = np.searchsorted(edges, s, side='right') - 1
+    shape = np.empty((P, 3))
+    uu = np.empty(P)
+    for p in range(P):
+        k = min(max(kk[p], 0), S - 1)
+        kk[p] = k
+        u = (s[p] - edges[k]) / H
+        uu[p] = u
+        for j in range(3):
+            shape[p, j] = (coef[k, 0, j] + coef[k, 1, j] * u + coef[k, 2, j] * u ** 2
+                           + coef[k, 3, j] * u ** 3)
+    r = np.zeros(M * 3)
+    J = np.zeros(M * 3)
+    last = P - 2
+    for i in range(M):
+        best = np.inf
+        idx = 0
+        for p in range(P):
+            d0 = pts[i, 0] - shape[p, 0]
+            d1 = pts[i, 1] - shape[p, 1]
+            d2 = pts[i, 2] - shape[p, 2]
+            dd = d0 * d0 + d1 * d1 + d2 * d2
+            if dd < best:
+                best = dd
+                idx = p
+        ba = 0
+        bt = 0.0
+        bd = np.inf
+        bq = np.empty(3)
+        btg = np.empty(3)
+        q = np.empty(3)
+        for cand in range(2):
+            a = max(idx - 1, 0) if cand == 0 else min(idx, last)
+            v0 = shape[a + 1, 0] - shape[a, 0]
+            v1 = shape[a + 1, 1] - shape[a, 1]
+            v2 = shape[a + 1, 2] - shape[a, 2]
+            vv = max(v0 * v0 + v1 * v1 + v2 * v2, 1e-300)
+            t = ((pts[i, 0] - shape[a, 0]) * v0 + (pts[i, 1] - shape[a, 1]) * v1
+                 + (pts[i, 2] - shape[a, 2]) * v2) / vv
+            t = min(max(t, 0.0), 1.0)
+            q[0] = shape[a, 0] + t * v0
+            q[1] = shape[a, 1] + t * v1
+            q[2] = shape[a, 2] + t * v2
+            e0 = pts[i, 0] - q[0]
+            e1 = pts[i, 1] - q[1]
+            e2 = pts[i, 2] - q[2]
+            dist = e0 * e0 + e1 * e1 + e2 * e2
+            if cand == 0 or dist < bd:
+                rv = math.sqrt(vv)
+                ba = a
+                bt = t
+                bd = dist
+                bq[:] = q
+                btg[0] = v0 / rv
+                btg[1] = v1 / rv
+                btg[2] = v2 / rv
+        l0 = pts[i, 0] - bq[0]
+        l1 = pts[i, 1] - bq[1]
+        l2 = pts[i, 2] - bq[2]
+        pr = l0 * btg[0] + l1 * btg[1] + l2 * btg[2]
+        r[3 * i] = (l0 - pr * btg[0]) / sigma
+        r[3 * i + 1] = (l1 - pr * btg[1]) / sigma
+        r[3 * i + 2] = (l2 - pr * btg[2]) / sigma
+        if with_jacobian:
+            dq = np.empty(3)
+            for j in range(3):
+                acc = 0.0
+                for side in range(2):
+                    p = ba + side
+                    k = kk[p]
+                    u = uu[p]
+                    ds = (dcoef[k, 0, j] + dcoef[k, 1, j] * u + dcoef[k, 2, j] * u ** 2
+                          + dcoef[k, 3, j] * u ** 3)
+                    acc += ((1 - bt) if side == 0 else bt) * ds
+                dq[j] = acc
+            pr = dq[0] * btg[0] + dq[1] * btg[1] + dq[2] * btg[2]
+            for j in range(3):
+                J[3 * i + j] = -(dq[j] - pr * btg[j]) * (k_t / sigma)
+    return r, J
