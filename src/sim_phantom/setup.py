@@ -1,4 +1,6 @@
 """ament_python package sim_phantom: installs with colcon and with pip."""
+import glob
+
 from setuptools import find_packages, setup
 
 PACKAGE = 'sim_phantom'
@@ -10,6 +12,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),
         ('share/' + PACKAGE, ['package.xml']),
+        ('share/' + PACKAGE + '/config/scenes', sorted(glob.glob('../../config/scenes/*.yaml'))),
     ],
     install_requires=['setuptools'],
     zip_safe=True,

@@ -17,5 +17,8 @@ setup(
     maintainer_email='cell@needle-cell.invalid',
     description=open('package.xml').read().split('<description>')[1].split('</description>')[0],
     license='Apache-2.0',
-    entry_points={'console_scripts': []},
+    entry_points={'console_scripts': [
+        'stereo_tracker = stereo_tracker.tracker_node:main',
+        'stereo_capture = stereo_tracker.capture_node:main',
+    ]},
 )

@@ -86,16 +86,32 @@ def vector3(name: str, value) -> np.ndarray:
     return v
 
 
+CELL_PACKAGES = ('needle_model', 'needle_controller', 'stereo_tracker', 'viper_driver', 'sim_phantom')
+
+
 def find_config(relative: str) -> str:
-    """``$NEEDLE_CELL_CONFIG_DIR/<relative>`` if set, else the first ``config/<relative>``
-    found walking up from this package ('' if none)."""
+    """Where a config file is, for a source checkout, a pip install and a colcon install:
+
+    ``$NEEDLE_CELL_CONFIG_DIR/<relative>`` if that variable is set; else the first
+    ``config/<relative>`` walking up from this package (checkout, editable install);
+    else ``share/<pkg>/config/<relative>`` under the prefixes of ``AMENT_PREFIX_PATH``
+    (colcon installs the files there). '' if none.
+    """
     env = os.environ.get(CONFIG_ENV)
     if env:
         return str(pathlib.Path(env) / relative)
-    for parent in pathlib.Path(__file__).resolve().parents:
+    here = pathlib.Path(__file__).resolve()
+    for parent in here.parents:
         candidate = parent / 'config' / relative
         if candidate.is_file():
             return str(candidate)
+    prefixes = [p for p in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
+    prefixes += [str(parent) for parent in here.parents]
+    for prefix in prefixes:
+        for pkg in CELL_PACKAGES:
+            candidate = pathlib.Path(prefix) / 'share' / pkg / 'config' / relative
+            if candidate.is_file():
+                return str(candidate)
     return ''
 
 

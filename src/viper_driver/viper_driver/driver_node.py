@@ -17,8 +17,6 @@ a message naming the parameter and its range (exit code 2).
 from __future__ import annotations
 
 import math
-import os
-import pathlib
 import sys
 
 import numpy as np
@@ -37,13 +35,14 @@ from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
+from needle_model.ros_common import CONFIG_ENV, find_config
+
 from .driver import Level, SimulatedViper
 from .kinematics import (ConfigError, RobotConfig, UnreachableError, ViperError, load_config,
                          start_configuration, validate_start, with_overrides)
 
 NODE_NAME = 'viper_driver'
 CONFIG_FILE = 'viper_s650.yaml'
-CONFIG_ENV = 'NEEDLE_CELL_CONFIG_DIR'
 LOG_THROTTLE_S = 1.0
 
 PARAMETER_TYPE_NAMES = {
@@ -59,16 +58,8 @@ class SetupError(ViperError):
 
 
 def default_config_path() -> str:
-    """``$NEEDLE_CELL_CONFIG_DIR/viper_s650.yaml`` if the variable is set, else the first
-    ``config/viper_s650.yaml`` found walking up from this file ('' if none)."""
-    env = os.environ.get(CONFIG_ENV)
-    if env:
-        return str(pathlib.Path(env) / CONFIG_FILE)
-    for parent in pathlib.Path(__file__).resolve().parents:
-        candidate = parent / 'config' / CONFIG_FILE
-        if candidate.is_file():
-            return str(candidate)
-    return ''
+    """The robot config: see ``needle_model.ros_common.find_config`` ('' if none)."""
+    return find_config(CONFIG_FILE)
 
 
 def _float_range(lo: float, hi: float) -> list[FloatingPointRange]:
