@@ -1206,3 +1206,84 @@ def fit_residuals(coef, seglen, H, s, pts, sigma, dcoef, k_t, with_jacobian):
             for j in range(3):
                 J[3 * i + j] = -(dq[j] - pr * btg[j]) * (k_t / sigma)
     return r, J
+
+
+# ---------------------------------------------------------------------------- update glue
+@njit(cache=True)
+def pose_check(p, R, p_old, z_old):
+    """(finite, ortho, det, ax) of a new base pose: all entries finite, max |R^T R - I|,
+    det R (as (x cross y) . z) and the axial step (p - p_old) . z_old."""
+    finite = True
+    for j in range(3):
+        if not math.isfinite(p[j]):
+            finite = False
+        for i in range(3):
+            if not math.isfinite(R[i, j]):
+                finite = False
+    ortho = 0.0
+    for i in range(3):
+        for j in range(3):
+            v = R[0, i] * R[0, j] + R[1, i] * R[1, j] + R[2, i] * R[2, j]
+            if i == j:
+                v -= 1.0
+            ortho = max(ortho, abs(v))
+    cx = R[1, 0] * R[2, 1] - R[2, 0] * R[1, 1]
+    cy = R[2, 0] * R[0, 1] - R[0, 0] * R[2, 1]
+    cz = R[0, 0] * R[1, 1] - R[1, 0] * R[0, 1]
+    det = cx * R[0, 2] + cy * R[1, 2] + cz * R[2, 2]
+    ax = (p[0] - p_old[0]) * z_old[0] + (p[1] - p_old[1]) * z_old[1] + (p[2] - p_old[2]) * z_old[2]
+    return finite, ortho, det, ax
+
+
+@njit(cache=True)
+def slide_lengths(seglen, ax, L, H):
+    """Warm start of the lengths for an axial base step ax (set_base_pose)."""
+    S = seglen.shape[0]
+    seg = seglen.copy()
+    seg[0] = max(seg[0] - ax, 1e-9)
+    tot = 0.0
+    for i in range(S - 1):
+        tot += seg[i]
+    seg[S - 1] = max(L - tot, 1e-9 * H)
+    return seg
+
+
+@njit(cache=True)
+def predict(normals, seglen, dn, dseg, motion, prev, L, H):
+    """The secant predictor of VirtualSpringsModel._predict: (scale, normals, lengths)."""
+    den = 0.0
+    num = 0.0
+    for j in range(motion.shape[0]):
+        den += prev[j] * prev[j]
+        num += motion[j] * prev[j]
+    scale = min(max(num / den, 0.0), 2.0) if den > 0 else 0.0
+    if scale <= 0.0:
+        return 0.0, normals, seglen
+    N = normals.shape[0]
+    S = seglen.shape[0]
+    nrm = np.empty((N, 3))
+    for i in range(N):
+        a = normals[i, 0] + scale * dn[i, 0]
+        b = normals[i, 1] + scale * dn[i, 1]
+        c = normals[i, 2] + scale * dn[i, 2]
+        r = math.sqrt(a * a + b * b + c * c)
+        nrm[i, 0] = a / r
+        nrm[i, 1] = b / r
+        nrm[i, 2] = c / r
+    seg = np.empty(S)
+    tot = 0.0
+    for i in range(S - 1):
+        seg[i] = max(seglen[i] + scale * dseg[i], 1e-9 * H)
+        tot += seg[i]
+    seg[S - 1] = max(L - tot, 1e-9 * H)
+    return scale, nrm, seg
+
+
+@njit(cache=True)
+def tip_point(coef, u):
+    """The needle tip, S_{N+1}(u) (u the last segment's length / H)."""
+    S = coef.shape[0] - 1
+    out = np.empty(3)
+    for j in range(3):
+        out[j] = coef[S, 0, j] + coef[S, 1, j] * u + coef[S, 2, j] * u * u + coef[S, 3, j] * u ** 3
+    return out

@@ -31,7 +31,6 @@ Choices (README, section "Model choices"):
 from __future__ import annotations
 
 import bisect
-import copy
 import math
 from dataclasses import dataclass, field
 
@@ -187,7 +186,8 @@ class VirtualSpringsModel:
 
     # ------------------------------------------------------------------ set-up
     def copy(self) -> 'VirtualSpringsModel':
-        new = copy.copy(self)
+        new = object.__new__(type(self))
+        new.__dict__.update(self.__dict__)
         for k in ('p_base', 'R_base', 'rest', 'depth', 'offset', 'normals', 'seglen', 'coef',
                   'R_tip'):
             setattr(new, k, getattr(self, k).copy())
@@ -221,19 +221,20 @@ class VirtualSpringsModel:
         return float(self.tissue.stiffness_at(max(self.inserted, 0.0)))
 
     def set_base_pose(self, p, R):
-        p = _finite_array('base position', p, (3,))
-        R = _finite_array('base rotation', R, (3, 3))
-        ortho = float(np.abs(R.T @ R - _EYE3).max())
-        if ortho > 1e-6 or float(np.cross(R[:, 0], R[:, 1]) @ R[:, 2]) < 0.0:
+        p = np.asarray(p, dtype=float)
+        R = np.asarray(R, dtype=float)
+        if p.shape != (3,) or R.shape != (3, 3):
+            p = _finite_array('base position', p, (3,))
+            R = _finite_array('base rotation', R, (3, 3))
+        finite, ortho, det, ax = kernels.pose_check(p, R, self.p_base, self.R_base[:, 2])
+        if not finite:
+            _finite_array('base position', p, (3,))
+            _finite_array('base rotation', R, (3, 3))
+        if ortho > 1e-6 or det < 0.0:
             raise InvalidInput('base rotation is not a rotation matrix')
-        d = p - self.p_base
-        ax = float(d @ self.R_base[:, 2])
         # warm start of the segment lengths: the needle slides through the tissue
         if self.n_springs:
-            seg = self.seglen.copy()
-            seg[0] = max(seg[0] - ax, 1e-9)
-            seg[-1] = max(self.needle.length - seg[:-1].sum(), 1e-9 * self.H)
-            self.seglen = seg
+            self.seglen = kernels.slide_lengths(self.seglen, ax, self.needle.length, self.H)
         self.p_base = p.copy()
         self.R_base = orthonormalize(R) if ortho > 1e-12 else R.copy()
 
@@ -633,19 +634,14 @@ class VirtualSpringsModel:
         rot = (_ZERO3 if np.array_equal(R0, self.R_base)
                else log_so3(R0.T @ self.R_base) * self.needle.length)
         motion = np.concatenate([self.p_base - p0, rot])
-        start = (motion, self.normals.copy(), self.seglen.copy())
+        # the state's arrays are replaced, never written in place: no copies needed
+        start = (motion, self.normals, self.seglen)
         pred = self._pred
         if pred is not None and pred[0] == self.n_springs and self.n_springs:
             _, dn, dseg, prev = pred
-            den = float(prev @ prev)
-            scale = min(max(float(motion @ prev) / den, 0.0), 2.0) if den > 0 else 0.0
-            if scale > 0.0:
-                nrm = self.normals + scale * dn
-                self.normals = nrm / np.sqrt(np.einsum('ij,ij->i', nrm, nrm))[:, None]
-                seg = self.seglen.copy()
-                seg[:-1] = np.maximum(seg[:-1] + scale * dseg[:-1], 1e-9 * self.H)
-                seg[-1] = max(self.needle.length - seg[:-1].sum(), 1e-9 * self.H)
-                self.seglen = seg
+            _, self.normals, self.seglen = kernels.predict(
+                np.ascontiguousarray(self.normals, dtype=float), self.seglen, dn, dseg, motion,
+                prev, self.needle.length, self.H)
         return start
 
     def _pred_added(self, pred, n_before):
@@ -727,9 +723,7 @@ class VirtualSpringsModel:
 
     # ------------------------------------------------------------------ outputs
     def tip_position(self) -> np.ndarray:
-        c = self.coef[-1]
-        u = self.seglen[-1] / self.H
-        return c[0] + c[1] * u + c[2] * u * u + c[3] * u ** 3
+        return kernels.tip_point(self.coef, self.seglen[-1] / self.H)
 
     def tip_pose(self) -> tuple[np.ndarray, np.ndarray]:
         return self.tip_position(), self.R_tip.copy()
