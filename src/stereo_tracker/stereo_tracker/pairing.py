@@ -25,11 +25,13 @@ SIDES = ('left', 'right')
 
 @dataclass
 class Frame:
-    """One camera image: array (HxW or HxWxC), ROS encoding, stamp (s)."""
+    """One camera image: array (HxW or HxWxC), ROS encoding, stamp (s). ``error``
+    non-empty: the message could not be turned into an array (the reason)."""
 
-    image: np.ndarray
+    image: np.ndarray | None
     encoding: str
     stamp: float
+    error: str = ''
 
 
 class StereoPairer:

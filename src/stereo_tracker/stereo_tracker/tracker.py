@@ -310,6 +310,8 @@ class StereoTracker:
             if cam is None:
                 return TrackResult('skipped', self.camera_errors[side] or
                                    f'no {side} camera_info', stamp)
+            if fr.error:
+                return TrackResult('skipped', f'{side} image: {fr.error}', stamp)
             try:
                 mono = to_mono(fr.image, fr.encoding)
             except ImageError as e:

@@ -1,0 +1,348 @@
+"""ROS 2 node ``stereo_tracker``: stereo images in, tracked needle shape and tip out
+(wiring only; the maths is in ``tracker.py``).
+
+Subscribes (sensor data QoS): ``/stereo/{left,right}/image_raw`` (sensor_msgs/Image:
+mono8, mono16, rgb8, bgr8, rgba8, bgra8; anything else is skipped with a reason) and
+``/stereo/{left,right}/camera_info`` (sensor_msgs/CameraInfo, the P = world -> pixel
+convention of ``camera.py``; the latest one per camera is used).
+
+Publishes (reliable, depth 1), only for frames the filter accepts:
+
+* ``/needle/tracked/shape`` (geometry_msgs/PoseArray, frame ``world_frame``):
+  ``shape_points`` poses from the entry to the tip, orientation = a quaternion whose z
+  axis is the local tangent (``tracker.orientations``: x/y steady along the needle);
+* ``/needle/tracked/tip`` (geometry_msgs/PoseStamped): the tip, z axis = tip tangent.
+
+Stamps are the image stamps of the pair. ``/diagnostics`` (diagnostic_msgs/
+DiagnosticArray, status name ``stereo_tracker``): level OK/WARN/ERROR, message
+``<status>: <reason>``, values = status, reason, counters (pairs, ok, dropped,
+rejected, not_found, ambiguous, skipped, errors, restarts), the last drop reason, the
+tip, visible length and processing time; sent every ``diagnostics_period`` and at once
+when the status or reason changes.
+
+Work: the image callbacks only convert and pair (``StereoPairer``); complete pairs go
+to a bounded drop-oldest queue (``queue_size``; a pair pushed out counts as dropped)
+drained by a guard-condition callback, so one slow frame never blocks reception.
+
+Parameters (descriptors carry the ranges; a bad value stops the start with a message,
+exit code 2): ``scene`` (scene YAML whose insertion and needle give the defaults,
+default ``config/scenes/default.yaml`` found above the package or in
+``$NEEDLE_CELL_CONFIG_DIR/scenes``), ``insertion_point``, ``insertion_direction``,
+``world_frame``, ``queue_size``, ``diagnostics_period`` and every entry of
+``tracker.PARAMETERS`` (pairing tolerance, needle diameter, Kalman noises, gates...),
+which can also be changed at run time.
+"""
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import sys
+from collections import deque
+from dataclasses import replace
+
+import numpy as np
+import rclpy
+import yaml
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Pose, PoseArray, PoseStamped
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                ParameterType, SetParametersResult)
+from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
+                              ParameterUninitializedException)
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from sensor_msgs.msg import CameraInfo, Image
+
+from .camera import camera_info_to_dict
+from .pairing import SIDES, Frame
+from .tracker import PARAMETERS, ConfigError, StereoTracker, TrackerConfig, orientations
+
+NODE_NAME = 'stereo_tracker'
+CONFIG_ENV = 'NEEDLE_CELL_CONFIG_DIR'
+LOG_THROTTLE_S = 2.0
+_BYTES = {'mono8': (1, np.uint8), '8UC1': (1, np.uint8), 'mono16': (1, np.uint16),
+          '16UC1': (1, np.uint16), 'rgb8': (3, np.uint8), 'bgr8': (3, np.uint8),
+          'rgba8': (4, np.uint8), 'bgra8': (4, np.uint8)}
+_LEVEL = {'ok': DiagnosticStatus.OK, 'rejected': DiagnosticStatus.WARN,
+          'not_found': DiagnosticStatus.WARN, 'ambiguous': DiagnosticStatus.WARN,
+          'skipped': DiagnosticStatus.WARN, 'error': DiagnosticStatus.ERROR}
+
+
+class SetupError(RuntimeError):
+    """The node cannot start (the message names the parameter)."""
+
+
+def default_scene_path() -> str:
+    env = os.environ.get(CONFIG_ENV)
+    if env:
+        return str(pathlib.Path(env) / 'scenes' / 'default.yaml')
+    for parent in pathlib.Path(__file__).resolve().parents:
+        cand = parent / 'config' / 'scenes' / 'default.yaml'
+        if cand.is_file():
+            return str(cand)
+    return ''
+
+
+def scene_defaults(path: str) -> dict:
+    """insertion_point, insertion_direction, needle_diameter from a scene YAML (only
+    those keys are read; the scene loader of sim_phantom validates the rest)."""
+    try:
+        d = yaml.safe_load(pathlib.Path(path).read_text())
+        ins = d['insertion']
+        out = {'insertion_point': [float(v) for v in ins['point']],
+               'insertion_direction': [float(v) for v in ins['direction']]}
+        needle = d.get('needle') or {}
+        if 'd_out' in needle:
+            out['needle_diameter'] = float(needle['d_out'])
+        return out
+    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as e:
+        raise SetupError(f'parameter scene = {path!r}: cannot read the insertion from it: {e}') from None
+
+
+def image_to_frame(msg: Image) -> Frame:
+    """Image message -> core Frame (array view of the data; ``error`` if unusable)."""
+    stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+    enc = msg.encoding
+    if enc not in _BYTES:
+        return Frame(None, enc, stamp)      # the core names the unsupported encoding
+    ch, dtype = _BYTES[enc]
+    item = np.dtype(dtype).itemsize
+    h, w, step = int(msg.height), int(msg.width), int(msg.step)
+    if h == 0 or w == 0:
+        return Frame(None, enc, stamp, error=f'empty image ({w}x{h})')
+    if step < w * ch * item or len(msg.data) < step * h:
+        return Frame(None, enc, stamp, error=f'{enc} {w}x{h}: {len(msg.data)} bytes with step '
+                     f'{step}, need step >= {w * ch * item} and {step * h} bytes')
+    buf = np.frombuffer(msg.data, np.uint8, count=step * h).reshape(h, step)
+    buf = buf[:, :w * ch * item]
+    if item == 2:
+        arr = buf.copy().view('>u2' if msg.is_bigendian else '<u2').astype(np.uint16)
+    else:
+        arr = buf
+    arr = arr.reshape(h, w, ch) if ch > 1 else arr.reshape(h, w)
+    return Frame(arr, enc, stamp)
+
+
+class StereoTrackerNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__(NODE_NAME, **kwargs)
+        cfg = self._load_parameters()
+        self.tracker = StereoTracker(cfg)
+        self.frame_id = self.get_parameter('world_frame').value
+        self.queue = deque()
+        self.queue_size = int(self.get_parameter('queue_size').value)
+        self._stamps = {}           # float stamp -> header stamp of recent left frames
+        self._info_keys = {s: None for s in SIDES}
+        reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
+        self.pub_shape = self.create_publisher(PoseArray, '/needle/tracked/shape', reliable1)
+        self.pub_tip = self.create_publisher(PoseStamped, '/needle/tracked/tip', reliable1)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        for side in SIDES:
+            self.create_subscription(Image, f'/stereo/{side}/image_raw',
+                                     lambda m, s=side: self._on_image(s, m), qos_profile_sensor_data)
+            self.create_subscription(CameraInfo, f'/stereo/{side}/camera_info',
+                                     lambda m, s=side: self._on_info(s, m), qos_profile_sensor_data)
+        self._work = self.create_guard_condition(self._drain)
+        self._last_key = None
+        self.create_timer(float(self.get_parameter('diagnostics_period').value),
+                          lambda: self._publish_diagnostics(force=True))
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        c = self.tracker.config
+        self.get_logger().info(
+            f'tracking the needle from {np.round(c.insertion_point, 4).tolist()} along '
+            f'{np.round(c.insertion_direction, 4).tolist()} (world frame {self.frame_id!r}); '
+            'waiting for /stereo/{left,right}/image_raw and camera_info')
+        self._publish_diagnostics(force=True)
+
+    # ------------------------------------------------------------------ parameters
+
+    def _declare(self, name, default, description, ptype, rng=None, read_only=False):
+        desc = ParameterDescriptor(name=name, type=ptype, description=description,
+                                   read_only=read_only)
+        if rng is not None:
+            if ptype == ParameterType.PARAMETER_INTEGER:
+                desc.integer_range = [IntegerRange(from_value=int(rng[0]), to_value=int(rng[1]), step=1)]
+            else:
+                desc.floating_point_range = [FloatingPointRange(from_value=float(rng[0]),
+                                                                to_value=float(rng[1]), step=0.0)]
+            desc.description = f'{description} [{rng[0]:g}, {rng[1]:g}]'
+        try:
+            return self.declare_parameter(name, default, desc).value
+        except (InvalidParameterValueException, InvalidParameterTypeException,
+                ParameterUninitializedException) as e:
+            given = getattr(self, '_parameter_overrides', {}).get(name)
+            value = repr(given.value) if given is not None else '?'
+            allowed = f' in [{rng[0]:g}, {rng[1]:g}]' if rng is not None else ''
+            raise SetupError(f'parameter {name} = {value} is invalid: allowed a '
+                             f'{type(default).__name__}{allowed} ({type(e).__name__})') from None
+
+    def _load_parameters(self) -> TrackerConfig:
+        S, D, I, A = (ParameterType.PARAMETER_STRING, ParameterType.PARAMETER_DOUBLE,
+                      ParameterType.PARAMETER_INTEGER, ParameterType.PARAMETER_DOUBLE_ARRAY)
+        scene = self._declare('scene', default_scene_path(),
+                              'scene YAML giving the default insertion and needle diameter', S,
+                              read_only=True)
+        dflt = TrackerConfig()
+        sd = scene_defaults(scene) if scene else {}
+        values = {}
+        values['insertion_point'] = self._declare(
+            'insertion_point', sd.get('insertion_point', list(dflt.insertion_point)),
+            'insertion point on the phantom surface, world frame (m) [3 values]', A, read_only=True)
+        values['insertion_direction'] = self._declare(
+            'insertion_direction', sd.get('insertion_direction', list(dflt.insertion_direction)),
+            'insertion direction into the tissue, world frame (normalised) [3 values]', A,
+            read_only=True)
+        for name, (kind, lo, hi, text) in PARAMETERS.items():
+            default = sd.get(name, getattr(dflt, name))
+            if kind == 'int':
+                values[name] = self._declare(name, int(default), text, I, (lo, hi))
+            else:
+                values[name] = self._declare(name, float(default), text, D, (lo, hi))
+        frame = self._declare('world_frame', 'world', 'frame of the published shape and tip', S,
+                              read_only=True)
+        if not frame:
+            raise SetupError('parameter world_frame: empty; allowed a non-empty frame name')
+        self._declare('queue_size', 2, 'stereo pairs waiting for processing (drop-oldest)', I,
+                      (1, 100), read_only=True)
+        self._declare('diagnostics_period', 1.0, 'period of the /diagnostics status (s)', D,
+                      (0.05, 60.0), read_only=True)
+        try:
+            return TrackerConfig(**{k: (tuple(v) if isinstance(v, (list, tuple)) or
+                                        hasattr(v, 'tolist') else v) for k, v in values.items()})
+        except ConfigError as e:
+            raise SetupError(f'parameter {e}') from None
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        changes = {}
+        for p in params:
+            if p.name in PARAMETERS:
+                changes[p.name] = p.value
+        if not changes:
+            return SetParametersResult(successful=True)
+        try:
+            replace(self.tracker.config, **changes)
+        except (ConfigError, TypeError) as e:
+            return SetParametersResult(successful=False, reason=str(e))
+        self.tracker.reconfigure(**changes)
+        self.get_logger().info(f'reconfigured: {changes}')
+        return SetParametersResult(successful=True)
+
+    # ------------------------------------------------------------------ callbacks
+
+    def _on_info(self, side: str, msg: CameraInfo) -> None:
+        key = (msg.width, msg.height, msg.distortion_model, tuple(msg.d), tuple(msg.k),
+               tuple(msg.r), tuple(msg.p))
+        if key == self._info_keys[side]:
+            return
+        self._info_keys[side] = key
+        reason = self.tracker.set_camera_info(side, camera_info_to_dict(msg))
+        if reason:
+            self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
+        else:
+            self.get_logger().info(f'{side} camera: {msg.width}x{msg.height}')
+
+    def _on_image(self, side: str, msg: Image) -> None:
+        frame = image_to_frame(msg)
+        if side == 'left':
+            self._stamps[frame.stamp] = msg.header.stamp
+            if len(self._stamps) > 64:
+                for k in list(self._stamps)[:32]:
+                    del self._stamps[k]
+        for pair in self.tracker.pair(side, frame):
+            self.queue.append(pair)
+            while len(self.queue) > self.queue_size:
+                self.queue.popleft()
+                self.tracker.counters['dropped'] += 1
+                self.tracker.last_drop_reason = 'processing too slow: oldest waiting pair dropped'
+            self._work.trigger()
+
+    def _drain(self) -> None:
+        while self.queue:
+            left, right = self.queue.popleft()
+            res = self.tracker.process(left, right)
+            if res.ok:
+                self._publish(res, self._stamps.get(left.stamp, None), left.stamp)
+            else:
+                self.get_logger().warning(f'{res.status}: {res.reason}',
+                                          throttle_duration_sec=LOG_THROTTLE_S)
+            self._publish_diagnostics()
+
+    # ------------------------------------------------------------------ output
+
+    def _publish(self, res, stamp_msg, stamp: float) -> None:
+        if stamp_msg is None:
+            from rclpy.time import Time
+            stamp_msg = Time(nanoseconds=int(round(stamp * 1e9))).to_msg()
+        quats = orientations(res.tangents, self.tracker.config.insertion_direction)
+        arr = PoseArray()
+        arr.header.stamp = stamp_msg
+        arr.header.frame_id = self.frame_id
+        for p, q in zip(res.points, quats):
+            pose = Pose()
+            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
+            o = pose.orientation
+            o.x, o.y, o.z, o.w = (float(v) for v in q)
+            arr.poses.append(pose)
+        self.pub_shape.publish(arr)
+        tip = PoseStamped()
+        tip.header = arr.header
+        tip.pose = arr.poses[-1]
+        self.pub_tip.publish(tip)
+
+    def _publish_diagnostics(self, force: bool = False) -> None:
+        tr = self.tracker
+        last = tr.last
+        if last is None:
+            missing = [e for e in tr.camera_errors.values() if e]
+            status = 'waiting'
+            reason = 'no stereo pair yet' + (f' ({"; ".join(missing)})' if missing else '')
+            level = DiagnosticStatus.WARN
+        else:
+            status, reason = last.status, last.reason
+            level = _LEVEL.get(status, DiagnosticStatus.WARN)
+        key = (status, reason)
+        if not force and key == self._last_key:
+            return
+        self._last_key = key
+        st = DiagnosticStatus(level=level, name=NODE_NAME,
+                              message=f'{status}: {reason}' if reason else status,
+                              hardware_id='stereo_cameras')
+        vals = [('status', status), ('reason', reason)]
+        vals += [(k, str(v)) for k, v in tr.counters.items()]
+        vals.append(('last_drop_reason', tr.last_drop_reason))
+        c = tr.filter.curve
+        if c is not None:
+            vals.append(('tip_m', ' '.join(f'{v:.5f}' for v in c.tip)))
+            vals.append(('visible_length_mm', f'{c.length * 1e3:.2f}'))
+        if last is not None and 'total' in last.timings_ms:
+            vals.append(('processing_ms', f'{last.timings_ms["total"]:.2f}'))
+        st.values = [KeyValue(key=k, value=v) for k, v in vals]
+        msg = DiagnosticArray()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.status = [st]
+        self.pub_diag.publish(msg)
+
+
+def main(args=None) -> None:
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = StereoTrackerNode()
+        rclpy.spin(node)
+    except SetupError as e:
+        rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {e}')
+        code = 2
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    sys.exit(code)
+
+
+if __name__ == '__main__':
+    main()
