@@ -40,6 +40,7 @@ GL_W = 0.5 * _w
 del _x, _w
 
 ST_OK, ST_CAP, ST_NONFINITE, ST_OPPOSITE, ST_SINGULAR = 0, 1, 2, 3, 4
+CHORD_SMALL = 1e-4           # plane (rad) / length (per spacing) change a chord step absorbs
 
 
 # ---------------------------------------------------------------------------- band LU
@@ -578,6 +579,8 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
     chord = False
     prev_change = np.inf
     prev_geo = np.inf
+    prev_step = np.inf
+    acc_geo = 0.0
     change = 0.0
     for it in range(1, cap + 1):
         info, step = _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H,
@@ -628,9 +631,16 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
         geo = max(change, dl / H)
         change = max(geo, step / H)
         if chord_geo:
-            # chord passes while the matrix (planes, lengths) settles: its own change
-            # contracting, not that of the solution (which a chord step adds to)
-            chord = N > 0 and geo < 0.5 * prev_geo
+            # chord passes (the last LU, the current matrix's residual) while the matrix
+            # settles: its own change contracting (not that of the solution, which a
+            # chord step adds to), or, near the fixed point, while the planes and
+            # lengths have moved by less than CHORD_SMALL since the factorisation (the
+            # chord step is then exact to that order) and its corrections contract
+            was_chord = chord
+            acc_geo = acc_geo + geo if was_chord else geo
+            chord = N > 0 and (geo < 0.5 * prev_geo or (
+                acc_geo < CHORD_SMALL and step < 0.5 * prev_step))
+            prev_step = step if was_chord else np.inf
         else:
             chord = N > 0 and change < 0.5 * prev_change
         prev_change = change
