@@ -1,0 +1,660 @@
+"""Hybrid needle steering law of the paper, section III (no rclpy).
+
+Functional layer (plain numpy, unit-tested one by one):
+
+* ``desired_velocity`` (eq. 25), ``bevel_error`` (eq. 14, wrapped into (-pi, pi]),
+  ``steer_angle`` (eq. 22), ``sliding_mode`` (eq. 15), ``duty_cycle`` (eqs. 21, 23, 24);
+* ``pinv`` (damped and truncated pseudo-inverse), ``null_projector`` (exact orthogonal
+  projector onto a null space), ``task_hierarchy`` (eqs. 17-20).
+
+``HybridController`` puts them together with the duty-cycling state machine, the
+strategies (``none``, ``tip``, ``base``, ``fused``), the stop conditions and the safety
+checks. ``step(model, tip_p, tip_R, target, dt)`` returns a ``ControlOutput`` whose
+``twist`` is the needle-base screw [v_x, v_y, v_z, w_x, w_y, w_z] (m/s, rad/s) in the
+needle-base frame, the frame of the Jacobian's columns.
+
+Frames and signs. The tip frame is the model's (and the tracker's): z = tip axis,
+bevel direction = -y. The target in the tip frame is p_tar = R_tip^T (target - tip).
+Rotating the tip by +w about its z axis turns the bevel direction towards +x, and
+increases sigma of eq. 14 at the rate w; eq. 15's minus sign then drives sigma to zero.
+
+Choices (README, section needle_controller):
+
+* Pseudo-inverses are Euclidean in [m/s, rad/s], as in the paper. Singular values below
+  ``rank_tol`` (relative to the largest, and 1e-12 absolute) are truncated; below
+  ``damp_threshold`` the damping grows as mu^2 = mu_max^2 (1 - (s/threshold)^2)
+  (Maciejewski-Klein), so the inverse gain is bounded by about 1/(2 mu_max) and
+  continuous. The lateral rows of tJb,v pass through zero twice per insertion (the
+  needle pivots in the tissue: measured singular value 0.003 at 5 mm and 93 mm depth,
+  0.1 at 25-35 mm, K_T = 2e4): damping there is what keeps the base still.
+* Projectors P1, P12 (eqs. 19, 20) are exact: I - V_r V_r^T from the SVD with the same
+  truncation, hence idempotent and symmetric, so no lower task ever disturbs a higher
+  one (the damping only shrinks the higher task, it never leaks into the lower ones).
+* Zero desired velocity (a target at the tip, or ``speed`` = 0): sigma is undefined and
+  the base is not asked to move: zero twist.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, replace
+
+import numpy as np
+
+STRATEGIES = ('none', 'tip', 'base', 'fused')
+TWO_PI = 2.0 * math.pi
+
+# base-screw components each strategy may use ([v_x, v_y, v_z, w_x, w_y, w_z])
+STRATEGY_MASK = {
+    'none': np.array([0, 0, 1, 0, 0, 0], bool),
+    'tip': np.array([0, 0, 1, 0, 0, 1], bool),
+    'base': np.array([1, 1, 1, 1, 1, 0], bool),
+    'fused': np.ones(6, bool),
+}
+
+
+class ConfigError(ValueError):
+    """A controller setting is out of its range (the message names the field)."""
+
+
+# ============================================================================ config
+def _range(lo, hi, lo_open=False, hi_open=False):
+    return (lo, hi, lo_open, hi_open)
+
+
+#: allowed range of every numeric field: (lo, hi, lo exclusive, hi exclusive)
+RANGES = {
+    'speed': _range(0.0, 0.01),
+    'insertion_speed': _range(0.0, 0.01, lo_open=True),
+    'rotation_speed': _range(0.0, 3.0, lo_open=True),
+    'omega_z_max': _range(0.0, 3.0),
+    'lambda_dm': _range(0.0, 10.0),
+    'l_dc': _range(1e-4, 0.05),
+    'k_nat': _range(0.0, 100.0),
+    'cut_offset': _range(0.0, 5e-3),
+    'dc_exit_factor': _range(1.0, 100.0),
+    'rank_tol': _range(1e-15, 1e-3),
+    'damp_threshold_v': _range(0.0, 1.0),
+    'damping_v': _range(0.0, 1.0),
+    'damp_threshold_dm': _range(0.0, 1.0),
+    'damping_dm': _range(0.0, 1.0),
+    'cond_max': _range(10.0, 1e15),
+    'length_scale': _range(1e-4, 10.0),
+    'min_axial_gain': _range(0.0, 1.0),
+    'max_linear': _range(0.0, 1.0, lo_open=True),
+    'max_angular': _range(0.0, 3.5, lo_open=True),
+    'max_depth': _range(0.0, 0.2, lo_open=True),
+}
+UNITS = {
+    'speed': 'm/s', 'insertion_speed': 'm/s', 'rotation_speed': 'rad/s', 'omega_z_max': 'rad/s',
+    'lambda_dm': '1/s', 'l_dc': 'm', 'k_nat': '1/m', 'cut_offset': 'm', 'max_linear': 'm/s',
+    'max_angular': 'rad/s', 'max_depth': 'm',
+}
+
+
+def describe_range(name: str) -> str:
+    lo, hi, lo_open, hi_open = RANGES[name]
+    unit = f' {UNITS[name]}' if name in UNITS else ''
+    return f'{lo:g} {"<" if lo_open else "<="} {name} {"<" if hi_open else "<="} {hi:g}{unit}'
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    """Settings of ``HybridController`` (SI units). Validated on construction: a bad value
+    raises ``ConfigError`` naming the field and its range. Defaults and their reasons are
+    in the README (section needle_controller)."""
+
+    strategy: str = 'fused'
+    #: |v_t^d| of eq. 25: the paper's 1 mm/s
+    speed: float = 1e-3
+    #: base insertion speed of the duty-cycling insertion phase and of ``none``
+    insertion_speed: float = 1e-3
+    #: roll speed of the duty-cycling rotation phase
+    rotation_speed: float = 0.5
+    #: omega_z,max of eq. 15
+    omega_z_max: float = 0.5
+    #: lambda of task 3 (d_m_dot = -lambda d_m)
+    lambda_dm: float = 0.5
+    #: L_DC, insertion length of one duty cycle (eq. 23)
+    l_dc: float = 0.01
+    #: natural curvature K_nat; 0 = from the model (natural_curvature with its K_T)
+    k_nat: float = 0.0
+    #: rest-point offset of the cut used in the K_nat formula when the model has none
+    cut_offset: float = 0.3e-3
+    #: a cycle is abandoned (back to eq. 17) when theta_d exceeds this times theta_DC
+    dc_exit_factor: float = 10.0
+    #: singular values below rank_tol * s_max are truncated (pseudo-inverses, projectors)
+    rank_tol: float = 1e-9
+    #: damping of the tip-velocity task: threshold and largest damping on tJb,v's singular values
+    damp_threshold_v: float = 0.03
+    damping_v: float = 0.03
+    #: damping of the d_m task (1 x 6 gradient)
+    damp_threshold_dm: float = 0.03
+    damping_dm: float = 0.03
+    #: metric of the pseudo-inverses of tasks 1 and 3: |V|^2 = |v / length_scale|^2 + |w|^2
+    #: (1 = plain SI units, the paper)
+    length_scale: float = 1.0
+    #: the 6x6 Jacobian is called near singular above this condition number: zero twist
+    cond_max: float = 1e7
+    #: the tip must advance at least this much per unit of base insertion (tJb[2, 2])
+    min_axial_gain: float = 0.5
+    #: a twist above these is refused (zero twist): m/s, rad/s
+    max_linear: float = 0.02
+    max_angular: float = 1.0
+    #: stop when the tip is this deep (model insertion depth)
+    max_depth: float = 0.09
+
+    def __post_init__(self):
+        if self.strategy not in STRATEGIES:
+            raise ConfigError(f'strategy = {self.strategy!r} is invalid: allowed one of '
+                              f'{", ".join(STRATEGIES)}')
+        for f in fields(self):
+            if f.name not in RANGES:
+                continue
+            v = getattr(self, f.name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ConfigError(f'{f.name} = {v!r} is invalid: allowed a number, '
+                                  f'{describe_range(f.name)}')
+            lo, hi, lo_open, hi_open = RANGES[f.name]
+            ok = math.isfinite(v) and (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+            if not ok:
+                raise ConfigError(f'{f.name} = {v!r} is invalid: allowed {describe_range(f.name)}')
+            object.__setattr__(self, f.name, float(v))
+
+    def with_changes(self, **kw) -> 'ControllerConfig':
+        """A validated copy with some fields changed (unknown names raise ConfigError)."""
+        names = {f.name for f in fields(self)}
+        bad = sorted(set(kw) - names)
+        if bad:
+            raise ConfigError(f'unknown controller setting(s) {", ".join(bad)}: allowed '
+                              f'{", ".join(sorted(names))}')
+        return replace(self, **kw)
+
+    @classmethod
+    def from_dict(cls, d: dict | None) -> 'ControllerConfig':
+        """From a mapping (a scene's ``controller`` block); unknown keys raise ConfigError."""
+        return cls().with_changes(**dict(d or {}))
+
+
+# ============================================================================ functional layer
+def wrap_angle(a: float) -> float:
+    """a wrapped into (-pi, pi]."""
+    w = math.fmod(a + math.pi, TWO_PI)
+    if w <= 0.0:
+        w += TWO_PI
+    return w - math.pi
+
+
+def desired_velocity(p_tar: np.ndarray, speed: float) -> np.ndarray:
+    """Eq. 25: speed * p_tar / |p_tar| (tip frame). Zero for a target at the tip."""
+    n = float(np.linalg.norm(p_tar))
+    if n <= 1e-12 or speed == 0.0:
+        return np.zeros(3)
+    return speed * np.asarray(p_tar, float) / n
+
+
+def bevel_error(v_d: np.ndarray) -> float:
+    """Eq. 14, sigma = -pi/2 - atan2(v_y, v_x), wrapped into (-pi, pi]: the angle from the
+    bevel direction (-y) to the lateral part of v_d, positive about +z. 0 if v_d has no
+    lateral part."""
+    if v_d[0] == 0.0 and v_d[1] == 0.0:
+        return 0.0
+    return wrap_angle(-0.5 * math.pi - math.atan2(float(v_d[1]), float(v_d[0])))
+
+
+def steer_angle(v_d: np.ndarray) -> float:
+    """Eq. 22: theta_d, the angle between v_d and the tip axis, in [0, pi]."""
+    return math.atan2(math.hypot(float(v_d[0]), float(v_d[1])), float(v_d[2]))
+
+
+def sliding_mode(sigma: float, omega_max: float) -> float:
+    """Eq. 15: -sign(sigma) omega_max for |sigma| >= pi/4, -(4/pi) sigma omega_max inside
+    (continuous at pi/4)."""
+    if abs(sigma) >= 0.25 * math.pi:
+        return -math.copysign(omega_max, sigma)
+    return -4.0 / math.pi * sigma * omega_max
+
+
+def duty_cycle(theta_d: float, k_nat: float, l_dc: float) -> tuple[float, float, float]:
+    """Eqs. 21, 23, 24: (DC, K_eff, theta_DC). K_eff = theta_d / L_DC bounded to
+    [0, K_nat]; DC = 1 - K_eff / K_nat in [0, 1] (0 without natural curvature)."""
+    theta_dc = k_nat * l_dc
+    if k_nat <= 0.0:
+        return 0.0, 0.0, 0.0
+    k_eff = min(max(theta_d / l_dc, 0.0), k_nat)
+    dc = min(max(1.0 - k_eff / k_nat, 0.0), 1.0)
+    return dc, k_eff, theta_dc
+
+
+def _svd(A):
+    A = np.atleast_2d(np.asarray(A, float))
+    U, s, Vt = np.linalg.svd(A, full_matrices=False)
+    return A, U, s, Vt
+
+
+def _filter(s, rank_tol, damp_threshold, damping):
+    """Kept singular values and their filter factors f = s^2 / (s^2 + mu^2)."""
+    cut = max(rank_tol * float(s[0]), 1e-12) if s.size else 0.0
+    keep = s > cut
+    if damp_threshold > 0.0 and damping > 0.0:
+        mu2 = np.where(s < damp_threshold, damping ** 2 * (1.0 - (s / damp_threshold) ** 2), 0.0)
+    else:
+        mu2 = np.zeros_like(s)
+    f = np.where(keep, s * s / np.where(keep, s * s + mu2, 1.0), 0.0)
+    return keep, f
+
+
+def pinv(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float = 0.0) -> np.ndarray:
+    """Damped, truncated pseudo-inverse of A (m x n) -> (n x m).
+
+    Singular values s <= max(rank_tol s_max, 1e-12) are dropped. Below ``damp_threshold``
+    each kept one is inverted as s / (s^2 + mu^2), mu^2 = damping^2 (1 - (s/threshold)^2):
+    exact above the threshold, continuous, and gain at most about 1/(2 damping).
+    """
+    A, U, s, Vt = _svd(A)
+    keep, f = _filter(s, rank_tol, damp_threshold, damping)
+    inv = np.where(keep, f / np.where(keep, s, 1.0), 0.0)
+    return (Vt.T * inv) @ U.T
+
+
+def null_projector(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0,
+                   damping: float = 0.0) -> np.ndarray:
+    """P = I - A^# A (eqs. 19, 20) with the same damped, truncated A^# as ``pinv``:
+    I - sum f_i v_i v_i^T. Wherever no singular value is damped (all above
+    ``damp_threshold``, or no damping) it is the exact orthogonal projector onto the null
+    space of A: idempotent, symmetric, A P = 0. A direction the damping gives up on
+    (f_i < 1) is given up by the projector too, so the lower tasks are not turned into
+    huge base motions compensating a task that cannot be met there."""
+    A, U, s, Vt = _svd(A)
+    _, f = _filter(s, rank_tol, damp_threshold, damping)
+    return np.eye(A.shape[1]) - (Vt.T * f) @ Vt
+
+
+def weighted_pinv(A, length_scale: float, rank_tol: float = 1e-9, damp_threshold: float = 0.0,
+                  damping: float = 0.0) -> np.ndarray:
+    """Pseudo-inverse of A (m x 6, columns [v, w]) minimising |v / length_scale|^2 + |w|^2
+    instead of |v|^2 + |w|^2: S (A S)^+ with S = diag(l, l, l, 1, 1, 1). The damping
+    acts on the singular values of A S."""
+    S = np.array([length_scale] * 3 + [1.0] * 3)
+    return S[:, None] * pinv(np.atleast_2d(A) * S[None, :], rank_tol, damp_threshold, damping)
+
+
+def roll_pinv(J: np.ndarray, rank_tol: float = 1e-9) -> np.ndarray:
+    """Jwz^+ of eq. 17, taken over the base roll alone: e_wz / tJb[5, 5] (6 x 1).
+
+    The min-norm inverse of the whole sixth row would turn the bevel partly by swinging
+    or tilting the base: a bent needle's tip rolls by 0.28 rad per m of lateral base
+    translation and 0.01-0.1 rad per rad of base tilt (torsion-free transport), so in
+    [m/s, rad/s] it asks 0.13 m/s sideways for 0.5 rad/s of roll, and a tilt that cones
+    the base and pushes the tip sideways. The bevel is turned by the roll of the base."""
+    out = np.zeros((6, 1))
+    j = float(J[5, 5])
+    if abs(j) > max(rank_tol, 1e-12):
+        out[5, 0] = 1.0 / j
+    return out
+
+
+@dataclass
+class Hierarchy:
+    twist: np.ndarray
+    P1: np.ndarray
+    P12: np.ndarray
+    terms: tuple
+
+
+def task_hierarchy(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarray,
+                   omega_b: float | None, lambda_dm: float, cfg: ControllerConfig,
+                   mask: np.ndarray | None = None) -> Hierarchy:
+    """Eq. 17: V = Jv^+ v_d + P1 Jwz^+ omega_b - lambda P12 Jdm^+ d_m.
+
+    Jv^+ (damped) and Jdm^+ (damped) are Euclidean in [m/s, rad/s] (``length_scale`` 1,
+    the paper); Jwz^+ is over the base roll alone (``roll_pinv``). P1 = I - Jv^# Jv and
+    P12 = I - J12^# J12 use the damped inverses (``null_projector``): exact orthogonal
+    projectors (J_v P1 = J_v P12 = 0, J_wz P12 = 0) whenever tJb,v is not damped.
+    ``omega_b`` None drops task 2 (then P12 = P1). ``mask`` (6 bools) keeps only the base
+    components a strategy may use: the other columns of every task Jacobian are zeroed,
+    so they are zero in the result. Zero v_d gives a zero twist.
+    """
+    if not np.any(v_d):
+        z = np.zeros(6)
+        return Hierarchy(z, np.eye(6), np.eye(6), (z, z, z))
+    M = np.ones(6) if mask is None else np.asarray(mask, float)
+    Jm = J * M[None, :]
+    Jv = Jm[:3]
+    tol = cfg.rank_tol
+    ls = cfg.length_scale
+    t1 = weighted_pinv(Jv, ls, tol, cfg.damp_threshold_v, cfg.damping_v) @ v_d
+    P1 = null_projector(Jv, tol, cfg.damp_threshold_v, cfg.damping_v)
+    if omega_b is not None:
+        Jwz = Jm[5:6]
+        t2 = P1 @ (roll_pinv(Jm, tol) @ np.array([omega_b]))
+        P12 = null_projector(np.vstack([Jv, Jwz]), tol, cfg.damp_threshold_v, cfg.damping_v)
+    else:
+        t2 = np.zeros(6)
+        P12 = P1
+    g = (np.asarray(grad_dm, float) * M)[None, :]
+    t3 = -lambda_dm * (P12 @ (weighted_pinv(g, ls, tol, cfg.damp_threshold_dm, cfg.damping_dm)
+                              @ np.array([d_m])))
+    t1, t2, t3 = t1 * M, t2 * M, t3 * M
+    return Hierarchy(t1 + t2 + t3, P1, P12, (t1, t2, t3))
+
+
+def insertion_twist(J: np.ndarray, v_tip: float, w_tip: float, cfg: ControllerConfig) -> np.ndarray:
+    """Duty-cycling base screw of the fused strategy: V_b,ins = tJb,vz^+ v_tip (the paper:
+    the base motion that maximises the axial insertion of the tip), plus the roll
+    P_vz Jwz^+ w_tip (``roll_pinv``) that leaves the axial insertion unchanged."""
+    Jvz = J[2:3]
+    tol = cfg.rank_tol
+    V = weighted_pinv(Jvz, cfg.length_scale, tol) @ np.array([v_tip])
+    if w_tip != 0.0:
+        V = V + null_projector(Jvz, tol) @ (roll_pinv(J, tol) @ np.array([w_tip]))
+    return V
+
+
+# ============================================================================ controller
+@dataclass
+class ControlOutput:
+    """One step of the controller. Angles in rad, lengths in m."""
+
+    twist: np.ndarray                 # (6,) base screw, needle-base frame
+    phase: str                        # steer | dc_rotate | dc_insert | insert | done | hold
+    sigma: float = float('nan')       # eq. 14
+    theta_d: float = float('nan')     # eq. 22
+    d_m: float = float('nan')         # eq. 16
+    lateral_error: float = float('nan')   # distance target - tip axis
+    done: bool = False
+    reason: str = ''                  # why the twist is zero ('' while steering)
+    dc: float = float('nan')          # duty cycle of the current cycle
+    k_nat: float = float('nan')
+    theta_dc: float = float('nan')    # eq. 23
+    target_tip: np.ndarray = field(default_factory=lambda: np.full(3, np.nan))  # p_tar (tip frame)
+    depth: float = float('nan')       # model insertion depth
+    cond: float = float('nan')        # condition number of the 6x6 tJb (nan if not computed)
+
+    @property
+    def moving(self) -> bool:
+        return bool(np.any(self.twist != 0.0))
+
+
+@dataclass
+class _Cycle:
+    """One duty cycle: a rotation phase of ``angle`` (signed) while inserting ``dc * l_dc``,
+    then an insertion phase of ``(1 - dc) l_dc`` with the bevel held."""
+
+    dc: float
+    angle: float
+    rot_speed: float          # |w| of the rotation phase
+    rot_ins_speed: float      # insertion speed during the rotation phase
+    ins_length: float
+    turned: float = 0.0       # |angle| done so far
+    inserted: float = 0.0     # insertion-phase length done so far
+
+    @property
+    def phase(self) -> str:
+        return 'dc_rotate' if self.turned < abs(self.angle) - 1e-9 else 'dc_insert'
+
+    @property
+    def finished(self) -> bool:
+        return self.phase == 'dc_insert' and self.inserted >= self.ins_length - 1e-12
+
+
+def _finite(name, a, shape):
+    a = np.asarray(a, dtype=float)
+    if a.shape != shape:
+        return None, f'{name} has shape {a.shape}, expected {shape}'
+    if not np.all(np.isfinite(a)):
+        return None, f'non-finite input: {name}'
+    return a, ''
+
+
+class HybridController:
+    """The hybrid base-manipulation / duty-cycling controller (paper section III).
+
+    Stateful: the duty cycle in progress and the latched ``done``. ``step`` never raises
+    on bad data: it returns a zero twist with the reason. ``reset()`` starts over.
+    """
+
+    def __init__(self, config: ControllerConfig | None = None, jacobian=None):
+        self.config = config or ControllerConfig()
+        if jacobian is None:
+            from needle_model.jacobian import jacobian_fast as jacobian
+        self._jacobian = jacobian
+        self.reset()
+
+    # ---------------------------------------------------------------- state
+    def reset(self):
+        self.cycle: _Cycle | None = None
+        self.done = False
+        self.done_reason = ''
+        self.last: ControlOutput | None = None
+        self._base = None            # base pose (p, R) at the previous step
+
+    @property
+    def inserting(self) -> bool:
+        """True while the last step commanded motion (strategy changes are refused)."""
+        return self.last is not None and self.last.moving
+
+    def set_strategy(self, strategy: str) -> str:
+        """Change the strategy; refused (returns the reason) while inserting."""
+        if self.inserting:
+            return f'strategy change to {strategy!r} refused: inserting (wait for a stop)'
+        try:
+            cfg = self.config.with_changes(strategy=strategy)
+        except ConfigError as e:
+            return str(e)
+        self.config = cfg
+        self.cycle = None
+        return ''
+
+    def set_config(self, config: ControllerConfig) -> str:
+        if config.strategy != self.config.strategy and self.inserting:
+            return f'strategy change to {config.strategy!r} refused: inserting (wait for a stop)'
+        self.config = config
+        if config.strategy != self.config.strategy:
+            self.cycle = None
+        return ''
+
+    # ---------------------------------------------------------------- helpers
+    def natural_curvature(self, model) -> float:
+        """K_nat: the configured value, else the steady-state formula
+        (needle_model.kinematic.natural_curvature) with the model's K_T and the mean cut
+        offset of its springs (``cut_offset`` when the model records none)."""
+        if self.config.k_nat > 0.0:
+            return self.config.k_nat
+        from needle_model.kinematic import natural_curvature
+        off = getattr(model, 'offset', None)
+        offset = self.config.cut_offset
+        if off is not None and np.size(off) and float(np.mean(off)) > 0.0:
+            offset = float(np.mean(off))
+        return float(natural_curvature(model.needle, float(model.k_t), offset))
+
+    def _measure_motion(self, model):
+        """Base insertion and roll since the last step (from the model's base pose)."""
+        p = np.asarray(getattr(model, 'p_base', np.zeros(3)), float)
+        R = np.asarray(getattr(model, 'R_base', np.eye(3)), float)
+        prev = self._base
+        self._base = (p.copy(), R.copy())
+        if prev is None:
+            return 0.0, 0.0
+        p0, R0 = prev
+        from needle_model.frames import log_so3
+        ins = float((p - p0) @ R0[:, 2])
+        roll = float(log_so3(R0.T @ R)[2])
+        return ins, roll
+
+    def _hold(self, out: ControlOutput, reason: str) -> ControlOutput:
+        out.twist = np.zeros(6)
+        out.phase = 'hold'
+        out.reason = reason
+        self.last = out
+        return out
+
+    def _finish(self, out: ControlOutput, reason: str) -> ControlOutput:
+        self.done = True
+        self.done_reason = reason
+        self.cycle = None
+        out.twist = np.zeros(6)
+        out.phase = 'done'
+        out.done = True
+        out.reason = reason
+        self.last = out
+        return out
+
+    def _new_cycle(self, sigma, theta_d, k_nat) -> _Cycle:
+        cfg = self.config
+        dc, _, _ = duty_cycle(theta_d, k_nat, cfg.l_dc)
+        if dc > 0.0:
+            angle = TWO_PI - sigma            # a full turn plus the accumulation angle
+        else:
+            angle = -sigma                    # DC = 0: only orient the bevel
+        w = cfg.rotation_speed
+        duration = abs(angle) / w
+        v_rot = dc * cfg.l_dc / duration if duration > 0 else 0.0
+        if v_rot > cfg.insertion_speed:       # keep the insertion speed bounded
+            w *= cfg.insertion_speed / v_rot
+            v_rot = cfg.insertion_speed
+        return _Cycle(dc=dc, angle=angle, rot_speed=w, rot_ins_speed=v_rot,
+                      ins_length=(1.0 - dc) * cfg.l_dc)
+
+    def _cycle_command(self, c: _Cycle, dt: float) -> tuple[float, float, str]:
+        """(tip insertion speed, tip roll rate, phase) of the cycle in progress; the last
+        command of a phase is shortened so it ends on its length / angle after dt."""
+        if c.phase == 'dc_rotate':
+            left = abs(c.angle) - c.turned
+            scale = min(1.0, left / (c.rot_speed * dt)) if dt > 0 else 1.0
+            return c.rot_ins_speed * scale, math.copysign(c.rot_speed * scale, c.angle), 'dc_rotate'
+        left = c.ins_length - c.inserted
+        v = self.config.insertion_speed
+        scale = min(1.0, left / (v * dt)) if dt > 0 else 1.0
+        return v * scale, 0.0, 'dc_insert'
+
+    # ---------------------------------------------------------------- the step
+    def step(self, model, tip_p, tip_R, target, dt: float) -> ControlOutput:
+        """One control step.
+
+        model: the needle model (VirtualSpringsModel) at the current base pose; tip_p (3,)
+        and tip_R (3, 3): the tracked tip (world); target (3,) world; dt: the control
+        period (s), used to end a duty-cycle phase on its length/angle.
+        """
+        cfg = self.config
+        out = ControlOutput(twist=np.zeros(6), phase='hold')
+        # ---- inputs
+        p, why = _finite('tip position', tip_p, (3,))
+        if p is None:
+            return self._hold(out, why)
+        R, why = _finite('tip rotation', tip_R, (3, 3))
+        if R is None:
+            return self._hold(out, why)
+        if float(np.abs(R.T @ R - np.eye(3)).max()) > 1e-3 or np.linalg.det(R) < 0:
+            return self._hold(out, 'tip rotation is not a rotation matrix')
+        tgt, why = _finite('target', target, (3,))
+        if tgt is None:
+            return self._hold(out, why)
+        if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
+            return self._hold(out, f'non-finite input: dt = {dt!r} (must be > 0)')
+        try:
+            ins, roll = self._measure_motion(model)
+            d_m = float(model.mean_displacement())
+            depth = float(model.inserted)
+            k_nat = self.natural_curvature(model)
+        except Exception as e:  # noqa: BLE001 - a model failure stops the robot, never the node
+            return self._hold(out, f'model error: {type(e).__name__}: {e}')
+        p_tar = R.T @ (tgt - p)
+        v_d = desired_velocity(p_tar, cfg.speed)
+        sigma = bevel_error(v_d)
+        theta_d = steer_angle(v_d) if np.any(v_d) else 0.0
+        out.sigma, out.theta_d, out.d_m, out.depth = sigma, theta_d, d_m, depth
+        out.lateral_error = float(math.hypot(p_tar[0], p_tar[1]))
+        out.target_tip = p_tar
+        out.k_nat = k_nat
+        out.theta_dc = k_nat * cfg.l_dc
+        if not (math.isfinite(d_m) and math.isfinite(depth) and math.isfinite(k_nat)):
+            return self._hold(out, 'model error: non-finite d_m, depth or K_nat')
+        # ---- progress of the duty cycle in progress (measured base motion)
+        c = self.cycle
+        if c is not None:
+            if c.phase == 'dc_rotate':
+                c.turned += abs(roll) if roll * c.angle > 0 else 0.0
+            else:
+                c.inserted += max(ins, 0.0)
+        # ---- stop conditions
+        if self.done:
+            return self._finish(out, self.done_reason)
+        if p_tar[2] <= 0.0:
+            return self._finish(out, 'target reached: the tip passed the target plane')
+        if depth >= cfg.max_depth:
+            return self._finish(out, f'maximum depth {cfg.max_depth * 1e3:.1f} mm reached')
+        if not np.any(v_d):
+            return self._hold(out, 'zero desired velocity')
+        # ---- the strategies
+        strategy = cfg.strategy
+        mask = STRATEGY_MASK[strategy]
+        J = grad = None
+        if strategy in ('base', 'fused'):
+            try:
+                J, grad = self._jacobian(model)
+                J = np.asarray(J, float)
+                grad = np.asarray(grad, float)
+            except Exception as e:  # noqa: BLE001
+                return self._hold(out, f'model error: {type(e).__name__}: {e}')
+            if not (np.all(np.isfinite(J)) and np.all(np.isfinite(grad))):
+                return self._hold(out, 'jacobian not finite')
+            s = np.linalg.svd(J, compute_uv=False)
+            out.cond = float(s[0] / s[-1]) if s[-1] > 0 else math.inf
+            if not out.cond <= cfg.cond_max:
+                return self._hold(out, f'jacobian near singular: condition number {out.cond:.3g} '
+                                       f'> cond_max {cfg.cond_max:g}')
+            if J[2, 2] < cfg.min_axial_gain:
+                return self._hold(out, f'jacobian near singular: insertion advances the tip by '
+                                       f'{J[2, 2]:.3g} < min_axial_gain {cfg.min_axial_gain:g}')
+        if strategy == 'none':
+            twist = np.array([0, 0, cfg.insertion_speed, 0, 0, 0], float)
+            phase = 'insert'
+            self.cycle = None
+        elif strategy == 'base':
+            h = task_hierarchy(J, grad, d_m, v_d, None, cfg.lambda_dm, cfg, mask)
+            twist, phase = h.twist, 'steer'
+        else:
+            twist, phase = self._tip_or_fused(strategy, J, grad, d_m, v_d, sigma, theta_d,
+                                              k_nat, dt, mask, out)
+        out.twist = np.asarray(twist, float) * mask
+        out.phase = phase
+        if self.cycle is not None:
+            out.dc = self.cycle.dc
+        # ---- safety on the result
+        if not np.all(np.isfinite(out.twist)):
+            return self._hold(out, 'twist not finite')
+        vn = float(np.linalg.norm(out.twist[:3]))
+        wn = float(np.linalg.norm(out.twist[3:]))
+        if vn > cfg.max_linear:
+            return self._hold(out, f'twist above limit: |v| = {vn * 1e3:.3g} mm/s > max_linear '
+                                   f'{cfg.max_linear * 1e3:g} mm/s')
+        if wn > cfg.max_angular:
+            return self._hold(out, f'twist above limit: |w| = {wn:.3g} rad/s > max_angular '
+                                   f'{cfg.max_angular:g} rad/s')
+        self.last = out
+        return out
+
+    def _tip_or_fused(self, strategy, J, grad, d_m, v_d, sigma, theta_d, k_nat, dt, mask, out):
+        cfg = self.config
+        theta_dc = k_nat * cfg.l_dc
+        c = self.cycle
+        if strategy == 'fused':
+            if c is not None and theta_d > cfg.dc_exit_factor * theta_dc:
+                c = self.cycle = None                     # target moved off-axis: back to eq. 17
+            if c is not None and c.finished:
+                c = self.cycle = None
+            if c is None and theta_d < theta_dc:
+                c = self.cycle = self._new_cycle(sigma, theta_d, k_nat)
+            if c is None:
+                h = task_hierarchy(J, grad, d_m, v_d, sliding_mode(sigma, cfg.omega_z_max),
+                                   cfg.lambda_dm, cfg, mask)
+                return h.twist, 'steer'
+            v, w, phase = self._cycle_command(c, dt)
+            return insertion_twist(J, v, w, cfg), phase
+        # tip: always duty cycling (DC = 0 when theta_d >= theta_DC: orient, then insert)
+        if c is not None and c.finished:
+            c = self.cycle = None
+        if c is None:
+            c = self.cycle = self._new_cycle(sigma, theta_d, k_nat)
+        v, w, phase = self._cycle_command(c, dt)
+        return np.array([0, 0, v, 0, 0, w], float), phase
