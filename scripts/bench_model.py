@@ -8,22 +8,33 @@ K_T = 1e4 to a shape made with 2e4), and of one dense solve of the same linear s
 (N <= 100). Also the log-log exponent of the update over N = 100..400 and the BLAS
 info. Medians of repeated runs interleaved, since this machine is shared and noisy:
 read the ratios, measured side by side in one run.
+
+The model's hot paths are numba kernels: a warm-up call compiles them (or loads them
+from numba's cache) before anything is timed; ``jit_warmup_s`` is that first call in
+this process, ``jit_first_import_call_s`` the import + first call in a fresh process
+with the cache as it is (``warm_cache``) and with an empty one (``cold_cache``).
 """
 from __future__ import annotations
 
 import argparse
 import json
 import math
+import os
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
 
-import numpy as np
+_t_import = time.perf_counter()
+import numpy as np  # noqa: E402
 
-from needle_model import banded
-from needle_model.estimator import fit_stiffness
-from needle_model.jacobian import jacobian_fast
-from needle_model.model import Tissue, VirtualSpringsModel
-from needle_model.needle import Needle
+from needle_model import banded  # noqa: E402
+from needle_model.estimator import fit_stiffness  # noqa: E402
+from needle_model.jacobian import jacobian_fast  # noqa: E402
+from needle_model.model import Tissue, VirtualSpringsModel  # noqa: E402
+from needle_model.needle import Needle  # noqa: E402
+_t_import = time.perf_counter() - _t_import
 
 
 def inserted_model(N, k_t=1e4, depth=0.08):
@@ -34,6 +45,36 @@ def inserted_model(N, k_t=1e4, depth=0.08):
     for k in range(steps):
         m.update(np.array([0, 0, (k + 1) * 1e-4]), np.eye(3))
     return m
+
+
+def warm_up():
+    """One call of every compiled kernel the benchmark times (numba compiles on the first
+    call, or loads the machine code from its cache): a short insertion with the bevel
+    load on, a Jacobian, a K_T fit and the reference solves. Returns its seconds."""
+    t = time.perf_counter()
+    m = VirtualSpringsModel(Needle(), Tissue(1e4, np.array([0, 0, Needle().length]), np.array([0, 0, 1.0])),
+                            spacing=2e-3)
+    for k in range(80):
+        m.update(np.array([0, 0, (k + 1) * 1e-4]), np.eye(3))
+    jacobian_fast(m)
+    truth = m.copy()
+    truth.set_k_t(2e4)
+    truth.solve()
+    fit_stiffness(m, truth.point_at(np.linspace(0.1, 0.126, 10)), 0.25e-3)
+    Nn, vals, rhs = m.linear_system()
+    banded.solve_banded(Nn, vals, rhs)
+    return time.perf_counter() - t
+
+
+def first_call_in_fresh_process(cache_dir=None):
+    """Import + first-call seconds of ``warm_up`` in a new interpreter; with cache_dir, numba
+    caches there (an empty directory: a cold cache, everything compiled)."""
+    env = dict(os.environ)
+    if cache_dir is not None:
+        env['NUMBA_CACHE_DIR'] = cache_dir
+    out = subprocess.run([sys.executable, os.path.abspath(__file__), '--warmup-only'], env=env,
+                         capture_output=True, text=True, check=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
 
 
 def timed(fn, reps):
@@ -49,9 +90,24 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument('--json', default='bench_model.json')
     ap.add_argument('--reps', type=int, default=40)
+    ap.add_argument('--no-cold', action='store_true',
+                    help='skip the cold-cache compile measurement (a fresh process, ~1 min)')
+    ap.add_argument('--warmup-only', action='store_true', help=argparse.SUPPRESS)
     args = ap.parse_args(argv)
-    res = {'update_us': {}, 'jacobian_us': {}, 'fit_us': {}, 'dense_us': {}, 'banded_solve_us': {},
-           'update_iterations': {}}
+    if args.warmup_only:
+        w = warm_up()
+        print(json.dumps({'import_s': _t_import, 'first_call_s': w, 'total_s': _t_import + w}))
+        return 0
+    # numba: compile (or load from the cache) before anything is timed
+    res = {'jit_warmup_s': warm_up(), 'import_s': _t_import}
+    import numba
+    res['numba'] = numba.__version__
+    res['jit_first_import_call_s'] = {'warm_cache': first_call_in_fresh_process()}
+    if not args.no_cold:
+        with tempfile.TemporaryDirectory() as d:
+            res['jit_first_import_call_s']['cold_cache'] = first_call_in_fresh_process(d)
+    res.update({'update_us': {}, 'jacobian_us': {}, 'fit_us': {}, 'dense_us': {}, 'banded_solve_us': {},
+                'update_iterations': {}})
     for N in (10, 32, 100, 400):
         m = inserted_model(N)
         truth = m.copy()
@@ -94,6 +150,10 @@ def main(argv=None):
         print(f'{N:5d} {u[N]:10.0f} {res["update_iterations"][N]:6d} {res["jacobian_us"][N]:12.0f} '
               f'{res["fit_us"][N]:10.0f} {"-" if d is None else str(round(d)):>10} {res["banded_solve_us"][N]:10.0f}')
     print(f'exponent (update, N=100..400): {res["exponent"]:.2f}')
+    fc = res['jit_first_import_call_s']
+    print(f'numba warm-up in this process: {res["jit_warmup_s"]:.2f} s; fresh process, import + first '
+          f'calls: warm cache {fc["warm_cache"]["total_s"]:.2f} s'
+          + (f', cold cache {fc["cold_cache"]["total_s"]:.2f} s' if 'cold_cache' in fc else ''))
     for k, v in res['ratios'].items():
         print(f'{k}: {v:.2f}')
     with open(args.json, 'w') as f:
