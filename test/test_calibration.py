@@ -145,3 +145,10 @@ def test_calibration_errors_are_clear(tmp_path, board_images):
                           '-o', str(tmp_path / 'x.yaml')], capture_output=True, text=True,
                          timeout=60)
     assert run.returncode == 2 and 'found in both views of only 0' in run.stderr
+
+
+def test_the_example_calibration_file_is_a_usable_stereo_calibration():
+    infos = load_calibration(ROOT / 'config' / 'calibration_example.yaml')
+    assert set(infos) == {'left', 'right'}
+    left, right = (CameraModel.from_camera_info(infos[s]) for s in ('left', 'right'))
+    assert left.width == 640 and np.linalg.norm(left.center - right.center) > 0.05

@@ -74,7 +74,8 @@ def test_tracker_node_tracks_rendered_images_and_survives_a_bad_one(ros_graph, s
     pts = needle_points(scene)
     rng = np.random.default_rng(5)
     pairs = [renderer.render(pts, rng) for _ in range(3)]
-    node = ros_graph.start_module('stereo_tracker', 'stereo_tracker.tracker_node')
+    node = ros_graph.start_module('stereo_tracker', 'stereo_tracker.tracker_node',
+                                  params_file=ROOT / 'config' / 'stereo_tracker.yaml')
     probe = ros_graph.probe()
     shapes = probe.subscribe('/needle/tracked/shape', PoseArray, RELIABLE1)
     tips = probe.subscribe('/needle/tracked/tip', PoseStamped, RELIABLE1)

@@ -64,7 +64,7 @@ PARAMETERS = {
     'max_reprojection_error': ('double', 0.01, 20.0, 'outlier limit of triangulated points (px)'),
     'max_tip_reprojection_error': ('double', 0.01, 20.0, 'max epipolar mismatch of the two tips (px)'),
     'min_visible_length': ('double', 0.0, 0.1, 'min tip depth past the surface to track (m)'),
-    'end_weight': ('double', 1.0, 1000.0, 'least-squares weight of the entry and tip points'),
+    'end_weight': ('double', 1.0, 1000.0, 'least-squares weight of the tip point in the fit'),
     'process_noise': ('double', 0.0, 0.1, 'control-point random walk (m/sqrt(s))'),
     'measurement_noise': ('double', 1e-6, 0.01, 'control-point measurement noise (m)'),
     'length_process_noise': ('double', 0.0, 10.0, 'visible-length acceleration noise (m/s^2)'),
