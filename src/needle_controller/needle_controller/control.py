@@ -23,13 +23,15 @@ Choices (README, section needle_controller):
 * Pseudo-inverses are Euclidean in [m/s, rad/s], as in the paper. Singular values below
   ``rank_tol`` (relative to the largest, and 1e-12 absolute) are truncated; below
   ``damp_threshold`` the damping grows as mu^2 = mu_max^2 (1 - (s/threshold)^2)
-  (Maciejewski-Klein), so the inverse gain is bounded by about 1/(2 mu_max) and
-  continuous. The lateral rows of tJb,v pass through zero twice per insertion (the
+  (Maciejewski-Klein): continuous, and with mu_max = threshold the inverse gain never
+  exceeds 1/threshold. The lateral rows of tJb,v pass through zero twice per insertion (the
   needle pivots in the tissue: measured singular value 0.003 at 5 mm and 93 mm depth,
   0.1 at 25-35 mm, K_T = 2e4): damping there is what keeps the base still.
-* Projectors P1, P12 (eqs. 19, 20) are exact: I - V_r V_r^T from the SVD with the same
-  truncation, hence idempotent and symmetric, so no lower task ever disturbs a higher
-  one (the damping only shrinks the higher task, it never leaks into the lower ones).
+* Projectors P1, P12 (eqs. 19, 20) are I - J^# J with the same damped inverse: the
+  exact orthogonal projectors (idempotent, symmetric, J P = 0) wherever the task is not
+  damped, and near a singularity they give up the direction the task gave up (exact
+  projectors there turn the bevel task's 1e-4 m/rad of tip motion per base roll into
+  cm/s of lateral base motion compensating a task that cannot be met).
 * Zero desired velocity (a target at the tip, or ``speed`` = 0): sigma is undefined and
   the base is not asked to move: zero twist.
 """
@@ -138,7 +140,7 @@ class ControllerConfig:
     #: the tip must advance at least this much per unit of base insertion (tJb[2, 2])
     min_axial_gain: float = 0.5
     #: a twist above these is refused (zero twist): m/s, rad/s
-    max_linear: float = 0.02
+    max_linear: float = 0.05
     max_angular: float = 1.0
     #: stop when the tip is this deep (model insertion depth)
     max_depth: float = 0.09
@@ -194,8 +196,8 @@ def desired_velocity(p_tar: np.ndarray, speed: float) -> np.ndarray:
 
 def bevel_error(v_d: np.ndarray) -> float:
     """Eq. 14, sigma = -pi/2 - atan2(v_y, v_x), wrapped into (-pi, pi]: the angle from the
-    bevel direction (-y) to the lateral part of v_d, positive about +z. 0 if v_d has no
-    lateral part."""
+    lateral part of v_d to the bevel direction (-y), positive about +z (a tip roll of +w
+    increases it at the rate w). 0 if v_d has no lateral part."""
     if v_d[0] == 0.0 and v_d[1] == 0.0:
         return 0.0
     return wrap_angle(-0.5 * math.pi - math.atan2(float(v_d[1]), float(v_d[0])))
@@ -247,8 +249,10 @@ def pinv(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float 
     """Damped, truncated pseudo-inverse of A (m x n) -> (n x m).
 
     Singular values s <= max(rank_tol s_max, 1e-12) are dropped. Below ``damp_threshold``
-    each kept one is inverted as s / (s^2 + mu^2), mu^2 = damping^2 (1 - (s/threshold)^2):
-    exact above the threshold, continuous, and gain at most about 1/(2 damping).
+    each kept one is inverted as s / (s^2 + mu^2), mu^2 = damping^2 (1 - (s/threshold)^2)
+    (Maciejewski-Klein): exact above the threshold and continuous there; with
+    damping = threshold the gain s / (s^2 + mu^2) = s / damping^2 grows linearly up to
+    1 / threshold, never more.
     """
     A, U, s, Vt = _svd(A)
     keep, f = _filter(s, rank_tol, damp_threshold, damping)
