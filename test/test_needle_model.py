@@ -399,3 +399,182 @@ def test_kinematic_model_follows_a_circle_of_its_curvature():
     np.testing.assert_allclose(p, [0, -(1 - math.cos(2 * s)) / 2, math.sin(2 * s) / 2], atol=1e-6)
     J, _ = k.jacobian()
     assert J[2, 2] == 1.0 and J[3, 2] == 2.0
+
+
+# ---------------------------------------------------------------- compiled kernels against their references
+def _scene(name):
+    """The scenes of the extremes tests above, solved: (model, solve tolerance)."""
+    if name.startswith('k_t='):
+        m = static_model(k_t=float(name[4:]), needle=Needle())
+        m.bevel_scale = 1.0
+        m.set_base_pose(np.array([2e-4, 0, 0]), rot_axis('x', 0.05))
+        m.solve()
+    elif name.startswith('tiny='):
+        h, depth, ratio = 2.5e-3, 0.08, float(name[5:])
+        n = int(depth / h)
+        s = np.append((np.arange(n) + 0.5) * h, depth + 0.5 * h)
+        D = s[-1] + ratio * h
+        m = VirtualSpringsModel(Needle(), Tissue(2e4, np.array([0, 0, 0.126 - D]), np.array([0, 0, 1.0])),
+                                spacing=h, tol=1e-10)
+        m.set_springs(np.column_stack([np.zeros(s.size), 1e-4 * s, 0.126 - D + s]), s, D)
+        m.bevel_scale = 1.0
+        m.solve()
+    elif name == 'N=400':
+        m = static_model(k_t=2e4, spacing=0.25e-3, depth=0.1, needle=Needle())
+        m.bevel_scale = 1.0
+        m.set_base_pose(np.array([5e-4, 0, 0]), rot_axis('y', 0.05))
+        m.solve()
+    elif name == '85deg':
+        m = static_model(k_t=1e4, needle=Needle(), tol=1e-11)
+        m.max_iter = 500
+        m.bevel_scale = 1.0
+        m.update(np.zeros(3), rot_axis('x', math.radians(85)))
+    else:
+        raise ValueError(name)
+    return m
+
+
+SCENES = ['k_t=0', 'k_t=100', 'k_t=1e4', 'k_t=1e7', 'k_t=1e9', 'tiny=1e-2', 'tiny=1e-6', 'N=400', '85deg']
+
+
+@pytest.mark.parametrize('name', SCENES)
+def test_compiled_band_solve_equals_lapack(name):
+    """The kernels' band LU and solves (dgbtf2 / dgbtrs operation for operation) give
+    LAPACK's solution of the same matrix to 1e-12, and the kernel assembly is the
+    matrix of banded.assemble_band exactly."""
+    from needle_model import kernels
+    from needle_model.frames import plane_basis
+    m = _scene(name)
+    N, vals, rhs = m.linear_system()
+    ab_lapack = banded.to_band(N, vals)
+    x_ref = banded.solve_banded(N, vals, rhs)
+    ab = np.ascontiguousarray(ab_lapack.T)
+    piv = np.zeros(ab.shape[0], dtype=np.int64)
+    assert kernels.gbtrf(ab, piv) == 0
+    x = rhs.copy()
+    kernels.gbtrs1(ab, piv, x)
+    assert np.linalg.norm(x - x_ref) <= 1e-12 * np.linalg.norm(x_ref)
+    # six right-hand sides at once, with the compressed factors
+    B = np.random.default_rng(3).normal(size=(rhs.size, 6))
+    X_ref = np.column_stack([banded.solve_banded(N, vals, B[:, k]) for k in range(6)])
+    X = B.copy()
+    kernels.solve6(piv, kernels.compress_lu(ab), X)
+    assert np.linalg.norm(X - X_ref) <= 1e-12 * np.linalg.norm(X_ref)
+    X = B.copy()
+    kernels.gbtrs(ab, piv, X)
+    assert np.linalg.norm(X - X_ref) <= 1e-12 * np.linalg.norm(X_ref)
+    # assembly
+    lam = m.seglen / m.H
+    kappa = m.spring_stiffness() * m.weights() * (m.H ** 3 / (6.0 * m.EI))
+    e1, e2 = plane_basis(m.normals) if N else (m.normals, m.normals)
+    ab_k = np.empty((12 * (N + 1), kernels.LDAB))
+    kernels.assemble_band(lam, kappa, e1, e2, np.ascontiguousarray(m.normals), ab_k)
+    np.testing.assert_array_equal(ab_k.T, banded.assemble_band(lam, kappa, e1, e2, m.normals))
+    # the kernel's own system (its assembly, LU and solve) against LAPACK on linear_system
+    fv, mv, f, mt = m.tip_load_vectors()
+    xk, info = kernels.solve_linear_system(m.seglen, np.ascontiguousarray(m.normals), m.rest, m.depth,
+                                           m.spring_stiffness(), m.p_base, m.R_base, m.R_tip, m.H,
+                                           m.EI, f, mt)
+    assert info == 0
+    assert np.linalg.norm(xk - x_ref) <= 1e-12 * np.linalg.norm(x_ref)
+
+
+@pytest.mark.parametrize('name', SCENES)
+def test_compiled_iteration_equals_reference(name):
+    """The compiled fixed point (kernels.solve_fixed_point) is the iteration of
+    _solve_reference: with the reference's chord rule, the same passes (to one) and the same
+    shape, planes, lengths and tip frame to round-off; with its own chord rule, the
+    same fixed point within the solver tolerance."""
+    m = _scene(name)
+    m.set_base_pose(m.p_base + np.array([1e-5, -2e-5, 3e-5]), m.R_base @ rot_axis('y', 2e-3))
+    ref = m.copy()
+    info_ref = ref._solve_reference()
+    same = m.copy()
+    same._chord_on_geometry = False
+    info = same.solve()
+    # (round-off of the chord residual may flip one borderline chord/refactor decision
+    # of the slow K_T = 1e9 iteration)
+    assert abs(info.iterations - info_ref.iterations) <= 1 and info.converged
+    scale = np.abs(ref.coef).max()
+    assert np.abs(same.coef - ref.coef).max() <= 1e-12 * scale
+    assert np.abs(same.normals - ref.normals).max() <= 1e-12
+    # (the last length is L minus the sum of the others: round-off of the sum, eps L)
+    assert np.abs(same.seglen - ref.seglen).max() <= 1e-12 * m.needle.length
+    assert np.abs(same.R_tip - ref.R_tip).max() <= 1e-11
+    own = m.copy()
+    assert own.solve().converged
+    assert np.abs(own.coef - ref.coef).max() <= 1e-8 * scale
+    assert np.abs(own.normals - ref.normals).max() <= 10 * m.tol
+
+
+@pytest.mark.parametrize('mode', ['converged', 'frozen'])
+def test_compiled_jacobian_equals_reference(inserted_80mm, mode):
+    from needle_model.jacobian import jacobian_fast_reference
+    m = inserted_80mm
+    m.plane_update = mode
+    J, g = jacobian_fast(m)
+    passes = m._jacobian_passes
+    Jr, gr = jacobian_fast_reference(m)
+    assert passes == m._jacobian_passes
+    assert np.abs(J - Jr).max() <= 1e-10 * np.abs(Jr).max()
+    assert np.abs(g - gr).max() <= 1e-10 * np.abs(gr).max()
+    s = static_model(k_t=1e4, needle=Needle())       # no bevel load, all springs on the axis
+    J, g = jacobian_fast(s)
+    Jr, gr = jacobian_fast_reference(s)
+    assert np.abs(J - Jr).max() <= 1e-10 * np.abs(Jr).max()
+    assert np.abs(g - gr).max() <= 1e-10 * max(np.abs(gr).max(), 1e-300)
+
+
+def test_compiled_fit_residuals_equal_reference(inserted_80mm):
+    from needle_model.estimator import _shape_sensitivity, residuals, residuals_reference, shape_sensitivity
+    m = inserted_80mm
+    pts = measured_shape(m, 40) + np.random.default_rng(5).normal(0, 1e-4, (40, 3))
+    d, dr = shape_sensitivity(m), _shape_sensitivity(m)
+    assert np.abs(d - dr).max() <= 1e-12 * np.abs(dr).max()
+    for wj in (True, False):
+        r, J = residuals(m, pts, 2e-4, with_jacobian=wj)
+        rr, Jr = residuals_reference(m, pts, 2e-4, with_jacobian=wj)
+        assert np.abs(r - rr).max() <= 1e-12 * np.abs(rr).max()
+        assert np.abs(J - Jr).max() <= 1e-12 * max(np.abs(Jr).max(), 1e-300)
+
+
+def test_predictor_is_carried_over_added_springs():
+    """After a step that adds a spring, the next step starts from the secant predictor
+    (not from the last state): fewer passes, the same insertion within the solver's
+    own error."""
+    def insert(carry):
+        m = VirtualSpringsModel(Needle(), Tissue(2e4, np.array([0, 0, 0.126]), np.array([0, 0, 1.0])),
+                                spacing=0.2e-3)
+        if not carry:
+            m._pred_added = lambda pred, n: None
+        its = 0
+        for k in range(200):
+            its += m.update(np.array([0, 0, (k + 1) * 1e-4]), np.eye(3)).iterations
+        return m, its
+    a, its_a = insert(True)
+    b, its_b = insert(False)
+    assert a._pred is not None and a._pred[0] == a.n_springs
+    assert its_a < its_b
+    assert a.n_springs == b.n_springs
+    assert np.abs(a.tip_position() - b.tip_position()).max() <= 1e-8
+    assert np.abs(a.R_tip - b.R_tip).max() <= 1e-6
+
+
+def test_numba_cache_is_reused_by_a_fresh_process():
+    """The kernels compile once (cache=True, __pycache__ beside kernels.py): a second
+    fresh process loads every kernel it calls from the cache and compiles none."""
+    import subprocess
+    import sys
+    code = ('import numpy as np\n'
+            'from needle_model import kernels\n'
+            'from needle_model.demo import insert_straight\n'
+            'from needle_model.jacobian import jacobian_fast\n'
+            'for _, _, m in insert_straight(2e4, 0.01): pass\n'
+            'jacobian_fast(m)\n'
+            'ks = [kernels.solve_fixed_point, kernels.jacobian_fast, kernels.pose_check]\n'
+            'print(sum(sum(k.stats.cache_hits.values()) for k in ks),'
+            ' sum(sum(k.stats.cache_misses.values()) for k in ks))\n')
+    for _ in range(2):       # the first may compile (and store), the second must not
+        out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, check=True)
+    hits, misses = (int(v) for v in out.stdout.split())
+    assert misses == 0 and hits >= 3

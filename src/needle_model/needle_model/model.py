@@ -127,6 +127,10 @@ class Tissue:
 class VirtualSpringsModel:
     """Virtual-springs model of a beveled needle in tissue (eqs. 1-11)."""
 
+    # chord passes judged on the planes' and lengths' own change (kernels.CHORD_SMALL);
+    # False: the rule of ``_solve_reference`` (the tests compare the two pass by pass)
+    _chord_on_geometry = True
+
     def __init__(self, needle: Needle | None = None, tissue: Tissue | None = None, *,
                  spacing: float = 2.5e-3, tol: float = 1e-6, max_iter: int = 60,
                  cut_rule: str = 'sharp_edge', cut_baseline: float = 2e-3,
@@ -412,7 +416,7 @@ class VirtualSpringsModel:
             seglen, normals, np.ascontiguousarray(self.rest, dtype=float), self.depth,
             self.spring_stiffness(), self.p_base, self.R_base, R_tip, coef, self.H, self.EI,
             self.needle.length, self.tol, f, m, cap, mode == 'frozen', loaded, init,
-            mode != 'converged', self.overrun)
+            mode != 'converged', self.overrun, self._chord_on_geometry)
         self.seglen = seglen
         self.normals = normals
         self.R_tip = R_tip
