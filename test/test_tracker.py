@@ -233,6 +233,22 @@ def test_the_filter_follows_an_insertion_without_lag_or_rejections(scene, render
     assert tr.filter.kf_len.x[1, 0] == pytest.approx(0.006, abs=0.001)
 
 
+@pytest.mark.parametrize('direction', [(0.3, 0.0, -1.0), (0.0, 0.3, -1.0), (0.25, 0.25, -1.0)],
+                         ids=['tilted-across', 'tilted-in-depth', 'tilted-both'])
+def test_oblique_insertions_are_tracked(scene, direction):
+    """Insertion directions 17-20 deg off vertical: the strip follows the projected axis."""
+    raw = copy.deepcopy(scene.raw)
+    raw['insertion']['direction'] = list(direction)
+    sc = scene_from_dict(raw)
+    rend = StereoRenderer(sc)
+    pts = straight_needle(sc, 0.05)
+    res = run(make_tracker(sc, rend.cameras), rend, pts, 5, np.random.default_rng(0))
+    assert all(r.ok for r in res), [r.reason for r in res]
+    assert np.linalg.norm(res[-1].tip - pts[-1]) < TIP_GOAL
+    u = np.linspace(0.0, 1.0, 41)
+    assert np.sqrt(np.mean(distance_to_polyline(pts, res[-1].curve.point(u)) ** 2)) < SHAPE_GOAL
+
+
 # --------------------------------------------------------------------------- bad frames
 
 @pytest.fixture
