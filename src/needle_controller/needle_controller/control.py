@@ -485,6 +485,12 @@ class HybridController:
         roll = float(log_so3(R0.T @ R)[2])
         return ins, roll
 
+    def hold(self, reason: str) -> ControlOutput:
+        """A zero twist with ``reason`` for a step the caller cannot make (stale inputs, a
+        model that could not be built); the base motion bookkeeping restarts after it."""
+        self._base = None
+        return self._hold(ControlOutput(twist=np.zeros(6), phase='hold'), reason)
+
     def _hold(self, out: ControlOutput, reason: str) -> ControlOutput:
         out.twist = np.zeros(6)
         out.phase = 'hold'

@@ -13,6 +13,12 @@ cell's model and publishes its state, and the controller rebuilds a
   from its plane to the tip along its normal, bounded to [0, spacing) (the next spring
   would exist otherwise) and below the needle length.
 
+The tracked tip's orientation carries only its z axis (the tracker sees a line; the
+roll of its frame is arbitrary). ``tip_frame`` keeps the bevel roll of the model's tip
+frame (the base odometry carried along the needle without torsion, as the paper's
+"orientation of the bevel with respect to the robot is known") and turns it minimally
+onto the tracked axis.
+
 ``build`` = ``set_base_pose`` + ``set_springs`` + ``solve``. What is not transmitted and
 so not rebuilt: the explicit bevel load (``set_springs`` leaves it off; its effect on the
 Jacobian is second order: the cut offset, which is in the rest points, steers the
@@ -22,6 +28,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from needle_model.frames import rotate_frame_to
 from needle_model.model import Tissue, VirtualSpringsModel
 from needle_model.needle import Needle
 
@@ -41,6 +48,19 @@ def inserted_length(rest: np.ndarray, normals: np.ndarray, tip: np.ndarray, spac
     ahead = float((np.asarray(tip, float) - rest[-1]) @ t)
     ahead = min(max(ahead, 0.0), spacing * (1.0 - 1e-9))
     return min(last + ahead, needle_length * (1.0 - 1e-9))
+
+
+def tip_frame(model_R_tip: np.ndarray, tracked_axis: np.ndarray) -> np.ndarray:
+    """The model's tip frame turned by the minimal rotation onto the tracked tip axis
+    (the model's own frame if the two are opposite or the axis is degenerate)."""
+    t = np.asarray(tracked_axis, float)
+    n = float(np.linalg.norm(t))
+    if not np.isfinite(n) or n < 1e-9:
+        return np.asarray(model_R_tip, float).copy()
+    t = t / n
+    if float(t @ model_R_tip[:, 2]) <= -1.0 + 1e-9:
+        return np.asarray(model_R_tip, float).copy()
+    return rotate_frame_to(np.asarray(model_R_tip, float), t)
 
 
 class ModelBuilder:

@@ -1,0 +1,322 @@
+"""ROS 2 node ``needle_controller``: model state + tracked tip + target in, base twist out.
+
+In:
+``/needle/model/springs`` (geometry_msgs/PoseArray, latched: rest points in insertion
+order, spring i at depth (i + 0.5) * ``spacing``, orientation z = spring plane normal),
+``/needle/model/stiffness`` (std_msgs/Float64, K_T, latched),
+``/needle/tracked/tip`` (PoseStamped; only its z axis is used for the orientation),
+``/needle/target`` (PointStamped, latched), ``/viper/needle_base_pose`` (PoseStamped).
+Out, at ``rate``: ``/viper/cmd_twist`` (TwistStamped, frame ``base_frame``, reliable
+depth 1; a zero twist whenever the controller holds or is done) and ``/diagnostics``
+(status ``needle_controller``: phase, sigma, theta_d, d_m, lateral error, reason; at
+``diagnostics_rate`` and at once on a change of phase or reason).
+
+Every period the model is rebuilt from the latest springs, K_T and base pose
+(``needle_controller.state``) and ``HybridController.step`` runs on it. A tracked tip,
+base pose or springs message older than ``timeout`` (by its stamp, on this node's
+clock), or none yet, gives a zero twist and the reason. Service ``~/reset``
+(std_srvs/Trigger) clears a finished run; a new target (moved > 1 um) does too.
+
+Parameters: the ``ControllerConfig`` fields (same names, ranges in the descriptors;
+``strategy`` changeable at run time, refused with a reason while inserting), ``rate``,
+``timeout``, ``diagnostics_rate``, ``spacing``, ``max_axis_mismatch_deg``, the needle
+geometry (as ``model_update``), ``frame_id``, ``base_frame``. A bad value stops the start
+with a message naming it (exit code 2).
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.node import Node
+from std_msgs.msg import Float64
+from std_srvs.srv import Trigger
+
+from needle_model.errors import NeedleModelError
+from needle_model.needle import Needle
+from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, SetupError, declare,
+                                     diagnostic, pose_to_matrix, run_node, sec_to_stamp,
+                                     stamp_to_sec)
+
+from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
+                      HybridController)
+from .state import ModelBuilder, ModelStateError, tip_frame
+
+NODE_NAME = 'needle_controller'
+LOG_THROTTLE_S = 1.0
+
+DESCRIPTIONS = {
+    'speed': '|v_t^d| of eq. 25 (m/s)',
+    'insertion_speed': 'insertion speed of the duty-cycling insertion phase and of none (m/s)',
+    'rotation_speed': 'roll speed of the duty-cycling rotation phase (rad/s)',
+    'omega_z_max': 'omega_z,max of the sliding mode, eq. 15 (rad/s)',
+    'lambda_dm': 'gain lambda of the tissue-deformation task (1/s)',
+    'l_dc': 'insertion length L_DC of a duty cycle (m)',
+    'k_nat': 'natural curvature K_nat (1/m); 0 = from the model',
+    'cut_offset': 'cut offset in the K_nat formula when the model has none (m)',
+    'dc_exit_factor': 'a cycle is abandoned above this times theta_DC',
+    'rank_tol': 'relative truncation of the pseudo-inverses',
+    'damp_threshold_v': 'damping threshold on the tip-velocity task singular values',
+    'damping_v': 'largest damping of the tip-velocity task',
+    'damp_threshold_dm': 'damping threshold of the d_m task',
+    'damping_dm': 'largest damping of the d_m task',
+    'cond_max': 'Jacobian condition number above which the robot is held',
+    'min_axial_gain': 'tJb[2, 2] below which the robot is held',
+    'length_scale': 'length scale of the pseudo-inverse metric (m)',
+    'max_linear': 'a twist faster than this is refused (m/s)',
+    'max_angular': 'a twist turning faster than this is refused (rad/s)',
+    'max_depth': 'stop at this insertion depth (m)',
+}
+
+
+class ControllerNode(Node):
+    """The controller node; raises SetupError from the constructor on bad parameters."""
+
+    def __init__(self, **kwargs):
+        super().__init__(NODE_NAME, **kwargs)
+        D = declare
+        defaults = ControllerConfig()
+        strategy = D(self, 'strategy', defaults.strategy,
+                     f'{" | ".join(STRATEGIES)}; changeable at run time when not inserting',
+                     read_only=False)
+        values = {'strategy': strategy}
+        for name, (lo, hi, _, _) in RANGES.items():
+            values[name] = D(self, name, float(getattr(defaults, name)), DESCRIPTIONS[name], (lo, hi))
+        try:
+            cfg = ControllerConfig(**values)
+        except ConfigError as e:
+            raise SetupError(f'parameter {e}') from None
+        self.rate = D(self, 'rate', 30.0, 'control rate (Hz)', (1.0, 200.0))
+        self.timeout = D(self, 'timeout', 0.3, 'tip, base pose or springs older than this: '
+                         'zero twist (s)', (0.01, 10.0))
+        self.diag_rate = D(self, 'diagnostics_rate', 5.0, 'diagnostics rate (Hz)', (0.1, 100.0))
+        spacing = D(self, 'spacing', 2.5e-3, 'spring spacing of the published model (m)', (1e-4, 0.05))
+        self.max_mismatch = math.radians(D(self, 'max_axis_mismatch_deg', 30.0,
+                                           'tracked tip axis against the model tip axis: hold '
+                                           'beyond (deg)', (0.1, 180.0)))
+        geo = {}
+        for name, default, desc, rng in (
+                ('needle_length', 0.126, 'needle free length (m)', (1e-3, 1.0)),
+                ('needle_d_out', 0.70e-3, 'outer diameter (m)', (1e-5, 0.05)),
+                ('needle_d_in', 0.48e-3, 'inner diameter (m)', (0.0, 0.05)),
+                ('needle_young', 200e9, 'Young modulus (Pa)', (1e6, 1e13)),
+                ('needle_bevel_deg', 24.0, 'bevel angle (deg)', (1.0, 89.0))):
+            geo[name] = D(self, name, default, desc, rng)
+        beveled = D(self, 'needle_beveled', True, 'beveled (true) or symmetric tip')
+        self.frame_id = D(self, 'frame_id', 'world', 'frame of the inputs')
+        self.base_frame = D(self, 'base_frame', 'needle_base', 'frame of the published twist')
+        try:
+            needle = Needle(length=geo['needle_length'], d_out=geo['needle_d_out'],
+                            d_in=geo['needle_d_in'], young=geo['needle_young'],
+                            bevel_angle=math.radians(geo['needle_bevel_deg']), beveled=beveled)
+            self.builder = ModelBuilder(needle, spacing)
+        except (ValueError, ModelStateError) as e:
+            raise SetupError(f'parameter {e}') from None
+        self.ctrl = HybridController(cfg)
+
+        self.springs = None       # (rest (N, 3), normals (N, 3), stamp s)
+        self.k_t = None
+        self.tip = None           # (p, axis, stamp s)
+        self.base = None          # (p, R, stamp s)
+        self.target = None
+        self.last_out: ControlOutput | None = None
+        self.last_key = None
+        self.next_diag = -math.inf
+        self.step_ms = float('nan')
+        self.n_springs = 0
+
+        self.pub_twist = self.create_publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
+        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(PoseArray, '/needle/model/springs', self._on_springs, LATCHED)
+        self.create_subscription(Float64, '/needle/model/stiffness', self._on_stiffness, LATCHED)
+        self.create_subscription(PoseStamped, '/needle/tracked/tip', self._on_tip, RELIABLE1)
+        self.create_subscription(PointStamped, '/needle/target', self._on_target, LATCHED)
+        self.create_subscription(PoseStamped, '/viper/needle_base_pose', self._on_base, RELIABLE1)
+        self.create_service(Trigger, '~/reset', self._on_reset)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.create_timer(1.0 / self.rate, self._on_timer)
+        self.get_logger().info(f'controller ready: strategy {cfg.strategy}, {self.rate:g} Hz, '
+                               f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm')
+
+    # ------------------------------------------------------------------ parameters
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name != 'strategy':
+                continue
+            if p.type_ != p.Type.STRING or p.value not in STRATEGIES:
+                return SetParametersResult(successful=False, reason=f'strategy = {p.value!r}: '
+                                           f'allowed one of {", ".join(STRATEGIES)}')
+            why = self.ctrl.set_strategy(p.value)
+            if why:
+                self.get_logger().warning(why)
+                return SetParametersResult(successful=False, reason=why)
+            self.get_logger().info(f'strategy now {p.value}')
+        return SetParametersResult(successful=True)
+
+    # ------------------------------------------------------------------ inputs (convert only)
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _frame_ok(self, what: str, frame: str) -> bool:
+        if frame != self.frame_id:
+            self.get_logger().warning(f'{what} in frame {frame!r}, expected {self.frame_id!r}: '
+                                      'ignored', throttle_duration_sec=LOG_THROTTLE_S)
+            return False
+        return True
+
+    def _on_springs(self, msg: PoseArray):
+        if not self._frame_ok('springs', msg.header.frame_id):
+            return
+        rest = np.array([[q.position.x, q.position.y, q.position.z] for q in msg.poses]).reshape(-1, 3)
+        normals = []
+        for q in msg.poses:
+            try:
+                normals.append(pose_to_matrix(q)[1][:, 2])
+            except ValueError:
+                normals.append(np.full(3, np.nan))      # refused at build, with the reason
+        self.springs = (rest, np.array(normals).reshape(-1, 3), stamp_to_sec(msg.header.stamp))
+
+    def _on_stiffness(self, msg: Float64):
+        self.k_t = float(msg.data)
+
+    def _on_tip(self, msg: PoseStamped):
+        if not self._frame_ok('tracked tip', msg.header.frame_id):
+            return
+        p = msg.pose.position
+        try:
+            axis = pose_to_matrix(msg.pose)[1][:, 2]
+        except ValueError:
+            axis = np.full(3, np.nan)
+        self.tip = (np.array([p.x, p.y, p.z]), axis, stamp_to_sec(msg.header.stamp))
+
+    def _on_base(self, msg: PoseStamped):
+        if not self._frame_ok('base pose', msg.header.frame_id):
+            return
+        try:
+            p, R = pose_to_matrix(msg.pose)
+        except ValueError as e:
+            self.get_logger().warning(f'base pose ignored: {e}', throttle_duration_sec=LOG_THROTTLE_S)
+            return
+        self.base = (p, R, stamp_to_sec(msg.header.stamp))
+
+    def _on_target(self, msg: PointStamped):
+        if not self._frame_ok('target', msg.header.frame_id):
+            return
+        t = np.array([msg.point.x, msg.point.y, msg.point.z])
+        if self.target is not None and np.all(np.isfinite(t)) and np.linalg.norm(t - self.target) > 1e-6:
+            if self.ctrl.done:
+                self.ctrl.reset()
+                self.get_logger().info('new target: controller reset')
+        self.target = t
+
+    def _on_reset(self, request, response):
+        self.ctrl.reset()
+        response.success, response.message = True, 'controller reset'
+        self.get_logger().info('reset')
+        return response
+
+    # ------------------------------------------------------------------ the period
+    def _stale(self, now: float) -> str:
+        if self.tip is None:
+            return 'no tracked tip yet'
+        if self.base is None:
+            return 'no base pose yet'
+        if self.springs is None:
+            return 'no model springs yet'
+        if self.k_t is None:
+            return 'no model stiffness yet'
+        if self.target is None:
+            return 'no target yet'
+        for what, stamp in (('tracked tip', self.tip[2]), ('base pose', self.base[2]),
+                            ('model springs', self.springs[2])):
+            age = now - stamp
+            if not abs(age) <= self.timeout:
+                return (f'{what} stale: {age:.3f} s old (timeout {self.timeout:g} s)' if age > 0
+                        else f'{what} stamped {-age:.3f} s in the future')
+        return ''
+
+    def _on_timer(self):
+        now = self._now()
+        t0 = time.perf_counter()
+        why = self._stale(now)
+        level = WARN
+        if why:
+            out = self.ctrl.hold(why)
+        else:
+            out, level = self._control()
+        self.step_ms = (time.perf_counter() - t0) * 1e3
+        self._publish(now, out, level)
+
+    def _control(self):
+        rest, normals, _ = self.springs
+        p_base, R_base, _ = self.base
+        tip_p, axis, _ = self.tip
+        self.n_springs = rest.shape[0]
+        try:
+            model = self.builder.build(rest, normals, self.k_t, p_base, R_base, tip_p)
+        except (ModelStateError, NeedleModelError, ValueError) as e:
+            return self.ctrl.hold(f'model error: {type(e).__name__}: {e}'), ERROR
+        R_model = model.R_tip
+        if not np.all(np.isfinite(axis)):
+            return self.ctrl.hold('non-finite input: tracked tip orientation'), ERROR
+        mismatch = math.acos(min(1.0, max(-1.0, float(axis @ R_model[:, 2]) / np.linalg.norm(axis))))
+        if mismatch > self.max_mismatch:
+            return self.ctrl.hold(f'tracked tip axis {math.degrees(mismatch):.1f} deg off the model '
+                                  f'(max_axis_mismatch_deg {math.degrees(self.max_mismatch):g})'), ERROR
+        out = self.ctrl.step(model, tip_p, tip_frame(R_model, axis), self.target, 1.0 / self.rate)
+        if out.phase == 'hold':
+            return out, ERROR
+        return out, OK
+
+    # ------------------------------------------------------------------ output
+    def _publish(self, now: float, out: ControlOutput, level: int):
+        msg = TwistStamped()
+        msg.header.stamp = sec_to_stamp(now)
+        msg.header.frame_id = self.base_frame
+        v = [float(x) for x in out.twist]
+        msg.twist.linear.x, msg.twist.linear.y, msg.twist.linear.z = v[:3]
+        msg.twist.angular.x, msg.twist.angular.y, msg.twist.angular.z = v[3:]
+        self.pub_twist.publish(msg)
+        key = (out.phase, out.reason)
+        if key != self.last_key and out.reason:
+            log = self.get_logger().info if out.done else self.get_logger().warning
+            log(f'{out.phase}: {out.reason}')
+        if key != self.last_key or now >= self.next_diag:
+            self.last_key = key
+            self.next_diag = now + 1.0 / self.diag_rate
+            self._publish_diag(now, out, level)
+        self.last_out = out
+
+    def _publish_diag(self, now: float, out: ControlOutput, level: int):
+        def f(x, scale=1.0, fmt='.4f'):
+            return format(x * scale, fmt) if np.isfinite(x) else 'nan'
+        values = {
+            'strategy': self.ctrl.config.strategy, 'phase': out.phase,
+            'sigma_rad': f(out.sigma), 'theta_d_rad': f(out.theta_d, fmt='.5f'),
+            'd_m_mm': f(out.d_m, 1e3), 'lateral_error_mm': f(out.lateral_error, 1e3),
+            'reason': out.reason, 'done': str(out.done).lower(), 'dc': f(out.dc, fmt='.3f'),
+            'k_nat_per_m': f(out.k_nat, fmt='.3f'), 'depth_mm': f(out.depth, 1e3, '.2f'),
+            'springs': str(self.n_springs), 'jacobian_cond': f(out.cond, fmt='.3g'),
+            'twist': ' '.join(f'{x:.6f}' for x in out.twist), 'step_ms': f(self.step_ms, fmt='.2f'),
+        }
+        message = out.reason or out.phase
+        self.pub_diag.publish(diagnostic(NODE_NAME, level, message, values, sec_to_stamp(now)))
+
+    def on_shutdown(self):
+        """Leave the robot with a zero command."""
+        msg = TwistStamped()
+        msg.header.stamp = sec_to_stamp(self._now())
+        msg.header.frame_id = self.base_frame
+        self.pub_twist.publish(msg)
+
+
+def main(args=None) -> None:
+    run_node(ControllerNode, NODE_NAME, args)
+
+
+if __name__ == '__main__':
+    main()

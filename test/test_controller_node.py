@@ -1,0 +1,173 @@
+"""The needle_controller node in a real process on a private localhost graph.
+
+The probe plays the cell: the model state of a needle pushed 30 mm into K_T = 2e4
+(springs, stiffness, base pose), the tracked tip and a target off the axis. Asserts on
+what arrives: a finite twist equal to what the core computes from the same state, the
+strategy change refused while inserting, a zero twist and a diagnostic with the reason
+within the timeout once the tip stream stops, and a clean failure on a bad parameter.
+"""
+import math
+import time
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PointStamped, Pose, PoseArray, PoseStamped, TwistStamped
+from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+from rcl_interfaces.srv import SetParameters
+from std_msgs.msg import Float64
+
+from needle_controller.control import ControllerConfig, HybridController
+from needle_controller.state import ModelBuilder, tip_frame
+from needle_model.demo import insert_straight
+from needle_model.ros_common import LATCHED, RELIABLE1, fill_pose, tangent_quaternion
+from rosgraph import ros_graph  # noqa: F401  (fixture)
+
+pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
+
+MODULE = 'needle_controller.controller_node'
+TIMEOUT = 0.3
+PERIOD = 1 / 30
+
+
+def status_of(msg):
+    return next((s for s in msg.status if s.name == 'needle_controller'), None)
+
+
+def values(status):
+    return {kv.key: kv.value for kv in status.values}
+
+
+def twist_of(msg):
+    t = msg.twist
+    return np.array([t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z])
+
+
+@pytest.fixture(scope='module')
+def cell_state():
+    for _, _, m in insert_straight(2e4, 0.03, step=2e-4):
+        pass
+    tip, R = m.tip_pose()
+    a = math.radians(135.0)
+    target = tip + R @ np.array([0.006 * math.sin(a), -0.006 * math.cos(a), 0.02])
+    return m, tip, R, target
+
+
+def set_strategy(probe, value):
+    req = SetParameters.Request()
+    req.parameters = [Parameter(name='strategy', value=ParameterValue(
+        type=ParameterType.PARAMETER_STRING, string_value=value))]
+    return probe.call(SetParameters, '/needle_controller/set_parameters', req).results[0]
+
+
+def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(ros_graph, cell_state):
+    model, tip, R, target = cell_state
+    node = ros_graph.start_module('needle_controller', MODULE,
+                                  params={'rate': 30.0, 'timeout': TIMEOUT})
+    probe = ros_graph.probe()
+    twists = probe.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE1)
+    diags = probe.subscribe('/diagnostics', DiagnosticArray, 50)
+    pub = {
+        'springs': probe.publisher('/needle/model/springs', PoseArray, LATCHED),
+        'k': probe.publisher('/needle/model/stiffness', Float64, LATCHED),
+        'target': probe.publisher('/needle/target', PointStamped, LATCHED),
+        'base': probe.publisher('/viper/needle_base_pose', PoseStamped, RELIABLE1),
+        'tip': probe.publisher('/needle/tracked/tip', PoseStamped, RELIABLE1),
+    }
+    for name, p in pub.items():
+        probe.wait_until(lambda p=p: p.get_subscription_count() >= 1, 20.0, f'{name} subscriber')
+    assert node.poll() is None, node.log()
+
+    pub['k'].publish(Float64(data=float(model.k_t)))
+    tgt = PointStamped()
+    tgt.header.frame_id = 'world'
+    tgt.point.x, tgt.point.y, tgt.point.z = (float(v) for v in target)
+    pub['target'].publish(tgt)
+    # the tracker's tip orientation: minimal rotation z -> tangent (no bevel roll)
+    q_tip = tangent_quaternion(R[:, 2])
+
+    state = {'tip': True}
+
+    def stream():
+        stamp = probe.stamp()
+        springs = PoseArray()
+        springs.header.stamp, springs.header.frame_id = stamp, 'world'
+        for r, n in zip(model.rest, model.normals):
+            pose = Pose()
+            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
+            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+             pose.orientation.w) = tangent_quaternion(n)
+            springs.poses.append(pose)
+        pub['springs'].publish(springs)
+        base = PoseStamped()
+        base.header.stamp, base.header.frame_id = stamp, 'world'
+        fill_pose(base.pose, model.p_base, model.R_base)
+        pub['base'].publish(base)
+        if state['tip']:
+            t = PoseStamped()
+            t.header.stamp, t.header.frame_id = stamp, 'world'
+            t.pose.position.x, t.pose.position.y, t.pose.position.z = (float(v) for v in tip)
+            (t.pose.orientation.x, t.pose.orientation.y, t.pose.orientation.z,
+             t.pose.orientation.w) = q_tip
+            pub['tip'].publish(t)
+            state['last_tip'] = time.monotonic()
+
+    # --- steering: a finite, non-zero twist, the one the core computes from this state
+    probe.spin_for(1.0, stream, PERIOD)
+    n = len(twists)
+    probe.spin_for(0.5, stream, PERIOD)
+    got = [twist_of(m) for m in twists.messages[n:]]
+    assert got, node.log()
+    v = got[-1]
+    assert twists.messages[-1].header.frame_id == 'needle_base'
+    assert np.all(np.isfinite(v)) and np.all(v != 0), v
+    ctrl = HybridController(ControllerConfig())
+    rebuilt = ModelBuilder(spacing=2.5e-3).build(model.rest, model.normals, model.k_t,
+                                                 model.p_base, model.R_base, tip)
+    ref = ctrl.step(rebuilt, tip, tip_frame(rebuilt.R_tip, R[:, 2]), target, PERIOD)
+    assert ref.phase == 'steer'
+    np.testing.assert_allclose(v, ref.twist, rtol=1e-4, atol=1e-9)
+    st = status_of(probe.wait_for(diags, lambda m: status_of(m) is not None
+                                  and values(status_of(m))['phase'] == 'steer', timeout=5.0))
+    vals = values(st)
+    assert float(vals['sigma_rad']) == pytest.approx(ref.sigma, abs=1e-3)
+    assert float(vals['lateral_error_mm']) == pytest.approx(6.0, abs=0.01)
+    for key in ('theta_d_rad', 'd_m_mm', 'reason', 'strategy'):
+        assert key in vals
+
+    # --- strategy change while inserting: refused with the reason
+    res = set_strategy(probe, 'tip')
+    assert not res.successful and 'inserting' in res.reason
+    res = set_strategy(probe, 'sideways')
+    assert not res.successful and 'allowed' in res.reason
+
+    # --- the tip stream stops: zero twist within the timeout, and the reason published
+    state['tip'] = False
+    n_t, n_d = len(twists), len(diags)
+    probe.wait_until(lambda: any(not np.any(twist_of(m)) for m in twists.messages[n_t:]),
+                     5.0, 'a zero twist')
+    first_zero = next(t for t, m in twists.items[n_t:] if not np.any(twist_of(m)))
+    assert first_zero - state['last_tip'] <= TIMEOUT + 2 * PERIOD + 0.15
+    st = status_of(probe.wait_for(diags, lambda m: status_of(m) is not None
+                                  and 'tracked tip stale' in status_of(m).message,
+                                  after=n_d, timeout=5.0))
+    assert values(st)['phase'] == 'hold' and st.level == bytes([1])
+    probe.spin_for(0.3, stream, PERIOD)
+    assert not np.any(twist_of(twists.messages[-1]))
+
+    # --- stopped: the strategy may change now
+    assert set_strategy(probe, 'tip').successful
+    state['tip'] = True
+    n = len(twists)
+    probe.spin_for(0.6, stream, PERIOD)
+    v = twist_of(twists.messages[-1])
+    assert len(twists) > n and np.all(v[[0, 1, 3, 4]] == 0) and v[5] != 0   # tip: roll only
+    assert node.poll() is None
+    assert node.stop() == 0, node.log()
+    assert 'Traceback' not in node.log()
+
+
+def test_controller_node_refuses_a_bad_parameter(ros_graph):
+    node = ros_graph.start_module('needle_controller_bad', MODULE, params={'l_dc': 0.5})
+    assert node.wait(timeout=30.0) == 2
+    assert 'l_dc' in node.log() and '0.05' in node.log()
