@@ -14,7 +14,7 @@ from needle_controller.control import (STRATEGIES, ConfigError, ControllerConfig
                                        bevel_error, desired_velocity, duty_cycle,
                                        insertion_twist, null_projector, pinv, sliding_mode,
                                        steer_angle, task_hierarchy, wrap_angle)
-from needle_controller.state import ModelBuilder, ModelStateError
+from needle_controller.state import ModelBuilder, ModelStateError, tip_frame
 from needle_model.demo import insert_straight
 from needle_model.errors import ConvergenceError
 from needle_model.frames import exp_so3, log_so3, rot_axis
@@ -471,6 +471,19 @@ def test_model_rebuilt_from_the_published_state_matches_the_model(model30):
     assert r.mean_displacement() == pytest.approx(m.mean_displacement(), rel=0.1)
 
 
+def test_tip_frame_takes_the_tracked_axis_and_keeps_the_model_bevel_roll(model30):
+    """The tracker's tip orientation is a bare tangent; the bevel roll comes from the model."""
+    R_model = model30.R_tip @ rot_axis('z', 0.7)               # a rolled bevel
+    axis = R_model @ np.array([0.02, -0.01, 1.0])
+    axis /= np.linalg.norm(axis)
+    R = tip_frame(R_model, axis)
+    np.testing.assert_allclose(R[:, 2], axis, atol=1e-12)
+    np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)
+    assert np.linalg.norm(log_so3(R_model.T @ R)) == pytest.approx(math.acos(axis @ R_model[:, 2]))
+    assert log_so3(R_model.T @ R)[2] == pytest.approx(0.0, abs=1e-12)     # no roll added
+    np.testing.assert_array_equal(tip_frame(R_model, np.zeros(3)), R_model)
+
+
 def test_model_state_errors():
     b = ModelBuilder()
     z = np.zeros(3)
@@ -532,3 +545,15 @@ def test_closed_loop_fused_reaches_a_shifted_target_and_a_plain_insertion_misses
     lat_none, _, _, out_none = closed_loop('none')
     assert out_none.done
     assert lat_none > 2e-3
+
+
+def test_shipped_parameter_file_is_the_validated_defaults():
+    import pathlib
+
+    import yaml
+    path = pathlib.Path(__file__).resolve().parents[1] / 'config' / 'controller.yaml'
+    params = yaml.safe_load(path.read_text())['needle_controller']['ros__parameters']
+    defaults = ControllerConfig()
+    shared = {k: v for k, v in params.items() if hasattr(defaults, k)}
+    assert len(shared) >= 15
+    assert ControllerConfig.from_dict(shared) == defaults

@@ -7,6 +7,7 @@ strategy change refused while inserting, a zero twist and a diagnostic with the 
 within the timeout once the tip stream stops, and a clean failure on a bad parameter.
 """
 import math
+import pathlib
 import time
 
 import numpy as np
@@ -26,6 +27,7 @@ from rosgraph import ros_graph  # noqa: F401  (fixture)
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
 MODULE = 'needle_controller.controller_node'
+PARAMS = pathlib.Path(__file__).resolve().parents[1] / 'config' / 'controller.yaml'
 TIMEOUT = 0.3
 PERIOD = 1 / 30
 
@@ -62,7 +64,7 @@ def set_strategy(probe, value):
 
 def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(ros_graph, cell_state):
     model, tip, R, target = cell_state
-    node = ros_graph.start_module('needle_controller', MODULE,
+    node = ros_graph.start_module('needle_controller', MODULE, params_file=PARAMS,
                                   params={'rate': 30.0, 'timeout': TIMEOUT})
     probe = ros_graph.probe()
     twists = probe.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE1)
