@@ -21,7 +21,7 @@ needle_controller:
     damping_v: 0.03
     damp_threshold_dm: 0.03    # d_m task
     damping_dm: 0.03
-    cond_max: 1.0e7            # hold above this condition number of tJb
+    cond_max: 1.0e+7           # hold above this condition number of tJb
     min_axial_gain: 0.5        # hold if insertion advances the tip less than this
     max_linear: 0.05           # m/s, a faster twist is refused (zero twist)
     max_angular: 1.0           # rad/s
