@@ -20,6 +20,11 @@ Written this way every row touches only two neighbouring segments: with the row 
 used here the matrix is banded with lower/upper bandwidth (7, 8) at every N, solved by
 LAPACK ``gbsv`` in O(N). ``solve_dense`` builds the same matrix densely and is kept as
 a test and benchmark reference only.
+
+The model's own solves run the same assembly and the same elimination compiled
+(``kernels``: dgbtf2 / dgbtrs operation for operation, in the same band storage
+transposed); the numpy / LAPACK functions here are their reference (tests: the
+solutions agree to 1e-12 on the extreme scenes).
 """
 from __future__ import annotations
 

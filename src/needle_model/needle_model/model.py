@@ -8,6 +8,12 @@ iteration with a tolerance and a cap (non-convergence raises ``ConvergenceError`
 ``update`` is one step of an insertion: move the base, solve, then add springs where
 the tissue was cut and remove those the needle was withdrawn past.
 
+Speed: the iteration runs as one compiled call (``kernels.solve_fixed_point``, numba);
+``_solve_reference`` is the same iteration on numpy / LAPACK. Each update starts from a
+secant predictor in the base motion (``_predict``), carried over springs added at the
+tip (``_pred_added``), and re-uses the last LU (chord passes) while the planes and
+lengths settle.
+
 Choices (README, section "Model choices"):
 
 * Spring weights (eq. 2, K_i = K_T l_i): l_i is the length of the *dual cell* of spring
