@@ -9,16 +9,22 @@ with. What is here, and why: at N = 32 one fixed-point pass is about 25 numpy ca
 * Band storage: ``ab`` has shape (n, 23), ``ab[c, KV + r - c] = A[r, c]`` (KV = KL + KU):
   the memory layout of LAPACK's Fortran-ordered (2 KL + KU + 1, n) gbtrf array, so the
   column operations of the elimination run on contiguous memory.
-* ``gbtrf`` / ``gbtrs``: LAPACK's unblocked dgbtf2 (what dgbtrf runs for KL = 7 < its
-  block size) and dgbtrs, operation for operation: partial pivoting over the KL rows
-  below the diagonal, the same fill-in bound JU, zeros skipped as the reference BLAS
-  does. The solutions agree with LAPACK to round-off (tests: 1e-12 relative).
+* ``gbtrf`` / ``gbtrs1`` / ``gbtrs``: LAPACK's unblocked dgbtf2 (what dgbtrf runs for
+  KL = 7 < its block size) and dgbtrs, operation for operation: partial pivoting over
+  the KL rows below the diagonal, the same fill-in bound JU; zero multipliers and zero
+  pivot-row entries are skipped (a - 0 * u = a), and multiply-adds are fused as the
+  BLAS kernels do. On this machine the factors equal LAPACK's bit for bit; the tests
+  ask 1e-12 relative of the solutions. ``compress_lu`` + ``solve6``: the same solve
+  for the Jacobian's six right-hand sides on the non-zeros only.
 * ``solve_fixed_point``: every pass of ``VirtualSpringsModel.solve`` (assembly, factor
   or chord step, tip-frame turn, arc lengths by the 4-point Gauss rule, junction
   tangents, the change measure, the final torsion-free transport).
 * ``jacobian_fast``: the whole of ``jacobian.jacobian_fast`` (one factorisation, six
   right-hand sides, the linearised passes, the frame rates of the bevel-load direction).
-* ``shape_sensitivity`` and ``nearest``: the two pieces of the K_T estimator's residual.
+* ``shape_sensitivity`` and ``fit_residuals``: the K_T estimator's residual and its
+  derivative (``estimator._shape_sensitivity`` / ``_nearest`` / ``residuals_reference``).
+* ``pose_check``, ``slide_lengths``, ``predict``, ``tip_point``: the small steps of
+  ``update`` around the solve (each was several numpy calls).
 
 Compiled once per machine into ``__pycache__`` beside this file (``cache=True``); a new
 process loads the machine code from there.
