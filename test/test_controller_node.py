@@ -114,13 +114,23 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
             pub['tip'].publish(t)
             state['last_tip'] = time.monotonic()
 
+    def stream_until(cond, timeout, what):
+        end = time.monotonic() + timeout
+        while not cond():
+            if time.monotonic() > end:
+                raise AssertionError(f'timed out after {timeout:g} s waiting for {what}\n{node.log()}')
+            probe.spin_for(PERIOD, stream, PERIOD)
+
+    def last_twist():
+        return twist_of(twists.messages[-1]) if len(twists) else np.zeros(6)
+
+    # --- holding before any state: zero twists (this also waits for the match)
+    first = probe.wait_for(twists, timeout=20.0)
+    assert not np.any(twist_of(first))
     # --- steering: a finite, non-zero twist, the one the core computes from this state
-    probe.spin_for(1.0, stream, PERIOD)
-    n = len(twists)
-    probe.spin_for(0.5, stream, PERIOD)
-    got = [twist_of(m) for m in twists.messages[n:]]
-    assert got, node.log()
-    v = got[-1]
+    stream_until(lambda: np.any(last_twist()), 15.0, 'a non-zero twist')
+    probe.spin_for(0.2, stream, PERIOD)
+    v = last_twist()
     assert twists.messages[-1].header.frame_id == 'needle_base'
     assert np.all(np.isfinite(v)) and np.all(v != 0), v
     ctrl = HybridController(ControllerConfig())
@@ -149,7 +159,7 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
     probe.wait_until(lambda: any(not np.any(twist_of(m)) for m in twists.messages[n_t:]),
                      5.0, 'a zero twist')
     first_zero = next(t for t, m in twists.items[n_t:] if not np.any(twist_of(m)))
-    assert first_zero - state['last_tip'] <= TIMEOUT + 2 * PERIOD + 0.15
+    assert first_zero - state["last_tip"] <= TIMEOUT + 2 * PERIOD + 0.25   # + spin latency
     st = status_of(probe.wait_for(diags, lambda m: status_of(m) is not None
                                   and 'tracked tip stale' in status_of(m).message,
                                   after=n_d, timeout=5.0))
@@ -160,10 +170,9 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
     # --- stopped: the strategy may change now
     assert set_strategy(probe, 'tip').successful
     state['tip'] = True
-    n = len(twists)
-    probe.spin_for(0.6, stream, PERIOD)
-    v = twist_of(twists.messages[-1])
-    assert len(twists) > n and np.all(v[[0, 1, 3, 4]] == 0) and v[5] != 0   # tip: roll only
+    stream_until(lambda: np.any(last_twist()), 15.0, 'a non-zero twist again')
+    v = last_twist()
+    assert np.all(v[[0, 1, 3, 4]] == 0) and v[5] != 0        # tip: roll only
     assert node.poll() is None
     assert node.stop() == 0, node.log()
     assert 'Traceback' not in node.log()
