@@ -343,6 +343,15 @@ def test_tip_strategy_orients_the_bevel_before_inserting(model30):
     assert cosang > math.cos(0.05)                       # bevel towards the target
 
 
+def test_set_config_guards_the_strategy_too(model30):
+    ctrl = HybridController(ControllerConfig(strategy='none'))
+    tip, R = model30.tip_pose()
+    ctrl.step(model30, tip, R, target_for(model30, 0.02, 0.0, 0.0), DT)
+    assert 'refused' in ctrl.set_config(ControllerConfig(strategy='tip'))
+    assert ctrl.set_config(ControllerConfig(strategy='none', speed=5e-4)) == ''
+    assert ctrl.config.speed == 5e-4
+
+
 def test_strategy_change_refused_while_inserting(model30):
     ctrl = HybridController(ControllerConfig(strategy='none'))
     tip, R = model30.tip_pose()
@@ -382,6 +391,7 @@ def _bad_jacobian(J):
     ('jacobian_raised', 'model error: ConvergenceError'),
     ('singular', 'jacobian near singular: condition number'),
     ('no_insertion', 'jacobian near singular: insertion'),
+    ('no_roll', 'jacobian near singular: base roll'),
     ('nan_jacobian', 'jacobian not finite'),
     ('too_fast', 'twist above limit: |v|'),
     ('too_fast_rotation', 'twist above limit: |w|'),
@@ -411,6 +421,9 @@ def test_safety_gives_zero_twist_with_the_reason(model30, case, reason):
         jac = _bad_jacobian(J)
     elif case == 'no_insertion':
         J = J0.copy(); J[2, 2] = 0.1
+        jac = _bad_jacobian(J)
+    elif case == 'no_roll':
+        J = J0.copy(); J[5, 5] = 0.2
         jac = _bad_jacobian(J)
     elif case == 'nan_jacobian':
         J = J0.copy(); J[3, 3] = np.nan

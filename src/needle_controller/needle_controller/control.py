@@ -137,7 +137,8 @@ class ControllerConfig:
     length_scale: float = 1.0
     #: the 6x6 Jacobian is called near singular above this condition number: zero twist
     cond_max: float = 1e7
-    #: the tip must advance at least this much per unit of base insertion (tJb[2, 2])
+    #: the tip must advance (roll, for fused) at least this much per unit of base
+    #: insertion (roll): tJb[2, 2] (tJb[5, 5])
     min_axial_gain: float = 0.5
     #: a twist above these is refused (zero twist): m/s, rad/s
     max_linear: float = 0.05
@@ -450,10 +451,13 @@ class HybridController:
         return ''
 
     def set_config(self, config: ControllerConfig) -> str:
-        if config.strategy != self.config.strategy and self.inserting:
+        """Replace the settings; a strategy change is refused (reason returned) while
+        inserting."""
+        changed = config.strategy != self.config.strategy
+        if changed and self.inserting:
             return f'strategy change to {config.strategy!r} refused: inserting (wait for a stop)'
         self.config = config
-        if config.strategy != self.config.strategy:
+        if changed:
             self.cycle = None
         return ''
 
@@ -616,6 +620,9 @@ class HybridController:
             if J[2, 2] < cfg.min_axial_gain:
                 return self._hold(out, f'jacobian near singular: insertion advances the tip by '
                                        f'{J[2, 2]:.3g} < min_axial_gain {cfg.min_axial_gain:g}')
+            if strategy == 'fused' and J[5, 5] < cfg.min_axial_gain:
+                return self._hold(out, f'jacobian near singular: base roll turns the tip by '
+                                       f'{J[5, 5]:.3g} < min_axial_gain {cfg.min_axial_gain:g}')
         if strategy == 'none':
             twist = np.array([0, 0, cfg.insertion_speed, 0, 0, 0], float)
             phase = 'insert'
