@@ -282,7 +282,7 @@ def test_each_strategy_twist_has_its_structure(model30, strategy):
 
 def test_fused_duty_cycle_turns_the_bevel_then_inserts(model30):
     """Target nearly aligned: theta_d = theta_DC / 2 -> DC = 0.5. The rotation phase turns
-    the base by 2 pi - sigma_0 while inserting DC L_DC, and leaves the bevel facing the
+    the base by +-2 pi - sigma_0 while inserting DC L_DC, and leaves the bevel facing the
     target; the insertion phase then inserts (1 - DC) L_DC without roll."""
     m = model30.copy()
     cfg = ControllerConfig()
@@ -319,7 +319,10 @@ def test_fused_duty_cycle_turns_the_bevel_then_inserts(model30):
         log.append(out)
     phases = [o.phase for o in log]
     assert 'dc_insert' in phases
-    assert roll['dc_rotate'] == pytest.approx(2 * math.pi - sigma0, abs=0.01)
+    # a full turn plus the accumulation angle, in the sense that keeps the accumulated
+    # roll smallest (turns alternate so the wrist stays within its range)
+    turn = min(2 * math.pi - sigma0, -2 * math.pi - sigma0, key=abs)
+    assert roll['dc_rotate'] == pytest.approx(turn, abs=0.01)
     assert ins['dc_rotate'] == pytest.approx(first.dc * cfg.l_dc, rel=0.02)
     assert ins['dc_insert'] == pytest.approx((1 - first.dc) * cfg.l_dc, rel=0.02)
     assert abs(roll['dc_insert']) < 1e-6
@@ -570,3 +573,28 @@ def test_shipped_parameter_file_is_the_validated_defaults():
     shared = {k: v for k, v in params.items() if hasattr(defaults, k)}
     assert len(shared) >= 15
     assert ControllerConfig.from_dict(shared) == defaults
+
+
+def test_duty_cycle_turns_alternate_so_the_roll_stays_bounded(model30):
+    """Cycle after cycle on a nearly aligned target, the accumulated base roll stays
+    within about one turn (the Viper's J6 allows +-360 deg)."""
+    m = model30.copy()
+    ctrl = HybridController(ControllerConfig())
+    theta = 0.5 * ctrl.natural_curvature(m) * ControllerConfig().l_dc
+    target = target_for(m, 0.05, 0.05 * math.tan(theta), 100.0)
+    total, worst, cycles, cycle = 0.0, 0.0, 0, None
+    out = None
+    for _ in range(3000):
+        tip, R = m.tip_pose()
+        out = ctrl.step(m, tip, R, target, DT)
+        if ctrl.cycle is not None and ctrl.cycle is not cycle:
+            cycles += 1
+            cycle = ctrl.cycle
+        if out.done or cycles > 4:
+            break
+        R0 = m.R_base.copy()
+        twist_apply(m, out.twist, DT)
+        total += log_so3(R0.T @ m.R_base)[2]
+        worst = max(worst, abs(total))
+    assert cycles >= 3
+    assert worst <= 2 * math.pi + 0.5

@@ -432,6 +432,7 @@ class HybridController:
         self.done_reason = ''
         self.last: ControlOutput | None = None
         self._base = None            # base pose (p, R) at the previous step
+        self.roll_total = 0.0        # base roll accumulated since the reset (rad)
 
     @property
     def inserting(self) -> bool:
@@ -517,7 +518,11 @@ class HybridController:
         cfg = self.config
         dc, _, _ = duty_cycle(theta_d, k_nat, cfg.l_dc)
         if dc > 0.0:
-            angle = TWO_PI - sigma            # a full turn plus the accumulation angle
+            # a full turn plus the accumulation angle, turned the way that brings the
+            # needle's accumulated roll back towards zero: the turns alternate, so the
+            # wrist (J6 +-360 deg on the Viper) never runs into its limit
+            plus, minus = TWO_PI - sigma, -TWO_PI - sigma
+            angle = plus if abs(self.roll_total + plus) <= abs(self.roll_total + minus) else minus
         else:
             angle = -sigma                    # DC = 0: only orient the bevel
         w = cfg.rotation_speed
@@ -567,6 +572,7 @@ class HybridController:
             return self._hold(out, f'non-finite input: dt = {dt!r} (must be > 0)')
         try:
             ins, roll = self._measure_motion(model)
+            self.roll_total += roll
             d_m = float(model.mean_displacement())
             depth = float(model.inserted)
             k_nat = self.natural_curvature(model)
