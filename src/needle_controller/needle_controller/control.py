@@ -517,14 +517,13 @@ class HybridController:
     def _new_cycle(self, sigma, theta_d, k_nat) -> _Cycle:
         cfg = self.config
         dc, _, _ = duty_cycle(theta_d, k_nat, cfg.l_dc)
-        if dc > 0.0:
-            # a full turn plus the accumulation angle, turned the way that brings the
-            # needle's accumulated roll back towards zero: the turns alternate, so the
-            # wrist (J6 +-360 deg on the Viper) never runs into its limit
-            plus, minus = TWO_PI - sigma, -TWO_PI - sigma
-            angle = plus if abs(self.roll_total + plus) <= abs(self.roll_total + minus) else minus
-        else:
-            angle = -sigma                    # DC = 0: only orient the bevel
+        # the bevel ends the same for any angle -sigma + 2 pi k: DC > 0 needs a full turn
+        # (k = +-1), DC = 0 only orients the bevel (k = 0, or +-1 if the wrist needs it).
+        # The sense that brings the accumulated roll back towards zero is taken, so the
+        # turns alternate and the wrist (J6 +-360 deg on the Viper) never reaches a limit.
+        ks = (1, -1) if dc > 0.0 else (0, 1, -1)
+        angle = min((k * TWO_PI - sigma for k in ks),
+                    key=lambda a: (round(abs(self.roll_total + a) / math.pi), abs(a)))
         w = cfg.rotation_speed
         duration = abs(angle) / w
         v_rot = dc * cfg.l_dc / duration if duration > 0 else 0.0
