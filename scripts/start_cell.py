@@ -179,7 +179,8 @@ class Monitor:
         from geometry_msgs.msg import PointStamped, PoseArray
         from needle_model.ros_common import LATCHED, SENSOR, pose_to_matrix
         from std_msgs.msg import Float64
-        rclpy.init()
+        from rclpy.signals import SignalHandlerOptions
+        rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # start_cell handles signals
         self.rclpy = rclpy
         self.node = rclpy.create_node('cell_supervisor')
         self.pose_to_matrix = pose_to_matrix

@@ -244,17 +244,35 @@ class ControllerNode(Node):
         t0 = time.perf_counter()
         why = self._stale(now)
         level = WARN
-        if why:
+        if why and self._approaching(now):
+            # before the first spring the needle is a rigid cantilever in the air (or
+            # barely in): the model's tip, from odometry, is exact; there is nothing the
+            # cameras can track yet
+            out, level = self._control(approach=True)
+        elif why:
             out = self.ctrl.hold(why)
         else:
             out, level = self._control()
         self.step_ms = (time.perf_counter() - t0) * 1e3
         self._publish(now, out, level)
 
-    def _control(self):
+    def _approaching(self, now: float) -> bool:
+        """The tip is not trackable yet and need not be: the model has no spring, and the
+        base pose, the (empty) springs, K_T and the target are all at hand and fresh."""
+        if self.springs is None or self.base is None or self.k_t is None or self.target is None:
+            return False
+        if self.springs[0].shape[0] != 0:
+            return False
+        return all(abs(now - stamp) <= self.timeout for stamp in (self.base[2], self.springs[2]))
+
+    def _control(self, approach: bool = False):
         rest, normals, _ = self.springs
         p_base, R_base, _ = self.base
-        tip_p, axis, _ = self.tip
+        if approach:
+            tip_p = np.asarray(p_base, float) + self.builder.needle.length * np.asarray(R_base)[:, 2]
+            axis = np.asarray(R_base)[:, 2]
+        else:
+            tip_p, axis, _ = self.tip
         self.n_springs = rest.shape[0]
         try:
             model = self.builder.build(rest, normals, self.k_t, p_base, R_base, tip_p)
@@ -283,8 +301,11 @@ class ControllerNode(Node):
         self.pub_twist.publish(msg)
         key = (out.phase, out.reason)
         if key != self.last_key and out.reason:
-            log = self.get_logger().info if out.done else self.get_logger().warning
-            log(f'{out.phase}: {out.reason}')
+            # one call site per severity: rclpy's logger refuses a site changing severity
+            if out.done:
+                self.get_logger().info(f'{out.phase}: {out.reason}')
+            else:
+                self.get_logger().warning(f'{out.phase}: {out.reason}')
         if key != self.last_key or now >= self.next_diag:
             self.last_key = key
             self.next_diag = now + 1.0 / self.diag_rate

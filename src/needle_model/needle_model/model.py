@@ -537,19 +537,29 @@ class VirtualSpringsModel:
         return (1 - w) * path[k - 1] + w * path[k]
 
     def _record_path(self, D, measured_tip):
+        """Record where the tissue was cut with the tip (heel centre) at depth D.
+
+        The tip position is the model's own (``sharp_edge``) or the measured one
+        (``given``: the tracked tip). A beveled tip cuts with its sharp edge: the point
+        ``bevel_a`` ahead along the tip axis and half a diameter towards the bevel side,
+        which passes depth ``D + bevel_a`` (NUMERICS.md section 6); ``given`` applies the
+        same geometry to the measured tip (rest points on the tracked tip path itself were
+        measured to bias the K_T fit by +20 % against the phantom). A symmetric tip, and
+        ``axis``, cut on the axis at D.
+        """
         tip = self.tip_position()
         if self.cut_rule == 'given':
             if measured_tip is None:
                 raise InvalidInput("cut_rule 'given' needs the measured tip position")
-            cut = np.asarray(measured_tip, dtype=float)
-        elif self.cut_rule == 'sharp_edge':
-            cut = (tip + self.needle.bevel_a * self.R_tip[:, 2]
-                   - 0.5 * self.needle.d_out * self.R_tip[:, 1])
+            base = np.asarray(measured_tip, dtype=float)
         else:
-            cut = tip.copy()
-        if self.cut_rule == 'sharp_edge':
+            base = tip
+        if self.cut_rule != 'axis' and self.needle.beveled:
+            cut = (base + self.needle.bevel_a * self.R_tip[:, 2]
+                   - 0.5 * self.needle.d_out * self.R_tip[:, 1])
             dcut = D + self.needle.bevel_a
         else:
+            cut = base.copy()
             dcut = D
         if not self.path_depth or dcut > self.path_depth[-1] + 1e-12:
             self.path_depth.append(dcut)

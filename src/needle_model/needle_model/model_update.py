@@ -140,6 +140,22 @@ class ModelUpdater:
         self.history.append((self.model.inserted, self.k_t, self.k_std))
         return res
 
+    def update_odometry(self, p_base, R_base) -> UpdateResult:
+        """Move the base without a tracked frame: only while the needle is outside the
+        tissue (a rigid cantilever the odometry tells exactly). In the tissue, or if this
+        motion would take the tip in, the model waits for tracking (nothing changes)."""
+        p = np.asarray(p_base, dtype=float).reshape(3)
+        R = np.asarray(R_base, dtype=float).reshape(3, 3)
+        if not (np.all(np.isfinite(p)) and np.all(np.isfinite(R))):
+            return UpdateResult(False, self.k_t, self.k_std, reason='pose not finite')
+        if self.model.in_tissue:
+            return UpdateResult(False, self.k_t, self.k_std, reason='in the tissue: waiting for tracking')
+        try:
+            self.model.update(p, R)
+        except (ConvergenceError, InvalidInput, np.linalg.LinAlgError) as e:
+            return UpdateResult(False, self.k_t, self.k_std, reason=f'entering the tissue: waiting for tracking ({e})')
+        return UpdateResult(True, self.k_t, self.k_std)
+
     def _fit(self, pts: np.ndarray, res: UpdateResult) -> None:
         c = self.config
         if self.model.inserted < c.min_fit_depth:

@@ -81,6 +81,8 @@ class ModelUpdateNode(Node):
         self.target = None
         self.refused = 0
         self.last = None
+        self.last_frame = -math.inf          # stamp of the last tracked frame used (s)
+        self.last_publish = -math.inf        # stamp of the last model publication (s)
 
         self.pub_springs = self.create_publisher(PoseArray, '/needle/model/springs', LATCHED)
         self.pub_k = self.create_publisher(Float64, '/needle/model/stiffness', LATCHED)
@@ -107,7 +109,14 @@ class ModelUpdateNode(Node):
         try:
             self.base = pose_to_matrix(msg.pose)
         except ValueError as e:
-            self._refuse(f'base pose ignored: {e}')
+            return self._refuse(f'base pose ignored: {e}')
+        # without tracked frames (the tip not in view yet) the model follows odometry
+        # while the needle is in the air, and its state is published at <= 30 Hz so the
+        # controller has a fresh model to approach with
+        now = stamp_to_sec(msg.header.stamp)
+        if now - self.last_frame > 0.2 and now - self.last_publish >= 1.0 / 30.0:
+            self.updater.update_odometry(*self.base)
+            self._publish_model(msg.header.stamp)
 
     def _on_target(self, msg: PointStamped):
         self.target = np.array([msg.point.x, msg.point.y, msg.point.z])
@@ -142,12 +151,14 @@ class ModelUpdateNode(Node):
             return self._refuse('no base pose yet: frame skipped')
         res = self.updater.update(self.base[0], self.base[1], tip, pts)
         self.last = res
+        self.last_frame = t_tip
         if not res.ok:
             self.refused += 1
             self.get_logger().warning(res.reason, throttle_duration_sec=LOG_THROTTLE_S)
         self._publish_model(stamp, res)
 
     def _publish_model(self, stamp, res=None):
+        self.last_publish = stamp_to_sec(stamp)
         m = self.updater.model
         sp = PoseArray()
         sp.header.stamp = stamp

@@ -57,11 +57,11 @@ class TruthPhysics:
         layers = tuple((l.thickness, l.k_t) for l in scene.phantom.layers)
         tissue = Tissue(layers[0][1], ins.point, ins.direction,
                         layers=layers if len(layers) > 1 else ())
-        needle = scene.needle_model_needle()
-        # a symmetric tip cuts on its axis: there is no sharp edge to offset towards
-        cut_rule = scene.physics.cut_rule if needle.beveled else 'axis'
-        self.model = VirtualSpringsModel(needle, tissue, spacing=scene.physics.spacing,
-                                         cut_rule=cut_rule)
+        # (a symmetric tip cuts on its axis: the model applies the sharp edge only to a
+        # beveled needle)
+        self.model = VirtualSpringsModel(scene.needle_model_needle(), tissue,
+                                         spacing=scene.physics.spacing,
+                                         cut_rule=scene.physics.cut_rule)
         if p_base is None or R_base is None:
             p_base, R_base = start_base_pose(scene)
         self.model.update(np.asarray(p_base, float), np.asarray(R_base, float))
