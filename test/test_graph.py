@@ -1,0 +1,179 @@
+"""The whole cell as a ROS 2 graph (scripts/start_cell.py), real processes, private domain.
+
+One run of the short scene through the graph, recorded, watched by a probe:
+- every contract topic exists with its type and arrives at its rate;
+- the scene runs to its end and reaches the target within 1 mm, and matches the
+  in-process closed loop of the same scene within 0.3 mm;
+- the bag reads back with rosbags' AnyReader and holds what the probe received.
+And every node alone: started by its console script, it comes up, publishes its
+diagnostics and ends cleanly on SIGINT.
+"""
+import json
+import os
+import pathlib
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rosbags.highlevel import AnyReader
+
+from rosgraph import Probe, domain_id, graph_env, ros_graph  # noqa: F401  (fixture)
+
+pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SHORT = ROOT / 'config' / 'scenes' / 'short.yaml'
+
+CONTRACT = {   # topic: (type, nominal rate Hz or None)
+    '/stereo/left/image_raw': ('sensor_msgs/msg/Image', 30.0),
+    '/stereo/right/image_raw': ('sensor_msgs/msg/Image', 30.0),
+    '/stereo/left/camera_info': ('sensor_msgs/msg/CameraInfo', 30.0),
+    '/stereo/right/camera_info': ('sensor_msgs/msg/CameraInfo', 30.0),
+    '/needle/tracked/shape': ('geometry_msgs/msg/PoseArray', 30.0),
+    '/needle/tracked/tip': ('geometry_msgs/msg/PoseStamped', 30.0),
+    '/needle/model/springs': ('geometry_msgs/msg/PoseArray', 30.0),
+    '/needle/model/stiffness': ('std_msgs/msg/Float64', 30.0),
+    '/needle/model/shape': ('geometry_msgs/msg/PoseArray', 30.0),
+    '/needle/target': ('geometry_msgs/msg/PointStamped', None),
+    '/viper/cmd_twist': ('geometry_msgs/msg/TwistStamped', 30.0),
+    '/viper/needle_base_pose': ('geometry_msgs/msg/PoseStamped', 100.0),
+    '/joint_states': ('sensor_msgs/msg/JointState', 100.0),
+    '/diagnostics': ('diagnostic_msgs/msg/DiagnosticArray', None),
+    '/phantom/needle_truth': ('geometry_msgs/msg/PoseArray', 30.0),
+}
+
+
+def msg_class(ros_type):
+    import importlib
+    pkg, kind, name = ros_type.split('/')
+    return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
+
+
+@pytest.fixture(scope='module')
+def graph_run(tmp_path_factory):
+    """The short scene through the graph with recording; the probe counts arrivals."""
+    tmp = tmp_path_factory.mktemp('cell')
+    domain = domain_id()
+    env = graph_env(domain)
+    bag = tmp / 'bag'
+    out = tmp / 'result.json'
+    proc = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', str(SHORT),
+                             '--domain-id', str(domain), '--record', str(bag), '--json', str(out),
+                             '--quiet', '--log-dir', str(tmp / 'logs')],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+    probe = Probe(domain, 'graph_probe')
+    counts = {t: 0 for t in CONTRACT}
+    window = {t: 0 for t in CONTRACT}
+    types_seen = {}
+    qos = QoSProfile(depth=50, reliability=ReliabilityPolicy.BEST_EFFORT)
+    subscribed = set()
+    t_window = None
+    try:
+        deadline = time.monotonic() + 400
+        while proc.poll() is None and time.monotonic() < deadline:
+            probe.spin_for(0.2)
+            for topic, types in probe.node.get_topic_names_and_types():
+                if topic in CONTRACT and topic not in subscribed:
+                    types_seen[topic] = types
+                    subscribed.add(topic)
+
+                    def cb(_m, topic=topic):
+                        counts[topic] += 1
+                        if t_window is not None and t_window[0] <= time.monotonic() <= t_window[1]:
+                            window[topic] += 1
+                    probe.node.create_subscription(msg_class(types[0]), topic, cb, qos, raw=True)
+            if t_window is None and counts['/needle/tracked/tip'] > 30:
+                now = time.monotonic()
+                t_window = (now + 1.0, now + 6.0)          # a 5 s window mid-insertion
+        stdout = proc.communicate(timeout=120)[0]
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGINT)
+            try:
+                proc.wait(30)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+        probe.close()
+    result = json.loads(out.read_text()) if out.exists() else {}
+    return {'rc': proc.returncode, 'stdout': stdout, 'result': result, 'bag': bag, 'counts': counts,
+            'window': window, 'window_s': 5.0, 'types': types_seen, 'logs': tmp / 'logs'}
+
+
+def bag_times(bag):
+    times = {}
+    with AnyReader([bag]) as r:
+        for con, t_ns, _ in r.messages():
+            times.setdefault(con.topic, []).append(t_ns * 1e-9)
+    return times
+
+
+def test_every_contract_topic_has_its_type_and_rate(graph_run):
+    """Types from the graph; rates from the recorder's receive times over the middle
+    half of the run (the recorder is a process of its own: a test probe spinning in
+    pytest under load sees fewer of the 300 kB best-effort images than were sent)."""
+    assert graph_run['rc'] == 0, graph_run['stdout'][-3000:]
+    times = bag_times(graph_run['bag'])
+    t0 = min(v[0] for v in times.values())
+    t1 = max(v[-1] for v in times.values())
+    a, b = t0 + 0.25 * (t1 - t0), t0 + 0.75 * (t1 - t0)
+    for topic, (ros_type, rate) in CONTRACT.items():
+        assert topic in graph_run['types'], f'{topic} never appeared'
+        assert graph_run['types'][topic] == [ros_type], (topic, graph_run['types'][topic])
+        assert graph_run['counts'][topic] > 0, topic
+        if rate is not None:
+            got = sum(a <= t <= b for t in times.get(topic, [])) / (b - a)
+            assert got >= 0.9 * rate, f'{topic}: {got:.1f} Hz, nominal {rate:g} Hz'
+
+
+def test_the_short_scene_reaches_its_target_like_the_in_process_loop(graph_run):
+    res = graph_run['result']
+    assert graph_run['rc'] == 0 and res, graph_run['stdout'][-3000:]
+    assert res['exit_reason'].startswith('scene done'), res
+    assert res['lateral_mm'] < 1.0 and abs(res['axial_mm']) < 1.0, res
+    from sim_phantom.closed_loop import ClosedLoop, LoopSettings
+    from sim_phantom.scene import load_scene
+    ref = ClosedLoop(load_scene(SHORT), LoopSettings(strategy='fused')).run()
+    assert abs(res['lateral_mm'] - ref['lateral_mm']) <= 0.3, (res['lateral_mm'], ref['lateral_mm'])
+    assert abs(res['axial_mm'] - ref['axial_mm']) <= 0.3, (res['axial_mm'], ref['axial_mm'])
+
+
+def test_the_bag_reads_back_with_what_the_probe_received(graph_run):
+    bag = graph_run['bag']
+    assert (bag / 'metadata.yaml').is_file(), graph_run['stdout'][-2000:]
+    counts = {}
+    with AnyReader([bag]) as r:
+        for con, _, raw in r.messages():
+            counts[con.topic] = counts.get(con.topic, 0) + 1
+            if counts[con.topic] == 1:
+                r.deserialize(raw, con.msgtype)          # every type decodes
+    for topic in CONTRACT:
+        got = graph_run['counts'][topic]
+        if topic in ('/needle/target',) or got < 10:
+            continue
+        # the probe and the recorder joined at about the same time; allow the discovery
+        # start-up (about 1.5 s of the fastest stream) either way
+        rate = CONTRACT[topic][1] or 10.0
+        assert abs(counts.get(topic, 0) - got) <= 1.5 * rate + 0.05 * got, (topic, counts.get(topic), got)
+
+
+NODES = [('sim_phantom', 'sim_phantom'), ('viper_driver', 'viper_driver'),
+         ('stereo_tracker', 'stereo_tracker'), ('model_update', 'model_update'),
+         ('needle_controller', 'needle_controller')]
+
+
+@pytest.mark.parametrize('exe, status', NODES)
+def test_each_node_runs_alone_from_its_console_script(ros_graph, exe, status):
+    path = shutil.which(exe, path=str(pathlib.Path(sys.executable).parent))
+    assert path, f'console script {exe} not installed'
+    node = ros_graph.start(exe, [path])
+    probe = ros_graph.probe()
+    diags = probe.subscribe('/diagnostics', DiagnosticArray, 50)
+    probe.wait_for(diags, lambda m: any(s.name == status for s in m.status), timeout=30.0)
+    assert node.poll() is None, node.log()
+    assert node.stop() == 0, node.log()
+    assert 'Traceback' not in node.log()
