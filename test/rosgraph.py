@@ -48,6 +48,9 @@ _domain: tuple[int, Any] | None = None     # (domain id, open lock file) of this
 
 # --------------------------------------------------------------------------- domain, env
 
+FASTDDS_PROFILE = str(pathlib.Path(__file__).resolve().parents[1] / 'config' / 'fastdds.xml')
+
+
 def domain_id() -> int:
     """This test run's private ROS domain (1..101), chosen once per process.
 
@@ -82,6 +85,7 @@ def graph_env(domain: int, extra: Mapping[str, str] | None = None) -> dict[str, 
     env['ROS_DOMAIN_ID'] = str(domain)
     env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     env['PYTHONUNBUFFERED'] = '1'
+    env.setdefault('FASTRTPS_DEFAULT_PROFILES_FILE', FASTDDS_PROFILE)   # config/fastdds.xml
     env.pop('RMW_IMPLEMENTATION', None)      # only rmw_fastrtps_cpp exists here
     if BOOTSTRAP_FLAG in env and not env.get('LD_LIBRARY_PATH'):
         env.pop(BOOTSTRAP_FLAG)              # let the child bootstrap itself
@@ -205,6 +209,7 @@ class Probe:
         from rclpy.signals import SignalHandlerOptions
 
         os.environ['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+        os.environ.setdefault('FASTRTPS_DEFAULT_PROFILES_FILE', FASTDDS_PROFILE)
         self._rclpy = rclpy
         self.context = rclpy.Context()
         rclpy.init(context=self.context, domain_id=domain,
