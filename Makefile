@@ -7,7 +7,7 @@ PY := $(VENV)/bin/python
 PKGS := src/needle_model src/needle_controller src/stereo_tracker src/viper_driver src/sim_phantom
 STAMP := $(VENV)/.installed
 
-.PHONY: cell test setup bench clean
+.PHONY: cell demo test setup bench clean
 
 $(VENV)/bin/python:
 	$(PYTHON) -m venv $(VENV)
@@ -21,6 +21,9 @@ $(STAMP): requirements.txt $(VENV)/bin/python $(foreach p,$(PKGS),$(p)/setup.py 
 setup: $(STAMP)
 
 cell: $(STAMP)
+	$(PY) scripts/start_cell.py --scene config/scenes/paper_shifted.yaml
+
+demo: $(STAMP)
 	$(VENV)/bin/needle_demo
 
 test: $(STAMP)
