@@ -21,6 +21,7 @@ import pathlib
 import time
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from needle_model.frames import rotate_frame_to
@@ -29,6 +30,8 @@ from needle_model.model_update import ModelUpdater, UpdaterConfig
 from .physics import TruthPhysics
 from .render import StereoRenderer
 from .scene import Scene
+
+VISIBLE_ABOVE = 0.04      # m of shaft above the entry passed to the renderer (see _RoiRenderer)
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 
@@ -45,6 +48,8 @@ class LoopSettings:
     controller: dict = field(default_factory=dict)   # ControllerConfig overrides
     updater: dict = field(default_factory=dict)      # UpdaterConfig overrides
     model: dict = field(default_factory=dict)        # VirtualSpringsModel overrides (spacing, ...)
+    fit_every: int = 3                    # K_T fit on every n-th tracked frame (updater.fit_every wins)
+    roi_render: bool = True               # render only the pixels the tracker reads (_RoiRenderer)
 
 
 def lateral_axial(tip, tip_R, target):
@@ -70,6 +75,74 @@ def _driver_for(scene: Scene):
     return viper
 
 
+class _RoiRenderer:
+    """The stereo pair as the tracker sees it, at a fraction of the cost.
+
+    The tracker's detector reads only its strip's bounding box in each image
+    (``ViewGeometry.roi``, about 105 x 445 px of 640 x 480 in the shipped scenes). Inside
+    that box (plus a 2 px margin) every pixel is what ``StereoRenderer`` gives: static
+    background with the box edges, the needle's exact area coverage, fresh Gaussian
+    noise (``cv2.randn`` reseeded by one draw of the loop's generator per image),
+    rounded and clipped. Outside it the image holds the noise-free static background
+    (never read). And only the needle's possibly visible part is passed to the renderer:
+    the same 0.5 mm samples as ``shape_points(5e-4)``, from ``VISIBLE_ABOVE`` above the
+    entry to the tip, provided the first of them projects outside both images (the
+    renderer clips the shaft above the image anyway, so the needle band is the same);
+    otherwise the whole needle. Measured on the short scene: render 5.3 -> ~1.5 ms per
+    pair."""
+
+    def __init__(self, renderer: StereoRenderer, tracker):
+        self.renderer = renderer
+        self.cams = (renderer.left, renderer.right)
+        self.rois, self.out = [], []
+        for side, cr in zip(('left', 'right'), self.cams):
+            H, W = cr.static.shape
+            g = tracker._geometry(side)
+            if g.ok:
+                x0, x1, y0, y1 = g.roi
+                x0, y0 = max(x0 - 2, 0), max(y0 - 2, 0)
+                x1, y1 = min(x1 + 2, W - 1), min(y1 + 2, H - 1)
+            else:
+                x0, x1, y0, y1 = 0, W - 1, 0, H - 1
+            self.rois.append((slice(y0, y1 + 1), slice(x0, x1 + 1)))
+            self.out.append(np.clip(cr.static + 0.5, 0, 255).astype(np.uint8))
+        self.noise = [np.empty((r[0].stop - r[0].start, r[1].stop - r[1].start), np.float32)
+                      for r in self.rois]
+
+    def _points(self, ph):
+        m = ph.model
+        L = m.needle.length
+        s = np.linspace(0.0, L, max(2, int(math.ceil(L / 5e-4)) + 1))
+        k0 = int(np.searchsorted(s, L - max(ph.depth, 0.0) - VISIBLE_ABOVE))
+        if k0 > 0:
+            p0 = m.point_at(s[k0:k0 + 1])
+            for cr in self.cams:
+                H, W = cr.static.shape
+                z = cr.camera.depth(p0)[0]
+                uv = cr.camera.project(p0)[0]
+                if not (z > 0 and (uv[0] < -20 or uv[0] > W + 20 or uv[1] < -20 or uv[1] > H + 20)):
+                    k0 = 0
+                    break
+        return m.point_at(s[k0:])
+
+    def render(self, ph, rng):
+        pts = self._points(ph)
+        images = []
+        for cr, roi, noise, out in zip(self.cams, self.rois, self.noise, self.out):
+            f = cr._compose(pts)[roi]
+            if cr.noise_std > 0.0:
+                cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
+                cv2.randn(noise, 0.0, cr.noise_std)
+                f = f + noise
+            else:
+                f = f.copy()
+            f += 0.5
+            np.clip(f, 0.0, 255.0, out=f)
+            out[roi] = f.astype(np.uint8)
+            images.append(out.copy())
+        return images[0], images[1]
+
+
 class ClosedLoop:
     def __init__(self, scene: Scene, settings: LoopSettings | None = None):
         from needle_controller.control import ControllerConfig, HybridController
@@ -82,7 +155,7 @@ class ClosedLoop:
         self.viper = _driver_for(scene)
         T = self.viper.needle_base_pose()
         self.truth = TruthPhysics(scene, T[:3, 3], T[:3, :3])
-        ucfg = UpdaterConfig(**s.updater)
+        ucfg = UpdaterConfig(**{'fit_every': int(s.fit_every), **s.updater})
         self.updater = ModelUpdater(scene.needle_model_needle(), scene.insertion.point,
                                     scene.insertion.direction, ucfg)
         for k, v in s.model.items():
@@ -100,6 +173,7 @@ class ClosedLoop:
                                                        needle_diameter=scene.needle.d_out))
             for side, cam in zip(('left', 'right'), self.renderer.cameras):
                 self.tracker.set_camera_info(side, cam.camera_info_dict())
+            self.roi = _RoiRenderer(self.renderer, self.tracker) if s.roi_render else None
         self.twist = np.zeros(6)
         self.t = 0.0
         self.log: dict[str, list] = {k: [] for k in (
@@ -120,7 +194,10 @@ class ClosedLoop:
             return (tip + self.rng.normal(0, n, 3), R[:, 2],
                     pts + self.rng.normal(0, n, pts.shape)), 'ok'
         from stereo_tracker.pairing import Frame
-        left, right = self.renderer.render(ph.shape_points(5e-4), self.rng)
+        if self.roi is not None:
+            left, right = self.roi.render(ph, self.rng)
+        else:
+            left, right = self.renderer.render(ph.shape_points(5e-4), self.rng)
         res = self.tracker.process(Frame(left, 'mono8', self.t), Frame(right, 'mono8', self.t))
         if not res.ok:
             return None, res.status
@@ -146,10 +223,13 @@ class ClosedLoop:
             tip, tangent, pts = tracked
             self.updater.update(T[:3, 3], T[:3, :3], tip, pts)
             tip_R = rotate_frame_to(self.updater.model.R_tip, tangent / np.linalg.norm(tangent))
-        elif not m.in_tissue:
-            # approach: before the entry the needle is a rigid cantilever in the air and
-            # the model's tip (odometry) is exact; nothing to track yet
-            self.updater.update(T[:3, 3], T[:3, :3], m.tip_position(), None)
+        elif m.n_springs == 0:
+            # approach (as the controller node): before the first spring the needle is a
+            # rigid cantilever in the air, or barely in (the tracker needs
+            # min_visible_length of needle past the surface); its tip from odometry,
+            # base + L z, is exact or nearly so, and stands in for the tracked one
+            rigid_tip = T[:3, 3] + self.scene.needle.length * T[:3, 2]
+            self.updater.update(T[:3, 3], T[:3, :3], rigid_tip, None)
             tip, tip_R = self.updater.model.tip_pose()
         else:
             # in the tissue without tracking: the controller holds
