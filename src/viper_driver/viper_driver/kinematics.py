@@ -27,6 +27,8 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from needle_model.frames import exp_so3, log_so3, skew  # noqa: F401  (re-exported)
+
 N_JOINTS = 6
 
 
@@ -361,36 +363,7 @@ def with_overrides(cfg: RobotConfig, **sections: Mapping[str, Any]) -> RobotConf
 
 # --------------------------------------------------------------------------- rotations
 
-def skew(w: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]])
-
-
-def exp_so3(w: np.ndarray) -> np.ndarray:
-    """Rotation matrix of the rotation vector ``w`` (rad), Rodrigues' formula."""
-    w = np.asarray(w, dtype=float)
-    th = math.sqrt(float(w @ w))
-    K = skew(w)
-    if th < 1e-8:
-        return np.eye(3) + K + 0.5 * K @ K
-    return np.eye(3) + math.sin(th) / th * K + (1.0 - math.cos(th)) / (th * th) * K @ K
-
-
-def log_so3(R: np.ndarray) -> np.ndarray:
-    """Rotation vector (rad, angle in [0, pi]) of the rotation matrix ``R``."""
-    c = max(-1.0, min(1.0, 0.5 * (np.trace(R) - 1.0)))
-    th = math.acos(c)
-    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    if th < 1e-6:
-        return 0.5 * v
-    if math.pi - th < 1e-4:
-        B = 0.5 * (R + np.eye(3))
-        k = int(np.argmax(np.diag(B)))
-        axis = B[:, k] / math.sqrt(max(B[k, k], 1e-300))
-        axis /= np.linalg.norm(axis)
-        if axis @ v < 0:
-            axis = -axis
-        return th * axis
-    return th / (2.0 * math.sin(th)) * v
+# skew, exp_so3, log_so3: the cell's one implementation (needle_model.frames)
 
 
 def rot_xyz(angles: Sequence[float]) -> np.ndarray:
