@@ -459,6 +459,46 @@ def tip_tangent(coef, lam_last):
 
 
 @njit(cache=True)
+def _turn(x0, x1, x2, ax, ay, az, bx, by, bz):
+    """x turned by the minimal rotation taking unit a to unit b:
+    x + v x x + v x (v x x) / (1 + c), v = a x b, c = a . b."""
+    vx = ay * bz - az * by
+    vy = az * bx - ax * bz
+    vz = ax * by - ay * bx
+    c = ax * bx + ay * by + az * bz
+    wx = vy * x2 - vz * x1
+    wy = vz * x0 - vx * x2
+    wz = vx * x1 - vy * x0
+    ux = vy * wz - vz * wy
+    uy = vz * wx - vx * wz
+    uz = vx * wy - vy * wx
+    f = 1.0 / (1.0 + c)
+    return x0 + wx + f * ux, x1 + wy + f * uy, x2 + wz + f * uz
+
+
+@njit(cache=True)
+def _write_frame(x0, x1, x2, ax, ay, az, out):
+    """out = [x, z x x, z] with z = a and x made orthonormal to it."""
+    d = x0 * ax + x1 * ay + x2 * az
+    x0 -= d * ax
+    x1 -= d * ay
+    x2 -= d * az
+    r = math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
+    x0 /= r
+    x1 /= r
+    x2 /= r
+    out[0, 0] = x0
+    out[1, 0] = x1
+    out[2, 0] = x2
+    out[0, 1] = ay * x2 - az * x1
+    out[1, 1] = az * x0 - ax * x2
+    out[2, 1] = ax * x1 - ay * x0
+    out[0, 2] = ax
+    out[1, 2] = ay
+    out[2, 2] = az
+
+
+@njit(cache=True)
 def transport(R0, coef, lam_last, out):
     """Tip frame of ``coef`` carried from R0 along the junction tangents without torsion
     (model.tip_frame_for / frames.transport_frame), into out (3, 3)."""
@@ -480,36 +520,9 @@ def transport(R0, coef, lam_last, out):
             bz /= r
         else:
             bx, by, bz = tip_tangent(coef, lam_last)
-        vx = ay * bz - az * by
-        vy = az * bx - ax * bz
-        vz = ax * by - ay * bx
-        c = ax * bx + ay * by + az * bz
-        wx = vy * x2 - vz * x1
-        wy = vz * x0 - vx * x2
-        wz = vx * x1 - vy * x0
-        ux = vy * wz - vz * wy
-        uy = vz * wx - vx * wz
-        uz = vx * wy - vy * wx
-        f = 1.0 / (1.0 + c)
-        x0, x1, x2 = x0 + wx + f * ux, x1 + wy + f * uy, x2 + wz + f * uz
+        x0, x1, x2 = _turn(x0, x1, x2, ax, ay, az, bx, by, bz)
         ax, ay, az = bx, by, bz
-    d = x0 * ax + x1 * ay + x2 * az
-    x0 -= d * ax
-    x1 -= d * ay
-    x2 -= d * az
-    r = math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
-    x0 /= r
-    x1 /= r
-    x2 /= r
-    out[0, 0] = x0
-    out[1, 0] = x1
-    out[2, 0] = x2
-    out[0, 1] = ay * x2 - az * x1
-    out[1, 1] = az * x0 - ax * x2
-    out[2, 1] = ax * x1 - ay * x0
-    out[0, 2] = ax
-    out[1, 2] = ay
-    out[2, 2] = az
+    _write_frame(x0, x1, x2, ax, ay, az, out)
 
 
 # ---------------------------------------------------------------------------- the solve
@@ -750,36 +763,9 @@ def transport_tangents(R0, tg, out):
         bx = tg[s, 0]
         by = tg[s, 1]
         bz = tg[s, 2]
-        vx = ay * bz - az * by
-        vy = az * bx - ax * bz
-        vz = ax * by - ay * bx
-        c = ax * bx + ay * by + az * bz
-        wx = vy * x2 - vz * x1
-        wy = vz * x0 - vx * x2
-        wz = vx * x1 - vy * x0
-        ux = vy * wz - vz * wy
-        uy = vz * wx - vx * wz
-        uz = vx * wy - vy * wx
-        f = 1.0 / (1.0 + c)
-        x0, x1, x2 = x0 + wx + f * ux, x1 + wy + f * uy, x2 + wz + f * uz
+        x0, x1, x2 = _turn(x0, x1, x2, ax, ay, az, bx, by, bz)
         ax, ay, az = bx, by, bz
-    d = x0 * ax + x1 * ay + x2 * az
-    x0 -= d * ax
-    x1 -= d * ay
-    x2 -= d * az
-    r = math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
-    x0 /= r
-    x1 /= r
-    x2 /= r
-    out[0, 0] = x0
-    out[1, 0] = x1
-    out[2, 0] = x2
-    out[0, 1] = ay * x2 - az * x1
-    out[1, 1] = az * x0 - ax * x2
-    out[2, 1] = ax * x1 - ay * x0
-    out[0, 2] = ax
-    out[1, 2] = ay
-    out[2, 2] = az
+    _write_frame(x0, x1, x2, ax, ay, az, out)
 
 
 @njit(cache=True)
