@@ -342,3 +342,44 @@ def _set(d, path, value):
     for p in parts[:-1]:
         d = d[p]
     d[parts[-1]] = value
+
+
+# ------------------------------------------------------------------------------ issue 8
+# optional `contains` (what the scene holds) and `model` (the accuracy it needs)
+
+def test_contains_and_model_default_and_are_inferred(raw):
+    s = scene_from_dict(raw)
+    assert s.contains == {'tip': 'bevel', 'layers': 1, 'tracking': 'cameras',
+                          'tissue_motion': False}
+    assert s.model_request == {}
+
+
+def test_contains_and_model_are_read_and_checked(raw):
+    d = copy.deepcopy(raw)
+    d['contains'] = {'tracking': 'truth', 'tissue_motion': True}
+    d['model'] = {'tolerance_mm': 0.05}
+    s = scene_from_dict(d)
+    assert s.contains['tracking'] == 'truth' and s.contains['tissue_motion'] is True
+    assert s.model_request == {'tolerance_mm': 0.05}
+    d = copy.deepcopy(raw)
+    d['contains'] = {'tip': 'symmetric'}
+    fails(d, 'contains.tip', 'contradicts needle.beveled')
+    d['contains'] = {'layers': 2}
+    fails(d, 'contains.layers', 'contradicts phantom.layers')
+    d['contains'] = {'tracking': 'radar'}
+    fails(d, 'contains.tracking', "'cameras'")
+    d['contains'] = {'colour': 1}
+    fails(d, 'contains.colour', 'unknown key')
+    d = copy.deepcopy(raw)
+    d['model'] = {'tolerance_mm': 0}
+    fails(d, 'model.tolerance_mm', 'out of range')
+    d['model'] = {'tolerance': 1}
+    fails(d, 'model.tolerance', 'unknown key', 'tolerance_mm')
+
+
+def test_issue8_scene_files_load():
+    s = load_scene(SCENES / 'symmetric_layers.yaml')
+    assert s.contains['tip'] == 'symmetric' and s.contains['layers'] == 2
+    assert s.model_request['tolerance_mm'] > 0
+    for name in ('tolerance_loose.yaml', 'tolerance_tight.yaml'):
+        assert load_scene(SCENES / name).model_request['tolerance_mm'] > 0

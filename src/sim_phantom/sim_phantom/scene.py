@@ -206,6 +206,13 @@ class Scene:
     physics: Physics
     controller: dict
     raw: dict
+    #: optional ``contains:`` section, what the scene holds (validated, inferred entries
+    #: filled in): tip 'bevel'|'symmetric', layers (count), tracking 'cameras'|'truth',
+    #: tissue_motion (bool). Used by needle_model.selection.build_cell_model.
+    contains: dict = field(default_factory=dict)
+    #: optional ``model:`` section, the accuracy the scene needs: {tolerance_mm: ...}
+    #: (tip prediction tolerance over the next 5 mm, mm); {} = the cell's defaults.
+    model_request: dict = field(default_factory=dict)
 
     def __post_init__(self):
         _freeze_vectors(self, ('target',))
@@ -336,7 +343,7 @@ class _Builder:
     # sections --------------------------------------------------------------
     def scene(self, d) -> Scene:
         d = self.mapping('', d, ('name', 'seed', 'phantom', 'insertion', 'target', 'cameras'),
-                         ('needle', 'physics', 'controller'))
+                         ('needle', 'physics', 'controller', 'contains', 'model'))
         name = self.string('name', d['name'])
         seed = self.number('seed', d['seed'], 0, 2 ** 32 - 1, integer=True)
         phantom = self.phantom(d['phantom'])
@@ -353,9 +360,36 @@ class _Builder:
             controller = {}
         if not isinstance(controller, dict):
             raise self.err('controller', f'must be a mapping, got {_typename(controller)}')
+        contains = self.contains(_or_empty(d.get('contains')), phantom, needle)
+        model_request = self.model_request(_or_empty(d.get('model')))
         return Scene(name=name, seed=seed, phantom=phantom, needle=needle,
                      insertion=insertion, target=target, cameras=cameras, physics=physics,
-                     controller=copy.deepcopy(controller), raw=copy.deepcopy(d))
+                     controller=copy.deepcopy(controller), raw=copy.deepcopy(d),
+                     contains=contains, model_request=model_request)
+
+    def contains(self, d, phantom: Phantom, needle: NeedleSpec) -> dict:
+        """Optional ``contains``: what the scene holds; must agree with the scene."""
+        d = self.mapping('contains', d, (), ('tip', 'layers', 'tracking', 'tissue_motion'))
+        tip = self.string('contains.tip', d.get('tip', 'bevel' if needle.beveled else 'symmetric'),
+                          ('bevel', 'symmetric'))
+        if (tip == 'bevel') != needle.beveled:
+            raise self.err('contains.tip', f'{tip!r} contradicts needle.beveled = '
+                           f'{str(needle.beveled).lower()}')
+        n = len(phantom.layers)
+        layers = self.number('contains.layers', d.get('layers', n), 1, 1000, integer=True)
+        if layers != n:
+            raise self.err('contains.layers', f'{layers} contradicts phantom.layers, which has {n}')
+        tracking = self.string('contains.tracking', d.get('tracking', 'cameras'), ('cameras', 'truth'))
+        motion = self.boolean('contains.tissue_motion', d.get('tissue_motion', False))
+        return {'tip': tip, 'layers': layers, 'tracking': tracking, 'tissue_motion': motion}
+
+    def model_request(self, d) -> dict:
+        """Optional ``model``: the accuracy the scene needs."""
+        d = self.mapping('model', d, (), ('tolerance_mm',))
+        if 'tolerance_mm' not in d:
+            return {}
+        return {'tolerance_mm': self.number('model.tolerance_mm', d['tolerance_mm'], 0.0, 100.0,
+                                            lo_open=True)}
 
     def phantom(self, d) -> Phantom:
         d = self.mapping('phantom', d, ('box_min', 'box_max', 'layers'), ())
