@@ -20,8 +20,20 @@ clock), or none yet, gives a zero twist and the reason. Service ``~/reset``
 Parameters: the ``ControllerConfig`` fields (same names, ranges in the descriptors;
 ``strategy`` changeable at run time, refused with a reason while inserting), ``rate``,
 ``timeout``, ``diagnostics_rate``, ``spacing``, ``max_axis_mismatch_deg``, the needle
-geometry (as ``model_update``), ``frame_id``, ``base_frame``. A bad value stops the start
-with a message naming it (exit code 2).
+geometry (as ``model_update``), ``frame_id``, ``base_frame``, ``model_max_iter`` and
+``model_tol`` (the rebuilt model's fixed-point iteration: a solve that does not converge
+holds the robot with the reason). A bad value, or a parameter this node does not
+declare, stops the start with a message naming it (exit code 2).
+
+Fail-safe (issue 7): every input callback converts and checks at the edge (frame,
+NaN/inf, K_T out of [0, 1e10] refused with a throttled log and a diagnostic, the last
+good value kept); stale, future-stamped or missing inputs, a model that cannot be
+rebuilt or solved (``ConvergenceError``), a near-singular Jacobian (``cond_max``,
+``min_axial_gain``) or a twist over the limits give a zero twist whose reason is in
+``/diagnostics`` (``reason``, ``phase`` hold). An exception anywhere in a callback is
+caught: the period publishes a zero twist with the reason ``internal error``. On the
+way out (SIGINT/SIGTERM) a last zero twist is published. Services ``~/reset`` (also
+forgets the inputs of the previous run) and ``~/stats`` (published counts, JSON).
 """
 from __future__ import annotations
 
@@ -38,8 +50,9 @@ from std_srvs.srv import Trigger
 
 from needle_model.errors import NeedleModelError
 from needle_model.needle import Needle
-from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, SetupError, declare,
-                                     diagnostic, pose_to_matrix, run_node, sec_to_stamp,
+from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, SetupError,
+                                     declare, diagnostic, guarded, pose_to_matrix,
+                                     refuse_unknown_parameters, run_node, sec_to_stamp,
                                      stamp_to_sec)
 
 from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
@@ -48,6 +61,7 @@ from .state import ModelBuilder, ModelStateError, tip_frame
 
 NODE_NAME = 'needle_controller'
 LOG_THROTTLE_S = 1.0
+REFUSAL_DIAG_PERIOD_S = 0.1
 
 DESCRIPTIONS = {
     'speed': '|v_t^d| of eq. 25 (m/s)',
@@ -109,11 +123,16 @@ class ControllerNode(Node):
         beveled = D(self, 'needle_beveled', True, 'beveled (true) or symmetric tip')
         self.frame_id = D(self, 'frame_id', 'world', 'frame of the inputs')
         self.base_frame = D(self, 'base_frame', 'needle_base', 'frame of the published twist')
+        max_iter = D(self, 'model_max_iter', 60, 'fixed-point iterations of the rebuilt model '
+                     'before it counts as not converged', (1, 1000))
+        tol = D(self, 'model_tol', 1e-6, 'convergence tolerance of the rebuilt model (rad, '
+                'length/spacing)', (1e-14, 1e-2))
+        refuse_unknown_parameters(self)
         try:
             needle = Needle(length=geo['needle_length'], d_out=geo['needle_d_out'],
                             d_in=geo['needle_d_in'], young=geo['needle_young'],
                             bevel_angle=math.radians(geo['needle_bevel_deg']), beveled=beveled)
-            self.builder = ModelBuilder(needle, spacing)
+            self.builder = ModelBuilder(needle, spacing, tol=tol, max_iter=max_iter)
         except (ValueError, ModelStateError) as e:
             raise SetupError(f'parameter {e}') from None
         self.ctrl = HybridController(cfg)
@@ -128,17 +147,27 @@ class ControllerNode(Node):
         self.next_diag = -math.inf
         self.step_ms = float('nan')
         self.n_springs = 0
+        self.refusals = 0
+        self._last_refusal = None        # (reason, time) of the last refusal diagnostic
+        self._error = ''                 # the last callback exception, for the next period
 
-        self.pub_twist = self.create_publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_subscription(PoseArray, '/needle/model/springs', self._on_springs, LATCHED)
-        self.create_subscription(Float64, '/needle/model/stiffness', self._on_stiffness, LATCHED)
-        self.create_subscription(PoseStamped, '/needle/tracked/tip', self._on_tip, RELIABLE1)
-        self.create_subscription(PointStamped, '/needle/target', self._on_target, LATCHED)
-        self.create_subscription(PoseStamped, '/viper/needle_base_pose', self._on_base, RELIABLE1)
+        self.stats = NodeStats(self)
+        self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
+        self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
+        g = self._guard
+        self.create_subscription(PoseArray, '/needle/model/springs', g('springs', self._on_springs),
+                                 LATCHED)
+        self.create_subscription(Float64, '/needle/model/stiffness',
+                                 g('stiffness', self._on_stiffness), LATCHED)
+        self.create_subscription(PoseStamped, '/needle/tracked/tip', g('tracked tip', self._on_tip),
+                                 RELIABLE1)
+        self.create_subscription(PointStamped, '/needle/target', g('target', self._on_target), LATCHED)
+        self.create_subscription(PoseStamped, '/viper/needle_base_pose', g('base pose', self._on_base),
+                                 RELIABLE1)
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
-        self.create_timer(1.0 / self.rate, self._on_timer)
+        self.create_timer(1.0 / self.rate, guarded(self, 'control period', self._on_timer,
+                                                   self._on_period_error))
         self.get_logger().info(f'controller ready: strategy {cfg.strategy}, {self.rate:g} Hz, '
                                f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm')
 
@@ -161,10 +190,31 @@ class ControllerNode(Node):
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
 
+    def _guard(self, what, fn):
+        return guarded(self, what, fn, lambda w, e: self._refuse(
+            w, f'{w}: internal error {type(e).__name__}: {e}'))
+
+    def _refuse(self, what: str, why: str) -> None:
+        """An input refused at the edge: counted, logged (throttled), on /diagnostics (at
+        once when the reason changes, else at most every 0.1 s); the last good kept."""
+        self.refusals += 1
+        self.stats.refused(what)
+        self.get_logger().warning(why, throttle_duration_sec=LOG_THROTTLE_S)
+        now = self._now()
+        last = self._last_refusal
+        if last is None or last[0] != why or now - last[1] >= REFUSAL_DIAG_PERIOD_S:
+            self._last_refusal = (why, now)
+            out = self.last_out if self.last_out is not None else self.ctrl.hold(why)
+            self._publish_diag(now, out, WARN, refused=why)
+
+    def _on_period_error(self, what, exc) -> None:
+        """The control period raised: zero twist now, with the reason."""
+        self._error = f'internal error in the {what}: {type(exc).__name__}: {exc}'
+        self._publish(self._now(), self.ctrl.hold(self._error), ERROR)
+
     def _frame_ok(self, what: str, frame: str) -> bool:
         if frame != self.frame_id:
-            self.get_logger().warning(f'{what} in frame {frame!r}, expected {self.frame_id!r}: '
-                                      'ignored', throttle_duration_sec=LOG_THROTTLE_S)
+            self._refuse(what, f'{what} in frame {frame!r}, expected {self.frame_id!r}: ignored')
             return False
         return True
 
@@ -177,21 +227,36 @@ class ControllerNode(Node):
             try:
                 normals.append(pose_to_matrix(q)[1][:, 2])
             except ValueError:
-                normals.append(np.full(3, np.nan))      # refused at build, with the reason
-        self.springs = (rest, np.array(normals).reshape(-1, 3), stamp_to_sec(msg.header.stamp))
+                normals.append(np.full(3, np.nan))
+        normals = np.array(normals).reshape(-1, 3)
+        if not (np.all(np.isfinite(rest)) and np.all(np.isfinite(normals))):
+            # the model is unusable: hold (the build refuses it too), do not keep moving
+            # on the previous springs
+            self._refuse('springs', f'springs with NaN, infinite or non-unit poses '
+                         f'({len(msg.poses)} springs): the robot holds')
+        self.springs = (rest, normals, stamp_to_sec(msg.header.stamp))
 
     def _on_stiffness(self, msg: Float64):
-        self.k_t = float(msg.data)
+        k = float(msg.data)
+        if not (math.isfinite(k) and 0.0 <= k <= 1e10):
+            return self._refuse('stiffness', f'K_T = {k!r} refused: allowed 0 <= K_T <= 1e10 '
+                                f'N/m^2 (previous {self.k_t!r} kept)')
+        self.k_t = k
 
     def _on_tip(self, msg: PoseStamped):
         if not self._frame_ok('tracked tip', msg.header.frame_id):
             return
         p = msg.pose.position
+        tip = np.array([p.x, p.y, p.z])
         try:
             axis = pose_to_matrix(msg.pose)[1][:, 2]
-        except ValueError:
+        except ValueError as e:
+            # a tip without a usable axis is not a tip: hold rather than move on the old one
+            self._refuse('tracked tip', f'tracked tip: {e}: the robot holds')
             axis = np.full(3, np.nan)
-        self.tip = (np.array([p.x, p.y, p.z]), axis, stamp_to_sec(msg.header.stamp))
+        if not np.all(np.isfinite(tip)):
+            self._refuse('tracked tip', 'tracked tip position not finite: the robot holds')
+        self.tip = (tip, axis, stamp_to_sec(msg.header.stamp))
 
     def _on_base(self, msg: PoseStamped):
         if not self._frame_ok('base pose', msg.header.frame_id):
@@ -199,14 +264,15 @@ class ControllerNode(Node):
         try:
             p, R = pose_to_matrix(msg.pose)
         except ValueError as e:
-            self.get_logger().warning(f'base pose ignored: {e}', throttle_duration_sec=LOG_THROTTLE_S)
-            return
+            return self._refuse('base pose', f'base pose ignored: {e}')
         self.base = (p, R, stamp_to_sec(msg.header.stamp))
 
     def _on_target(self, msg: PointStamped):
         if not self._frame_ok('target', msg.header.frame_id):
             return
         t = np.array([msg.point.x, msg.point.y, msg.point.z])
+        if not np.all(np.isfinite(t)):
+            return self._refuse('target', 'target not finite: ignored (previous kept)')
         if self.target is not None and np.all(np.isfinite(t)) and np.linalg.norm(t - self.target) > 1e-6:
             if self.ctrl.done:
                 self.ctrl.reset()
@@ -215,6 +281,8 @@ class ControllerNode(Node):
 
     def _on_reset(self, request, response):
         self.ctrl.reset()
+        self.tip = self.springs = self.base = None
+        self._error = ''
         response.success, response.message = True, 'controller reset'
         self.get_logger().info('reset')
         return response
@@ -244,7 +312,10 @@ class ControllerNode(Node):
         t0 = time.perf_counter()
         why = self._stale(now)
         level = WARN
-        if why and self._approaching(now):
+        if self._error:
+            # one period of hold after an exception in the previous one
+            out, level, self._error = self.ctrl.hold(self._error), ERROR, ''
+        elif why and self._approaching(now):
             # before the first spring the needle is a rigid cantilever in the air (or
             # barely in): the model's tip, from odometry, is exact; there is nothing the
             # cameras can track yet
@@ -312,7 +383,7 @@ class ControllerNode(Node):
             self._publish_diag(now, out, level)
         self.last_out = out
 
-    def _publish_diag(self, now: float, out: ControlOutput, level: int):
+    def _publish_diag(self, now: float, out: ControlOutput, level: int, refused: str = ''):
         def f(x, scale=1.0, fmt='.4f'):
             return format(x * scale, fmt) if np.isfinite(x) else 'nan'
         values = {
@@ -323,8 +394,11 @@ class ControllerNode(Node):
             'k_nat_per_m': f(out.k_nat, fmt='.3f'), 'depth_mm': f(out.depth, 1e3, '.2f'),
             'springs': str(self.n_springs), 'jacobian_cond': f(out.cond, fmt='.3g'),
             'twist': ' '.join(f'{x:.6f}' for x in out.twist), 'step_ms': f(self.step_ms, fmt='.2f'),
+            'inputs_refused': str(self.refusals), 'last_refused': refused or (
+                self._last_refusal[0] if self._last_refusal else ''),
+            'callback_errors': str(self.stats.callback_errors),
         }
-        message = out.reason or out.phase
+        message = (f'input refused: {refused}' if refused else '') or out.reason or out.phase
         self.pub_diag.publish(diagnostic(NODE_NAME, level, message, values, sec_to_stamp(now)))
 
     def on_shutdown(self):

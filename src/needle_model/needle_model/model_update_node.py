@@ -13,6 +13,15 @@ shape, springs, target) and ``/diagnostics`` (fit residual, K_T and its standard
 deviation, springs, the reason of any refusal).
 
 The core is ``needle_model.model_update.ModelUpdater``; this file only converts.
+
+Bad input (issue 7): a pose, tip or shape in another frame, with NaN or infinite
+values, or a tracked frame stamped more than ``max_frame_age`` s before (or
+``max_future`` s after) this node's clock is refused: the previous model is kept, the
+refusal is logged (throttled) and sent on ``/diagnostics`` (at once when the reason
+changes, else at most every 0.1 s). Every callback is guarded (an exception is logged
+and counted, the node keeps running). Services ``~/reset`` (a new model at the start:
+scripts/soak.py inserts again) and ``~/stats`` (published counts, JSON). A parameter
+this node does not declare stops the start (exit code 2).
 """
 from __future__ import annotations
 
@@ -23,16 +32,18 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Point, PointStamped, Pose, PoseArray, PoseStamped
 from rclpy.node import Node
 from std_msgs.msg import ColorRGBA, Float64
+from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker, MarkerArray
 
 from .model_update import ModelUpdater, UpdaterConfig
 from .needle import Needle
-from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, SetupError, declare, diagnostic,
-                         pose_to_matrix, run_node, stamp_to_sec, tangent_quaternion,
-                         vector3)
+from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, SetupError, declare,
+                         diagnostic, guarded, pose_to_matrix, refuse_unknown_parameters, run_node,
+                         stamp_to_sec, tangent_quaternion, vector3)
 
 NODE_NAME = 'model_update'
 LOG_THROTTLE_S = 1.0
+REFUSAL_DIAG_PERIOD_S = 0.1
 
 
 def _rgba(r, g, b, a=1.0):
@@ -66,6 +77,11 @@ class ModelUpdateNode(Node):
             geo[name] = D(self, name, default, desc, rng)
         beveled = D(self, 'needle_beveled', True, 'beveled (true) or symmetric tip')
         self.frame_id = D(self, 'frame_id', 'world', 'frame of every pose')
+        self.max_frame_age = D(self, 'max_frame_age', 1.0, 'tracked frames older than this are '
+                               'refused (s)', (1e-3, 1e6))
+        self.max_future = D(self, 'max_future', 0.5, 'tracked frames stamped further ahead of '
+                            'the node clock are refused (s)', (1e-3, 1e6))
+        refuse_unknown_parameters(self)
         try:
             needle = Needle(length=geo['needle_length'], d_out=geo['needle_d_out'],
                             d_in=geo['needle_d_in'], young=geo['needle_young'],
@@ -75,6 +91,7 @@ class ModelUpdateNode(Node):
         except ValueError as e:
             raise SetupError(f'parameter {e}') from None
         self.updater = ModelUpdater(needle, point, direction, cfg)
+        self._updater_args = (needle, point, direction, cfg)
         self.base = None
         self.tip = None          # (stamp, p)
         self.shape = None        # (stamp, points)
@@ -83,33 +100,74 @@ class ModelUpdateNode(Node):
         self.last = None
         self.last_frame = -math.inf          # stamp of the last tracked frame used (s)
         self.last_publish = -math.inf        # stamp of the last model publication (s)
+        self._last_refusal = None            # (reason, time) of the last refusal diagnostic
 
-        self.pub_springs = self.create_publisher(PoseArray, '/needle/model/springs', LATCHED)
-        self.pub_k = self.create_publisher(Float64, '/needle/model/stiffness', LATCHED)
-        self.pub_shape = self.create_publisher(PoseArray, '/needle/model/shape', RELIABLE1)
-        self.pub_markers = self.create_publisher(MarkerArray, '/needle/model/markers', 10)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_subscription(PoseArray, '/needle/tracked/shape', self._on_shape, RELIABLE1)
-        self.create_subscription(PoseStamped, '/needle/tracked/tip', self._on_tip, RELIABLE1)
-        self.create_subscription(PoseStamped, '/viper/needle_base_pose', self._on_base, RELIABLE1)
-        self.create_subscription(PointStamped, '/needle/target', self._on_target, LATCHED)
+        self.stats = NodeStats(self)
+        st = self.stats
+        self.pub_springs = st.publisher(PoseArray, '/needle/model/springs', LATCHED)
+        self.pub_k = st.publisher(Float64, '/needle/model/stiffness', LATCHED)
+        self.pub_shape = st.publisher(PoseArray, '/needle/model/shape', RELIABLE1)
+        self.pub_markers = st.publisher(MarkerArray, '/needle/model/markers', 10)
+        self.pub_diag = st.publisher(DiagnosticArray, '/diagnostics', 10)
+        g = self._guard
+        self.create_subscription(PoseArray, '/needle/tracked/shape', g('tracked shape', self._on_shape),
+                                 RELIABLE1)
+        self.create_subscription(PoseStamped, '/needle/tracked/tip', g('tracked tip', self._on_tip),
+                                 RELIABLE1)
+        self.create_subscription(PoseStamped, '/viper/needle_base_pose',
+                                 g('base pose', self._on_base), RELIABLE1)
+        self.create_subscription(PointStamped, '/needle/target', g('target', self._on_target), LATCHED)
+        self.create_service(Trigger, '~/reset', self._on_reset)
         self._publish_model(self.get_clock().now().to_msg())
         self.get_logger().info(f'model update ready: springs every {spacing * 1e3:g} mm, '
                                f'K_T from {k0:g} N/m^2')
 
     # ------------------------------------------------------------------ inputs
-    def _refuse(self, why: str):
+    def _guard(self, what, fn):
+        return guarded(self, what, fn, lambda w, e: self._refuse(f'{w}: internal error '
+                                                                 f'{type(e).__name__}: {e}'))
+
+    def _refuse(self, why: str, what: str = 'input'):
         self.refused += 1
+        self.stats.refused(what)
         self.get_logger().warning(why, throttle_duration_sec=LOG_THROTTLE_S)
-        self._publish_diag(self.get_clock().now().to_msg(), WARN, why)
+        now = self.get_clock().now()
+        t = now.nanoseconds * 1e-9
+        last = self._last_refusal
+        if last is None or last[0] != why or t - last[1] >= REFUSAL_DIAG_PERIOD_S:
+            self._last_refusal = (why, t)
+            self._publish_diag(now.to_msg(), WARN, why)
+
+    def _stamp_problem(self, what: str, stamp) -> str:
+        """'' if a tracked frame's stamp is usable on this node's clock, else why not."""
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if now <= 0.0:
+            return ''
+        age = now - stamp_to_sec(stamp)
+        if age > self.max_frame_age:
+            return f'{what} stamped {age:.3f} s ago (max_frame_age {self.max_frame_age:g} s): ignored'
+        if -age > self.max_future:
+            return f'{what} stamped {-age:.3f} s in the future (max_future {self.max_future:g} s): ignored'
+        return ''
+
+    def _on_reset(self, request, response):
+        self.updater = ModelUpdater(*self._updater_args)
+        self.tip = self.shape = None
+        self.last = None
+        self.last_frame = self.last_publish = -math.inf
+        self._publish_model(self.get_clock().now().to_msg())
+        response.success, response.message = True, 'model reset: no springs, K_T initial'
+        self.get_logger().info(response.message)
+        return response
 
     def _on_base(self, msg: PoseStamped):
         if msg.header.frame_id != self.frame_id:
-            return self._refuse(f'base pose frame {msg.header.frame_id!r}, expected {self.frame_id!r}: ignored')
+            return self._refuse(f'base pose frame {msg.header.frame_id!r}, expected {self.frame_id!r}: ignored',
+                                'base pose')
         try:
             self.base = pose_to_matrix(msg.pose)
         except ValueError as e:
-            return self._refuse(f'base pose ignored: {e}')
+            return self._refuse(f'base pose ignored: {e}', 'base pose')
         # without tracked frames (the tip not in view yet) the model follows odometry
         # while the needle is in the air, and its state is published at <= 30 Hz so the
         # controller has a fresh model to approach with
@@ -119,22 +177,39 @@ class ModelUpdateNode(Node):
             self._publish_model(msg.header.stamp)
 
     def _on_target(self, msg: PointStamped):
-        self.target = np.array([msg.point.x, msg.point.y, msg.point.z])
+        t = np.array([msg.point.x, msg.point.y, msg.point.z])
+        if msg.header.frame_id != self.frame_id:
+            return self._refuse(f'target frame {msg.header.frame_id!r}: ignored', 'target')
+        if not np.all(np.isfinite(t)):
+            return self._refuse('target not finite: ignored', 'target')
+        self.target = t
 
     def _on_tip(self, msg: PoseStamped):
         if msg.header.frame_id != self.frame_id:
-            return self._refuse(f'tracked tip frame {msg.header.frame_id!r}: ignored')
+            return self._refuse(f'tracked tip frame {msg.header.frame_id!r}: ignored', 'tracked tip')
         p = msg.pose.position
         tip = np.array([p.x, p.y, p.z])
         if not np.all(np.isfinite(tip)):
-            return self._refuse('tracked tip not finite: ignored')
+            return self._refuse('tracked tip not finite: ignored', 'tracked tip')
+        why = self._stamp_problem('tracked tip', msg.header.stamp)
+        if why:
+            return self._refuse(why, 'tracked tip')
         self.tip = (stamp_to_sec(msg.header.stamp), tip, msg.header.stamp)
         self._try_frame()
 
     def _on_shape(self, msg: PoseArray):
         if msg.header.frame_id != self.frame_id:
-            return self._refuse(f'tracked shape frame {msg.header.frame_id!r}: ignored')
+            return self._refuse(f'tracked shape frame {msg.header.frame_id!r}: ignored', 'tracked shape')
+        why = self._stamp_problem('tracked shape', msg.header.stamp)
+        if why:
+            return self._refuse(why, 'tracked shape')
         pts = np.array([[q.position.x, q.position.y, q.position.z] for q in msg.poses]).reshape(-1, 3)
+        if not np.all(np.isfinite(pts)) or len(pts) < 2:
+            # the tip still updates the springs; the core refuses such a shape for the K_T
+            # fit (K_T kept): say so here, at the edge
+            self._refuse(f'tracked shape of {len(pts)} pose(s)'
+                         f'{"" if np.all(np.isfinite(pts)) else " with NaN or infinite points"}: '
+                         'not used for the K_T fit', 'tracked shape')
         self.shape = (stamp_to_sec(msg.header.stamp), pts)
         self._try_frame()
 
@@ -216,7 +291,8 @@ class ModelUpdateNode(Node):
         values = {'k_t': f'{u.k_t:.1f}', 'k_t_std': f'{u.k_std:.1f}',
                   'springs': u.model.n_springs, 'depth_mm': f'{u.model.inserted * 1e3:.2f}',
                   'fits_tried': u.fits_tried, 'fits_rejected': u.fits_rejected,
-                  'frames_refused': self.refused}
+                  'frames_refused': self.refused,
+                  'callback_errors': self.stats.callback_errors}
         if res is not None and res.fit is not None:
             values['fit_residual_mm'] = f'{res.fit.residual_rms * 1e3:.3f}'
             values['fit_k_t'] = f'{res.fit.k_t:.1f}'

@@ -7,12 +7,27 @@
 * Stamps, poses and diagnostics conversions at the edge.
 * ``find_config`` (``$NEEDLE_CELL_CONFIG_DIR`` or ``config/`` above the package) and
   ``run_node`` (the main() idiom: init, spin, clean shutdown, exit code 2 on a bad start).
+* Reliability (issue 7): ``checked_file`` (file paths from parameters), ``refuse_unknown
+  _parameters`` (a misspelt key in a parameters file stops the start), ``NodeStats``
+  (published counts per topic, refused inputs, callback errors; ``~/stats`` service and
+  the final ``needle_cell_stats`` line at shutdown), ``guarded`` (a callback that raises
+  logs, publishes a diagnostic and the node keeps running), ``localhost_defaults``
+  (discovery and transport limited to this host unless the environment opens them).
+
+Security: nothing here (or in the nodes) evaluates parameter or message content; the
+only files opened from parameters are YAML files checked by ``checked_file`` and read
+with ``yaml.safe_load`` (or a SafeLoader subclass).
 """
 from __future__ import annotations
 
+import json
 import os
 import pathlib
+import signal
+import stat
 import sys
+import time
+import traceback
 
 import numpy as np
 import rclpy
@@ -20,7 +35,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
                               ParameterUninitializedException)
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.time import Time
 
@@ -32,6 +47,12 @@ LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 OK, WARN, ERROR, STALE = 0, 1, 2, 3
+
+#: environment of a cell node unless set otherwise: discovery on this host only, and the
+#: data over shared memory only (see ``localhost_defaults``)
+DISCOVERY_ENV = 'ROS_AUTOMATIC_DISCOVERY_RANGE'
+TRANSPORT_ENV = 'FASTDDS_BUILTIN_TRANSPORTS'
+STATS_PREFIX = 'needle_cell_stats '
 
 TYPE_NAMES = {
     ParameterType.PARAMETER_BOOL: 'bool',
@@ -194,23 +215,203 @@ def diagnostic(name: str, level: int, message: str, values: dict, stamp, hardwar
     return msg
 
 
-def run_node(factory, name: str, args=None) -> None:
+# --------------------------------------------------------------------------- reliability
+
+def localhost_defaults(environ=None) -> None:
+    """Discovery limited to this host unless the environment opens it.
+
+    ``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults to ``LOCALHOST`` (set ``SUBNET`` to open
+    the graph; ``scripts/start_cell.py --network`` does). On localhost, Fast DDS's
+    builtin transports default to ``SHM`` (shared memory only): with its default
+    UDP + shared memory set-up the publisher of two 300 KB images back to back loses a
+    third of the first stream at 30 Hz (measured: left 202 / right 287 of 290 frames in
+    10 s; with ``SHM`` 293 / 293 / 293), and nothing can leave the host. Set
+    ``FASTDDS_BUILTIN_TRANSPORTS`` yourself to choose another.
+    """
+    env = os.environ if environ is None else environ
+    env.setdefault(DISCOVERY_ENV, 'LOCALHOST')
+    if env[DISCOVERY_ENV] == 'LOCALHOST':
+        env.setdefault(TRANSPORT_ENV, 'SHM')
+
+
+def checked_file(name: str, path, suffixes=('.yaml', '.yml'), max_bytes: int = 1_000_000) -> str:
+    """A file path from parameter ``name``, validated: a non-empty string naming an
+    existing regular file (symbolic links followed) with one of ``suffixes``, at most
+    ``max_bytes``. Returns the resolved path; SetupError naming the parameter otherwise.
+    Only such files are ever opened from parameters (and only read, as YAML)."""
+    kinds = '/'.join(suffixes)
+    if not isinstance(path, str) or not path.strip():
+        raise SetupError(f'parameter {name} is empty: allowed the path of a {kinds} file')
+    if '\x00' in path:
+        raise SetupError(f'parameter {name} = {path!r}: a path cannot contain NUL')
+    p = pathlib.Path(path).expanduser()
+    if p.suffix.lower() not in suffixes:
+        raise SetupError(f'parameter {name} = {path!r} is not a {kinds} file')
+    try:
+        st = p.stat()
+    except OSError as e:
+        raise SetupError(f'parameter {name} = {path!r}: {e.strerror or e}') from None
+    if not stat.S_ISREG(st.st_mode):
+        raise SetupError(f'parameter {name} = {path!r} is not a regular file')
+    if st.st_size > max_bytes:
+        raise SetupError(f'parameter {name} = {path!r} is {st.st_size} bytes: allowed at most '
+                         f'{max_bytes}')
+    return str(p.resolve())
+
+
+def refuse_unknown_parameters(node) -> None:
+    """SetupError if a parameter given to ``node`` (parameters file or ``-p``) is not one
+    it declares: a misspelt key would otherwise be ignored silently. Call it at the end
+    of the constructor, after every declaration."""
+    given = getattr(node, '_parameter_overrides', {}) or {}
+    unknown = sorted(k for k in given if not node.has_parameter(k))
+    if unknown:
+        known = sorted(k for k in node._parameters if k not in ('start_type_description_service',))
+        raise SetupError(f'unknown parameter{"s" if len(unknown) > 1 else ""} '
+                         f'{", ".join(unknown)} for node {node.get_name()}: allowed '
+                         f'{", ".join(known)}')
+
+
+def rss_mb(pid: int | None = None) -> float:
+    """Resident set size of a process (this one by default), MB; nan if unknown."""
+    try:
+        text = pathlib.Path(f'/proc/{pid or os.getpid()}/status').read_text()
+    except OSError:
+        return float('nan')
+    for line in text.splitlines():
+        if line.startswith('VmRSS:'):
+            return int(line.split()[1]) / 1024.0
+    return float('nan')
+
+
+class CountingPublisher:
+    """A publisher that counts what it published (everything else is the publisher's)."""
+
+    def __init__(self, pub):
+        self._pub = pub
+        self.count = 0
+
+    def publish(self, msg) -> None:
+        self._pub.publish(msg)
+        self.count += 1
+
+    def __getattr__(self, name):
+        return getattr(self._pub, name)
+
+
+class NodeStats:
+    """What a node did, for ``~/stats`` (std_srvs/Trigger; the message is JSON), its
+    diagnostics and the final ``needle_cell_stats {json}`` line it prints at shutdown
+    (scripts/soak.py compares the published counts with the bag).
+
+    ``publisher(...)`` creates counted publishers; ``refused(what)`` counts an input
+    refused at the edge; ``callback_errors`` counts exceptions ``guarded`` caught."""
+
+    def __init__(self, node):
+        self.node = node
+        self.publishers: list[CountingPublisher] = []
+        self.refused_inputs: dict[str, int] = {}
+        self.callback_errors = 0
+        self.started = time.time()
+        from std_srvs.srv import Trigger
+        node.create_service(Trigger, '~/stats', self._on_stats)
+
+    def publisher(self, msg_type, topic: str, qos):
+        pub = CountingPublisher(self.node.create_publisher(msg_type, topic, qos))
+        self.publishers.append(pub)
+        return pub
+
+    def refused(self, what: str) -> int:
+        self.refused_inputs[what] = self.refused_inputs.get(what, 0) + 1
+        return self.refused_inputs[what]
+
+    @property
+    def n_refused(self) -> int:
+        return sum(self.refused_inputs.values())
+
+    def published(self) -> dict[str, int]:
+        out: dict[str, int] = {}
+        for p in self.publishers:
+            out[p.topic_name] = out.get(p.topic_name, 0) + p.count
+        return out
+
+    def as_dict(self) -> dict:
+        return {'node': self.node.get_name(), 'pid': os.getpid(), 'time': time.time(),
+                'published': self.published(), 'refused_inputs': dict(self.refused_inputs),
+                'callback_errors': self.callback_errors, 'rss_mb': round(rss_mb(), 2),
+                'uptime_s': round(time.time() - self.started, 3)}
+
+    def _on_stats(self, request, response):
+        response.success, response.message = True, json.dumps(self.as_dict())
+        return response
+
+
+def guarded(node, what: str, fn, on_error=None, throttle_s: float = 1.0):
+    """``fn`` wrapped so that an exception does not end the node: it is counted
+    (``node.stats.callback_errors`` if the node has ``stats``), logged at ERROR
+    (throttled; the first traceback in full) and handed to ``on_error(what, exc)`` (e.g.
+    publish a diagnostic, command a zero twist). The input that caused it is dropped."""
+    state = {'tracebacks': 0}
+
+    def wrapper(*args):
+        try:
+            return fn(*args)
+        except Exception as e:  # noqa: BLE001 - the point: one bad input never kills the node
+            stats = getattr(node, 'stats', None)
+            if stats is not None:
+                stats.callback_errors += 1
+            text = f'{what}: {type(e).__name__}: {e} (input dropped, node running)'
+            if state['tracebacks'] == 0:
+                state['tracebacks'] += 1
+                text += '\n' + traceback.format_exc()
+            node.get_logger().error(text, throttle_duration_sec=throttle_s)
+            if on_error is not None:
+                try:
+                    on_error(what, e)
+                except Exception:  # noqa: BLE001
+                    pass
+            return None
+    return wrapper
+
+
+def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     """init, construct (``factory()``), spin, shut down; exit 2 if the start is refused.
 
     ``factory`` returns the node; a node may define ``on_shutdown()`` (called before
-    destroy, e.g. to stop a robot).
+    destroy, with the context still valid, so it can still publish: e.g. stop a robot).
+    SIGINT and SIGTERM end the spin (a second one interrupts the shutdown itself). A node
+    with ``stats`` (NodeStats) prints ``needle_cell_stats {json}`` on its way out.
+    Discovery defaults to this host (``localhost_defaults``). An exception escaping a
+    callback ends the node with exit code 1 and its traceback.
     """
-    rclpy.init(args=args)
+    localhost_defaults()
+    from rclpy.signals import SignalHandlerOptions
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = {'signals': 0}
+
+    def on_signal(sig, _frame):
+        stop['signals'] += 1
+        if stop['signals'] > 1:
+            raise KeyboardInterrupt
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, on_signal)
     node = None
     code = 0
+    log = rclpy.logging.get_logger(name)
     try:
         node = factory()
-        rclpy.spin(node)
-    except SetupError as e:
-        rclpy.logging.get_logger(name).fatal(f'cannot start: {e}')
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        while not stop['signals'] and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    except setup_errors as e:
+        log.fatal(f'cannot start: {e}')
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:  # noqa: BLE001 - report, then the same clean shutdown
+        log.fatal(f'crashed:\n{traceback.format_exc()}')
+        code = 1
     finally:
         if node is not None:
             hook = getattr(node, 'on_shutdown', None)
@@ -218,7 +419,10 @@ def run_node(factory, name: str, args=None) -> None:
                 try:
                     hook()
                 except Exception as e:  # noqa: BLE001 - shutdown must go on
-                    rclpy.logging.get_logger(name).error(f'shutdown hook failed: {e}')
+                    log.error(f'shutdown hook failed: {e}')
+            stats = getattr(node, 'stats', None)
+            if isinstance(stats, NodeStats):
+                print(STATS_PREFIX + json.dumps(stats.as_dict()), flush=True)
             node.destroy_node()
         rclpy.try_shutdown()
     sys.exit(code)

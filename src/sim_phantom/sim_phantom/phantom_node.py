@@ -13,8 +13,28 @@ Time: wall clock by default. With ``publish_clock`` the node is the clock of the
 it publishes ``/clock`` (every ``clock_step`` of simulated time) and runs ``speed``
 times faster than real time; every other node then runs with ``use_sim_time``.
 
-Parameters: ``scene`` (file), ``rate`` (Hz, default the scene's), ``publish_clock``,
-``speed``, ``clock_step``, ``frame_id``. A bad value stops the start (exit code 2).
+Parameters: ``scene`` (file; a change applies at the next ``~/reset``), ``rate`` (Hz,
+default the scene's), ``publish_clock``, ``speed``, ``clock_step``, ``frame_id``,
+``max_pose_age``, ``max_base_step``, ``max_base_turn`` (base poses stamped more than
+``max_pose_age`` s away from this node's clock, or further than ``max_base_step`` m /
+``max_base_turn`` rad from the last accepted one, are refused and the previous pose
+kept: a single bad message cannot make the truth jump or stall on sub-steps). A bad
+value, or a parameter this node does not declare, stops the start (exit code 2).
+
+Fault injection (issue 7; all off by default, validated like the others):
+``drop_probability`` (each camera frame, both images and their camera_info, is not
+published with this probability; seeded by ``fault_seed``, independent of the image
+noise), ``blackout_depth`` + ``blackout_duration`` (the cameras go dark for that long,
+on this node's clock, once the true depth reaches ``blackout_depth`` m; < 0: never),
+``outlier_depth`` + ``outlier_offset`` (once, at that depth, one frame shows the
+inserted needle sheared sideways so that its tip is ``outlier_offset`` m off, 5 mm by
+default, along the world direction across both camera views: the tracker must reject
+it). Dropped frames, blackout frames and the outlier's stamp are in ``/diagnostics``;
+the truth is always published.
+
+Services: ``~/reset`` (std_srvs/Trigger): reload the ``scene`` parameter's file and
+start again with the needle at its start pose (faults re-armed; the driver must be
+reset too), ``~/stats`` (published counts, JSON).
 """
 from __future__ import annotations
 
@@ -29,9 +49,15 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import CameraInfo, Image
 
-from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, SetupError,
-                                     declare, diagnostic, fill_pose, find_config, pose_to_matrix,
-                                     run_node, sec_to_stamp, stamp_to_sec, tangent_quaternion)
+from rcl_interfaces.msg import SetParametersResult
+from std_srvs.srv import Trigger
+
+from needle_model.frames import log_so3
+from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
+                                     SetupError, checked_file, declare, diagnostic, fill_pose,
+                                     find_config, guarded, pose_to_matrix,
+                                     refuse_unknown_parameters, run_node, sec_to_stamp,
+                                     stamp_to_sec, tangent_quaternion)
 
 from .physics import TruthPhysics, start_base_pose
 from .render import StereoRenderer
@@ -41,14 +67,32 @@ NODE_NAME = 'sim_phantom'
 LOG_THROTTLE_S = 1.0
 
 
+def outlier_points(points: np.ndarray, entry, direction, offset: float) -> np.ndarray:
+    """The needle points with the inserted part sheared sideways: a point h below the
+    surface (along ``direction`` from ``entry``) moves by ``offset * h / h_tip`` across
+    the insertion direction, along the world x axis made orthogonal to it (across the
+    views of the cell's cameras, which look along +y), so the tip is ``offset`` off and
+    the entry stays where it is."""
+    pts = np.asarray(points, float)
+    d = np.asarray(direction, float)
+    d = d / np.linalg.norm(d)
+    side = np.array([1.0, 0.0, 0.0]) - d[0] * d
+    if np.linalg.norm(side) < 1e-6:
+        side = np.array([0.0, 0.0, 1.0]) - d[2] * d
+    side /= np.linalg.norm(side)
+    h = (pts - np.asarray(entry, float)) @ d
+    h_tip = float(h[-1])
+    if h_tip <= 0.0:
+        return pts + offset * side             # not inserted: the whole needle
+    return pts + np.outer(offset * np.clip(h / h_tip, 0.0, None), side)
+
+
 class PhantomNode(Node):
     def __init__(self, **kwargs):
         super().__init__(NODE_NAME, **kwargs)
-        path = declare(self, 'scene', find_config('scenes/default.yaml'), 'scene file (YAML)')
-        try:
-            self.scene = load_scene(path)
-        except (SceneError, OSError) as e:
-            raise SetupError(f'parameter scene: {e}') from None
+        path = declare(self, 'scene', find_config('scenes/default.yaml'),
+                       'scene file (YAML); a change applies at the next ~/reset', read_only=False)
+        self.scene = self._load_scene(path)
         sc = self.scene
         self.rate = declare(self, 'rate', float(sc.cameras.rate_hz), 'camera frame rate (Hz)',
                             (1.0, 240.0))
@@ -59,44 +103,95 @@ class PhantomNode(Node):
         self.clock_step = declare(self, 'clock_step', 0.01, 'simulated time between /clock '
                                   'messages (s)', (1e-4, 0.1))
         self.frame_id = declare(self, 'frame_id', 'world', 'frame of every published pose')
+        self.max_pose_age = declare(self, 'max_pose_age', 1.0, 'base poses stamped further than '
+                                    'this from the node clock are refused (s)', (1e-3, 1e6))
+        self.max_base_step = declare(self, 'max_base_step', 0.01, 'a base pose further than this '
+                                     'from the last accepted one is refused (m)', (1e-4, 10.0))
+        self.max_base_turn = declare(self, 'max_base_turn', 0.5, 'a base pose turned more than '
+                                     'this from the last accepted one is refused (rad)', (1e-3, 3.2))
+        # fault injection (issue 7), all off by default
+        self.drop_probability = declare(self, 'drop_probability', 0.0, 'fault injection: '
+                                        'probability that a camera frame is not published',
+                                        (0.0, 1.0))
+        self.blackout_depth = declare(self, 'blackout_depth', -1.0, 'fault injection: true depth '
+                                      'at which the cameras go dark (m); < 0: never', (-1.0, 1.0))
+        self.blackout_duration = declare(self, 'blackout_duration', 1.0, 'fault injection: '
+                                         'length of the blackout (s)', (0.0, 600.0))
+        self.outlier_depth = declare(self, 'outlier_depth', -1.0, 'fault injection: true depth '
+                                     'of the one frame with the tip off (m); < 0: never', (-1.0, 1.0))
+        self.outlier_offset = declare(self, 'outlier_offset', 5e-3, 'fault injection: tip offset '
+                                      'of the outlier frame (m)', (0.0, 0.05))
+        self.fault_seed = declare(self, 'fault_seed', 0, 'fault injection: seed of the drop '
+                                  'draws', (0, 2 ** 31 - 1))
         if self.get_parameter('use_sim_time').value and self.publish_clock:
             raise SetupError('parameters use_sim_time and publish_clock: the clock source '
                              'cannot itself run on /clock; allowed one of them')
+        refuse_unknown_parameters(self)
 
-        self.physics = TruthPhysics(sc)
-        self.renderer = StereoRenderer(sc)
+        self.stats = NodeStats(self)
+        self.fault_rng = np.random.default_rng(self.fault_seed)
         self.rng = np.random.default_rng(sc.seed)
-        self.base = start_base_pose(sc)
-        self.base_stamp = None
         self.rejected_poses = 0
         self.failures = 0
         self.last_reason = ''
         self.frames = 0
         self.timing = {'physics_ms': 0.0, 'render_ms': 0.0}
+        self.faults = {'frames_dropped': 0, 'blackout_frames': 0, 'outliers': 0}
+        self._start_world(sc)
 
-        self.pub_img = [self.create_publisher(Image, f'/stereo/{c.name}/image_raw', SENSOR)
+        st = self.stats
+        self.pub_diag = st.publisher(DiagnosticArray, '/diagnostics', 10)
+        self.pub_target = st.publisher(PointStamped, '/needle/target', LATCHED)
+        self.pub_truth = st.publisher(PoseArray, '/phantom/needle_truth', 10)
+        self.pub_img = [st.publisher(Image, f'/stereo/{c.name}/image_raw', SENSOR)
                         for c in self.renderer.cameras]
-        self.pub_info = [self.create_publisher(CameraInfo, f'/stereo/{c.name}/camera_info', SENSOR)
+        self.pub_info = [st.publisher(CameraInfo, f'/stereo/{c.name}/camera_info', SENSOR)
                          for c in self.renderer.cameras]
-        self.pub_truth = self.create_publisher(PoseArray, '/phantom/needle_truth', 10)
-        self.pub_target = self.create_publisher(PointStamped, '/needle/target', LATCHED)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_subscription(PoseStamped, '/viper/needle_base_pose', self._on_pose, RELIABLE1)
-        self.infos = [self._camera_info(c) for c in self.renderer.cameras]
+        self.create_subscription(PoseStamped, '/viper/needle_base_pose',
+                                 guarded(self, 'needle_base_pose', self._on_pose, self._on_error),
+                                 RELIABLE1)
+        self.create_service(Trigger, '~/reset', self._on_reset)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
 
         if self.publish_clock:
-            self.pub_clock = self.create_publisher(ClockMsg, '/clock', 10)
+            self.pub_clock = st.publisher(ClockMsg, '/clock', 10)
             self.sim_time = time.time()
             self.next_frame = self.sim_time
             wall = Clock(clock_type=ClockType.STEADY_TIME)
-            self.create_timer(self.clock_step / self.speed, self._on_clock_tick, clock=wall)
+            self.create_timer(self.clock_step / self.speed,
+                              guarded(self, 'clock tick', self._on_clock_tick, self._on_error),
+                              clock=wall)
         else:
-            self.create_timer(1.0 / self.rate, self._on_frame)
+            self.create_timer(1.0 / self.rate, guarded(self, 'frame', self._on_frame, self._on_error))
         self._publish_target()
+        faults = [f'{k} {v:g}' for k, v in (('drop_probability', self.drop_probability),
+                                             ('blackout_depth', self.blackout_depth),
+                                             ('outlier_depth', self.outlier_depth))
+                  if (v > 0 if k == 'drop_probability' else v >= 0)]
         self.get_logger().info(
             f'phantom {sc.name!r} ready: K_T {[l.k_t for l in sc.phantom.layers]} N/m^2, '
             f'{self.rate:g} Hz cameras, spacing {sc.physics.spacing * 1e3:g} mm'
-            + (f', publishing /clock at x{self.speed:g}' if self.publish_clock else ''))
+            + (f', publishing /clock at x{self.speed:g}' if self.publish_clock else '')
+            + (f'; FAULT INJECTION: {", ".join(faults)}' if faults else ''))
+
+    def _load_scene(self, path):
+        path = checked_file('scene', path)
+        try:
+            return load_scene(path)
+        except (SceneError, OSError) as e:
+            raise SetupError(f'parameter scene: {e}') from None
+
+    def _start_world(self, sc) -> None:
+        """Physics, cameras and fault triggers of scene ``sc``, the needle at its start."""
+        self.scene = sc
+        self.physics = TruthPhysics(sc)
+        self.renderer = StereoRenderer(sc)
+        self.base = start_base_pose(sc)
+        self.base_stamp = None
+        self.blackout_t0 = None          # phantom time the blackout began
+        self.blackout_over = False
+        self.outlier_stamp = None        # stamp (s) of the outlier frame once shown
+        self.infos = [self._camera_info(c) for c in self.renderer.cameras]
 
     # ------------------------------------------------------------------ helpers
     def _camera_info(self, cam) -> CameraInfo:
@@ -124,20 +219,91 @@ class PhantomNode(Node):
         self.pub_target.publish(msg)
 
     # ------------------------------------------------------------------ callbacks
-    def _on_pose(self, msg: PoseStamped):
-        reason = None
+    def _pose_problem(self, msg: PoseStamped):
+        """(pose, None) if the base pose is usable, else (None, the reason)."""
         if msg.header.frame_id != self.frame_id:
-            reason = f'frame_id {msg.header.frame_id!r}, expected {self.frame_id!r}'
-        else:
-            try:
-                self.base = pose_to_matrix(msg.pose)
-                self.base_stamp = stamp_to_sec(msg.header.stamp)
-            except ValueError as e:
-                reason = str(e)
-        if reason is not None:
-            self.rejected_poses += 1
-            self.last_reason = f'base pose rejected, previous kept: {reason}'
-            self.get_logger().warning(self.last_reason, throttle_duration_sec=LOG_THROTTLE_S)
+            return None, f'frame_id {msg.header.frame_id!r}, expected {self.frame_id!r}'
+        try:
+            p, R = pose_to_matrix(msg.pose)
+        except ValueError as e:
+            return None, str(e)
+        now = self._now()
+        age = now - stamp_to_sec(msg.header.stamp)
+        if now > 0 and not abs(age) <= self.max_pose_age:
+            return None, (f'stamp {age:.3f} s old' if age > 0 else f'stamp {-age:.3f} s in the '
+                          f'future') + f' (max_pose_age {self.max_pose_age:g} s)'
+        p0, R0 = self.base
+        step = float(np.linalg.norm(p - p0))
+        turn = float(np.linalg.norm(log_so3(R0.T @ R)))
+        if not step <= self.max_base_step or not turn <= self.max_base_turn:
+            return None, (f'jump of {step * 1e3:.1f} mm / {math.degrees(turn):.1f} deg from the '
+                          f'last pose (max_base_step {self.max_base_step:g} m, max_base_turn '
+                          f'{self.max_base_turn:g} rad)')
+        return (p, R), None
+
+    def _on_pose(self, msg: PoseStamped):
+        pose, reason = self._pose_problem(msg)
+        if reason is None:
+            self.base = pose
+            self.base_stamp = stamp_to_sec(msg.header.stamp)
+            return
+        self.rejected_poses += 1
+        self.stats.refused('needle_base_pose')
+        text = f'base pose rejected, previous kept: {reason}'
+        changed = text != self.last_reason
+        self.last_reason = text
+        self.get_logger().warning(text, throttle_duration_sec=LOG_THROTTLE_S)
+        if changed or self.rejected_poses % 10 == 1:
+            self._publish_diagnostics(sec_to_stamp(self._now()), True)
+
+    def _on_error(self, what, exc):
+        self.last_reason = f'{what}: internal error {type(exc).__name__}: {exc}'
+        self._publish_diagnostics(sec_to_stamp(self._now()), False)
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for p in params:
+            if p.name == 'scene':
+                if p.type_ != p.Type.STRING:
+                    return SetParametersResult(successful=False, reason='scene: allowed a string')
+                try:
+                    self._load_scene(p.value)
+                except SetupError as e:
+                    return SetParametersResult(successful=False, reason=str(e))
+        return SetParametersResult(successful=True)
+
+    def _on_reset(self, request, response):
+        try:
+            sc = self._load_scene(self.get_parameter('scene').value)
+        except SetupError as e:
+            response.success, response.message = False, f'reset refused: {e}'
+            return response
+        self._start_world(sc)
+        self.last_reason = ''
+        self.rejected_poses = 0
+        self.failures = 0
+        self._publish_target()
+        response.success = True
+        response.message = f'reset: scene {sc.name!r}, needle at its start pose'
+        self.get_logger().info(response.message)
+        return response
+
+    def _camera_fault(self, now: float) -> str:
+        """'' if this frame is published, else why not (blackout, dropped)."""
+        draw = self.fault_rng.random()          # one draw per frame: reproducible
+        if self.blackout_depth >= 0.0 and self.blackout_t0 is None and \
+                self.physics.depth >= self.blackout_depth:
+            self.blackout_t0 = now
+            self.get_logger().warning(f'fault injection: camera blackout for '
+                                      f'{self.blackout_duration:g} s at depth '
+                                      f'{self.physics.depth * 1e3:.2f} mm')
+        if self.blackout_t0 is not None and not self.blackout_over:
+            if now < self.blackout_t0 + self.blackout_duration:
+                return 'blackout'
+            self.blackout_over = True
+            self.get_logger().warning('fault injection: camera blackout over')
+        if draw < self.drop_probability:
+            return 'dropped'
+        return ''
 
     def _on_clock_tick(self):
         self.sim_time += self.clock_step
@@ -157,10 +323,28 @@ class PhantomNode(Node):
             self.failures += 1
             self.last_reason = info.reason
             self.get_logger().error(info.reason, throttle_duration_sec=LOG_THROTTLE_S)
-        left, right = self.renderer.render(self.physics.shape_points(5e-4), self.rng)
+        stamp = sec_to_stamp(now)
+        fault = self._camera_fault(now)
+        if fault:
+            self.faults['blackout_frames' if fault == 'blackout' else 'frames_dropped'] += 1
+            self.timing = {'physics_ms': (t1 - t0) * 1e3, 'render_ms': 0.0}
+            self._publish_truth(stamp)
+            self.frames += 1
+            if self.frames % max(1, int(self.rate)) == 0 or not info.ok:
+                self._publish_diagnostics(stamp, info.ok)
+            return
+        points = self.physics.shape_points(5e-4)
+        if (self.outlier_depth >= 0.0 and self.outlier_stamp is None
+                and self.physics.depth >= self.outlier_depth):
+            ins = self.scene.insertion
+            points = outlier_points(points, ins.point, ins.direction, self.outlier_offset)
+            self.outlier_stamp = now
+            self.faults['outliers'] += 1
+            self.get_logger().warning(f'fault injection: outlier frame, tip {self.outlier_offset * 1e3:g}'
+                                      f' mm off, stamp {now:.6f} at depth {self.physics.depth * 1e3:.2f} mm')
+        left, right = self.renderer.render(points, self.rng)
         t2 = time.perf_counter()
         self.timing = {'physics_ms': (t1 - t0) * 1e3, 'render_ms': (t2 - t1) * 1e3}
-        stamp = sec_to_stamp(now)
         for pub, pinfo, info_msg, img in zip(self.pub_img, self.pub_info, self.infos, (left, right)):
             msg = Image()
             msg.header.stamp = stamp
@@ -174,7 +358,8 @@ class PhantomNode(Node):
             pinfo.publish(info_msg)
         self._publish_truth(stamp)
         self.frames += 1
-        if self.frames % max(1, int(self.rate)) == 0 or not info.ok:
+        if (self.frames % max(1, int(self.rate)) == 0 or not info.ok
+                or self.outlier_stamp == now):
             self._publish_diagnostics(stamp, info.ok)
 
     def _publish_truth(self, stamp):
@@ -201,7 +386,7 @@ class PhantomNode(Node):
 
     def _publish_diagnostics(self, stamp, ok: bool):
         lat = self.physics.lateral_deviation()
-        level = OK if ok and not self.rejected_poses else (WARN if ok else ERROR)
+        level = OK if ok and not self.last_reason else (WARN if ok else ERROR)
         values = {
             'depth_mm': f'{self.physics.depth * 1e3:.2f}',
             'springs': self.physics.model.n_springs,
@@ -211,6 +396,11 @@ class PhantomNode(Node):
             'frames': self.frames,
             'rejected_poses': self.rejected_poses,
             'solver_failures': self.failures,
+            **self.faults,
+            'blackout': ('on' if self.blackout_t0 is not None and not self.blackout_over
+                         else 'done' if self.blackout_over else 'off'),
+            'outlier_stamp': f'{self.outlier_stamp:.6f}' if self.outlier_stamp is not None else 'none',
+            'callback_errors': self.stats.callback_errors,
         }
         msg = self.last_reason if level != OK else 'running'
         self.pub_diag.publish(diagnostic(NODE_NAME, level, msg, values, stamp))

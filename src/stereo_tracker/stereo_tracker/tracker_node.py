@@ -22,27 +22,39 @@ when the status or reason changes.
 
 Work: the image callbacks only convert and pair (``StereoPairer``); complete pairs go
 to a bounded drop-oldest queue (``queue_size``; a pair pushed out counts as dropped)
-drained by a guard-condition callback, so one slow frame never blocks reception.
+drained by a guard-condition callback, so one slow frame never blocks reception. The
+image subscriptions keep only the ``image_depth`` newest images per camera (default 1):
+when processing cannot keep up (60 Hz images, a loaded machine) the tracker drops frames
+instead of piling up latency. ``/diagnostics`` carries the latency (image stamp to the
+publication of the tip: last, p95 over the last 300 frames) and the largest queue depth.
+
+Bad input (issue 7): images of an unknown encoding, of the wrong size, with short data
+or stamped more than ``max_future`` s ahead of this node's clock are skipped with the
+reason (counter ``skipped``; a future stamp would otherwise block every later frame as
+"out of order"); a camera_info that does not make a camera is refused with the reason.
+Every callback is guarded (an exception is logged, counted in ``callback_errors`` and
+the node keeps running). Services ``~/reset`` (restart the filter, keep the cameras)
+and ``~/stats`` (published counts, JSON).
 
 Parameters (descriptors carry the ranges; a bad value stops the start with a message,
 exit code 2): ``scene`` (scene YAML whose insertion and needle give the defaults,
 default ``config/scenes/default.yaml`` found above the package or in
 ``$NEEDLE_CELL_CONFIG_DIR/scenes``), ``insertion_point``, ``insertion_direction``,
-``world_frame``, ``queue_size``, ``diagnostics_period`` and every entry of
-``tracker.PARAMETERS`` (pairing tolerance, needle diameter, Kalman noises, gates...),
-which can also be changed at run time.
+``world_frame``, ``queue_size``, ``image_depth``, ``max_future``,
+``diagnostics_period`` and every entry of ``tracker.PARAMETERS`` (pairing tolerance,
+needle diameter, Kalman noises, gates...), which can also be changed at run time. A
+parameter this node does not declare stops the start too.
 """
 from __future__ import annotations
 
 import math
 import os
 import pathlib
-import sys
+import time
 from collections import deque
 from dataclasses import replace
 
 import numpy as np
-import rclpy
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped
@@ -50,13 +62,19 @@ from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescr
                                 ParameterType, SetParametersResult)
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
                               ParameterUninitializedException)
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
+                       qos_profile_sensor_data)
 from sensor_msgs.msg import CameraInfo, Image
+from std_srvs.srv import Trigger
+
+from needle_model.ros_common import SetupError as CommonSetupError
+from needle_model.ros_common import (NodeStats, checked_file, guarded, refuse_unknown_parameters,
+                                     run_node)
 
 from .camera import camera_info_to_dict
 from .pairing import SIDES, Frame
+from .shape import ShapeFilter
 from .tracker import PARAMETERS, ConfigError, StereoTracker, TrackerConfig, orientations
 
 NODE_NAME = 'stereo_tracker'
@@ -70,8 +88,8 @@ _LEVEL = {'ok': DiagnosticStatus.OK, 'rejected': DiagnosticStatus.WARN,
           'skipped': DiagnosticStatus.WARN, 'error': DiagnosticStatus.ERROR}
 
 
-class SetupError(RuntimeError):
-    """The node cannot start (the message names the parameter)."""
+SetupError = CommonSetupError      # the node cannot start (the message names the parameter)
+LATENCY_WINDOW = 300               # frames in the latency statistics
 
 
 def default_scene_path() -> str:
@@ -129,25 +147,41 @@ class StereoTrackerNode(Node):
     def __init__(self, **kwargs):
         super().__init__(NODE_NAME, **kwargs)
         cfg = self._load_parameters()
+        refuse_unknown_parameters(self)
         self.tracker = StereoTracker(cfg)
         self.frame_id = self.get_parameter('world_frame').value
         self.queue = deque()
         self.queue_size = int(self.get_parameter('queue_size').value)
+        self.max_future = float(self.get_parameter('max_future').value)
+        self.queue_max = 0          # largest queue depth seen
+        self.latencies = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> tip published
+        self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
         self._info_keys = {s: None for s in SIDES}
+        self.stats = NodeStats(self)
         reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-        self.pub_shape = self.create_publisher(PoseArray, '/needle/tracked/shape', reliable1)
-        self.pub_tip = self.create_publisher(PoseStamped, '/needle/tracked/tip', reliable1)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.pub_shape = self.stats.publisher(PoseArray, '/needle/tracked/shape', reliable1)
+        self.pub_tip = self.stats.publisher(PoseStamped, '/needle/tracked/tip', reliable1)
+        self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
+        images = QoSProfile(depth=int(self.get_parameter('image_depth').value),
+                            history=HistoryPolicy.KEEP_LAST,
+                            reliability=ReliabilityPolicy.BEST_EFFORT,
+                            durability=DurabilityPolicy.VOLATILE)
         for side in SIDES:
-            self.create_subscription(Image, f'/stereo/{side}/image_raw',
-                                     lambda m, s=side: self._on_image(s, m), qos_profile_sensor_data)
-            self.create_subscription(CameraInfo, f'/stereo/{side}/camera_info',
-                                     lambda m, s=side: self._on_info(s, m), qos_profile_sensor_data)
-        self._work = self.create_guard_condition(self._drain)
+            self.create_subscription(
+                Image, f'/stereo/{side}/image_raw',
+                guarded(self, f'{side} image', lambda m, s=side: self._on_image(s, m),
+                        self._on_error), images)
+            self.create_subscription(
+                CameraInfo, f'/stereo/{side}/camera_info',
+                guarded(self, f'{side} camera_info', lambda m, s=side: self._on_info(s, m),
+                        self._on_error), qos_profile_sensor_data)
+        self._work = self.create_guard_condition(guarded(self, 'processing', self._drain,
+                                                         self._on_error))
         self._last_key = None
         self.create_timer(float(self.get_parameter('diagnostics_period').value),
-                          lambda: self._publish_diagnostics(force=True))
+                          guarded(self, 'diagnostics', lambda: self._publish_diagnostics(force=True)))
+        self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         c = self.tracker.config
         self.get_logger().info(
@@ -185,7 +219,7 @@ class StereoTrackerNode(Node):
                               'scene YAML giving the default insertion and needle diameter', S,
                               read_only=True)
         dflt = TrackerConfig()
-        sd = scene_defaults(scene) if scene else {}
+        sd = scene_defaults(checked_file('scene', scene)) if scene else {}
         values = {}
         values['insertion_point'] = self._declare(
             'insertion_point', sd.get('insertion_point', list(dflt.insertion_point)),
@@ -206,6 +240,10 @@ class StereoTrackerNode(Node):
             raise SetupError('parameter world_frame: empty; allowed a non-empty frame name')
         self._declare('queue_size', 2, 'stereo pairs waiting for processing (drop-oldest)', I,
                       (1, 100), read_only=True)
+        self._declare('image_depth', 1, 'images kept per camera while waiting for a callback '
+                      '(newest first)', I, (1, 100), read_only=True)
+        self._declare('max_future', 0.5, 'images stamped further ahead of the node clock are '
+                      'skipped (s)', D, (1e-3, 1e6), read_only=True)
         self._declare('diagnostics_period', 1.0, 'period of the /diagnostics status (s)', D,
                       (0.05, 60.0), read_only=True)
         try:
@@ -239,12 +277,39 @@ class StereoTrackerNode(Node):
         self._info_keys[side] = key
         reason = self.tracker.set_camera_info(side, camera_info_to_dict(msg))
         if reason:
+            self.stats.refused(f'{side} camera_info')
             self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
+            self._publish_diagnostics(error=reason)
         else:
             self.get_logger().info(f'{side} camera: {msg.width}x{msg.height}')
 
+    def _on_error(self, what, exc) -> None:
+        self._publish_diagnostics(force=True, error=f'{what}: {type(exc).__name__}: {exc}')
+
+    def _on_reset(self, request, response):
+        self.queue.clear()
+        self.tracker.filter = ShapeFilter(self.tracker.config.filter())
+        self.tracker.last = None
+        self.latencies.clear()
+        response.success, response.message = True, 'tracker reset: filter restarted, cameras kept'
+        self.get_logger().info(response.message)
+        return response
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
     def _on_image(self, side: str, msg: Image) -> None:
         frame = image_to_frame(msg)
+        now = self._now()
+        if now > 0 and frame.stamp > now + self.max_future:
+            self.future_skipped += 1
+            self.tracker.counters['skipped'] += 1
+            self.stats.refused(f'{side} image')
+            reason = (f'{side} image stamped {frame.stamp - now:.3f} s in the future (max_future '
+                      f'{self.max_future:g} s): skipped')
+            self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
+            self._publish_diagnostics(error=reason)
+            return
         if side == 'left':
             self._stamps[frame.stamp] = msg.header.stamp
             if len(self._stamps) > 64:
@@ -252,6 +317,7 @@ class StereoTrackerNode(Node):
                     del self._stamps[k]
         for pair in self.tracker.pair(side, frame):
             self.queue.append(pair)
+            self.queue_max = max(self.queue_max, len(self.queue))
             while len(self.queue) > self.queue_size:
                 self.queue.popleft()
                 self.tracker.counters['dropped'] += 1
@@ -264,6 +330,9 @@ class StereoTrackerNode(Node):
             res = self.tracker.process(left, right)
             if res.ok:
                 self._publish(res, self._stamps.get(left.stamp, None), left.stamp)
+                now = self._now()
+                if now > 0:
+                    self.latencies.append(now - float(max(left.stamp, right.stamp)))
             else:
                 self.get_logger().warning(f'{res.status}: {res.reason}',
                                           throttle_duration_sec=LOG_THROTTLE_S)
@@ -291,15 +360,17 @@ class StereoTrackerNode(Node):
         tip.pose = arr.poses[-1]
         self.pub_tip.publish(tip)
 
-    def _publish_diagnostics(self, force: bool = False) -> None:
+    def _publish_diagnostics(self, force: bool = False, error: str = '') -> None:
         tr = self.tracker
         last = tr.last
-        if last is None:
+        if error:
+            status, reason, level = 'skipped', error, DiagnosticStatus.WARN
+        elif last is None:
             missing = [e for e in tr.camera_errors.values() if e]
             status = 'waiting'
             reason = 'no stereo pair yet' + (f' ({"; ".join(missing)})' if missing else '')
             level = DiagnosticStatus.WARN
-        else:
+        if not error and last is not None:
             status, reason = last.status, last.reason
             level = _LEVEL.get(status, DiagnosticStatus.WARN)
         key = (status, reason)
@@ -318,6 +389,13 @@ class StereoTrackerNode(Node):
             vals.append(('visible_length_mm', f'{c.length * 1e3:.2f}'))
         if last is not None and 'total' in last.timings_ms:
             vals.append(('processing_ms', f'{last.timings_ms["total"]:.2f}'))
+        if self.latencies:
+            lat = np.asarray(self.latencies)
+            vals.append(('latency_ms', f'{lat[-1] * 1e3:.1f}'))
+            vals.append(('latency_p95_ms', f'{np.percentile(lat, 95) * 1e3:.1f}'))
+        vals += [('queue_max', str(self.queue_max)), ('queue_size', str(self.queue_size)),
+                 ('future_skipped', str(self.future_skipped)),
+                 ('callback_errors', str(self.stats.callback_errors))]
         st.values = [KeyValue(key=k, value=v) for k, v in vals]
         msg = DiagnosticArray()
         msg.header.stamp = self.get_clock().now().to_msg()
@@ -326,22 +404,7 @@ class StereoTrackerNode(Node):
 
 
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = StereoTrackerNode()
-        rclpy.spin(node)
-    except SetupError as e:
-        rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {e}')
-        code = 2
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    sys.exit(code)
+    run_node(StereoTrackerNode, NODE_NAME, args)
 
 
 if __name__ == '__main__':

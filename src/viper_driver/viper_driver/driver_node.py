@@ -8,34 +8,43 @@ and at once on every change of level or status. Services ``~/stop`` and ``~/enab
 (std_srvs/Trigger). The robot starts disabled (unless ``start_enabled``) at the IK
 solution of the start pose, solved from the rest pose.
 
+Operator commands (issue 7): ``~/stop`` always works (any state, any number of times:
+the robot halts and the driver disables). ``~/enable`` is refused, with the missing
+names, while a node of ``required_nodes`` is not on the graph (start_cell passes the
+cell's nodes). ``~/reset`` (simulation only, refused while enabled) puts the arm back at
+the start pose, so a long run (scripts/soak.py) can insert again. ``~/stats``: published
+counts (JSON). A rejected command holds the robot, logs (throttled) and publishes a
+diagnostic at once when the reason changes, else at most every 0.1 s.
+
 Parameters (defaults from ``robot_config``; ranges in their descriptors):
 ``robot_config``, ``rate``, ``command_timeout`` (changeable at run time),
 ``start_enabled``, ``start_insertion_point``, ``start_direction``, ``start_roll``,
-``start_standoff``, ``needle_length``, ``frame_id``. A bad value stops the start with
-a message naming the parameter and its range (exit code 2).
+``start_standoff``, ``needle_length``, ``frame_id``, ``required_nodes`` (string array,
+changeable at run time). A bad value, or a parameter this node does not declare, stops
+the start with a message naming the parameter and its range (exit code 2).
 """
 from __future__ import annotations
 
 import math
-import sys
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, TwistStamped
 from rcl_interfaces.msg import (FloatingPointRange, ParameterDescriptor, ParameterType,
                                 SetParametersResult)
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
                               ParameterUninitializedException)
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
 from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
-from needle_model.ros_common import CONFIG_ENV, find_config
+from needle_model.ros_common import SetupError as CommonSetupError
+from needle_model.ros_common import (CONFIG_ENV, NodeStats, checked_file, find_config, guarded,
+                                     refuse_unknown_parameters, run_node)
 
 from .driver import Level, SimulatedViper
 from .kinematics import (ConfigError, RobotConfig, UnreachableError, ViperError, load_config,
@@ -44,12 +53,14 @@ from .kinematics import (ConfigError, RobotConfig, UnreachableError, ViperError,
 NODE_NAME = 'viper_driver'
 CONFIG_FILE = 'viper_s650.yaml'
 LOG_THROTTLE_S = 1.0
+REJECTION_DIAG_PERIOD_S = 0.1      # diagnostics on a flood of rejected commands: at most 10 Hz
 
 PARAMETER_TYPE_NAMES = {
     ParameterType.PARAMETER_BOOL: 'bool',
     ParameterType.PARAMETER_DOUBLE: 'double',
     ParameterType.PARAMETER_STRING: 'string',
     ParameterType.PARAMETER_DOUBLE_ARRAY: 'double array',
+    ParameterType.PARAMETER_STRING_ARRAY: 'string array',
 }
 
 
@@ -76,22 +87,31 @@ class ViperDriverNode(Node):
     def __init__(self, **node_kwargs):
         super().__init__(NODE_NAME, **node_kwargs)
         self.cfg, q0 = self._load_parameters()
+        self.q0 = q0.copy()
         self.viper = SimulatedViper(self.cfg, q0)
         self.frame_id = self.get_parameter('frame_id').value
+        self.required_nodes = self._declare_required_nodes()
+        refuse_unknown_parameters(self)
 
+        self.stats = NodeStats(self)
         reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-        self.pub_joints = self.create_publisher(JointState, '/joint_states', 10)
-        self.pub_pose = self.create_publisher(PoseStamped, '/viper/needle_base_pose', reliable1)
-        self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_subscription(TwistStamped, '/viper/cmd_twist', self._on_twist, reliable1)
+        self.pub_joints = self.stats.publisher(JointState, '/joint_states', 10)
+        self.pub_pose = self.stats.publisher(PoseStamped, '/viper/needle_base_pose', reliable1)
+        self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(TwistStamped, '/viper/cmd_twist',
+                                 guarded(self, 'cmd_twist', self._on_twist, self._on_error),
+                                 reliable1)
         self.create_service(Trigger, '~/stop', self._on_stop)
         self.create_service(Trigger, '~/enable', self._on_enable)
+        self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self._last_step = self._now()
         self._last_key = None            # (level, status) last published
         self._next_diag = -math.inf
-        self.create_timer(1.0 / self.cfg.driver.rate, self._on_timer)
+        self._last_rejection = None      # (reason, time) of the last rejection diagnostic
+        self.create_timer(1.0 / self.cfg.driver.rate,
+                          guarded(self, 'driver cycle', self._on_timer, self._on_error))
         self.get_logger().info(
             f'simulated Viper S650 ready at q = {np.round(np.degrees(q0), 2).tolist()} deg, '
             f'{self.cfg.driver.rate:g} Hz, {"enabled" if self.viper.enabled else "disabled (call ~/enable)"}'
@@ -125,6 +145,7 @@ class ViperDriverNode(Node):
         if not path:
             raise SetupError(f'parameter robot_config: no {CONFIG_FILE} found; set robot_config '
                              f'or {CONFIG_ENV}')
+        path = checked_file('robot_config', path)
         try:
             cfg = load_config(path)
         except ConfigError as e:
@@ -174,16 +195,48 @@ class ViperDriverNode(Node):
                              ) from None
         return cfg, q0
 
+    def _declare_required_nodes(self) -> list[str]:
+        desc = ParameterDescriptor(
+            name='required_nodes', type=ParameterType.PARAMETER_STRING_ARRAY, read_only=False,
+            description='nodes that must be on the graph for ~/enable to succeed (names '
+                        'without namespace; default none)')
+        try:
+            p = self.declare_parameter('required_nodes', Parameter.Type.STRING_ARRAY, desc)
+        except (InvalidParameterValueException, InvalidParameterTypeException):
+            given = getattr(self, '_parameter_overrides', {}).get('required_nodes')
+            raise SetupError(f'parameter required_nodes = '
+                             f'{given.value if given is not None else "?"!r} is invalid: '
+                             'allowed a string array of node names') from None
+        if p.type_ == Parameter.Type.NOT_SET:
+            return []
+        names = [str(n) for n in p.value]
+        bad = [n for n in names if not n or not all(c.isalnum() or c == '_' for c in n.lstrip('/'))]
+        if bad:
+            raise SetupError(f'parameter required_nodes: {bad!r} are not node names: allowed '
+                             'letters, digits and _')
+        return [n.lstrip('/') for n in names]
+
     def _on_set_parameters(self, params) -> SetParametersResult:
         for p in params:
             if p.name == 'command_timeout':
                 if p.type_ != p.Type.DOUBLE or not 1e-3 <= p.value <= 10.0:
                     return SetParametersResult(successful=False,
                                                reason='command_timeout: allowed a double in [0.001, 10] s')
+            if p.name == 'required_nodes' and p.type_ not in (p.Type.STRING_ARRAY, p.Type.NOT_SET):
+                return SetParametersResult(successful=False,
+                                           reason='required_nodes: allowed a string array')
         for p in params:
             if p.name == 'command_timeout':
                 self.viper.command_timeout = float(p.value)
+            if p.name == 'required_nodes':
+                self.required_nodes = ([] if p.type_ == p.Type.NOT_SET
+                                       else [str(n).lstrip('/') for n in p.value])
         return SetParametersResult(successful=True)
+
+    def missing_nodes(self) -> list[str]:
+        """Required nodes not on the graph now (discovery's view)."""
+        present = {n for n, _ in self.get_node_names_and_namespaces()}
+        return [n for n in self.required_nodes if n not in present]
 
     # ------------------------------------------------------------------ callbacks
 
@@ -199,9 +252,18 @@ class ViperDriverNode(Node):
             self.get_logger().info('command ignored: driver disabled (call ~/enable)',
                                    throttle_duration_sec=LOG_THROTTLE_S)
         elif reason is not None:
+            self.stats.refused('cmd_twist')
             self.get_logger().warning(f'command rejected, holding: {reason}',
                                       throttle_duration_sec=LOG_THROTTLE_S)
-            self._publish_diagnostics(now)
+            last = self._last_rejection
+            if last is None or last[0] != reason or now - last[1] >= REJECTION_DIAG_PERIOD_S:
+                self._last_rejection = (reason, now)
+                self._publish_diagnostics(now)
+
+    def _on_error(self, what, exc) -> None:
+        """A callback raised: halt and disable (call ~/enable again), and say so."""
+        self.viper.stop()
+        self._publish_diagnostics(self._now())
 
     def _on_timer(self) -> None:
         now = self._now()
@@ -219,10 +281,28 @@ class ViperDriverNode(Node):
         return response
 
     def _on_enable(self, request, response):
+        missing = self.missing_nodes()
+        if missing:
+            response.success = False
+            response.message = (f'enable refused: required node{"s" if len(missing) > 1 else ""} '
+                                f'{", ".join(missing)} not on the graph')
+            self.get_logger().warning(response.message)
+            return response
         self.viper.enable()
         response.success, response.message = True, 'enabled: waiting for commands'
         self.get_logger().info('enabled')
         self._publish_diagnostics(self._now())
+        return response
+
+    def _on_reset(self, request, response):
+        if self.viper.enabled:
+            response.success, response.message = False, 'reset refused: enabled (call ~/stop first)'
+            return response
+        self.viper.q = self.q0.copy()
+        self.viper.stop()
+        response.success, response.message = True, 'reset: arm back at the start pose (simulation)'
+        self.get_logger().info(response.message)
+        self._publish_state(self._now(), force_diagnostics=True)
         return response
 
     # ------------------------------------------------------------------ output
@@ -274,24 +354,14 @@ class ViperDriverNode(Node):
         self.pub_diag.publish(msg)
 
 
+    def on_shutdown(self) -> None:
+        """Halt and disable before the process ends."""
+        self.viper.stop()
+        self._publish_diagnostics(self._now())
+
+
 def main(args=None) -> None:
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = ViperDriverNode()
-        rclpy.spin(node)
-    except SetupError as e:
-        rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {e}')
-        code = 2
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.viper.stop()
-            node.destroy_node()
-        rclpy.try_shutdown()
-    sys.exit(code)
+    run_node(ViperDriverNode, NODE_NAME, args, setup_errors=(SetupError, CommonSetupError))
 
 
 if __name__ == '__main__':
