@@ -14,14 +14,33 @@ killed with SIGKILL leaves a file readable up to its last chunk (see README).
 
 Default topics: the cell's contract topics (README topic table). Exit codes: 0 done,
 2 bad arguments (e.g. DIR exists), 1 an error while recording.
+
+Recovering a bag whose recorder was killed (SIGKILL, power loss)::
+
+    scripts/record.py --recover DIR NEW_DIR
+
+A killed recorder leaves ``DIR/DIR.mcap`` without its summary section and no
+``metadata.yaml``: rosbags' AnyReader and ``ros2 bag`` refuse it. Every chunk written
+before the kill is intact (the recorder writes its pending chunk every ``--flush`` s, 1 s
+by default, so at most the last ``--flush`` s are lost). ``--recover`` reads the file
+with the ``mcap`` package's stream reader up to the torn end (schemas, channels and
+the messages of every complete chunk) and writes them into a new, closed rosbag2 bag
+``NEW_DIR`` (mcap; ``DIR`` is only read), printing the messages recovered per topic.
+
+Security: message types come from the graph; only names of the form
+``package/msg/Type`` are imported (``get_message``), nothing is evaluated.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import pathlib
+import re
 import sys
 import time
+
+TYPE_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*/msg/[A-Za-z][A-Za-z0-9_]*$')
 
 CONTRACT_TOPICS = (
     '/stereo/left/image_raw', '/stereo/right/image_raw',
@@ -35,7 +54,9 @@ CONTRACT_TOPICS = (
 
 def parse_args(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('dir', help='output bag folder (must not exist)')
+    ap.add_argument('dir', help='output bag folder (must not exist); with --recover the killed bag')
+    ap.add_argument('--recover', metavar='NEW_DIR', default='',
+                    help='recover the killed mcap bag DIR into the new bag NEW_DIR, then exit')
     ap.add_argument('--topics', nargs='+', default=list(CONTRACT_TOPICS))
     ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
     ap.add_argument('--duration', type=float, default=0.0, help='stop after S seconds (0: until signalled)')
@@ -45,10 +66,59 @@ def parse_args(argv):
 
 
 def get_message(ros_type: str):
-    """'sensor_msgs/msg/Image' -> the rclpy message class."""
+    """'sensor_msgs/msg/Image' -> the rclpy message class (ValueError for anything not
+    of the form package/msg/Type: the name comes from the graph)."""
     import importlib
+    if not TYPE_NAME.match(ros_type):
+        raise ValueError(f'not a message type name: {ros_type!r}')
     pkg, kind, name = ros_type.split('/')
-    return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
+    cls = getattr(importlib.import_module(f'{pkg}.{kind}'), name, None)
+    if cls is None or not hasattr(cls, 'get_fields_and_field_types'):
+        raise ValueError(f'{ros_type!r} is not a message type')
+    return cls
+
+
+def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
+    """Messages of the killed mcap bag ``src`` (a folder or its .mcap file) up to the
+    last complete chunk, written into the new rosbag2 bag ``dst``. Returns the counts
+    per topic. Raises FileNotFoundError / FileExistsError / ValueError with the reason."""
+    from mcap.stream_reader import StreamReader
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.typesys import Stores, get_typestore
+    files = sorted(src.glob('*.mcap')) if src.is_dir() else [src]
+    if not files or not files[0].is_file():
+        raise FileNotFoundError(f'{src}: no .mcap file')
+    if dst.exists():
+        raise FileExistsError(f'{dst} already exists; nothing overwritten (choose a new folder)')
+    typestore = get_typestore(Stores.ROS2_JAZZY)
+    schemas, channels, counts = {}, {}, {}
+    writer = Writer(dst, version=9, storage_plugin=StoragePlugin.MCAP)
+    writer.open()
+    conns = {}
+    try:
+        for f in files:
+            with open(f, 'rb') as fh:
+                try:
+                    for rec in StreamReader(fh, skip_magic=False).records:
+                        kind = type(rec).__name__
+                        if kind == 'Schema':
+                            schemas[rec.id] = rec.name
+                        elif kind == 'Channel':
+                            channels[rec.id] = (rec.topic, schemas.get(rec.schema_id, ''))
+                        elif kind == 'Message' and rec.channel_id in channels:
+                            topic, msgtype = channels[rec.channel_id]
+                            if topic not in conns:
+                                if not TYPE_NAME.match(msgtype):
+                                    raise ValueError(f'{topic}: bad type name {msgtype!r}')
+                                conns[topic] = writer.add_connection(topic, msgtype, typestore=typestore)
+                                counts[topic] = 0
+                            writer.write(conns[topic], rec.log_time, rec.data)
+                            counts[topic] += 1
+                except Exception:  # noqa: BLE001 - the torn end of a killed recorder's file
+                    pass
+    finally:
+        writer.close()
+    return counts
 
 
 class BagRecorder:
@@ -92,6 +162,15 @@ class BagRecorder:
 def main(argv=None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
     out = pathlib.Path(args.dir)
+    if args.recover:
+        try:
+            counts = recover(out, pathlib.Path(args.recover))
+        except (OSError, ValueError) as e:
+            print(f'record.py: cannot recover {out}: {e}', file=sys.stderr)
+            return 2
+        print(f'record.py: recovered {sum(counts.values())} messages on {len(counts)} topics '
+              f'into {args.recover}: {json.dumps(counts)}', flush=True)
+        return 0
     if out.exists():
         print(f'record.py: output folder {out} already exists; nothing overwritten '
               f'(choose a new folder)', file=sys.stderr)
@@ -105,11 +184,14 @@ def main(argv=None) -> int:
     from rclpy.node import Node
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
+    from needle_model.ros_common import localhost_defaults
+    localhost_defaults()            # this host only, unless the environment says otherwise
     rclpy.init()
     node = Node('recorder')
     bag = BagRecorder(out, args.storage)
     wanted = set(args.topics)
     subs = {}
+    skipped = set()
     code = 0
 
     def qos_for(topic):
@@ -123,18 +205,33 @@ def main(argv=None) -> int:
 
     def discover():
         for topic, types in node.get_topic_names_and_types():
-            if topic in wanted and topic not in subs and types:
+            if topic in wanted and topic not in subs and topic not in skipped and types:
                 if not node.get_publishers_info_by_topic(topic):
                     continue
                 ros_type = types[0]
+                try:
+                    msg_class = get_message(ros_type)
+                except (ImportError, ValueError) as e:
+                    skipped.add(topic)
+                    node.get_logger().error(f'{topic}: not recorded: {e}')
+                    continue
                 bag.add(topic, ros_type)
 
                 def cb(data, topic=topic):
                     bag.write(topic, time.time_ns(), data)
-                subs[topic] = node.create_subscription(get_message(ros_type), topic, cb,
+                subs[topic] = node.create_subscription(msg_class, topic, cb,
                                                        qos_for(topic), raw=True)
                 node.get_logger().info(f'recording {topic} [{ros_type}]')
 
+    from std_srvs.srv import Trigger
+
+    def on_stats(_req, resp):
+        """~/stats: messages written so far per topic (JSON), for scripts/soak.py."""
+        resp.success = True
+        resp.message = json.dumps({'node': 'recorder', 'pid': os.getpid(), 'time': time.time(),
+                                   'recorded': dict(bag.counts)})
+        return resp
+    node.create_service(Trigger, '~/stats', on_stats)
     discover()
     node.create_timer(0.25, discover)
     if args.storage == 'mcap' and args.flush > 0:

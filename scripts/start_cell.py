@@ -6,14 +6,32 @@
 
 Every node runs as its own process in its own process group (sim_phantom,
 viper_driver, stereo_tracker, model_update, needle_controller; and the recorder with
---record), discovery limited to this host unless --network. The script waits until
-every node is on the graph and every contract topic is flowing, enables the robot,
+--record), their names and pids in LOG_DIR/processes.json. Discovery is limited to this
+host unless --network: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and the Fast DDS profile
+of needle_model.ros_common (shared memory only, 8 MB segments, unless you set
+FASTRTPS_DEFAULT_PROFILES_FILE or FASTDDS_BUILTIN_TRANSPORTS yourself); --network sets
+SUBNET and leaves the transports to Fast DDS. The script waits until
+every node is on the graph and every contract topic is flowing, enables the robot (the
+driver itself refuses while one of the cell's nodes is missing from its graph),
 prints the progress once a second (depth, lateral error to the target, K_T estimate,
 controller phase), and ends when the controller reports the scene done (tip past the
 target plane or at its depth cap), after --duration, on Ctrl+C / SIGTERM, or when a
-node dies. Shutdown: the robot is stopped first (~/stop, then its process), then the
-other nodes (SIGINT, SIGTERM, SIGKILL after timeouts), the recorder last so the bag
-holds the end of the run. The final lateral and axial errors of the true tip against
+node dies. A dead node is seen within 20 ms (its process is a child of this script):
+the robot is stopped at once (~/stop over a service client matched at start-up) and
+the node named; the controller stopping and the driver's watchdog (commands older than
+0.1 s) stop it too. A dead recorder does not end the run: it is reported, the bag is
+recoverable up to its last flushed chunk (``scripts/record.py --recover``). Shutdown:
+the robot is stopped first (~/stop, then its process), then the other nodes (SIGINT,
+SIGTERM, SIGKILL after timeouts), the recorder last so the bag holds the end of the run
+and is closed (metadata.yaml written) whatever ended it.
+
+Configuration is checked before anything starts: the scene (missing or unknown keys,
+wrong types, values out of range, a target outside the phantom: sim_phantom.scene), the
+parameters file (YAML; only the cell's node names, each with only ``ros__parameters``),
+the record folder (must not exist; its parent must) and the options. Each node then
+refuses a parameter it does not declare or a value of the wrong type or out of range
+(exit code 2 with the parameter named), which start_cell reports as a configuration
+error. Nothing is overwritten. The final lateral and axial errors of the true tip against
 the target are printed and written with --json (keys lateral_mm, axial_mm,
 exit_reason, ...).
 
@@ -31,6 +49,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -54,6 +73,10 @@ NODES = (
     ('needle_controller', 'needle_controller.controller_node'),
 )
 # topics that must flow before the robot is enabled (the rest flow once it moves)
+RECORDER = 'recorder'
+TYPE_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*/msg/[A-Za-z][A-Za-z0-9_]*$')
+PARAMS_WILDCARDS = ('/**',)
+STOP_POLL_S = 0.02          # how often the run loop looks at its children
 STARTUP_TOPICS = ('/stereo/left/image_raw', '/stereo/right/image_raw', '/stereo/left/camera_info',
                   '/stereo/right/camera_info', '/viper/needle_base_pose', '/joint_states',
                   '/needle/target', '/phantom/needle_truth', '/needle/model/stiffness', '/diagnostics')
@@ -84,6 +107,39 @@ class ConfigProblem(Exception):
     pass
 
 
+def check_params_file(path: str) -> None:
+    """The parameters file: YAML (safe_load), a mapping from the cell's node names (or
+    ``/**``) to ``{ros__parameters: {name: value}}``. ConfigProblem naming the key."""
+    import yaml
+    try:
+        text = pathlib.Path(path).read_text()
+    except OSError as e:
+        raise ConfigProblem(f'--params {path}: {e.strerror or e}') from None
+    try:
+        d = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise ConfigProblem(f'--params {path}: not valid YAML: {e}') from None
+    if d is None:
+        return
+    if not isinstance(d, dict):
+        raise ConfigProblem(f'--params {path}: need a mapping of node names, got {type(d).__name__}')
+    names = [n for n, _ in NODES]
+    for node, section in d.items():
+        if node not in names and node not in PARAMS_WILDCARDS:
+            raise ConfigProblem(f'--params {path}: unknown node {node!r}: allowed {", ".join(names)}')
+        if not isinstance(section, dict) or set(section) != {'ros__parameters'}:
+            raise ConfigProblem(f'--params {path}: {node}: need exactly one key ros__parameters')
+        params = section['ros__parameters']
+        if params is None:
+            continue
+        if not isinstance(params, dict):
+            raise ConfigProblem(f'--params {path}: {node}.ros__parameters: need a mapping')
+        for k, v in params.items():
+            if not isinstance(k, str) or isinstance(v, (dict, type(None))):
+                raise ConfigProblem(f'--params {path}: {node}.ros__parameters.{k}: need a '
+                                    f'value (number, string, bool or list), got {v!r}')
+
+
 def scene_parameters(scene, scene_path, strategy: str) -> dict:
     """Per-node parameters the scene decides (overrides of config/cell.yaml)."""
     ins, nd = scene.insertion, scene.needle
@@ -108,6 +164,8 @@ def ros_args(params_file: str, params: dict) -> list[str]:
     for k, v in params.items():
         if isinstance(v, bool):
             text = 'true' if v else 'false'
+        elif isinstance(v, (list, tuple)) and v and all(isinstance(x, str) for x in v):
+            text = '[' + ','.join(v) + ']'
         elif isinstance(v, (list, tuple)):
             text = '[' + ','.join(repr(float(x)) for x in v) + ']'
         elif isinstance(v, float):
@@ -199,6 +257,11 @@ class Monitor:
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         self._any_qos = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
         self.SENSOR = SENSOR
+        # clients made once, so that ~/stop needs no discovery when it matters
+        from std_srvs.srv import Trigger
+        self._Trigger = Trigger
+        self._clients = {name: n.create_client(Trigger, name)
+                         for name in ('/viper_driver/enable', '/viper_driver/stop')}
 
     def _count(self, topic):
         self.seen[topic] = self.seen.get(topic, 0) + 1
@@ -234,18 +297,22 @@ class Monitor:
         return set(self.node.get_node_names())
 
     def call_trigger(self, service: str, timeout: float = 5.0):
-        from std_srvs.srv import Trigger
-        cli = self.node.create_client(Trigger, service)
-        try:
-            if not cli.wait_for_service(timeout_sec=timeout):
+        """Call a std_srvs/Trigger service; the response, or None after ``timeout``."""
+        cli = self._clients.get(service)
+        if cli is None:                    # kept: the next call needs no discovery
+            cli = self._clients[service] = self.node.create_client(self._Trigger, service)
+        end = time.monotonic() + timeout
+        while not cli.service_is_ready():
+            if time.monotonic() > end:
                 return None
-            fut = cli.call_async(Trigger.Request())
-            end = time.monotonic() + timeout
-            while not fut.done() and time.monotonic() < end:
-                self.rclpy.spin_once(self.node, timeout_sec=0.05)
-            return fut.result() if fut.done() else None
-        finally:
-            self.node.destroy_client(cli)
+            self.rclpy.spin_once(self.node, timeout_sec=0.02)
+        fut = cli.call_async(self._Trigger.Request())
+        while not fut.done() and time.monotonic() < end:
+            self.rclpy.spin_once(self.node, timeout_sec=0.01)
+        if not fut.done():
+            cli.remove_pending_request(fut)
+            return None
+        return fut.result()
 
     def close(self):
         self.node.destroy_node()
@@ -260,8 +327,12 @@ def watch_topics(mon: Monitor, topics):
     for t in topics:
         if t in mon._watch or t not in types:
             continue
+        if not TYPE_NAME.match(types[t][0]):      # the name comes from the graph
+            continue
         pkg, kind, name = types[t][0].split('/')
-        cls = getattr(importlib.import_module(f'{pkg}.{kind}'), name)
+        cls = getattr(importlib.import_module(f'{pkg}.{kind}'), name, None)
+        if cls is None:
+            continue
         mon._watch[t] = mon.node.create_subscription(cls, t, lambda _m, t=t: mon._count(t),
                                                      mon._any_qos, raw=True)
         subs.append(t)
@@ -282,8 +353,15 @@ def main(argv=None) -> int:
             raise ConfigProblem(f'scene controller.strategy = {strategy!r}: allowed {", ".join(STRATEGIES)}')
         if not pathlib.Path(args.params).is_file():
             raise ConfigProblem(f'--params {args.params}: no such file')
+        check_params_file(args.params)
         if args.record and pathlib.Path(args.record).exists():
             raise ConfigProblem(f'--record {args.record}: folder exists; nothing overwritten')
+        if args.record and not pathlib.Path(args.record).resolve().parent.is_dir():
+            raise ConfigProblem(f'--record {args.record}: its parent folder does not exist')
+        if args.duration < 0 or not math.isfinite(args.duration):
+            raise ConfigProblem(f'--duration {args.duration}: allowed >= 0 s')
+        if not (1.0 <= args.startup_timeout <= 600.0):
+            raise ConfigProblem(f'--startup-timeout {args.startup_timeout}: allowed 1..600 s')
         if not (0.05 <= args.speed <= 50):
             raise ConfigProblem(f'--speed {args.speed}: allowed 0.05..50')
         if args.domain_id is not None and not (0 <= args.domain_id <= 101):
@@ -295,15 +373,18 @@ def main(argv=None) -> int:
     domain = args.domain_id if args.domain_id is not None else 1 + os.getpid() % 100
     env = dict(os.environ)
     env['ROS_DOMAIN_ID'] = str(domain)
-    if not args.network:
-        env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    from needle_model.ros_common import PROFILE_ENVS, localhost_defaults
+    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'SUBNET' if args.network else 'LOCALHOST'
+    localhost_defaults(env)         # localhost: the cell's shared-memory Fast DDS profile
     env.pop('RMW_IMPLEMENTATION', None)
     env['PYTHONUNBUFFERED'] = '1'
-    os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID',) + (() if args.network else ('ROS_AUTOMATIC_DISCOVERY_RANGE',))})
+    os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')
+                       + PROFILE_ENVS if k in env})
     log_dir = pathlib.Path(args.log_dir or tempfile.mkdtemp(prefix='needle_cell_'))
     log_dir.mkdir(parents=True, exist_ok=True)
 
     per_node = scene_parameters(scene, args.scene, strategy)
+    per_node['viper_driver']['required_nodes'] = [n for n, _ in NODES if n != 'viper_driver']
     sim = args.speed != 1.0
     if sim:
         per_node['sim_phantom'].update({'publish_clock': True, 'speed': float(args.speed)})
@@ -323,21 +404,39 @@ def main(argv=None) -> int:
 
     mon = Monitor()
     code = EXIT_OK
+
+    def by_name_alive(name):
+        return any(p.name == name and p.alive() for p in procs)
     t_start = time.monotonic()
     try:
         # ------------------------------------------------------------ start processes
         if args.record:
             rec_argv = [sys.executable, str(ROOT / 'scripts' / 'record.py'), args.record,
                         '--storage', args.storage, '--summary', str(log_dir / 'record_counts.json')]
-            procs.append(Process('recorder', rec_argv, log_dir / 'recorder.log', env))
+            procs.append(Process(RECORDER, rec_argv, log_dir / 'recorder.log', env))
         for name, module in NODES:
             argv = [sys.executable, '-m', module, *ros_args(args.params, per_node.get(name, {}))]
             procs.append(Process(name, argv, log_dir / f'{name}.log', env))
+        (log_dir / 'processes.json').write_text(json.dumps(
+            {p.name: p.popen.pid for p in procs}, indent=2))
         print(f'start_cell: scene {scene.name!r}, strategy {strategy}, domain {domain}, '
               f'logs {log_dir}', flush=True)
+        recorder_reported = {'done': False}
 
         def dead():
-            return [p for p in procs if not p.alive()]
+            """Dead cell nodes (a dead recorder is reported once and the run goes on)."""
+            gone = [p for p in procs if not p.alive()]
+            for p in gone:
+                if p.name == RECORDER and not recorder_reported['done']:
+                    recorder_reported['done'] = True
+                    summary['recorder_died'] = {
+                        'exit_code': p.popen.returncode, 'bag': args.record,
+                        'recover': f'scripts/record.py --recover {args.record} NEW_FOLDER'}
+                    print(f'start_cell: WARNING the recorder died (exit {p.popen.returncode}); '
+                          f'the cell keeps running. The bag {args.record} is recoverable up to '
+                          f'its last flushed chunk: scripts/record.py --recover {args.record} '
+                          f'NEW_FOLDER', file=sys.stderr, flush=True)
+            return [p for p in gone if p.name != RECORDER]
 
         # ------------------------------------------------------------ wait for the graph
         wanted = {n for n, _ in NODES}
@@ -345,7 +444,22 @@ def main(argv=None) -> int:
         while True:
             mon.spin(0.2)
             watch_topics(mon, STARTUP_TOPICS)
-            if dead() or stop_requested['sig']:
+            gone = [p for p in procs if not p.alive()]      # the recorder included
+            if gone:
+                p = gone[0]
+                refused = p.popen.returncode == 2
+                lines = [ln for ln in p.tail(40).splitlines() if 'cannot start' in ln]
+                why = lines[-1].split('cannot start:', 1)[-1].strip() if lines else p.tail(5)
+                summary['exit_reason'] = (f'node {p.name} refused its configuration: {why}' if refused
+                                          else f'node {p.name} exited during start-up '
+                                               f'(exit code {p.popen.returncode})')
+                summary['dead_node'] = p.name
+                print(f'start_cell: {summary["exit_reason"]}', file=sys.stderr, flush=True)
+                if not refused:
+                    print(p.tail(), file=sys.stderr, flush=True)
+                code = EXIT_CONFIG if refused else EXIT_STARTUP
+                break
+            if stop_requested['sig']:
                 break
             up = wanted <= mon.node_names()
             flowing = all(mon.seen.get(t, 0) > 0 for t in STARTUP_TOPICS)
@@ -358,9 +472,18 @@ def main(argv=None) -> int:
                 code = EXIT_STARTUP
                 break
         if code == EXIT_OK and not dead() and not stop_requested['sig']:
-            res = mon.call_trigger('/viper_driver/enable')
+            # the driver checks its own view of the graph (discovery may lag ours a little)
+            end = time.monotonic() + 15.0
+            while True:
+                res = mon.call_trigger('/viper_driver/enable')
+                if res is not None and (res.success or 'not on the graph' not in res.message):
+                    break
+                if time.monotonic() > end or dead() or stop_requested['sig']:
+                    break
+                mon.spin(0.3)
             if res is None or not res.success:
-                summary['exit_reason'] = 'the driver refused ~/enable'
+                summary['exit_reason'] = ('the driver refused ~/enable'
+                                          + (f': {res.message}' if res is not None else ' (no answer)'))
                 code = EXIT_STARTUP
             else:
                 print(f'start_cell: graph up in {time.monotonic() - t_start:.1f} s, robot enabled', flush=True)
@@ -368,14 +491,26 @@ def main(argv=None) -> int:
         t_run = time.monotonic()
         next_print = t_run
         while code == EXIT_OK:
-            mon.spin(0.1)
+            mon.spin(STOP_POLL_S)
             gone = dead()
             if gone:
                 p = gone[0]
+                t_seen = time.monotonic()
+                # the robot first: stop it now (the driver itself may be the dead one)
+                stopped = None
+                if p.name != 'viper_driver' and by_name_alive('viper_driver'):
+                    stopped = mon.call_trigger('/viper_driver/stop', timeout=1.0)
                 summary['exit_reason'] = f'node {p.name} died (exit code {p.popen.returncode})'
                 summary['dead_node'] = p.name
-                print(f'start_cell: node {p.name} died (exit {p.popen.returncode}); last log lines:\n'
-                      f'{p.tail()}', file=sys.stderr, flush=True)
+                summary['robot_stop'] = ('the driver is the dead node: nothing moves the robot'
+                                         if p.name == 'viper_driver' else
+                                         'stopped (~/stop answered in '
+                                         f'{(time.monotonic() - t_seen) * 1e3:.0f} ms)'
+                                         if stopped is not None and stopped.success else
+                                         'stop not confirmed (the driver watchdog stops it)')
+                print(f'start_cell: node {p.name} died (exit {p.popen.returncode}); robot: '
+                      f'{summary["robot_stop"]}; last log lines:\n{p.tail()}',
+                      file=sys.stderr, flush=True)
                 code = EXIT_NODE_DIED
                 break
             if stop_requested['sig']:
@@ -408,7 +543,7 @@ def main(argv=None) -> int:
         summary['k_t_estimate'] = mon.k_t
         summary['run_s'] = time.monotonic() - t_start
         mon.close()
-        order = ['viper_driver'] + [n for n, _ in NODES if n != 'viper_driver'] + ['recorder']
+        order = ['viper_driver'] + [n for n, _ in NODES if n != 'viper_driver'] + [RECORDER]
         for name in order:
             if name in by_name:
                 by_name[name].stop()

@@ -217,21 +217,75 @@ def diagnostic(name: str, level: int, message: str, values: dict, stamp, hardwar
 
 # --------------------------------------------------------------------------- reliability
 
+#: Fast DDS profile of a cell participant on localhost: shared memory only (nothing
+#: leaves the host, discovery included) with an 8 MB segment (the default 512 KB holds
+#: one 640x480 image: publishing the right image recycles the left one's buffer before
+#: a loaded reader has copied it, so the left stream lost up to 40 % of its frames)
+FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8" ?>
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <transport_descriptors>
+    <transport_descriptor>
+      <transport_id>needle_cell_shm</transport_id>
+      <type>SHM</type>
+      <segment_size>8388608</segment_size>
+    </transport_descriptor>
+  </transport_descriptors>
+  <participant profile_name="needle_cell_localhost" is_default_profile="true">
+    <rtps>
+      <userTransports>
+        <transport_id>needle_cell_shm</transport_id>
+      </userTransports>
+      <useBuiltinTransports>false</useBuiltinTransports>
+    </rtps>
+  </participant>
+</profiles>
+"""
+PROFILE_ENVS = ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_DEFAULT_PROFILES_FILE')
+
+
+def fastdds_profile_file() -> str:
+    """Write ``FASTDDS_PROFILE`` into a folder of this user only (``$TMPDIR/
+    needle_cell_<uid>``, mode 0700, checked) and return its path ('' if that is not
+    possible: Fast DDS then keeps its defaults)."""
+    import tempfile
+    try:
+        d = pathlib.Path(tempfile.gettempdir()) / f'needle_cell_{os.getuid()}'
+        d.mkdir(mode=0o700, exist_ok=True)
+        st = d.lstat()
+        if not stat.S_ISDIR(st.st_mode) or st.st_uid != os.getuid() or st.st_mode & 0o077:
+            return ''
+        f = d / 'fastdds_localhost.xml'
+        if not f.is_file() or f.read_text() != FASTDDS_PROFILE:
+            tmp = d / f'.fastdds_localhost.{os.getpid()}.xml'
+            tmp.write_text(FASTDDS_PROFILE)
+            os.replace(tmp, f)
+        return str(f)
+    except OSError:
+        return ''
+
+
 def localhost_defaults(environ=None) -> None:
-    """Discovery limited to this host unless the environment opens it.
+    """Discovery and data limited to this host unless the environment opens them.
 
     ``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults to ``LOCALHOST`` (set ``SUBNET`` to open
-    the graph; ``scripts/start_cell.py --network`` does). On localhost, Fast DDS's
-    builtin transports default to ``SHM`` (shared memory only): with its default
-    UDP + shared memory set-up the publisher of two 300 KB images back to back loses a
-    third of the first stream at 30 Hz (measured: left 202 / right 287 of 290 frames in
-    10 s; with ``SHM`` 293 / 293 / 293), and nothing can leave the host. Set
-    ``FASTDDS_BUILTIN_TRANSPORTS`` yourself to choose another.
+    the graph; ``scripts/start_cell.py --network`` does). On localhost, unless the user
+    chose a Fast DDS set-up (``FASTRTPS_DEFAULT_PROFILES_FILE``,
+    ``FASTDDS_DEFAULT_PROFILES_FILE`` or ``FASTDDS_BUILTIN_TRANSPORTS``), the participant
+    uses ``FASTDDS_PROFILE``: shared memory only, 8 MB segment. Measured in the cell
+    (20 s, 615 stereo frames published): the recorder got 392 left / 586 right images
+    with the builtin shared memory transport; 9375 / 9375 of 9375 with this profile on a
+    machine loaded 3x over. It speaks to participants with the default transports on
+    the same host (they have shared memory too).
     """
     env = os.environ if environ is None else environ
     env.setdefault(DISCOVERY_ENV, 'LOCALHOST')
-    if env[DISCOVERY_ENV] == 'LOCALHOST':
-        env.setdefault(TRANSPORT_ENV, 'SHM')
+    if env[DISCOVERY_ENV] != 'LOCALHOST':
+        return
+    if any(env.get(k) for k in PROFILE_ENVS + (TRANSPORT_ENV,)):
+        return
+    path = fastdds_profile_file()
+    if path:
+        env[PROFILE_ENVS[0]] = path
 
 
 def checked_file(name: str, path, suffixes=('.yaml', '.yml'), max_bytes: int = 1_000_000) -> str:
