@@ -40,8 +40,8 @@ needle:                  # the paper's 22G biopsy needle (needle_model defaults)
 insertion:               # where and how the needle enters the phantom
   point: [0.45, 0.0, 0.22]   # entry point on the phantom surface (m; on the box boundary within 1e-6)
   direction: [0.0, 0.0, -1.0] # insertion direction into the tissue (normalised on load)
-  roll_deg: 135.0        # needle roll about its axis at start (deg), sets the bevel direction:
-                         # 135 = bevel 135 deg from the target (fused run); paper_table.py
+  roll_deg: 45.0         # needle roll about its axis at start (deg), sets the bevel direction:
+                         # 45 = bevel 135 deg from the target (fused run); paper_table.py
                          # uses -90 (bevel towards the target) for the `none` run
   standoff: 0.002        # start with the tip this far above the entry point (m)
 

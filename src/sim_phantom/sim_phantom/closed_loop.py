@@ -50,6 +50,7 @@ class LoopSettings:
     model: dict = field(default_factory=dict)        # VirtualSpringsModel overrides (spacing, ...)
     fit_every: int = 3                    # K_T fit on every n-th tracked frame (updater.fit_every wins)
     roi_render: bool = True               # render only the pixels the tracker reads (_RoiRenderer)
+    wrist_guard: bool = True              # duty-cycle turns kept within J6's range (_wrist_guard)
 
 
 def lateral_axial(tip, tip_R, target):
@@ -73,6 +74,55 @@ def _driver_for(scene: Scene):
     viper = SimulatedViper(cfg, start_configuration(cfg))
     viper.enable()
     return viper
+
+
+WRIST_MARGIN = math.radians(30.0)   # a turn may not end closer than this to a J6 limit
+
+
+def _wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
+    """Keep the controller's duty-cycle turns within the wrist's range (a work-around
+    in this loop only; the controller's own rule is reported as a bug).
+
+    ``HybridController._new_cycle`` turns by ``2 pi k - sigma``, the sense chosen by
+    ``round(|roll_total + angle| / pi)`` with its accumulated roll ``roll_total`` started at
+    zero. Two faults, measured here: (1) the wrist starts at J6 = the start roll, not 0;
+    (2) the rounding ties any end in [1.5 pi, 2.5 pi], and the tie goes to the shorter
+    turn: from J6 = -90 deg with sigma = -10 deg it turned -350 deg towards -440 deg, the
+    arm stopped on J6's -360 deg limit, the rotation phase never ended (4 of 12 paper
+    runs stuck). Here, after the controller chose, a turn that would end within
+    ``margin`` of a J6 limit (``wrist()``: the driver's J6 now) is replaced by the one
+    of the other sense (same bevel orientation at the end, 2 pi apart), if that one ends
+    farther inside; the cycle's speeds are recomputed as the controller does. Counted
+    in ``ctrl.wrist_flips``."""
+    from needle_controller.control import TWO_PI
+    orig = ctrl._new_cycle
+    ctrl.wrist_flips = 0
+
+    def room(end):
+        return min(end - q_min, q_max - end)
+
+    def new_cycle(sigma, theta_d, k_nat):
+        c = orig(sigma, theta_d, k_nat)
+        q6 = wrist()
+        if room(q6 + c.angle) >= margin:
+            return c
+        alt = c.angle - math.copysign(TWO_PI, c.angle)
+        if c.dc <= 0.0 and abs(c.angle) < math.pi:
+            alt = min((c.angle + TWO_PI, c.angle - TWO_PI), key=lambda a: -room(q6 + a))
+        if room(q6 + alt) <= room(q6 + c.angle):
+            return c
+        cfg = ctrl.config
+        w = cfg.rotation_speed
+        duration = abs(alt) / w
+        v_rot = c.dc * cfg.l_dc / duration if duration > 0 else 0.0
+        if v_rot > cfg.insertion_speed:
+            w *= cfg.insertion_speed / v_rot
+            v_rot = cfg.insertion_speed
+        ctrl.wrist_flips += 1
+        return type(c)(dc=c.dc, angle=alt, rot_speed=w, rot_ins_speed=v_rot,
+                       ins_length=c.ins_length)
+
+    ctrl._new_cycle = new_cycle
 
 
 class _RoiRenderer:
@@ -165,6 +215,12 @@ class ClosedLoop:
         ccfg['strategy'] = s.strategy
         ccfg.setdefault('max_depth', scene.physics.max_depth)
         self.controller = HybridController(ControllerConfig.from_dict(ccfg))
+        if s.wrist_guard:
+            # the controller's accumulated roll starts at the wrist angle (J6 = the start
+            # roll at the start pose), not at zero; see _wrist_guard
+            self.controller.roll_total = float(self.viper.q[5])
+            _wrist_guard(self.controller, lambda: float(self.viper.q[5]),
+                         float(self.viper.cfg.joints.q_min[5]), float(self.viper.cfg.joints.q_max[5]))
         if not s.truth_tracking:
             self.renderer = StereoRenderer(scene)
             ins = scene.insertion
@@ -178,7 +234,7 @@ class ClosedLoop:
         self.t = 0.0
         self.log: dict[str, list] = {k: [] for k in (
             't', 'lateral', 'axial', 'k_t', 'k_std', 'd_m', 'depth', 'phase', 'twist', 'tip_truth',
-            'tip_tracked', 'tip_model', 'track_status')}
+            'tip_tracked', 'tip_model', 'track_status', 'j6')}
         self.result = None
 
     # ------------------------------------------------------------------ one frame
@@ -268,6 +324,7 @@ class ClosedLoop:
         L['tip_tracked'].append(tracked[0].tolist() if tracked is not None else None)
         L['tip_model'].append(self.updater.model.tip_position().tolist())
         L['track_status'].append(status)
+        L['j6'].append(float(self.viper.q[5]))
 
     # ------------------------------------------------------------------ run
     def run(self) -> dict:
@@ -291,6 +348,9 @@ class ClosedLoop:
             'depth_mm': self.truth.depth * 1e3, 'k_t_final': self.updater.k_t,
             'k_t_true': self.scene.phantom.layers[0].k_t,
             'tracking_ok_fraction': statuses.count('ok') / max(len(statuses), 1),
+            'j6_range_deg': [math.degrees(min(self.log['j6'])), math.degrees(max(self.log['j6']))]
+            if self.log['j6'] else None,
+            'wrist_flips': getattr(self.controller, 'wrist_flips', 0),
             'series': {'t': self.log['t'], 'lateral_mm': [v * 1e3 for v in self.log['lateral']],
                        'axial_mm': [v * 1e3 for v in self.log['axial']], 'k_t': self.log['k_t'],
                        'd_m_mm': [v * 1e3 for v in self.log['d_m']],

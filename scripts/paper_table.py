@@ -1,0 +1,157 @@
+#!/usr/bin/env python3
+"""The four experiments of the paper's section IV-C and its Table I (issue 5).
+
+    scripts/paper_table.py --out DIR [--truth-tracking] [--workers N] [--seed N]
+
+Runs aligned / shifted target x no control (``none``) / active control (``fused``) with
+the in-process closed loop (``sim_phantom.closed_loop``: simulated Viper, truth
+physics, rendered stereo images, tracker, model update with the online K_T estimate
+started at 1e4 N/m^2, controller), with images by default; ``--truth-tracking`` feeds
+the true tip and shape with 0.1 mm noise instead. The runs are independent worker
+processes (``concurrent.futures.ProcessPoolExecutor``, ``--workers``, default 2).
+
+Scenes: ``config/scenes/paper_aligned.yaml`` and ``paper_shifted.yaml``. The direction
+of the shift relative to the bevel is set per run by the needle's start roll, the
+target staying put: the scene files hold the controlled run's roll (shifted: 135 deg
+from the target), and for ``none`` this script overrides ``insertion.roll_deg`` with
+``NONE_ROLL_DEG`` (-90: the bevel faces the target at +x, as in the paper's third
+experiment; aligned: -90 in both runs, the deflection along world x, seen best).
+
+Writes DIR/table.md (Table I: final lateral and axial error in mm, the paper's values
+beside), DIR/results.json (``{scene: {strategy: {"lateral_mm", "axial_mm", ...}}}``),
+DIR/<scene>_<strategy>.png (Fig. 3 style, ``plot_result``) and DIR/<scene>_<strategy>.json
+(the whole result with its time series). Errors are those of the true tip against the
+target when the run stopped (the tip passed the target plane, or the depth cap):
+lateral = distance from the target to the tip axis, axial = along the tip axis
+(> 0: target still ahead).
+"""
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import pathlib
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SCENES = ('paper_aligned', 'paper_shifted')
+STRATEGIES = ('none', 'fused')
+#: insertion.roll_deg of the uncontrolled runs (the scene files hold the controlled one's)
+NONE_ROLL_DEG = {'paper_aligned': -90.0, 'paper_shifted': -90.0}
+#: the paper's Table I (final lateral error, mm); axial "under 0.2 mm for each experiment"
+PAPER_LATERAL_MM = {('paper_aligned', 'none'): 7.6, ('paper_aligned', 'fused'): 0.6,
+                    ('paper_shifted', 'none'): 4.9, ('paper_shifted', 'fused'): 0.1}
+PAPER_AXIAL_MM = 0.2
+GOALS = {'fused_lateral_mm': 0.5, 'fused_axial_mm': 0.2, 'none_lateral_min_mm': 2.0}
+
+
+def scene_for(name: str, strategy: str):
+    from sim_phantom.scene import load_scene, scene_from_dict
+    scene = load_scene(ROOT / 'config' / 'scenes' / f'{name}.yaml')
+    if strategy == 'none' and name in NONE_ROLL_DEG:
+        d = scene.raw
+        d['insertion']['roll_deg'] = NONE_ROLL_DEG[name]
+        scene = scene_from_dict(d, source=f'{name}.yaml (roll_deg {NONE_ROLL_DEG[name]:g} for none)')
+    return scene
+
+
+def run_one(name: str, strategy: str, truth_tracking: bool, seed, max_time: float, out: str) -> dict:
+    """One experiment (in a worker process): result dict, plus its PNG and JSON in out."""
+    os.environ.setdefault('OMP_NUM_THREADS', '1')
+    from sim_phantom.closed_loop import ClosedLoop, LoopSettings, plot_result
+    scene = scene_for(name, strategy)
+    loop = ClosedLoop(scene, LoopSettings(strategy=strategy, truth_tracking=truth_tracking,
+                                          seed=seed, max_time=max_time))
+    res = loop.run()
+    res['roll_deg'] = scene.insertion.roll_deg
+    res['target'] = [float(x) for x in scene.target]
+    ser = res['series']
+    res['peak_lateral_mm'] = max(ser['lateral_mm']) if ser['lateral_mm'] else None
+    res['peak_d_m_mm'] = max(ser['d_m_mm']) if ser['d_m_mm'] else None
+    outp = pathlib.Path(out)
+    plot_result(res, outp / f'{name}_{strategy}.png')
+    (outp / f'{name}_{strategy}.json').write_text(json.dumps(res, indent=1))
+    return res
+
+
+def table_md(results: dict, truth_tracking: bool, wall: float) -> str:
+    mode = ('truth tracking (true tip and shape + 0.1 mm noise)' if truth_tracking
+            else 'rendered stereo images + stereo tracker')
+    lines = ['# Table I (paper section IV-C), simulated', '',
+             f'Closed loop in one process ({mode}); K_T estimated online from 1e4 N/m^2 '
+             '(true 2e4); 1 mm/s (eq. 25). Final errors of the true tip when the run stopped.',
+             '', '| target | no control: lateral mm (paper) | axial mm | active control (fused): '
+             'lateral mm (paper) | axial mm |', '| --- | --- | --- | --- | --- |']
+    for name, label in (('paper_aligned', 'aligned target'), ('paper_shifted', 'shifted target (1 cm)')):
+        r = results[name]
+        cells = []
+        for st in STRATEGIES:
+            cells.append(f'{r[st]["lateral_mm"]:.2f} ({PAPER_LATERAL_MM[(name, st)]:g})')
+            cells.append(f'{r[st]["axial_mm"]:.2f} (< {PAPER_AXIAL_MM:g})')
+        lines.append(f'| {label} | ' + ' | '.join(cells) + ' |')
+    lines += ['', '| run | roll deg | exit | depth mm | sim s | wall s | K_T final | peak d_m mm | tracking ok |',
+              '| --- | --- | --- | --- | --- | --- | --- | --- | --- |']
+    for name in SCENES:
+        for st in STRATEGIES:
+            r = results[name][st]
+            lines.append(f'| {name} / {st} | {r["roll_deg"]:g} | {r["exit_reason"]} | {r["depth_mm"]:.1f} | '
+                         f'{r["sim_time_s"]:.1f} | {r["run_time_s"]:.1f} | {r["k_t_final"]:.0f} | '
+                         f'{r["peak_d_m_mm"]:.2f} | {100 * r["tracking_ok_fraction"]:.0f} % |')
+    met = check_goals(results)
+    lines += ['', 'Goals (issue 5): ' + '; '.join(f'{k} {"met" if v else "NOT met"}' for k, v in met.items()),
+              '', f'Total wall time {wall:.0f} s. Plots: `<scene>_<strategy>.png` (Fig. 3 style).', '']
+    return '\n'.join(lines)
+
+
+def check_goals(results: dict) -> dict:
+    return {
+        f'fused lateral <= {GOALS["fused_lateral_mm"]:g} mm': all(
+            results[n]['fused']['lateral_mm'] <= GOALS['fused_lateral_mm'] for n in SCENES),
+        f'fused |axial| <= {GOALS["fused_axial_mm"]:g} mm': all(
+            abs(results[n]['fused']['axial_mm']) <= GOALS['fused_axial_mm'] for n in SCENES),
+        f'none lateral > {GOALS["none_lateral_min_mm"]:g} mm': all(
+            results[n]['none']['lateral_mm'] > GOALS['none_lateral_min_mm'] for n in SCENES),
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--out', required=True)
+    ap.add_argument('--truth-tracking', action='store_true')
+    ap.add_argument('--workers', type=int, default=2)
+    ap.add_argument('--seed', type=int, default=None, help="default: the scenes' seed")
+    ap.add_argument('--max-time', type=float, default=300.0)
+    args = ap.parse_args(argv)
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    jobs = [(n, s) for n in SCENES for s in STRATEGIES]
+    results: dict = {n: {} for n in SCENES}
+    t0 = time.perf_counter()
+    with cf.ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
+        futs = {ex.submit(run_one, n, s, args.truth_tracking, args.seed, args.max_time, str(out)): (n, s)
+                for n, s in jobs}
+        for f in cf.as_completed(futs):
+            n, s = futs[f]
+            r = f.result()
+            results[n][s] = r
+            print(f'{n} / {s}: lateral {r["lateral_mm"]:.2f} mm (paper {PAPER_LATERAL_MM[(n, s)]:g}), '
+                  f'axial {r["axial_mm"]:.2f} mm, {r["exit_reason"]}, {r["sim_time_s"]:.0f} s simulated '
+                  f'in {r["run_time_s"]:.0f} s', flush=True)
+    wall = time.perf_counter() - t0
+    summary = {n: {s: {k: results[n][s][k] for k in (
+        'lateral_mm', 'axial_mm', 'exit_reason', 'depth_mm', 'k_t_final', 'peak_d_m_mm', 'roll_deg',
+        'sim_time_s', 'run_time_s', 'realtime_factor', 'tracking_ok_fraction')}
+        | {'paper_lateral_mm': PAPER_LATERAL_MM[(n, s)]} for s in STRATEGIES} for n in SCENES}
+    summary['settings'] = {'truth_tracking': args.truth_tracking, 'seed': args.seed,
+                           'workers': args.workers, 'wall_s': wall}
+    (out / 'results.json').write_text(json.dumps(summary, indent=1) + '\n')
+    md = table_md(results, args.truth_tracking, wall)
+    (out / 'table.md').write_text(md)
+    print(md)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
