@@ -173,17 +173,12 @@ class Soak:
         self.report['scenes'] = [sc.name for _, sc in self.scenes]
 
     def start(self):
-        from needle_model.ros_common import PROFILE_ENVS, localhost_defaults
+        from needle_model.ros_common import PROFILE_ENVS
         a = self.args
         first_path, first = self.scenes[0]
         strategy = first.controller.get('strategy', 'fused')
         self.domain = a.domain_id if a.domain_id is not None else 1 + os.getpid() % 100
-        env = dict(os.environ)
-        env['ROS_DOMAIN_ID'] = str(self.domain)
-        env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
-        localhost_defaults(env)
-        env.pop('RMW_IMPLEMENTATION', None)
-        env['PYTHONUNBUFFERED'] = '1'
+        env = cell.cell_env(os.environ, self.domain)
         os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')
                            + PROFILE_ENVS if k in env})
         self.env = env

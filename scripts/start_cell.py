@@ -159,6 +159,25 @@ def scene_parameters(scene, scene_path, strategy: str) -> dict:
     }
 
 
+def cell_env(base, domain: int, network: bool = False) -> dict:
+    """The environment of the cell's processes: ``base`` on ``domain``, discovery on this
+    host only (``LOCALHOST`` and the shared-memory Fast DDS profile of
+    ``needle_model.ros_common.localhost_defaults``) unless ``network`` (``SUBNET``, Fast
+    DDS's own transports), unbuffered output, no RMW override."""
+    from needle_model.ros_common import PROFILE_ENVS, fastdds_profile_file, localhost_defaults
+    env = dict(base)
+    env['ROS_DOMAIN_ID'] = str(domain)
+    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'SUBNET' if network else 'LOCALHOST'
+    if network:                     # our localhost-only profile, inherited, would close it again
+        for k in PROFILE_ENVS:
+            if env.get(k) and env[k] == fastdds_profile_file():
+                env.pop(k)
+    localhost_defaults(env)
+    env.pop('RMW_IMPLEMENTATION', None)
+    env['PYTHONUNBUFFERED'] = '1'
+    return env
+
+
 def ros_args(params_file: str, params: dict) -> list[str]:
     out = ['--ros-args', '--params-file', params_file]
     for k, v in params.items():
@@ -371,13 +390,8 @@ def main(argv=None) -> int:
         return EXIT_CONFIG
 
     domain = args.domain_id if args.domain_id is not None else 1 + os.getpid() % 100
-    env = dict(os.environ)
-    env['ROS_DOMAIN_ID'] = str(domain)
-    from needle_model.ros_common import PROFILE_ENVS, localhost_defaults
-    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'SUBNET' if args.network else 'LOCALHOST'
-    localhost_defaults(env)         # localhost: the cell's shared-memory Fast DDS profile
-    env.pop('RMW_IMPLEMENTATION', None)
-    env['PYTHONUNBUFFERED'] = '1'
+    env = cell_env(os.environ, domain, args.network)
+    from needle_model.ros_common import PROFILE_ENVS
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')
                        + PROFILE_ENVS if k in env})
     log_dir = pathlib.Path(args.log_dir or tempfile.mkdtemp(prefix='needle_cell_'))

@@ -1,0 +1,574 @@
+"""Issue 7, faults on the real graph: the cell fails safe.
+
+Every test runs real node processes on this test run's private domain (localhost
+discovery, see rosgraph.py); the cell ones through ``scripts/start_cell.py`` with a probe
+node in the test process watching ``/viper/cmd_twist`` and ``/viper/needle_base_pose``.
+
+* a node SIGKILLed mid-insertion (each of the five): the needle base stops moving within
+  0.2 s (its pose, stamped by the driver, no longer changes; for the driver itself
+  nothing moves the robot any more: no pose is published after the kill), start_cell
+  names the dead node and exits 4, the bag is closed and readable;
+* the recorder SIGKILLed, camera frames dropped (30 % at random), a 1 s blackout and a
+  5 mm tip outlier, all in one short-scene run: the cell keeps running to the target
+  (final lateral error < 1 mm), the killed bag is recovered by ``record.py --recover``,
+  the controller holds (zero twist, base still) during the blackout and resumes after,
+  the outlier never reaches the tracked tip and the twist does not jump;
+* the model's solve not converging, and the Jacobian near singular: zero twist with
+  the reason;
+* operator commands: ``~/enable`` refused while a required node is missing, ``~/stop``
+  always works;
+* 60 Hz images: the tracker drops frames, its queue stays bounded, latency p95 < 50 ms;
+* the 2-minute soak (``scripts/soak.py --minutes 2``): no message lost in the bag, RSS
+  growth < 20 MB per node, no restart (``NEEDLE_SKIP_SOAK=1`` skips it).
+
+The numbers measured are printed (``pytest -s``) and summarised in the report.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import PointStamped, Pose, PoseArray, PoseStamped, TwistStamped
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Float64
+from std_srvs.srv import Trigger
+
+from needle_model.ros_common import LATCHED, RELIABLE1, fill_pose, tangent_quaternion
+from rosgraph import Probe, RosGraph, domain_id, ros_graph  # noqa: F401  (fixture)
+
+pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+START_CELL = ROOT / 'scripts' / 'start_cell.py'
+RECORD = ROOT / 'scripts' / 'record.py'
+SHORT = ROOT / 'config' / 'scenes' / 'short.yaml'
+CELL_YAML = ROOT / 'config' / 'cell.yaml'
+NODES = ('sim_phantom', 'viper_driver', 'stereo_tracker', 'model_update', 'needle_controller')
+STOP_WITHIN_S = 0.2
+RELIABLE_DEEP = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
+
+
+# --------------------------------------------------------------------------- helpers
+
+def stamp_s(msg) -> float:
+    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+
+
+def pose_vec(msg: PoseStamped) -> np.ndarray:
+    p, q = msg.pose.position, msg.pose.orientation
+    return np.array([p.x, p.y, p.z, q.x, q.y, q.z, q.w])
+
+
+def twist_vec(msg: TwistStamped) -> np.ndarray:
+    t = msg.twist
+    return np.array([t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z])
+
+
+def status_values(msg: DiagnosticArray, name: str):
+    for st in msg.status:
+        if st.name == name:
+            return st, {kv.key: kv.value for kv in st.values}
+    return None, None
+
+
+def write_params(path: pathlib.Path, overrides: dict) -> pathlib.Path:
+    """config/cell.yaml with ``{node: {param: value}}`` merged in."""
+    d = yaml.safe_load(CELL_YAML.read_text())
+    for node, params in overrides.items():
+        d.setdefault(node, {'ros__parameters': {}})['ros__parameters'].update(params)
+    path.write_text(yaml.safe_dump(d))
+    return path
+
+
+class CellRun:
+    """``scripts/start_cell.py`` in a subprocess on ``domain``, its logs in ``tmp``."""
+
+    def __init__(self, tmp: pathlib.Path, domain: int, *, record: bool = True,
+                 params: dict | None = None, extra: tuple = (), scene=SHORT):
+        self.tmp = tmp
+        self.logs = tmp / 'logs'
+        self.json = tmp / 'summary.json'
+        self.bag = tmp / 'bag' if record else None
+        pfile = write_params(tmp / 'params.yaml', params or {})
+        argv = [sys.executable, str(START_CELL), '--scene', str(scene), '--domain-id', str(domain),
+                '--json', str(self.json), '--log-dir', str(self.logs), '--params', str(pfile),
+                '--quiet', *extra]
+        if record:
+            argv += ['--record', str(self.bag)]
+        self.out_path = tmp / 'start_cell.out'
+        self._out = open(self.out_path, 'wb')
+        self.proc = subprocess.Popen(argv, stdout=self._out, stderr=subprocess.STDOUT,
+                                     start_new_session=True, cwd=str(ROOT))
+
+    def pids(self, timeout: float = 30.0) -> dict:
+        f = self.logs / 'processes.json'
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if f.is_file():
+                try:
+                    return json.loads(f.read_text())
+                except ValueError:
+                    pass
+            time.sleep(0.05)
+        raise AssertionError(f'no processes.json:\n{self.output()}')
+
+    def output(self) -> str:
+        return self.out_path.read_text(errors='replace') if self.out_path.exists() else ''
+
+    def summary(self) -> dict:
+        return json.loads(self.json.read_text())
+
+    def wait(self, timeout: float) -> int:
+        return self.proc.wait(timeout=timeout)
+
+    def close(self) -> None:
+        """End start_cell (it ends its nodes); then anything of it still alive."""
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGINT)
+            try:
+                self.proc.wait(timeout=30.0)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait(timeout=10.0)
+        try:
+            pids = json.loads((self.logs / 'processes.json').read_text())
+        except (OSError, ValueError):
+            pids = {}
+        for pid in pids.values():
+            try:
+                os.killpg(pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+        self._out.close()
+
+
+@pytest.fixture
+def probe():
+    p = Probe(domain_id(), 'fault_probe')
+    yield p
+    p.close()
+
+
+def wait_base_travel(probe, poses, run, travel: float, timeout: float):
+    """Spin until the needle base has moved ``travel`` m from its first pose."""
+    def moved():
+        if run.proc.poll() is not None:
+            raise AssertionError(f'start_cell ended early ({run.proc.returncode}):\n{run.output()}')
+        if len(poses) < 2:
+            return False
+        p0 = pose_vec(poses.items[0][1])[:3]
+        return np.linalg.norm(pose_vec(poses.items[-1][1])[:3] - p0) >= travel
+    probe.wait_until(moved, timeout, f'{travel * 1e3:g} mm of base travel')
+
+
+def last_motion_after(poses, t_wall: float) -> float:
+    """Stamp of the last base pose that differs from the one before it, minus
+    ``t_wall`` (s; <= 0 if the base never moved after ``t_wall``)."""
+    msgs = poses.messages
+    last = -math.inf
+    for a, b in zip(msgs, msgs[1:]):
+        if np.max(np.abs(pose_vec(b) - pose_vec(a))) > 1e-9:
+            last = stamp_s(b)
+    return last - t_wall
+
+
+def bag_read(bag: pathlib.Path, topics=('/viper/needle_base_pose', '/viper/cmd_twist')):
+    """(messages per topic, last log time s) of a closed bag, via rosbags' AnyReader."""
+    from rosbags.highlevel import AnyReader
+    counts, last = {}, 0.0
+    with AnyReader([bag]) as r:
+        cons = [c for c in r.connections if c.topic in topics]
+        for con, t_ns, raw in r.messages(connections=cons):
+            counts[con.topic] = counts.get(con.topic, 0) + 1
+            last = max(last, t_ns * 1e-9)
+            r.deserialize(raw, con.msgtype)
+        total = sum(c.msgcount for c in r.connections)
+    return counts, last, total
+
+
+# --------------------------------------------------------------------------- node kills
+
+@pytest.mark.parametrize('victim', NODES)
+def test_a_node_killed_mid_insertion_stops_the_needle_and_the_bag_survives(tmp_path, probe, victim):
+    poses = probe.subscribe('/viper/needle_base_pose', PoseStamped, RELIABLE_DEEP)
+    twists = probe.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE_DEEP)
+    run = CellRun(tmp_path, domain_id())
+    try:
+        pids = run.pids()
+        # mid-insertion: the tip (2 mm standoff) is 4 mm into the phantom
+        wait_base_travel(probe, poses, run, 6e-3, timeout=150.0)
+        assert any(np.any(twist_vec(m) != 0) for m in twists.messages), 'the robot never moved'
+        t_kill = time.time()
+        os.kill(pids[victim], signal.SIGKILL)
+        probe.spin_for(1.5)
+        rc = run.wait(60.0)
+    finally:
+        run.close()
+    out = run.output()
+    summary = run.summary()
+    # --- the needle stops
+    if victim == 'viper_driver':
+        # nothing moves the robot any more: no pose is published after the kill
+        late = [m for m in poses.messages if stamp_s(m) > t_kill + 0.05]
+        assert not late, f'{len(late)} poses stamped after the driver was killed'
+        stop_s = 0.0
+    else:
+        stop_s = last_motion_after(poses, t_kill)
+        assert stop_s < STOP_WITHIN_S, f'the base still moved {stop_s:.3f} s after the kill'
+    print(f'\n{victim} killed: base still after {max(stop_s, 0) * 1e3:.0f} ms; '
+          f'{summary.get("robot_stop")}')
+    # --- start_cell names it and exits non-zero
+    assert rc == 4, out
+    assert summary['dead_node'] == victim and victim in summary['exit_reason']
+    assert f'node {victim} died' in out
+    # --- the bag is closed and readable, up to the kill
+    assert (run.bag / 'metadata.yaml').is_file()
+    counts, last, total = bag_read(run.bag)
+    assert counts.get('/viper/needle_base_pose', 0) > 100 and total > 1000
+    assert last > t_kill - 1.0
+
+
+# --------------------------------------------------------------------------- cameras, recorder
+
+CAMERA_FAULTS = {'drop_probability': 0.3, 'fault_seed': 7, 'blackout_depth': 0.012,
+                 'blackout_duration': 1.0, 'outlier_depth': 0.020, 'outlier_offset': 0.005}
+
+
+@pytest.fixture(scope='module')
+def faulty_run(tmp_path_factory):
+    """One short-scene run with every camera fault on and the recorder SIGKILLed early.
+    Returns what the probe saw and what start_cell reported."""
+    tmp = tmp_path_factory.mktemp('faulty_run')
+    p = Probe(domain_id(), 'camera_fault_probe')
+    rx = {'poses': p.subscribe('/viper/needle_base_pose', PoseStamped, RELIABLE_DEEP),
+          'twists': p.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE_DEEP),
+          'tips': p.subscribe('/needle/tracked/tip', PoseStamped, RELIABLE_DEEP),
+          'truth': p.subscribe('/phantom/needle_truth', PoseArray, 200),
+          'diags': p.subscribe('/diagnostics', DiagnosticArray, 500)}
+    run = CellRun(tmp, domain_id(), params={'sim_phantom': CAMERA_FAULTS})
+    try:
+        pids = run.pids()
+        wait_base_travel(p, rx['poses'], run, 5e-3, timeout=150.0)
+        t_kill = time.time()
+        os.kill(pids['recorder'], signal.SIGKILL)
+        end = time.monotonic() + 400.0
+        while run.proc.poll() is None and time.monotonic() < end:
+            p.spin_for(0.2)
+        rc = run.wait(30.0)
+    finally:
+        run.close()
+        p.close()
+    return {'rc': rc, 'summary': run.summary(), 'out': run.output(), 't_kill': t_kill,
+            'bag': run.bag, 'tmp': tmp, **{k: v.items for k, v in rx.items()}}
+
+
+def test_the_killed_recorder_leaves_the_cell_running_and_a_recoverable_bag(faulty_run):
+    r = faulty_run
+    assert r['rc'] == 0, r['out']
+    s = r['summary']
+    assert 'scene done' in s['exit_reason'], s
+    assert s['recorder_died']['exit_code'] == -signal.SIGKILL
+    assert 'recorder died' in r['out'] and 'record.py --recover' in r['out']
+    assert not (r['bag'] / 'metadata.yaml').exists()
+    recovered = r['tmp'] / 'recovered'
+    rec = subprocess.run([sys.executable, str(RECORD), str(r['bag']), '--recover', str(recovered)],
+                         capture_output=True, text=True, timeout=300)
+    assert rec.returncode == 0, rec.stderr
+    counts, last, total = bag_read(recovered)
+    # chunks are flushed every second: what was recorded up to 1 s before the kill is there
+    assert counts['/viper/needle_base_pose'] > 100
+    assert last > r['t_kill'] - 2.0, (last, r['t_kill'])
+    print(f'\nrecorder killed: recovered {total} messages, the last {r["t_kill"] - last:.2f} s '
+          f'before the kill; {rec.stdout.strip()}')
+
+
+def test_random_drops_keep_the_final_error_within_a_millimetre(faulty_run):
+    s = faulty_run['summary']
+    ph = [v for m in faulty_run['diags'] for st, v in [status_values(m[1], 'sim_phantom')] if v]
+    last = ph[-1]
+    frames = int(last['frames'])
+    dropped = int(last['frames_dropped'])
+    print(f'\n30 % drops: {dropped} of {frames} frames dropped, {last["blackout_frames"]} blacked '
+          f'out; final lateral {s["lateral_mm"]:.3f} mm, axial {s["axial_mm"]:.3f} mm, '
+          f'run {s["run_s"]:.0f} s')
+    assert 0.25 < dropped / max(1, frames - int(last['blackout_frames'])) < 0.35
+    assert s['lateral_mm'] < 1.0
+
+
+def test_the_controller_holds_during_the_blackout_and_resumes(faulty_run):
+    tips = [stamp_s(m) for _, m in faulty_run['tips']]
+    gaps = np.diff(tips)
+    k = int(np.argmax(gaps))
+    t_a, t_b = tips[k], tips[k + 1]             # last tip before, first after the blackout
+    big = sorted(np.round(gaps, 3))[-5:]
+    assert 0.9 < t_b - t_a < 2.5, f'largest tracking gaps {big}'
+    twists = [(stamp_s(m), twist_vec(m)) for _, m in faulty_run['twists']]
+    # controller timeout 0.3 s: zero twist from then on until tracking returns
+    held = [(t, w) for t, w in twists if t_a + 0.3 + 0.05 < t < t_b]
+    moved = [(round(t - t_a, 3), w.round(6).tolist()) for t, w in held if np.any(w != 0)]
+    assert held and not moved, f'non-zero twists in the blackout (s after its start): {moved[:5]}'
+    poses = [(stamp_s(m), pose_vec(m)) for _, m in faulty_run['poses']]
+    still = [p for t, p in poses if t_a + 0.3 + 0.15 < t < t_b]
+    assert still and np.max(np.abs(np.array(still) - still[0])) < 1e-9
+    moving = [t for t, w in twists if t > t_b and np.any(w != 0)]
+    assert moving and moving[0] - t_b < 2.0, 'the controller did not resume'
+    held = [w for _, w in held]
+    print(f'\nblackout: tracking gap {t_b - t_a:.2f} s, {len(held)} zero twists, base still '
+          f'for {len(still)} poses, resumed {moving[0] - t_b:.2f} s after tracking returned')
+
+
+def test_a_5mm_tip_outlier_is_rejected_and_the_twist_does_not_jump(faulty_run):
+    ph = [v for _, m in faulty_run['diags'] for st, v in [status_values(m, 'sim_phantom')] if v]
+    stamps = {v['outlier_stamp'] for v in ph} - {'none'}
+    assert len(stamps) == 1, stamps
+    t_out = float(stamps.pop())
+    truth = {round(stamp_s(m), 6): m for _, m in faulty_run['truth']}
+    tips = [m for _, m in faulty_run['tips']]
+    # every published tip is within 1 mm of the true tip of its frame (the outlier's too)
+    errs = []
+    for m in tips:
+        tr = truth.get(round(stamp_s(m), 6))
+        if tr is not None:
+            p, q = m.pose.position, tr.poses[-1].position
+            errs.append((stamp_s(m), math.dist((p.x, p.y, p.z), (q.x, q.y, q.z))))
+    assert len(errs) > 100
+    worst = max(e for _, e in errs)
+    near = [e for t, e in errs if abs(t - t_out) < 0.5]
+    assert worst < 1e-3, worst
+    assert not any(abs(stamp_s(m) - t_out) < 1e-6 for m in tips), 'the outlier frame was published'
+    tr = [v for _, m in faulty_run['diags'] for st, v in [status_values(m, 'stereo_tracker')] if v]
+    assert max(int(v['rejected']) for v in tr) >= 1
+    twists = [(stamp_s(m), twist_vec(m)) for _, m in faulty_run['twists']]
+    before = [w for t, w in twists if t_out - 0.5 < t <= t_out]
+    after = [w for t, w in twists if t_out < t < t_out + 0.5]
+    jump = max(np.linalg.norm(w[:3] - before[-1][:3]) for w in after)
+    assert jump < 0.5e-3, jump                   # m/s; the insertion speed is 1 mm/s
+    print(f'\noutlier at {t_out:.3f}: rejected; tracked tip error max {worst * 1e3:.3f} mm '
+          f'(within 0.5 s of it {max(near, default=0) * 1e3:.3f} mm), linear twist change '
+          f'{jump * 1e3:.3f} mm/s')
+
+
+# --------------------------------------------------------------------------- the model fails
+
+@pytest.fixture(scope='module')
+def cell_state():
+    from needle_model.demo import insert_straight
+    for _, _, m in insert_straight(2e4, 0.03, step=2e-4):
+        pass
+    tip, R = m.tip_pose()
+    a = math.radians(135.0)
+    target = tip + R @ np.array([0.006 * math.sin(a), -0.006 * math.cos(a), 0.02])
+    return m, tip, R, target
+
+
+def test_a_solver_that_does_not_converge_or_a_near_singular_jacobian_holds_the_robot(
+        ros_graph, cell_state):
+    """Three controllers on one state (30 mm in K_T = 2e4): the reference moves, one whose
+    model solve cannot converge (model_max_iter 1) and one whose Jacobian counts as
+    near singular (cond_max 10, the state's is 1.5e4) command zero and say why."""
+    model, tip, R, target = cell_state
+    variants = {'reference': {}, 'no_convergence': {'model_max_iter': 1},
+                'singular': {'cond_max': 10.0}}
+    inputs = ('/needle/model/springs', '/needle/model/stiffness', '/needle/target',
+              '/viper/needle_base_pose', '/needle/tracked/tip')
+    for name, params in variants.items():
+        remaps = {'__node': f'ctrl_{name}', '/viper/cmd_twist': f'/{name}/cmd_twist',
+                  '/diagnostics': f'/{name}/diagnostics'}
+        ros_graph.start_module(f'ctrl_{name}', 'needle_controller.controller_node', params=params,
+                               remaps=remaps)
+    probe = ros_graph.probe()
+    twists = {n: probe.subscribe(f'/{n}/cmd_twist', TwistStamped, RELIABLE1) for n in variants}
+    diags = {n: probe.subscribe(f'/{n}/diagnostics', DiagnosticArray, 50) for n in variants}
+    pubs = {'/needle/model/springs': probe.publisher('/needle/model/springs', PoseArray, LATCHED),
+            '/needle/model/stiffness': probe.publisher('/needle/model/stiffness', Float64, LATCHED),
+            '/needle/target': probe.publisher('/needle/target', PointStamped, LATCHED),
+            '/viper/needle_base_pose': probe.publisher('/viper/needle_base_pose', PoseStamped, RELIABLE1),
+            '/needle/tracked/tip': probe.publisher('/needle/tracked/tip', PoseStamped, RELIABLE1)}
+    for t in inputs:
+        probe.wait_until(lambda t=t: pubs[t].get_subscription_count() >= 3, 30.0, f'3 on {t}')
+    pubs['/needle/model/stiffness'].publish(Float64(data=float(model.k_t)))
+    tgt = PointStamped()
+    tgt.header.frame_id = 'world'
+    tgt.point.x, tgt.point.y, tgt.point.z = (float(v) for v in target)
+    pubs['/needle/target'].publish(tgt)
+
+    def stream():
+        stamp = probe.stamp()
+        springs = PoseArray()
+        springs.header.stamp, springs.header.frame_id = stamp, 'world'
+        for r, n in zip(model.rest, model.normals):
+            pose = Pose()
+            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
+            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+             pose.orientation.w) = tangent_quaternion(n)
+            springs.poses.append(pose)
+        pubs['/needle/model/springs'].publish(springs)
+        base = PoseStamped()
+        base.header.stamp, base.header.frame_id = stamp, 'world'
+        fill_pose(base.pose, model.p_base, model.R_base)
+        pubs['/viper/needle_base_pose'].publish(base)
+        t = PoseStamped()
+        t.header.stamp, t.header.frame_id = stamp, 'world'
+        t.pose.position.x, t.pose.position.y, t.pose.position.z = (float(v) for v in tip)
+        (t.pose.orientation.x, t.pose.orientation.y, t.pose.orientation.z,
+         t.pose.orientation.w) = tangent_quaternion(R[:, 2])
+        pubs['/needle/tracked/tip'].publish(t)
+
+    end = time.monotonic() + 30.0
+    while time.monotonic() < end and not any(np.any(twist_vec(m) != 0)
+                                             for m in twists['reference'].messages):
+        stream()
+        probe.spin_for(0.03)
+    assert any(np.any(twist_vec(m) != 0) for m in twists['reference'].messages), 'reference still'
+    for n in variants:
+        twists[n].clear()
+        diags[n].clear()
+    end = time.monotonic() + 2.0
+    while time.monotonic() < end:
+        stream()
+        probe.spin_for(0.03)
+    reasons = {}
+    for n in ('no_convergence', 'singular'):
+        assert len(twists[n]) > 20
+        assert all(np.all(twist_vec(m) == 0) for m in twists[n].messages), n
+        st = [s for m in diags[n].messages for s in m.status if s.name == 'needle_controller']
+        assert st and st[-1].level == b'\x02', n
+        vals = {kv.key: kv.value for kv in st[-1].values}
+        assert vals['phase'] == 'hold'
+        reasons[n] = vals['reason']
+    assert any(np.any(twist_vec(m) != 0) for m in twists['reference'].messages)
+    assert 'ConvergenceError' in reasons['no_convergence'] and 'converge' in reasons['no_convergence']
+    assert 'near singular' in reasons['singular'] and 'cond_max 10' in reasons['singular']
+    print(f'\nno convergence: {reasons["no_convergence"]}\nnear singular: {reasons["singular"]}')
+
+
+# --------------------------------------------------------------------------- operator commands
+
+def test_enable_is_refused_while_a_node_is_missing_and_stop_always_works(ros_graph):
+    driver = ros_graph.start_module('viper_driver', 'viper_driver.driver_node', params={
+        'required_nodes': ['needle_controller', 'stereo_tracker']})
+    probe = ros_graph.probe('operator')
+    poses = probe.subscribe('/viper/needle_base_pose', PoseStamped, RELIABLE_DEEP)
+    probe.wait_for(poses, timeout=30.0)
+    # stop before anything: fine
+    assert probe.call(Trigger, '/viper_driver/stop').success
+    res = probe.call(Trigger, '/viper_driver/enable')
+    assert not res.success and 'needle_controller, stereo_tracker' in res.message, res.message
+    stand_in = ros_graph.probe('needle_controller')        # one of the two appears
+    probe.wait_until(lambda: 'needle_controller' in probe.node.get_node_names(), 10.0, 'stand-in')
+
+    def enable_missing():
+        r = probe.call(Trigger, '/viper_driver/enable')
+        return r.message
+    probe.wait_until(lambda: 'needle_controller' not in enable_missing(), 10.0,
+                     'the driver seeing the stand-in')
+    res = probe.call(Trigger, '/viper_driver/enable')
+    assert not res.success and 'stereo_tracker' in res.message and 'needle_controller' not in res.message
+    ros_graph.probe('stereo_tracker')
+    probe.wait_until(lambda: probe.call(Trigger, '/viper_driver/enable').success, 15.0,
+                     'enable once every required node is there')
+    # enabled: a command stream moves the base; stop halts it at once and for good
+    cmd = probe.publisher('/viper/cmd_twist', TwistStamped, RELIABLE1, wait_for_subscribers=1)
+
+    def send(v=0.01, frame='needle_base'):
+        m = TwistStamped()
+        m.header.stamp, m.header.frame_id = probe.stamp(), frame
+        m.twist.linear.z = v
+        cmd.publish(m)
+    probe.spin_for(0.5, send, 0.02)
+    assert np.linalg.norm(pose_vec(poses.messages[-1])[:3] - pose_vec(poses.messages[0])[:3]) > 1e-3
+    t_stop = time.time()
+    assert probe.call(Trigger, '/viper_driver/stop').success
+    probe.spin_for(1.0, send, 0.02)                         # commands keep coming: ignored
+    assert last_motion_after(poses, t_stop) < 0.05
+    assert probe.call(Trigger, '/viper_driver/stop').success  # twice: still fine
+    # stop works while garbage floods the command topic, and while a node is missing
+    stand_in.close()
+    probe.spin_for(0.3, lambda: send(float('nan'), 'camera'), 0.002)
+    assert probe.call(Trigger, '/viper_driver/stop').success
+    assert driver.poll() is None
+    assert driver.stop() == 0, driver.log()
+    assert 'Traceback' not in driver.log()
+
+
+# --------------------------------------------------------------------------- 60 Hz images
+
+def test_at_60_hz_the_tracker_drops_frames_not_latency(ros_graph):
+    """Phantom at 60 Hz (twice the default), the driver inserting at 2 mm/s, the tracker:
+    p95 of image stamp -> tracked tip (measured by the tracker and by the probe) stays
+    under 50 ms; the queue stays within queue_size; frames it cannot process are
+    dropped (counted)."""
+    ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node', params={
+        'scene': str(SHORT), 'rate': 60.0})
+    ros_graph.start_module('viper_driver', 'viper_driver.driver_node', params={
+        'start_enabled': True, 'start_insertion_point': [0.45, 0.0, 0.22],
+        'start_direction': [0.0, 0.0, -1.0], 'start_standoff': 0.002})
+    tracker = ros_graph.start_module('stereo_tracker', 'stereo_tracker.tracker_node', params={
+        'scene': str(SHORT)})
+    probe = ros_graph.probe()
+    tips = probe.subscribe('/needle/tracked/tip', PoseStamped, RELIABLE_DEEP)
+    diags = probe.subscribe('/diagnostics', DiagnosticArray, 500)
+    cmd = probe.publisher('/viper/cmd_twist', TwistStamped, RELIABLE1, wait_for_subscribers=1,
+                          timeout=30.0)
+    probe.wait_until(lambda: 'stereo_tracker' in probe.node.get_node_names(), 30.0, 'tracker')
+
+    def send():
+        m = TwistStamped()
+        m.header.stamp, m.header.frame_id = probe.stamp(), 'needle_base'
+        m.twist.linear.z = 0.002
+        cmd.publish(m)
+    # about 6 mm into the phantom before measuring
+    probe.spin_for(4.0, send, 0.02)
+    probe.wait_until(lambda: len(tips) > 0, 20.0, 'a tracked tip')
+    tips.clear()
+    diags.clear()
+    probe.spin_for(8.0, send, 0.02)
+    # receive time on the wall clock: monotonic receive times shifted to the wall clock
+    shift = time.time() - time.monotonic()
+    lat = np.array([(t_mono + shift) - stamp_s(m) for t_mono, m in tips.items])
+    st = [v for m in diags.messages for s, v in [status_values(m, 'stereo_tracker')] if v
+          and 'latency_p95_ms' in v]
+    assert st, 'no tracker diagnostics with latency'
+    v = st[-1]
+    node_p95 = float(v['latency_p95_ms'])
+    probe_p95 = float(np.percentile(lat, 95)) * 1e3
+    rate = len(tips) / 8.0
+    print(f'\n60 Hz: {rate:.1f} tracked tips/s, latency p95 {node_p95:.1f} ms (tracker) '
+          f'{probe_p95:.1f} ms (probe), queue max {v["queue_max"]} of {v["queue_size"]}, '
+          f'pairs {v["pairs"]} ok {v["ok"]} dropped {v["dropped"]}')
+    assert len(tips) > 8.0 * 10
+    assert node_p95 < 50.0 and probe_p95 < 50.0
+    assert int(v['queue_max']) <= int(v['queue_size'])
+    assert tracker.poll() is None
+
+
+# --------------------------------------------------------------------------- soak
+
+@pytest.mark.skipif(os.environ.get('NEEDLE_SKIP_SOAK') == '1', reason='NEEDLE_SKIP_SOAK=1')
+def test_soak_two_minutes_loses_no_message_and_no_memory(tmp_path):
+    out = tmp_path / 'soak.json'
+    run = subprocess.run([sys.executable, str(ROOT / 'scripts' / 'soak.py'), '--minutes', '2',
+                          '--scenes', str(SHORT), '--json', str(out), '--domain-id',
+                          str(domain_id()), '--log-dir', str(tmp_path / 'logs'), '--quiet'],
+                         capture_output=True, text=True, timeout=600, cwd=str(ROOT))
+    assert run.returncode == 0, run.stdout + run.stderr
+    rep = json.loads(out.read_text())
+    print('\n' + run.stdout)
+    assert rep['restarts'] == []
+    assert rep['lost_messages'] and all(v == 0 for v in rep['lost_messages'].values()), \
+        rep['lost_messages']
+    assert rep['bag_matches_recorder']
+    assert set(rep['rss_growth_mb']) >= set(NODES) | {'recorder'}
+    assert all(g < 20.0 for g in rep['rss_growth_mb'].values()), rep['rss_growth_mb']
+    assert rep['runs'] and rep['runs'][0]['end'].startswith('done')
+    assert rep['topics']['/stereo/left/image_raw']['recorded'] > 1000
