@@ -3,7 +3,7 @@
 
     scripts/run_experiment.py --scene FILE [--strategy none|tip|base|fused] [--out DIR]
                               [--truth-tracking] [--seed N] [--camera-rate HZ]
-                              [--control-rate HZ] [--max-time S]
+                              [--control-rate HZ] [--max-time S] [--pre-insert M]
 
 Composes the cores: phantom truth, rendered images, tracker, model update, controller,
 driver (sim_phantom.closed_loop). Deterministic for a seed. Writes DIR/result.json
@@ -11,6 +11,8 @@ driver (sim_phantom.closed_loop). Deterministic for a seed. Writes DIR/result.js
 between the tip axis and the target over time, the K_T estimate and d_m over time, run
 time) and DIR/result.png in the style of the paper's Fig. 3. ``--truth-tracking``
 feeds the true tip and shape with Gaussian noise instead of images (fast sweeps).
+``--pre-insert`` (m, default 0.005): straight insertion before the controller starts,
+the paper's protocol (section IV-C).
 """
 from __future__ import annotations
 
@@ -33,6 +35,7 @@ def main(argv=None) -> int:
     ap.add_argument('--camera-rate', type=float, default=None)
     ap.add_argument('--control-rate', type=float, default=None)
     ap.add_argument('--max-time', type=float, default=300.0)
+    ap.add_argument('--pre-insert', type=float, default=5e-3)
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
 
@@ -46,7 +49,8 @@ def main(argv=None) -> int:
     strategy = args.strategy or scene.controller.get('strategy', 'fused')
     settings = LoopSettings(strategy=strategy, truth_tracking=args.truth_tracking,
                             tracking_noise=args.tracking_noise, control_rate=args.control_rate,
-                            camera_rate=args.camera_rate, max_time=args.max_time, seed=args.seed)
+                            camera_rate=args.camera_rate, max_time=args.max_time, seed=args.seed,
+                            pre_insert=args.pre_insert)
     loop = ClosedLoop(scene, settings)
     res = loop.run()
     if not args.quiet:

@@ -6,16 +6,17 @@
 #
 # Bevel direction and roll: for a vertical needle the bevel direction (-y of the tip
 # frame) at start is (-sin r, -cos r, 0) in world x, y for roll_deg = r (roll 0: world
-# -y, towards the cameras; -90: world +x; 135: 135 deg from world +x). The cameras look
+# -y, towards the cameras; -90: world +x; 45: 135 deg from world +x). The cameras look
 # from -y, so a deflection along world x is the best seen one.
 #
 # The shift direction relative to the bevel is set per run by the start roll, the
-# target staying put: this file holds the controlled run's roll, 135 deg (bevel
-# direction (-0.71, +0.71, 0): 135 deg from the target direction +x, so the controller
-# must turn the needle to align the bevel with the target). For the uncontrolled run
+# target staying put: this file holds the controlled run's roll, 45 deg (bevel
+# direction (-0.71, -0.71, 0): 135 deg from the target direction +x, so the controller
+# must turn the needle to align the bevel with the target; roll 135 would do too, but
+# 45 starts the wrist J6 nearer the middle of its +-360 deg). For the uncontrolled run
 # (`none`) scripts/paper_table.py overrides insertion.roll_deg with -90 (bevel towards
-# +x, the target: the needle bends towards it). The whole trajectory (x 0.44-0.46 at
-# the tip) stays in the cameras' view (x 0.40-0.50, z 0.12-0.235).
+# +x, the target: the needle bends towards it). The whole trajectory (tip x 0.45-0.46,
+# z down to 0.14) stays in the cameras' view (x 0.40-0.50, z 0.12-0.235).
 # The intended default scene of the cell (`make cell`, scripts/start_cell.py).
 
 name: paper_shifted      # scene name (logs, bag names)

@@ -50,6 +50,7 @@ class LoopSettings:
     model: dict = field(default_factory=dict)        # VirtualSpringsModel overrides (spacing, ...)
     fit_every: int = 3                    # K_T fit on every n-th tracked frame (updater.fit_every wins)
     roi_render: bool = True               # render only the pixels the tracker reads (_RoiRenderer)
+    pre_insert: float = 5e-3              # m: straight insertion before the controller starts (paper IV-C)
     wrist_guard: bool = True              # duty-cycle turns kept within J6's range (_wrist_guard)
 
 
@@ -302,6 +303,14 @@ class ClosedLoop:
             self.twist = np.zeros(6)
             self.last_out = None
             return
+        if self.updater.model.inserted < self.settings.pre_insert and not self.controller.done:
+            # the paper's protocol: a few mm inserted straight (there: to initialise the
+            # tracker by hand) before the controller starts
+            self.twist = np.array([0.0, 0.0, self.controller.config.insertion_speed, 0.0, 0.0, 0.0])
+            self.last_out = None
+            self._pre = True
+            return
+        self._pre = False
         out = self.controller.step(self.updater.model, tip, tip_R, self.scene.target, dt_ctrl)
         self.twist = out.twist
         self.last_out = out
@@ -318,7 +327,8 @@ class ClosedLoop:
         L['k_std'].append(self.updater.k_std)
         L['d_m'].append(self.updater.model.mean_displacement())
         L['depth'].append(self.truth.depth)
-        L['phase'].append(out.phase if out is not None else 'hold')
+        L['phase'].append(out.phase if out is not None else
+                          ('pre_insert' if getattr(self, '_pre', False) else 'hold'))
         L['twist'].append(self.twist.tolist())
         L['tip_truth'].append(tip.tolist())
         L['tip_tracked'].append(tracked[0].tolist() if tracked is not None else None)

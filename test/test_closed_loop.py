@@ -1,0 +1,90 @@
+"""The in-process closed loop (sim_phantom.closed_loop): targeting, determinism, images.
+
+Truth tracking (the true tip and shape + 0.1 mm noise) except the last test, which
+renders and tracks the stereo images. The short scene (30 mm target) and a copy of it
+with the target shifted 10 mm sideways (along world +x, 90 deg from the initial bevel
+direction, world -y)."""
+from __future__ import annotations
+
+import pathlib
+
+import numpy as np
+import pytest
+
+from sim_phantom.closed_loop import ClosedLoop, LoopSettings, lateral_axial
+from sim_phantom.scene import load_scene, scene_from_dict
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def short_scene(shift=(0.0, 0.0, 0.0)):
+    scene = load_scene(ROOT / 'config' / 'scenes' / 'short.yaml')
+    if not any(shift):
+        return scene
+    d = scene.raw
+    d['target'] = [float(a + b) for a, b in zip(d['target'], shift)]
+    return scene_from_dict(d, source='short.yaml shifted')
+
+
+SHIFT = (0.01, 0.0, 0.0)
+
+
+@pytest.fixture(scope='module')
+def fused_shifted():
+    return ClosedLoop(short_scene(SHIFT), LoopSettings(strategy='fused', truth_tracking=True)).run()
+
+
+def test_fused_reaches_a_shifted_target(fused_shifted):
+    r = fused_shifted
+    assert r['exit_reason'].startswith('target reached'), r['exit_reason']
+    assert r['lateral_mm'] <= 1.0 and abs(r['axial_mm']) <= 1.0, (r['lateral_mm'], r['axial_mm'])
+    lo, hi = r['j6_range_deg']
+    assert -360.0 < lo and hi < 360.0          # the wrist never reached a limit
+
+
+def test_none_misses_the_shifted_target():
+    r = ClosedLoop(short_scene(SHIFT), LoopSettings(strategy='none', truth_tracking=True)).run()
+    assert r['exit_reason'].startswith('target reached'), r['exit_reason']
+    assert r['lateral_mm'] > 2.0, r['lateral_mm']
+
+
+def _series(loop):
+    L = loop.log
+    return (np.array(L['t']), np.array(L['tip_truth']), np.array(L['k_t']), np.array(L['twist']),
+            list(L['phase']))
+
+
+def test_deterministic_for_a_seed():
+    runs = []
+    for _ in range(2):
+        loop = ClosedLoop(short_scene(SHIFT), LoopSettings(strategy='fused', truth_tracking=True,
+                                                           max_time=15.0, seed=7))
+        loop.run()
+        runs.append(_series(loop))
+    (t1, p1, k1, w1, ph1), (t2, p2, k2, w2, ph2) = runs
+    assert len(t1) == len(t2) and len(t1) > 400
+    assert np.array_equal(p1, p2) and np.array_equal(k1, k2) and np.array_equal(w1, w2)
+    assert ph1 == ph2
+    # and another seed gives another noise realisation
+    other = ClosedLoop(short_scene(SHIFT), LoopSettings(strategy='fused', truth_tracking=True,
+                                                        max_time=15.0, seed=8))
+    other.run()
+    assert not np.array_equal(np.array(other.log['tip_truth']), p1)
+
+
+def test_images_short_run_reaches_the_target():
+    scene = short_scene()
+    loop = ClosedLoop(scene, LoopSettings(strategy='fused', truth_tracking=False))
+    r = loop.run()
+    assert r['exit_reason'].startswith('target reached'), r['exit_reason']
+    assert r['lateral_mm'] <= 1.0 and abs(r['axial_mm']) <= 1.0, (r['lateral_mm'], r['axial_mm'])
+    assert r['tracking_ok_fraction'] > 0.9
+    # the tracker took over from the odometry tip shortly after the entry
+    status = loop.log['track_status']
+    depth = np.array(loop.log['depth'])
+    first_ok = status.index('ok')
+    assert depth[first_ok] < 3e-3
+    # the true tip ended where the loop says
+    tip, R = loop.truth.tip_pose()
+    lat, ax = lateral_axial(tip, R, scene.target)
+    assert abs(lat * 1e3 - r['lateral_mm']) < 1e-9
