@@ -119,6 +119,8 @@ class ModelUpdateNode(Node):
         self.create_subscription(PointStamped, '/needle/target', g('target', self._on_target), LATCHED)
         self.create_service(Trigger, '~/reset', self._on_reset)
         self._publish_model(self.get_clock().now().to_msg())
+        # a 1 Hz heartbeat: the operator sees the node and its state even before tracking
+        self.create_timer(1.0, self._heartbeat)
         self.get_logger().info(f'model update ready: springs every {spacing * 1e3:g} mm, '
                                f'K_T from {k0:g} N/m^2')
 
@@ -149,6 +151,12 @@ class ModelUpdateNode(Node):
         if -age > self.max_future:
             return f'{what} stamped {-age:.3f} s in the future (max_future {self.max_future:g} s): ignored'
         return ''
+
+    def _heartbeat(self):
+        now = self.get_clock().now()
+        if stamp_to_sec(now.to_msg()) - self.last_publish > 0.9:
+            waiting = 'waiting for tracking' if self.updater.model.n_springs == 0 else 'tracking stale'
+            self._publish_diag(now.to_msg(), OK if self.updater.model.n_springs == 0 else WARN, waiting)
 
     def _on_reset(self, request, response):
         self.updater = ModelUpdater(*self._updater_args)
