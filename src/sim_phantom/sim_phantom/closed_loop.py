@@ -8,11 +8,25 @@ model is updated (springs, K_T fit), and the controller computes the next twist 
 ``1 / control_rate`` s. Same cores as the ROS graph, same order of data; deterministic
 for a seed.
 
-Before the tip enters the tissue there is nothing to track: the model's tip (rigid
-needle in the air, exact from odometry) stands in for it. The tracked tip gives the
-tip's position and tangent; the roll of the tip frame (the
-bevel direction) is the model's, turned onto the tracked tangent (the cameras cannot
-see the bevel).
+Before the first spring of the cell's model there is nothing to track (the tip is in
+the air, or less than the tracker's ``min_visible_length`` in): as in the controller
+node, the rigid needle's tip from odometry (base + L z) stands in for it. The tracked
+tip gives the tip's position and tangent; the roll of the tip frame (the bevel
+direction) is the model's, turned onto the tracked tangent (the cameras cannot see the
+bevel). In the tissue without tracking the controller holds.
+
+Choices of this loop (``LoopSettings``), measured on the short and paper scenes:
+
+* ``pre_insert`` (5 mm): the paper's protocol, a few mm inserted straight before the
+  controller starts. Without it eq. 17 swings the tip axis 25-45 deg at 3-7 mm depth
+  (base up to 20 mm/s sideways: the lateral singular value of tJb is ~0.003 there), and
+  for a target 10 mm off at 60 mm the truth solver failed (planes did not converge).
+* ``wrist_guard``: duty-cycle turns kept within J6's +-360 deg (:func:`_wrist_guard`).
+* ``fit_every`` (3): the K_T fit on every third tracked frame (10 Hz). The updater
+  weighs fits closer than ``corr_depth`` (0.5 mm) as one, so fewer fits carry the same
+  information: paper runs 0.05-0.17 mm lateral either way, 1.1 ms saved per frame.
+* ``roi_render``: only the pixels the tracker reads are rendered (:class:`_RoiRenderer`):
+  5.3 -> ~1.5 ms per stereo pair, the same pixels there.
 """
 from __future__ import annotations
 
