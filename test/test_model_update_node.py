@@ -47,9 +47,11 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
             pose.position.x, pose.position.y, pose.position.z = (float(v) for v in q)
             pose.orientation.w = 1.0
             shape.poses.append(pose)
+        n = len(stiff)
         tip_pub.publish(tip)
         shape_pub.publish(shape)
-        probe.spin_for(0.08)
+        # each frame is processed before the next (the node publishes its state per frame)
+        probe.wait_for(stiff, after=n, timeout=10.0)
     msg = probe.wait_for(springs, lambda m: len(m.poses) >= 4, timeout=5.0)
     assert len(msg.poses) == int((ph.depth - 1.25e-3) // 2.5e-3) + 1
     assert probe.wait_for(markers, timeout=5.0).markers
