@@ -367,6 +367,7 @@ class NodeStats:
         self.refused_inputs: dict[str, int] = {}
         self.callback_errors = 0
         self.started = time.time()
+        self.extra = None            # optional () -> dict merged into as_dict (node specifics)
         from std_srvs.srv import Trigger
         node.create_service(Trigger, '~/stats', self._on_stats)
 
@@ -393,7 +394,8 @@ class NodeStats:
         return {'node': self.node.get_name(), 'pid': os.getpid(), 'time': time.time(),
                 'published': self.published(), 'refused_inputs': dict(self.refused_inputs),
                 'callback_errors': self.callback_errors, 'rss_mb': round(rss_mb(), 2),
-                'uptime_s': round(time.time() - self.started, 3)}
+                'uptime_s': round(time.time() - self.started, 3),
+                **(self.extra() if self.extra is not None else {})}
 
     def _on_stats(self, request, response):
         response.success, response.message = True, json.dumps(self.as_dict())

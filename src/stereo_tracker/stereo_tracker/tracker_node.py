@@ -22,7 +22,8 @@ when the status or reason changes.
 
 Work: the image callbacks only convert and pair (``StereoPairer``); complete pairs go
 to a bounded drop-oldest queue (``queue_size``; a pair pushed out counts as dropped)
-drained by a guard-condition callback, so one slow frame never blocks reception. The
+drained by a guard-condition callback, so one slow frame never blocks reception; the
+drain takes the newest waiting pair only (older ones are dropped and counted). The
 image subscriptions keep only the ``image_depth`` newest images per camera (default 1):
 when processing cannot keep up (60 Hz images, a loaded machine) the tracker drops frames
 instead of piling up latency. ``/diagnostics`` carries the latency (image stamp to the
@@ -155,10 +156,13 @@ class StereoTrackerNode(Node):
         self.max_future = float(self.get_parameter('max_future').value)
         self.queue_max = 0          # largest queue depth seen
         self.latencies = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> tip published
+        self.arrivals = deque(maxlen=LATENCY_WINDOW)    # s, image stamp -> image callback
+        self.processing = deque(maxlen=LATENCY_WINDOW)  # s, one pair through the core
         self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
         self._info_keys = {s: None for s in SIDES}
         self.stats = NodeStats(self)
+        self.stats.extra = self._stats_extra
         reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
         self.pub_shape = self.stats.publisher(PoseArray, '/needle/tracked/shape', reliable1)
         self.pub_tip = self.stats.publisher(PoseStamped, '/needle/tracked/tip', reliable1)
@@ -298,9 +302,25 @@ class StereoTrackerNode(Node):
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
 
+    def _stats_extra(self) -> dict:
+        def summary(values):
+            a = np.asarray(values, float) * 1e3
+            a = a[np.isfinite(a)]
+            if not a.size:
+                return {'n': 0, 'p50': None, 'p95': None, 'max': None}
+            return {'n': int(a.size), 'p50': round(float(np.percentile(a, 50)), 2),
+                    'p95': round(float(np.percentile(a, 95)), 2), 'max': round(float(a.max()), 2)}
+        return {'counters': dict(self.tracker.counters), 'queue_max': self.queue_max,
+                'queue_size': self.queue_size, 'future_skipped': self.future_skipped,
+                'latency_ms': summary(self.latencies),          # image stamp -> tip published
+                'arrival_ms': summary(self.arrivals),           # image stamp -> its callback
+                'processing_ms': summary(self.processing)}      # the core, per pair
+
     def _on_image(self, side: str, msg: Image) -> None:
         frame = image_to_frame(msg)
         now = self._now()
+        if now > 0 and math.isfinite(frame.stamp):
+            self.arrivals.append(now - frame.stamp)
         if now > 0 and frame.stamp > now + self.max_future:
             self.future_skipped += 1
             self.tracker.counters['skipped'] += 1
@@ -317,17 +337,24 @@ class StereoTrackerNode(Node):
                     del self._stamps[k]
         for pair in self.tracker.pair(side, frame):
             self.queue.append(pair)
-            self.queue_max = max(self.queue_max, len(self.queue))
             while len(self.queue) > self.queue_size:
                 self.queue.popleft()
                 self.tracker.counters['dropped'] += 1
                 self.tracker.last_drop_reason = 'processing too slow: oldest waiting pair dropped'
+            self.queue_max = max(self.queue_max, len(self.queue))
             self._work.trigger()
 
     def _drain(self) -> None:
         while self.queue:
+            # the newest pair only: an older one would be processed late (drop frames,
+            # not latency)
+            while len(self.queue) > 1:
+                self.queue.popleft()
+                self.tracker.counters['dropped'] += 1
+                self.tracker.last_drop_reason = 'a newer pair was waiting: older pair dropped'
             left, right = self.queue.popleft()
             res = self.tracker.process(left, right)
+            self.processing.append(res.timings_ms.get('total', float('nan')) * 1e-3)
             if res.ok:
                 self._publish(res, self._stamps.get(left.stamp, None), left.stamp)
                 now = self._now()
