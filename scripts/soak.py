@@ -11,7 +11,8 @@ for the whole soak: that is what shows a leak. Then the scenes (default: short a
 default, in a loop) are run one after the other until M minutes have passed: the robot
 is stopped, every node is reset (driver: arm back at the start pose; phantom: the
 run's scene reloaded; tracker, model and controller: fresh state), the robot enabled,
-and the run lasts until the controller says done (or a time cap). The scenes of a
+and the run lasts until the controller says done (or a time cap, or no progress of the
+true depth for 40 s: "stalled", with the controller's phase and the driver's message). The scenes of a
 soak must share the insertion, the needle and the controller block (the nodes are
 configured once).
 
@@ -67,6 +68,7 @@ EXIT_OK, EXIT_CONFIG, EXIT_STARTUP, EXIT_TARGETS = 0, 2, 3, 1
 DEFAULT_SCENES = (str(ROOT / 'config' / 'scenes' / 'short.yaml'),
                   str(ROOT / 'config' / 'scenes' / 'default.yaml'))
 RSS_TARGET_MB = 20.0
+STALL_S = 40.0              # a run whose true depth does not grow for this long has stalled
 #: topics published all the time once the graph is up (the window opens once each has
 #: reached the recorder); the others (tracked shape/tip) only flow while inserting
 CONTINUOUS = ('/stereo/left/image_raw', '/stereo/right/image_raw', '/stereo/left/camera_info',
@@ -340,6 +342,7 @@ class Soak:
         cap = self.args.run_timeout or 4.0 * depth / 1e-3 + 30.0
         t_run = time.monotonic()
         next_print = t_run + 10.0
+        progress = (t_run, -1.0)        # (when, true depth mm) of the last progress
         while True:
             self.mon.spin(0.05)
             gone = self.dead()
@@ -351,6 +354,18 @@ class Soak:
                 out['end'] = f'done: {ctrl.get("reason", "")}'
                 break
             now = time.monotonic()
+            try:
+                depth = float(self.mon.diag.get('sim_phantom', {}).get('depth_mm', 'nan'))
+            except ValueError:
+                depth = math.nan
+            if depth > progress[1] + 0.1:
+                progress = (now, depth)
+            elif now - progress[0] > STALL_S:
+                drv = self.mon.diag.get('viper_driver', {})
+                out['end'] = (f'stalled: no progress for {STALL_S:g} s at {progress[1]:.2f} mm '
+                              f'(controller {ctrl.get("phase", "?")}: {ctrl.get("reason", "")}; '
+                              f'driver: {drv.get("message", "?")})')
+                break
             if now >= deadline:
                 out['end'] = 'soak time over'
                 break

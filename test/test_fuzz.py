@@ -342,3 +342,97 @@ def _pose(m):
 def _twist(m):
     t = m.twist
     return np.array([t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z])
+
+
+# --------------------------------------------------------------------------- while steering
+
+def test_bad_messages_while_steering_never_make_the_controller_move_more(ros_graph):
+    """The controller steering on a valid state (30 mm into K_T = 2e4, target 6 mm off),
+    then, one input at a time, 0.2 s of bad messages in place of the good ones: every
+    twist stays finite, within max_linear / max_angular and no larger than the steering
+    twist of the valid state; no exception, no crash."""
+    from needle_model.demo import insert_straight
+    from needle_model.ros_common import tangent_quaternion
+    for _, _, model in insert_straight(2e4, 0.03, step=2e-4):
+        pass
+    tip, R = model.tip_pose()
+    a = math.radians(135.0)
+    target = tip + R @ np.array([0.006 * math.sin(a), -0.006 * math.cos(a), 0.02])
+    node = ros_graph.start_module('needle_controller', 'needle_controller.controller_node')
+    probe = ros_graph.probe('steering_fuzzer')
+    twists = probe.subscribe('/viper/cmd_twist', TwistStamped, DEEP)
+    topics = {'/needle/model/springs': (PoseArray, LATCHED), '/needle/model/stiffness': (Float64, LATCHED),
+              '/needle/target': (PointStamped, LATCHED), '/needle/tracked/tip': (PoseStamped, RELIABLE1),
+              '/viper/needle_base_pose': (PoseStamped, RELIABLE1)}
+    pubs = {t: probe.publisher(t, mt, qos) for t, (mt, qos) in topics.items()}
+    for t, pub in pubs.items():
+        probe.wait_until(lambda pub=pub: pub.get_subscription_count() >= 1, 30.0, f'a reader on {t}')
+
+    def good(topic, now):
+        if topic == '/needle/model/springs':
+            m = _header(PoseArray(), now)
+            for r, n in zip(model.rest, model.normals):
+                pose = Pose()
+                pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
+                (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+                 pose.orientation.w) = tangent_quaternion(n)
+                m.poses.append(pose)
+            return m
+        if topic == '/needle/model/stiffness':
+            return Float64(data=float(model.k_t))
+        if topic == '/needle/target':
+            m = _header(PointStamped(), now)
+            m.point.x, m.point.y, m.point.z = (float(v) for v in target)
+            return m
+        m = _header(PoseStamped(), now)
+        if topic == '/viper/needle_base_pose':
+            fill_pose(m.pose, model.p_base, model.R_base)
+        else:
+            m.pose.position.x, m.pose.position.y, m.pose.position.z = (float(v) for v in tip)
+            (m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z,
+             m.pose.orientation.w) = tangent_quaternion(R[:, 2])
+        return m
+
+    def stream(seconds, bad_topic=None, bad=None):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            now = probe.now()
+            for t, pub in pubs.items():
+                if t == bad_topic:
+                    pub.publish(bad(now))
+                elif t in ('/needle/model/springs', '/needle/tracked/tip', '/viper/needle_base_pose'):
+                    pub.publish(good(t, now))
+            probe.spin_for(0.03)
+    for t in ('/needle/model/stiffness', '/needle/target'):
+        pubs[t].publish(good(t, probe.now()))
+    stream(1.0)
+    probe.wait_until(lambda: any(np.any(_twist(m)) for m in twists.messages), 30.0, 'steering')
+    stream(1.0)
+    steering = max(np.linalg.norm(_twist(m)[:3]) for m in twists.messages)
+    steering_w = max(np.linalg.norm(_twist(m)[3:]) for m in twists.messages)
+    by_type = {PoseStamped: pose_cases, PoseArray: pose_array_cases, PointStamped: point_cases,
+               Float64: float_cases}
+    tried = 0
+    worst = {}
+    for t, (mtype, _) in topics.items():
+        for name, build in by_type[mtype]().items():
+            n = len(twists)
+            stream(0.2, t, build)
+            tried += 1
+            stream(0.3)
+            pubs['/needle/model/stiffness'].publish(good('/needle/model/stiffness', probe.now()))
+            pubs['/needle/target'].publish(good('/needle/target', probe.now()))
+            w = np.array([_twist(m) for m in twists.messages[n:]])
+            assert w.size and np.all(np.isfinite(w)), (t, name)
+            v, om = np.linalg.norm(w[:, :3], axis=1).max(), np.linalg.norm(w[:, 3:], axis=1).max()
+            worst[f'{t} {name}'] = (v, om)
+            assert v <= max(steering * 1.05, 1e-9) and v <= 0.05, (t, name, v, steering)
+            assert om <= max(steering_w * 1.05, 1e-9) and om <= 1.0, (t, name, om, steering_w)
+    assert node.poll() is None, node.log()
+    st = json.loads(probe.call(Trigger, '/needle_controller/stats').message)
+    assert st['callback_errors'] == 0, node.log()
+    assert node.stop() == 0 and 'Traceback' not in node.log()
+    print(f'\nwhile steering ({steering * 1e3:.3f} mm/s, {steering_w:.3f} rad/s): {tried} bad-message '
+          f'cases, largest twist during them {max(v for v, _ in worst.values()) * 1e3:.3f} mm/s, '
+          f'{max(o for _, o in worst.values()):.3f} rad/s; refused {sum(st["refused_inputs"].values())}')
+    assert tried >= 40

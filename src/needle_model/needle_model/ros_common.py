@@ -376,6 +376,23 @@ class NodeStats:
         self.publishers.append(pub)
         return pub
 
+    def flush(self, timeout_s: float) -> bool:
+        """Wait (at most ``timeout_s`` in all) until every reliable subscriber has
+        acknowledged what was published: the last messages (a final zero twist, a final
+        diagnostic) are delivered before the node goes away."""
+        from rclpy.duration import Duration
+        end = time.monotonic() + timeout_s
+        ok = True
+        for p in self.publishers:
+            left = end - time.monotonic()
+            if left <= 0:
+                return False
+            try:
+                ok = p.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))) and ok
+            except Exception:  # noqa: BLE001 - best effort on the way out
+                ok = False
+        return ok
+
     def refused(self, what: str) -> int:
         self.refused_inputs[what] = self.refused_inputs.get(what, 0) + 1
         return self.refused_inputs[what]
@@ -478,6 +495,7 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
                     log.error(f'shutdown hook failed: {e}')
             stats = getattr(node, 'stats', None)
             if isinstance(stats, NodeStats):
+                stats.flush(0.5)
                 print(STATS_PREFIX + json.dumps(stats.as_dict()), flush=True)
             node.destroy_node()
         rclpy.try_shutdown()
