@@ -412,10 +412,23 @@ def test_bad_messages_while_steering_never_make_the_controller_move_more(ros_gra
     steering_w = max(np.linalg.norm(_twist(m)[3:]) for m in twists.messages)
     by_type = {PoseStamped: pose_cases, PoseArray: pose_array_cases, PointStamped: point_cases,
                Float64: float_cases}
+
+    def cases_of(t, mtype):
+        """The bad values of the type; the bad headers on the good message of the topic."""
+        out = {k: v for k, v in by_type[mtype]().items() if k not in HEADER_CASES}
+        if mtype is not Float64:
+            for k, h in HEADER_CASES.items():
+                def build(now, t=t, h=h):
+                    m = good(t, now)
+                    _header(m, now, **h)
+                    return m
+                out[k] = build
+        return out
     tried = 0
     worst = {}
+    bad = []
     for t, (mtype, _) in topics.items():
-        for name, build in by_type[mtype]().items():
+        for name, build in cases_of(t, mtype).items():
             n = len(twists)
             stream(0.2, t, build)
             tried += 1
@@ -426,8 +439,10 @@ def test_bad_messages_while_steering_never_make_the_controller_move_more(ros_gra
             assert w.size and np.all(np.isfinite(w)), (t, name)
             v, om = np.linalg.norm(w[:, :3], axis=1).max(), np.linalg.norm(w[:, 3:], axis=1).max()
             worst[f'{t} {name}'] = (v, om)
-            assert v <= max(steering * 1.05, 1e-9) and v <= 0.05, (t, name, v, steering)
-            assert om <= max(steering_w * 1.05, 1e-9) and om <= 1.0, (t, name, om, steering_w)
+            if not (v <= steering * 1.05 and v <= 0.05 and om <= steering_w * 1.05 and om <= 1.0):
+                bad.append((t, name, round(v * 1e3, 3), round(om, 3)))
+    assert not bad, f'moved more than when steering (mm/s {steering * 1e3:.3f}, rad/s ' \
+                    f'{steering_w:.3f}): {bad}'
     assert node.poll() is None, node.log()
     st = json.loads(probe.call(Trigger, '/needle_controller/stats').message)
     assert st['callback_errors'] == 0, node.log()

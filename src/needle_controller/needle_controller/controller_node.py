@@ -273,6 +273,11 @@ class ControllerNode(Node):
         t = np.array([msg.point.x, msg.point.y, msg.point.z])
         if not np.all(np.isfinite(t)):
             return self._refuse('target', 'target not finite: ignored (previous kept)')
+        ahead = stamp_to_sec(msg.header.stamp) - self._now()
+        if self._now() > 0 and ahead > 1.0:
+            # a latched target may be old; one from the future says the clocks disagree
+            return self._refuse('target', f'target stamped {ahead:.3f} s in the future: ignored '
+                                '(previous kept; clocks out of sync?)')
         if self.target is not None and np.all(np.isfinite(t)) and np.linalg.norm(t - self.target) > 1e-6:
             if self.ctrl.done:
                 self.ctrl.reset()
