@@ -118,7 +118,7 @@ def test_phantom_renders_the_needle_the_driver_moves(ros_graph):
 
 def test_phantom_clock_runs_faster_than_real_time(ros_graph):
     phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
-                                     params={'publish_clock': True, 'speed': 2.0})
+                                     params={'publish_clock': True, 'speed': 2.0, 'rate': 10.0})
     probe = ros_graph.probe()
     clock = probe.subscribe('/clock', Clock, 100)
     images = probe.subscribe('/stereo/left/image_raw', Image, SENSOR)
@@ -130,9 +130,10 @@ def test_phantom_clock_runs_faster_than_real_time(ros_graph):
     sim = (c1.sec + c1.nanosec * 1e-9) - (c0.sec + c0.nanosec * 1e-9)
     # faster than real time (the factor reached depends on the machine's load: at most 2)
     assert 1.2 < sim / (t1 - t0) <= 2.05
-    # frames follow simulated time: about 30 Hz of it
+    # frames follow simulated time: 10 Hz of it (10 Hz keeps the rendering light, so the
+    # factor reached does not hinge on a shared machine's load)
     frames = len(images) - n0
-    assert 0.6 * 30 * sim < frames < 1.3 * 30 * sim
+    assert 0.6 * 10 * sim < frames < 1.3 * 10 * sim
     assert phantom.stop() == 0, phantom.log()
 
 

@@ -61,7 +61,9 @@ def test_chosen_configuration_meets_the_tolerance_on_the_phantom(quick):
     tight, loose = sorted(sel, key=lambda s: s['tolerance_mm'])
     for s in sel:
         assert s['meets'] and s['validation_err_mm'] <= s['tolerance_mm'], s
-    assert loose['cost_ms'] < tight['cost_ms']
+    # the quick table is coarse: both tolerances may be met by the same cheapest row, so
+    # here only 'never dearer'; the strict 'cheaper' is on the full committed table below
+    assert loose['cost_ms'] <= tight['cost_ms']
 
 
 def test_committed_table_loose_cheaper_than_tight():

@@ -157,6 +157,7 @@ class PhantomNode(Node):
             self.pub_clock = st.publisher(ClockMsg, '/clock', 10)
             self.sim_time = time.time()
             self.next_frame = self.sim_time
+            self._wall_last = None
             wall = Clock(clock_type=ClockType.STEADY_TIME)
             self.create_timer(self.clock_step / self.speed,
                               guarded(self, 'clock tick', self._on_clock_tick, self._on_error),
@@ -306,12 +307,20 @@ class PhantomNode(Node):
         return ''
 
     def _on_clock_tick(self):
-        self.sim_time += self.clock_step
+        # simulated time = speed x the wall time elapsed (not a fixed step per tick): a
+        # late tick on a busy machine does not slow the clock; a frame that cannot be
+        # rendered in time is skipped rather than delayed
+        wall = time.monotonic()
+        if self._wall_last is None:
+            self._wall_last = wall
+        self.sim_time += self.speed * min(wall - self._wall_last, 0.25)
+        self._wall_last = wall
         clk = ClockMsg()
         clk.clock = sec_to_stamp(self.sim_time)
         self.pub_clock.publish(clk)
         if self.sim_time + 1e-9 >= self.next_frame:
-            self.next_frame += 1.0 / self.rate
+            period = 1.0 / self.rate
+            self.next_frame += period * max(1, math.floor((self.sim_time - self.next_frame) / period) + 1)
             self._on_frame()
 
     def _on_frame(self):
