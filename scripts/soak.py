@@ -274,6 +274,20 @@ class Soak:
         from needle_model.ros_common import rss_mb
         return {n: round(rss_mb(p.popen.pid), 2) for n, p in self.procs.items() if p.alive()}
 
+    def rss_detail(self) -> dict[str, dict]:
+        """RssAnon / RssFile / RssShmem (MB) per process: the shared-memory transport's
+        segments count in RSS as their pages are first touched."""
+        out = {}
+        for n, p in self.procs.items():
+            try:
+                text = pathlib.Path(f'/proc/{p.popen.pid}/status').read_text()
+            except OSError:
+                continue
+            out[n] = {k[3:].lower(): round(int(v.split()[0]) / 1024, 2) for k, v in
+                      (line.split(':', 1) for line in text.splitlines())
+                      if k in ('RssAnon', 'RssFile', 'RssShmem')}
+        return out
+
     # ------------------------------------------------------------------ the window
     def open_window(self, timeout=60.0) -> bool:
         """Wait until the recorder records every contract topic and every continuous
@@ -407,6 +421,7 @@ class Soak:
             self.report['error'] = 'the recorder did not get every contract topic in time'
             return EXIT_STARTUP
         self.report['rss_mb'] = {n: {'start': v} for n, v in self.rss().items()}
+        self.report['rss_detail_mb'] = {'start': self.rss_detail()}
         self.report['snapshot_ms'] = round(self.snapshot_ms, 1)
         deadline = self.t_start + a.minutes * 60.0
         for k, (path, scene) in enumerate(itertools.cycle(self.scenes)):
@@ -420,10 +435,12 @@ class Soak:
             if k == 0:
                 for n, v in self.rss().items():
                     self.report['rss_mb'].setdefault(n, {})['warm'] = v
+                self.report['rss_detail_mb']['warm'] = self.rss_detail()
             if self.dead():
                 self.restart_dead()
         for n, v in self.rss().items():
             self.report['rss_mb'].setdefault(n, {})['end'] = v
+        self.report['rss_detail_mb']['end'] = self.rss_detail()
         return EXIT_OK
 
     def shutdown(self):

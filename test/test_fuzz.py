@@ -288,7 +288,9 @@ def test_bad_messages_on_every_input_never_crash_a_node_nor_move_the_robot(ros_g
         for _ in range(REPEAT):
             pubs[topic].publish(build(probe.now()))
             sent[node] += 1
-            probe.spin_for(0.04 if INPUTS[topic][1] is Image else 0.015)
+            # paced: the readers keep one message (depth 1), each must be taken first
+            probe.spin_for(0.04 if INPUTS[topic][1] is Image else 0.02)
+        probe.spin_for(0.03)
         tried.setdefault(node, []).append(f'{topic.split("/fz/")[1]}: {name}')
     probe.spin_for(1.5)
 
@@ -325,7 +327,7 @@ def test_bad_messages_on_every_input_never_crash_a_node_nor_move_the_robot(ros_g
         assert p.stop() == 0, p.log()
 
     total = sum(len(v) for v in tried.values())
-    refused = {n: sum(s['refused_inputs'].values()) for n, s in stats.items()}
+    refused = {n: f'{sum(s["refused_inputs"].values())}/{sent[n]}' for n, s in stats.items()}
     print(f'\nfuzz: {total} bad-message cases x {REPEAT} = {total * REPEAT} messages on '
           f'{len(INPUTS)} input topics of {len(NODES)} nodes; refused at the edge: {refused}; '
           f'diagnostics WARN/ERROR: { {n: len(v) for n, v in warned.items()} }')
