@@ -15,7 +15,7 @@ of the shift relative to the bevel is set per run by the needle's start roll, th
 target staying put: the scene files hold the controlled run's roll (shifted: 135 deg
 from the target), and for ``none`` this script overrides ``insertion.roll_deg`` with
 ``NONE_ROLL_DEG`` (-90: the bevel faces the target at +x, as in the paper's third
-experiment; aligned: -90 in both runs, the deflection along world x, seen best).
+experiment; aligned: 0 for fused, -90 for none, the deflection along world x, seen best).
 
 Writes DIR/table.md (Table I: final lateral and axial error in mm, the paper's values
 beside), DIR/results.json (``{scene: {strategy: {"lateral_mm", "axial_mm", ...}}}``),

@@ -9,10 +9,14 @@
 # -y, towards the cameras; -90: world +x; 135: 135 deg from world +x). The cameras look
 # from -y, so a deflection along world x is the best seen one.
 #
-# roll_deg -90 in both runs (scripts/paper_table.py uses this scene's roll for `fused`
-# and overrides insertion.roll_deg for `none` with the same -90): the uncontrolled
-# needle deflects along world +x (6.7 mm at 80 mm, x 0.45 -> 0.457), in the cameras'
-# view (x 0.40-0.50, z 0.12-0.235).
+# Roll per run: this file holds the controlled run's roll, 0 (bevel along world -y);
+# for the uncontrolled run (`none`) scripts/paper_table.py overrides insertion.roll_deg
+# with -90, so that the needle deflects along world +x (6.6 mm at 80 mm, x 0.45 ->
+# 0.457), the best seen direction, in the cameras' view (x 0.40-0.50, z 0.12-0.235).
+# Why 0 for `fused`: the needle bends towards its bevel, so the controller's first turn
+# is about 180 deg and the duty-cycle turns then alternate about J6 = +-180 deg, the
+# middle of each half of the wrist's +-360 deg (from -90 the turns ran about J6 = -270
+# / +90 and the steer phase pushed J6 onto -360 deg in one run with images).
 
 name: paper_aligned      # scene name (logs, bag names)
 seed: 1                  # seed of every random stream of the simulation (image noise, ...)
@@ -36,8 +40,9 @@ needle:                  # the paper's 22G biopsy needle (needle_model defaults)
 insertion:               # where and how the needle enters the phantom
   point: [0.45, 0.0, 0.22]   # entry point on the phantom surface (m; on the box boundary within 1e-6)
   direction: [0.0, 0.0, -1.0] # insertion direction into the tissue (normalised on load)
-  roll_deg: -90.0        # needle roll about its axis at start (deg), sets the bevel direction:
-                         # -90 = bevel towards world +x (both runs, see the header)
+  roll_deg: 0.0          # needle roll about its axis at start (deg), sets the bevel direction:
+                         # 0 = bevel along world -y (fused run; paper_table.py uses -90,
+                         # bevel towards world +x, for the `none` run: see the header)
   standoff: 0.002        # start with the tip this far above the entry point (m)
 
 target: [0.45, 0.0, 0.14]    # target point (m), inside the phantom: on the axis, 80 mm below the entry point

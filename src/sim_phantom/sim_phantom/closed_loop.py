@@ -91,7 +91,7 @@ def _driver_for(scene: Scene):
     return viper
 
 
-WRIST_MARGIN = math.radians(30.0)   # a turn may not end closer than this to a J6 limit
+WRIST_MARGIN = math.radians(60.0)   # a turn may not end closer than this to a J6 limit
 
 
 def _wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
@@ -104,11 +104,18 @@ def _wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
     (2) the rounding ties any end in [1.5 pi, 2.5 pi], and the tie goes to the shorter
     turn: from J6 = -90 deg with sigma = -10 deg it turned -350 deg towards -440 deg, the
     arm stopped on J6's -360 deg limit, the rotation phase never ended (4 of 12 paper
-    runs stuck). Here, after the controller chose, a turn that would end within
-    ``margin`` of a J6 limit (``wrist()``: the driver's J6 now) is replaced by the one
-    of the other sense (same bevel orientation at the end, 2 pi apart), if that one ends
-    farther inside; the cycle's speeds are recomputed as the controller does. Counted
-    in ``ctrl.wrist_flips``."""
+    runs stuck). Here, with ``wrist()`` the driver's J6 now, a full turn (DC > 0) goes
+    the sense that ends nearer J6 = 0 (the two end with the same bevel orientation,
+    2 pi apart). If even that one ends within ``margin`` of a limit (J6 near the bevel's
+    target angle mod 2 pi: a full turn from J6 = 0 ends on +-360 deg), the cycle is run
+    at DC = 0 instead: the bevel-only turn, then ``l_dc`` inserted with the bevel towards
+    the target, the controller's own cycle for theta_d >= theta_DC (the path curves
+    towards the target: K_nat l_dc^2 / 2 = 0.05 mm over the cycle). A bevel-only turn
+    takes the shortest of -sigma, +-2 pi - sigma that ends at least ``margin`` inside the
+    range (else the one ending farthest inside). The cycle's speeds are recomputed as
+    the controller does. Replacements are counted in ``ctrl.wrist_flips``. Not covered:
+    the roll of the steer phase (eq. 15, the short way to sigma = 0), which can still
+    push J6 onto a limit from within ``margin``."""
     from needle_controller.control import TWO_PI
     orig = ctrl._new_cycle
     ctrl.wrist_flips = 0
@@ -119,23 +126,28 @@ def _wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
     def new_cycle(sigma, theta_d, k_nat):
         c = orig(sigma, theta_d, k_nat)
         q6 = wrist()
-        if room(q6 + c.angle) >= margin:
-            return c
-        alt = c.angle - math.copysign(TWO_PI, c.angle)
-        if c.dc <= 0.0 and abs(c.angle) < math.pi:
-            alt = min((c.angle + TWO_PI, c.angle - TWO_PI), key=lambda a: -room(q6 + a))
-        if room(q6 + alt) <= room(q6 + c.angle):
+        base = c.angle - TWO_PI * round(c.angle / TWO_PI)      # -sigma, in (-pi, pi]
+        dc = c.dc
+        if dc > 0.0:
+            alt = min((base + TWO_PI, base - TWO_PI), key=lambda a: abs(q6 + a))
+            if room(q6 + alt) < margin:
+                dc = 0.0
+        if dc <= 0.0:
+            cands = (base, base + TWO_PI, base - TWO_PI)
+            ok = [a for a in cands if room(q6 + a) >= margin]
+            alt = min(ok, key=abs) if ok else max(cands, key=lambda a: room(q6 + a))
+        if abs(alt - c.angle) < 1e-9 and dc == c.dc:
             return c
         cfg = ctrl.config
         w = cfg.rotation_speed
         duration = abs(alt) / w
-        v_rot = c.dc * cfg.l_dc / duration if duration > 0 else 0.0
+        v_rot = dc * cfg.l_dc / duration if duration > 0 else 0.0
         if v_rot > cfg.insertion_speed:
             w *= cfg.insertion_speed / v_rot
             v_rot = cfg.insertion_speed
         ctrl.wrist_flips += 1
-        return type(c)(dc=c.dc, angle=alt, rot_speed=w, rot_ins_speed=v_rot,
-                       ins_length=c.ins_length)
+        return type(c)(dc=dc, angle=alt, rot_speed=w, rot_ins_speed=v_rot,
+                       ins_length=(1.0 - dc) * cfg.l_dc)
 
     ctrl._new_cycle = new_cycle
 
@@ -378,7 +390,8 @@ class ClosedLoop:
             'series': {'t': self.log['t'], 'lateral_mm': [v * 1e3 for v in self.log['lateral']],
                        'axial_mm': [v * 1e3 for v in self.log['axial']], 'k_t': self.log['k_t'],
                        'd_m_mm': [v * 1e3 for v in self.log['d_m']],
-                       'depth_mm': [v * 1e3 for v in self.log['depth']], 'phase': self.log['phase']},
+                       'depth_mm': [v * 1e3 for v in self.log['depth']], 'phase': self.log['phase'],
+                       'j6_deg': [math.degrees(v) for v in self.log['j6']]},
         }
         return self.result
 
