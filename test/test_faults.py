@@ -587,5 +587,6 @@ def test_soak_two_minutes_loses_no_message_and_no_memory(tmp_path):
     assert rep['bag_matches_recorder']
     assert set(rep['rss_growth_mb']) >= set(NODES) | {'recorder'}
     assert all(g < 20.0 for g in rep['rss_growth_mb'].values()), rep['rss_growth_mb']
-    assert rep['runs'] and rep['runs'][0]['end'].startswith('done')
+    assert rep['runs'] and not any(r['end'].startswith(('node died', 'reset failed', 'enable'))
+                                   for r in rep['runs']), rep['runs']
     assert rep['topics']['/stereo/left/image_raw']['recorded'] > 1000
