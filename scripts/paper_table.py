@@ -2,6 +2,7 @@
 """The four experiments of the paper's section IV-C and its Table I (issue 5).
 
     scripts/paper_table.py --out DIR [--truth-tracking] [--workers N] [--seed N]
+                           [--tracker KEY=VALUE ...]
 
 Runs aligned / shifted target x no control (``none``) / active control (``fused``) with
 the in-process closed loop (``sim_phantom.closed_loop``: simulated Viper, truth
@@ -9,6 +10,9 @@ physics, rendered stereo images, tracker, model update with the online K_T estim
 started at 1e4 N/m^2, controller), with images by default; ``--truth-tracking`` feeds
 the true tip and shape with 0.1 mm noise instead. The runs are independent worker
 processes (``concurrent.futures.ProcessPoolExecutor``, ``--workers``, default 2).
+The tracker runs with the cell's settings (``TrackerConfig`` defaults, those of
+config/stereo_tracker.yaml) unless ``--tracker`` overrides one, e.g.
+``--tracker entry_tolerance=0.006``.
 
 Scenes: ``config/scenes/paper_aligned.yaml`` and ``paper_shifted.yaml``. The direction
 of the shift relative to the bevel is set per run by the needle's start roll, the
@@ -57,13 +61,14 @@ def scene_for(name: str, strategy: str):
     return scene
 
 
-def run_one(name: str, strategy: str, truth_tracking: bool, seed, max_time: float, out: str) -> dict:
+def run_one(name: str, strategy: str, truth_tracking: bool, seed, max_time: float, out: str,
+            tracker: dict | None = None) -> dict:
     """One experiment (in a worker process): result dict, plus its PNG and JSON in out."""
     os.environ.setdefault('OMP_NUM_THREADS', '1')
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings, plot_result
     scene = scene_for(name, strategy)
     loop = ClosedLoop(scene, LoopSettings(strategy=strategy, truth_tracking=truth_tracking,
-                                          seed=seed, max_time=max_time))
+                                          seed=seed, max_time=max_time, tracker=dict(tracker or {})))
     res = loop.run()
     res['roll_deg'] = scene.insertion.roll_deg
     res['target'] = [float(x) for x in scene.target]
@@ -76,9 +81,11 @@ def run_one(name: str, strategy: str, truth_tracking: bool, seed, max_time: floa
     return res
 
 
-def table_md(results: dict, truth_tracking: bool, wall: float) -> str:
+def table_md(results: dict, truth_tracking: bool, wall: float, tracker: dict | None = None) -> str:
     mode = ('truth tracking (true tip and shape + 0.1 mm noise)' if truth_tracking
             else 'rendered stereo images + stereo tracker')
+    if tracker and not truth_tracking:
+        mode += ', tracker overrides ' + ', '.join(f'{k} = {v:g}' for k, v in tracker.items())
     lines = ['# Table I (paper section IV-C), simulated', '',
              f'Closed loop in one process ({mode}); K_T estimated online from 1e4 N/m^2 '
              '(true 2e4); 1 mm/s (eq. 25). Final errors of the true tip when the run stopped.',
@@ -123,14 +130,23 @@ def main(argv=None) -> int:
     ap.add_argument('--workers', type=int, default=2)
     ap.add_argument('--seed', type=int, default=None, help="default: the scenes' seed")
     ap.add_argument('--max-time', type=float, default=300.0)
+    ap.add_argument('--tracker', action='append', default=[], metavar='KEY=VALUE',
+                    help='TrackerConfig override (repeatable), e.g. entry_tolerance=0.006')
     args = ap.parse_args(argv)
+    tracker = {}
+    for kv in args.tracker:
+        k, _, v = kv.partition('=')
+        try:
+            tracker[k.strip()] = int(v) if v.strip().lstrip('-').isdigit() else float(v)
+        except ValueError:
+            ap.error(f'--tracker {kv!r}: need KEY=NUMBER')
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     jobs = [(n, s) for n in SCENES for s in STRATEGIES]
     results: dict = {n: {} for n in SCENES}
     t0 = time.perf_counter()
     with cf.ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
-        futs = {ex.submit(run_one, n, s, args.truth_tracking, args.seed, args.max_time, str(out)): (n, s)
+        futs = {ex.submit(run_one, n, s, args.truth_tracking, args.seed, args.max_time, str(out), tracker): (n, s)
                 for n, s in jobs}
         for f in cf.as_completed(futs):
             n, s = futs[f]
@@ -144,10 +160,10 @@ def main(argv=None) -> int:
         'lateral_mm', 'axial_mm', 'exit_reason', 'depth_mm', 'k_t_final', 'peak_d_m_mm', 'roll_deg',
         'sim_time_s', 'run_time_s', 'realtime_factor', 'tracking_ok_fraction')}
         | {'paper_lateral_mm': PAPER_LATERAL_MM[(n, s)]} for s in STRATEGIES} for n in SCENES}
-    summary['settings'] = {'truth_tracking': args.truth_tracking, 'seed': args.seed,
+    summary['settings'] = {'truth_tracking': args.truth_tracking, 'seed': args.seed, 'tracker': tracker,
                            'workers': args.workers, 'wall_s': wall}
     (out / 'results.json').write_text(json.dumps(summary, indent=1) + '\n')
-    md = table_md(results, args.truth_tracking, wall)
+    md = table_md(results, args.truth_tracking, wall, tracker)
     (out / 'table.md').write_text(md)
     print(md)
     return 0

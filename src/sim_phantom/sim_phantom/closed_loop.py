@@ -62,6 +62,7 @@ class LoopSettings:
     controller: dict = field(default_factory=dict)   # ControllerConfig overrides
     updater: dict = field(default_factory=dict)      # UpdaterConfig overrides
     model: dict = field(default_factory=dict)        # VirtualSpringsModel overrides (spacing, ...)
+    tracker: dict = field(default_factory=dict)      # TrackerConfig overrides (entry_tolerance, ...)
     fit_every: int = 3                    # K_T fit on every n-th tracked frame (updater.fit_every wins)
     roi_render: bool = True               # render only the pixels the tracker reads (_RoiRenderer)
     pre_insert: float = 5e-3              # m: straight insertion before the controller starts (paper IV-C)
@@ -251,9 +252,9 @@ class ClosedLoop:
         if not s.truth_tracking:
             self.renderer = StereoRenderer(scene)
             ins = scene.insertion
-            self.tracker = StereoTracker(TrackerConfig(insertion_point=tuple(ins.point),
-                                                       insertion_direction=tuple(ins.direction),
-                                                       needle_diameter=scene.needle.d_out))
+            self.tracker = StereoTracker(TrackerConfig(**{
+                'insertion_point': tuple(ins.point), 'insertion_direction': tuple(ins.direction),
+                'needle_diameter': scene.needle.d_out, **s.tracker}))
             for side, cam in zip(('left', 'right'), self.renderer.cameras):
                 self.tracker.set_camera_info(side, cam.camera_info_dict())
             self.roi = _RoiRenderer(self.renderer, self.tracker) if s.roi_render else None
