@@ -81,7 +81,8 @@ def run_one(name: str, strategy: str, truth_tracking: bool, seed, max_time: floa
     return res
 
 
-def table_md(results: dict, truth_tracking: bool, wall: float, tracker: dict | None = None) -> str:
+def table_md(results: dict, truth_tracking: bool, wall: float, tracker: dict | None = None,
+             command: str = '') -> str:
     mode = ('truth tracking (true tip and shape + 0.1 mm noise)' if truth_tracking
             else 'rendered stereo images + stereo tracker')
     if tracker and not truth_tracking:
@@ -108,7 +109,8 @@ def table_md(results: dict, truth_tracking: bool, wall: float, tracker: dict | N
                          f'{r["peak_d_m_mm"]:.2f} | {100 * r["tracking_ok_fraction"]:.0f} % |')
     met = check_goals(results)
     lines += ['', 'Goals (issue 5): ' + '; '.join(f'{k} {"met" if v else "NOT met"}' for k, v in met.items()),
-              '', f'Total wall time {wall:.0f} s. Plots: `<scene>_<strategy>.png` (Fig. 3 style).', '']
+              '', f'Total wall time {wall:.0f} s (2 workers, shared machine). Plots: '
+              '`<scene>_<strategy>.png` (Fig. 3 style).'] + ([f'Command: `{command}`'] if command else []) + ['']
     return '\n'.join(lines)
 
 
@@ -163,7 +165,8 @@ def main(argv=None) -> int:
     summary['settings'] = {'truth_tracking': args.truth_tracking, 'seed': args.seed, 'tracker': tracker,
                            'workers': args.workers, 'wall_s': wall}
     (out / 'results.json').write_text(json.dumps(summary, indent=1) + '\n')
-    md = table_md(results, args.truth_tracking, wall, tracker)
+    cmd = 'scripts/paper_table.py ' + ' '.join(sys.argv[1:] if argv is None else argv)
+    md = table_md(results, args.truth_tracking, wall, tracker, cmd)
     (out / 'table.md').write_text(md)
     print(md)
     return 0
