@@ -7,10 +7,11 @@
 Every node runs as its own process in its own process group (sim_phantom,
 viper_driver, stereo_tracker, model_update, needle_controller; and the recorder with
 --record), their names and pids in LOG_DIR/processes.json. Discovery is limited to this
-host unless --network: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and the Fast DDS profile
-of needle_model.ros_common (shared memory only, 8 MB segments, unless you set
-FASTRTPS_DEFAULT_PROFILES_FILE or FASTDDS_BUILTIN_TRANSPORTS yourself); --network sets
-SUBNET and leaves the transports to Fast DDS. The script waits until
+host unless --network: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, and the cell's Fast DDS
+profile config/fastdds.xml (8 MB shared-memory segment; without that file a shared-
+memory-only profile: see needle_model.ros_common.localhost_defaults) unless you set
+FASTRTPS_DEFAULT_PROFILES_FILE or FASTDDS_BUILTIN_TRANSPORTS yourself; --network sets
+SUBNET (the shared-memory-only fallback is then dropped). The script waits until
 every node is on the graph and every contract topic is flowing, enables the robot (the
 driver itself refuses while one of the cell's nodes is missing from its graph),
 prints the progress once a second (depth, lateral error to the target, K_T estimate,

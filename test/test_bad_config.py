@@ -167,33 +167,38 @@ def test_file_paths_from_parameters_are_validated(ros_graph, tmp_path):
 
 # --------------------------------------------------------------------------- security
 
-def test_discovery_is_local_by_default_and_opened_by_a_flag():
+def test_discovery_is_local_by_default_and_opened_by_a_flag(tmp_path):
     import start_cell
     from needle_model.ros_common import FASTDDS_PROFILE, PROFILE_ENVS, localhost_defaults
+    # the default: localhost discovery and the cell's profile (config/fastdds.xml)
     env = {}
     localhost_defaults(env)
     assert env['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
+    assert pathlib.Path(env[PROFILE_ENVS[0]]) == ROOT / 'config' / 'fastdds.xml'
+    assert '<segment_size>8388608</segment_size>' in (ROOT / 'config' / 'fastdds.xml').read_text()
+    # without config/fastdds.xml (a config folder that lacks it): shared memory only,
+    # nothing, discovery included, leaves the host; the profile in this user's folder
+    env = {'NEEDLE_CELL_CONFIG_DIR': str(tmp_path)}
+    localhost_defaults(env)
     profile = pathlib.Path(env[PROFILE_ENVS[0]])
     text = profile.read_text()
     assert text == FASTDDS_PROFILE
-    # shared memory is the only transport: nothing (discovery included) leaves the host
     assert '<type>SHM</type>' in text and 'UDP' not in text and 'TCP' not in text
     assert '<useBuiltinTransports>false</useBuiltinTransports>' in text
-    assert profile.parent.stat().st_mode & 0o077 == 0          # this user's folder only
+    assert profile.parent.stat().st_mode & 0o077 == 0
     # the user's own choice is kept
-    env = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}
+    env = {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET', 'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}
     localhost_defaults(env)
-    assert env == {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}
-    env = {'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}
-    localhost_defaults(env)
-    assert PROFILE_ENVS[0] not in env
+    assert env == {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET', 'FASTDDS_BUILTIN_TRANSPORTS': 'UDPv4'}
     # start_cell: local unless --network
     local = start_cell.cell_env({}, 7, network=False)
     assert local['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST' and local['ROS_DOMAIN_ID'] == '7'
-    assert local[PROFILE_ENVS[0]] == str(profile)
     opened = start_cell.cell_env(local, 7, network=True)
     assert opened['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'SUBNET'
-    assert not any(k in opened for k in PROFILE_ENVS)
+    shm_only = start_cell.cell_env({'NEEDLE_CELL_CONFIG_DIR': str(tmp_path)}, 7, network=False)
+    assert shm_only[PROFILE_ENVS[0]] == str(profile)
+    opened = start_cell.cell_env(shm_only, 7, network=True)      # the SHM-only one is dropped
+    assert opened['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'SUBNET' and PROFILE_ENVS[0] not in opened
     assert '--network' in subprocess.run([sys.executable, str(START_CELL), '--help'],
                                          capture_output=True, text=True, timeout=60).stdout
 

@@ -217,8 +217,9 @@ def diagnostic(name: str, level: int, message: str, values: dict, stamp, hardwar
 
 # --------------------------------------------------------------------------- reliability
 
-#: Fast DDS profile of a cell participant on localhost: shared memory only (nothing
-#: leaves the host, discovery included) with an 8 MB segment (the default 512 KB holds
+#: Fast DDS profile of a cell participant on localhost when config/fastdds.xml is not
+#: found: shared memory only (nothing leaves the host, discovery included) with an 8 MB
+#: segment, as config/fastdds.xml's (the default 512 KB holds
 #: one 640x480 image: publishing the right image recycles the left one's buffer before
 #: a loaded reader has copied it, so the left stream lost up to 40 % of its frames)
 FASTDDS_PROFILE = """<?xml version="1.0" encoding="UTF-8" ?>
@@ -265,25 +266,28 @@ def fastdds_profile_file() -> str:
 
 
 def localhost_defaults(environ=None) -> None:
-    """Discovery and data limited to this host unless the environment opens them.
+    """Discovery limited to this host unless the environment opens it, and the cell's
+    Fast DDS profile unless the user chose one.
 
     ``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults to ``LOCALHOST`` (set ``SUBNET`` to open
-    the graph; ``scripts/start_cell.py --network`` does). On localhost, unless the user
-    chose a Fast DDS set-up (``FASTRTPS_DEFAULT_PROFILES_FILE``,
-    ``FASTDDS_DEFAULT_PROFILES_FILE`` or ``FASTDDS_BUILTIN_TRANSPORTS``), the participant
-    uses ``FASTDDS_PROFILE``: shared memory only, 8 MB segment. Measured in the cell
-    (20 s, 615 stereo frames published): the recorder got 392 left / 586 right images
-    with the builtin shared memory transport; 9375 / 9375 of 9375 with this profile on a
-    machine loaded 3x over. It speaks to participants with the default transports on
-    the same host (they have shared memory too).
+    the graph; ``scripts/start_cell.py --network`` does). Unless the user chose a Fast
+    DDS set-up (``FASTRTPS_DEFAULT_PROFILES_FILE``, ``FASTDDS_DEFAULT_PROFILES_FILE`` or
+    ``FASTDDS_BUILTIN_TRANSPORTS``), ``FASTRTPS_DEFAULT_PROFILES_FILE`` is set to the
+    cell's ``config/fastdds.xml`` (``find_config``: 8 MB shared-memory segment, UDPv4
+    for discovery and for readers that cannot share memory), or, on localhost when that
+    file is not found, to ``FASTDDS_PROFILE`` (shared memory only, written by
+    ``fastdds_profile_file``). Measured in the cell (20 s, 615 stereo frames published):
+    with Fast DDS's default 512 kB segment the recorder got 392 left / 586 right images;
+    with the 8 MB segment 9375 / 9375 of 9375 on a machine loaded 3x over.
     """
     env = os.environ if environ is None else environ
     env.setdefault(DISCOVERY_ENV, 'LOCALHOST')
-    if env[DISCOVERY_ENV] != 'LOCALHOST':
-        return
     if any(env.get(k) for k in PROFILE_ENVS + (TRANSPORT_ENV,)):
         return
-    path = fastdds_profile_file()
+    path = find_config('fastdds.xml') if not env.get(CONFIG_ENV) else \
+        str(pathlib.Path(env[CONFIG_ENV]) / 'fastdds.xml')
+    if not (path and pathlib.Path(path).is_file()):
+        path = fastdds_profile_file() if env[DISCOVERY_ENV] == 'LOCALHOST' else ''
     if path:
         env[PROFILE_ENVS[0]] = path
 
