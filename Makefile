@@ -16,6 +16,7 @@ $(VENV)/bin/python:
 $(STAMP): requirements.txt $(VENV)/bin/python $(foreach p,$(PKGS),$(p)/setup.py $(p)/package.xml)
 	$(VENV)/bin/pip install --quiet -r requirements.txt
 	$(VENV)/bin/pip install --quiet --no-deps $(foreach p,$(PKGS),-e $(p))
+	$(PY) -m needle_model.warmup
 	touch $(STAMP)
 
 setup: $(STAMP)
@@ -27,6 +28,7 @@ demo: $(STAMP)
 	$(VENV)/bin/needle_demo
 
 test: $(STAMP)
+	$(PY) -m needle_model.warmup
 	$(PY) -m pytest -q test
 
 bench: $(STAMP)

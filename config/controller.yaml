@@ -4,7 +4,8 @@
 needle_controller:
   ros__parameters:
     strategy: fused            # none | tip | base | fused; changeable at run time when not inserting
-    rate: 30.0                 # Hz, control and /viper/cmd_twist
+    rate: 30.0                 # Hz, the watchdog timer and the step dt
+    trigger: tip               # tip: a period per tracked tip (timer as watchdog); timer: timer only
     timeout: 0.3               # s, tip / base pose / springs older than this: zero twist
     diagnostics_rate: 5.0      # Hz (and at once on a change of phase or reason)
     spacing: 0.0025            # m, spring spacing of /needle/model/springs (as model_update)

@@ -1,20 +1,26 @@
 #!/usr/bin/env python3
-"""Benchmark of the cell as a ROS 2 graph (issue 6): prints a table and writes JSON.
+"""Benchmark of the cell as a ROS 2 graph (issues 6 and 7): prints a table and writes JSON.
 
-    scripts/bench_graph.py [--scene FILE] [--speed X] [--json FILE]
+    scripts/bench_graph.py [--scene FILE] [--speed X] [--rate HZ] [--json FILE]
 
-Runs scripts/start_cell.py on the scene (its own domain) and watches it with a probe:
-- end-to-end latency from an image's stamp to the twist computed from it: each
-  /viper/cmd_twist received is matched with the newest /needle/tracked/tip received
-  before it (the tracker stamps the tip with its images' stamp); latency = twist
-  arrival - that stamp (median and p95, ms, while the controller is steering);
-- the achieved rate of every contract topic (probe, the middle half of the run; per
-  second of simulated time with --speed);
+Runs scripts/start_cell.py on the scene (its own domain) and measures, without adding
+load to the graph (the probe subscribes to nothing; it calls ``~/stats`` services):
+- end-to-end latency from an image's stamp to the twist computed from it: the
+  controller times every period a tracked tip triggers (image stamp -> twist
+  published, on its clock) and prints them all in its final ``needle_cell_stats`` line;
+  median and p95 over the run (ms), and the same for image stamp -> tracked tip (the
+  tracker's last 300, issue 7's 60 Hz target);
+- the achieved rate of every contract topic: the publishers' own counts (``~/stats``,
+  sampled every 2 s) over the middle half of the run, per second of simulated time with
+  --speed (what a subscriber short of CPU receives is its own load, not the topic's);
 - the CPU share of each node process (/proc utime + stime over the run / wall time);
 - the real-time factor (simulated / wall time) with --speed.
-Targets at 30 Hz on this 2-core machine: latency median <= 15 ms and p95 <= 33 ms, no
-contract topic below 95 % of its nominal rate. JSON keys: latency_ms_median,
-latency_ms_p95, topic_rates, cpu_share.
+``--rate HZ`` runs the cameras (and the controller's watchdog) at HZ instead of the
+scene's 30 Hz.
+Targets on this 2-core machine: at 30 Hz latency median <= 15 ms and p95 <= 33 ms, no
+contract topic below 95 % of its nominal rate (issue 6); at 60 Hz the tracker's latency
+p95 < 50 ms (issue 7). JSON keys: latency_ms_median, latency_ms_p95, topic_rates,
+cpu_share, tracker_latency_ms.
 """
 from __future__ import annotations
 
@@ -27,7 +33,6 @@ import subprocess
 import sys
 import time
 
-import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'test'))
@@ -72,60 +77,89 @@ def node_pids(session_pid: int) -> dict[str, int]:
     return out
 
 
+NODE_NAMES = ('sim_phantom', 'viper_driver', 'stereo_tracker', 'model_update', 'needle_controller')
+
+
+def final_stats(log: pathlib.Path) -> dict:
+    """The node's last ``needle_cell_stats {json}`` line (printed on its way out)."""
+    from needle_model.ros_common import STATS_PREFIX
+    found = {}
+    if log.is_file():
+        for line in log.read_text(errors='replace').splitlines():
+            if STATS_PREFIX in line:
+                try:
+                    found = json.loads(line.split(STATS_PREFIX, 1)[1])
+                except ValueError:
+                    pass
+    return found
+
+
+def params_file(rate: float | None, out: pathlib.Path) -> pathlib.Path:
+    """config/cell.yaml, with the camera rate (and the controller's watchdog) at ``rate``."""
+    import yaml
+    d = yaml.safe_load((ROOT / 'config' / 'cell.yaml').read_text())
+    if rate:
+        for node in ('sim_phantom', 'needle_controller'):
+            d.setdefault(node, {'ros__parameters': {}})['ros__parameters']['rate'] = float(rate)
+    out.write_text(yaml.safe_dump(d))
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'short.yaml'))
     ap.add_argument('--speed', type=float, default=1.0)
+    ap.add_argument('--rate', type=float, default=0.0, help='camera rate (Hz; 0: the scene\'s)')
     ap.add_argument('--json', default='bench_graph.json')
     args = ap.parse_args(argv)
 
-    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from std_srvs.srv import Trigger
     from rosgraph import Probe, domain_id, graph_env
+    import tempfile
     domain = domain_id()
     env = graph_env(domain, {'CELL_BENCH_TAG': str(os.getpid())})
-    out_json = pathlib.Path(f'/tmp/bench_graph_{os.getpid()}.json')
+    work = pathlib.Path(tempfile.mkdtemp(prefix='bench_graph_'))
+    out_json = work / 'result.json'
+    nominal = dict(NOMINAL)
+    if args.rate:        # every 30 Hz topic follows the cameras
+        nominal.update({t: float(args.rate) for t, r in NOMINAL.items() if r == 30.0})
     cell = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', args.scene,
                              '--domain-id', str(domain), '--speed', str(args.speed), '--json', str(out_json),
-                             '--quiet'], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             '--params', str(params_file(args.rate, work / 'params.yaml')),
+                             '--log-dir', str(work / 'logs'), '--quiet'],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, start_new_session=True)
     probe = Probe(domain, 'bench_probe')
-    arrivals = {t: [] for t in NOMINAL}
-    tips: list[tuple[float, float]] = []          # (arrival, stamp)
-    twists: list[tuple[float, bool]] = []         # (arrival, moving)
-    qos = QoSProfile(depth=50, reliability=ReliabilityPolicy.BEST_EFFORT)
-    from geometry_msgs.msg import PoseStamped, TwistStamped
-    import importlib
-    subscribed = set()
-    pids, cpu0, t_cpu0 = {}, {}, None
+    samples: list[tuple[dict, dict]] = []     # ({node: stats}, ...) every 2 s once tracking
+    tracker_last = {}
+    pids, cpu0, cpu_last, t_cpu0, t_cpu1 = {}, {}, {}, None, None
     wall0 = time.monotonic()
     try:
-        while cell.poll() is None and time.monotonic() - wall0 < 600:
-            probe.spin_for(0.1)
-            for topic, types in probe.node.get_topic_names_and_types():
-                if topic in NOMINAL and topic not in subscribed:
-                    subscribed.add(topic)
-                    pkg, kind, name = types[0].split('/')
-                    cls = getattr(importlib.import_module(f'{pkg}.{kind}'), name)
-                    probe.node.create_subscription(cls, topic, lambda _m, t=topic: arrivals[t].append(time.monotonic()),
-                                                   qos, raw=True)
-            if not pids and len(subscribed) == len(NOMINAL):
-                probe.node.create_subscription(
-                    PoseStamped, '/needle/tracked/tip',
-                    lambda m: tips.append((time.time(), m.header.stamp.sec + m.header.stamp.nanosec * 1e-9)), 10)
-                probe.node.create_subscription(
-                    TwistStamped, '/viper/cmd_twist',
-                    lambda m: twists.append((time.time(), abs(m.twist.linear.z) + abs(m.twist.angular.z) > 0)), 10)
+        while cell.poll() is None and time.monotonic() - wall0 < 900:
+            probe.spin_for(2.0)
+            stats = {}
+            for n in NODE_NAMES:
+                try:
+                    stats[n] = json.loads(probe.call(Trigger, f'/{n}/stats', timeout=2.0).message)
+                except Exception:  # noqa: BLE001 - not up yet, or gone at the end
+                    pass
+            if len(stats) < len(NODE_NAMES):
+                continue
+            if stats['stereo_tracker']['published'].get('/needle/tracked/tip', 0) == 0:
+                continue                   # measure from the first tracked tip on
+            samples.append(stats)
+            tracker_last = stats['stereo_tracker']
+            if not pids:
                 pids = node_pids(os.getpid())
                 cpu0 = {n: proc_cpu(p) for n, p in pids.items()}
-                t_cpu0 = time.monotonic()
                 cpu_last = dict(cpu0)
-            if pids:
-                for n, p in pids.items():
-                    try:
-                        cpu_last[n] = proc_cpu(p)
-                    except OSError:
-                        pass
-                t_cpu1 = time.monotonic()
+                t_cpu0 = time.monotonic()
+            for n, p in pids.items():
+                try:
+                    cpu_last[n] = proc_cpu(p)
+                except OSError:
+                    pass
+            t_cpu1 = time.monotonic()
         cell.communicate(timeout=120)
     finally:
         if cell.poll() is None:
@@ -133,42 +167,44 @@ def main(argv=None) -> int:
             cell.wait(60)
         probe.close()
     result = json.loads(out_json.read_text()) if out_json.exists() else {}
-    # latency: each moving twist against the newest tip that arrived before it
-    lat = []
-    ti = 0
-    tips.sort()
-    for arr, moving in twists:
-        while ti + 1 < len(tips) and tips[ti + 1][0] <= arr:
-            ti += 1
-        if moving and tips and tips[ti][0] <= arr:
-            lat.append((arr - tips[ti][1]) * 1e3)
-    lat = np.array(lat)
-    rates = {}
-    for t, arr in arrivals.items():
-        if len(arr) > 4:
-            a, b = arr[0] + 0.25 * (arr[-1] - arr[0]), arr[0] + 0.75 * (arr[-1] - arr[0])
-            rates[t] = sum(a <= x <= b for x in arr) / max(b - a, 1e-9) / args.speed
-        else:
-            rates[t] = 0.0                  # per second of simulated time
-    span = (t_cpu1 - t_cpu0) if t_cpu0 else float('nan')
+    ctrl = final_stats(work / 'logs' / 'needle_controller.log')
+    lat = ctrl.get('latency_ms_run', {'n': 0, 'p50': None, 'p95': None, 'max': None})
+    rates = {t: 0.0 for t in nominal}
+    if len(samples) >= 3:
+        a, b = samples[len(samples) // 4], samples[(3 * len(samples)) // 4]
+        if b is a:
+            b = samples[-1]
+        for t in nominal:
+            for n in NODE_NAMES:
+                c0, c1 = a[n]['published'].get(t), b[n]['published'].get(t)
+                if c0 is not None and c1 is not None and b[n]['time'] > a[n]['time']:
+                    rates[t] = max(rates[t], (c1 - c0) / (b[n]['time'] - a[n]['time']) / args.speed)
+    span = (t_cpu1 - t_cpu0) if t_cpu0 and t_cpu1 and t_cpu1 > t_cpu0 else float('nan')
     cpu = {n: (cpu_last[n] - cpu0[n]) / span for n in pids} if pids else {}
     res = {
-        'latency_ms_median': float(np.median(lat)) if lat.size else None,
-        'latency_ms_p95': float(np.percentile(lat, 95)) if lat.size else None,
-        'latency_samples': int(lat.size),
-        'topic_rates': rates, 'nominal_rates': NOMINAL,
-        'rate_fraction_min': min(rates[t] / NOMINAL[t] for t in NOMINAL) if rates else None,
-        'cpu_share': cpu, 'speed': args.speed,
+        'latency_ms_median': lat['p50'], 'latency_ms_p95': lat['p95'], 'latency_ms_max': lat['max'],
+        'latency_samples': lat['n'],
+        'tracker_latency_ms': tracker_last.get('latency_ms'),
+        'tracker_processing_ms': tracker_last.get('processing_ms'),
+        'tracker_queue_max': tracker_last.get('queue_max'),
+        'controller_step_ms': ctrl.get('step_ms'), 'controller_periods': ctrl.get('periods'),
+        'topic_rates': rates, 'nominal_rates': nominal,
+        'rate_fraction_min': min(rates[t] / nominal[t] for t in nominal) if rates else None,
+        'cpu_share': cpu, 'speed': args.speed, 'camera_rate': args.rate or 30.0,
         # camera frames come at the scene's rate of simulated time: their wall rate over
         # that rate is the real-time factor reached
-        'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * args.speed / 30.0,
+        'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * args.speed / (args.rate or 30.0),
         'cell': result,
     }
-    print(f'latency image stamp -> twist: median {res["latency_ms_median"]} ms, p95 {res["latency_ms_p95"]} ms '
-          f'({lat.size} samples)')
+    print(f'camera rate {res["camera_rate"]:g} Hz, speed {args.speed:g}')
+    print(f'latency image stamp -> twist (controller, whole run): median {lat["p50"]} ms, '
+          f'p95 {lat["p95"]} ms, max {lat["max"]} ms ({lat["n"]} periods; targets at 30 Hz: 15 / 33)')
+    tl = res['tracker_latency_ms'] or {}
+    print(f'latency image stamp -> tracked tip (tracker, last 300): median {tl.get("p50")} ms, '
+          f'p95 {tl.get("p95")} ms (target at 60 Hz: p95 < 50); queue max {res["tracker_queue_max"]}')
     print(f'{"topic":<32} {"Hz":>7} {"nominal":>8} {"ratio":>6}')
-    for t in NOMINAL:
-        print(f'{t:<32} {rates[t]:7.1f} {NOMINAL[t]:8.1f} {rates[t] / NOMINAL[t]:6.2f}')
+    for t in nominal:
+        print(f'{t:<32} {rates[t]:7.1f} {nominal[t]:8.1f} {rates[t] / nominal[t]:6.2f}')
     print('CPU share per node:', {n: round(v, 3) for n, v in cpu.items()})
     print(f'cell: {result.get("exit_reason")}, lateral {result.get("lateral_mm")} mm')
     with open(args.json, 'w') as f:

@@ -100,6 +100,8 @@ PARAMS = {
                    "parameter rate = 'fast' is invalid: allowed a double", True),
     'out of range': (_set('model_update', 'spacing', 0.5),
                      'parameter spacing = 0.5 is invalid: allowed a double in [0.0001, 0.05]', True),
+    'not a choice': (_set('needle_controller', 'trigger', 'image'),
+                     "parameter trigger = 'image' is invalid: allowed one of tip, timer", True),
 }
 
 

@@ -13,6 +13,7 @@ import os
 import pathlib
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import time
@@ -114,10 +115,32 @@ def bag_times(bag):
     return times
 
 
+def bag_header_stamps(bag, topics):
+    """{topic: set of header stamps (ns)} read off the raw CDR (little-endian: a 4-byte
+    encapsulation header, then the header's int32 sec, uint32 nanosec) of each message."""
+    out = {t: set() for t in topics}
+    with AnyReader([bag]) as r:
+        cons = [c for c in r.connections if c.topic in out]
+        for con, _, raw in r.messages(connections=cons):
+            assert raw[:2] == b'\x00\x01', 'not little-endian CDR'
+            sec, nsec = struct.unpack_from('<iI', raw, 4)
+            out[con.topic].add(sec * 1_000_000_000 + nsec)
+    return out
+
+
 def test_every_contract_topic_has_its_type_and_rate(graph_run):
     """Types from the graph; rates from the recorder's receive times over the middle
     half of the run (the recorder is a process of its own: a test probe spinning in
-    pytest under load sees fewer of the 300 kB best-effort images than were sent)."""
+    pytest under load sees fewer of the 300 kB best-effort images than were sent).
+
+    The images: best effort by contract (a late frame is worth nothing), 2 x 9 MB/s, and
+    a subscriber short of CPU loses some; on the 2-core CI machine the recorder kept
+    17.8 of the left camera's 30 Hz while the phantom published all of them, and a first
+    form of this test, which held the images to 90 % at the recorder, failed there. So
+    the publisher's rate is read off its camera_info (published with each image, with
+    the image's stamp; small, and held to 90 % like every topic), the recorded images
+    must carry the stamps of recorded camera_infos (98 % of them: both are best effort),
+    and the recorder must keep at least half of the images."""
     assert graph_run['rc'] == 0, graph_run['stdout'][-3000:]
     times = bag_times(graph_run['bag'])
     t0 = min(v[0] for v in times.values())
@@ -129,7 +152,15 @@ def test_every_contract_topic_has_its_type_and_rate(graph_run):
         assert graph_run['counts'][topic] > 0 or topic.endswith('image_raw'), topic
         if rate is not None:
             got = sum(a <= t <= b for t in times.get(topic, [])) / (b - a)
-            assert got >= 0.9 * rate, f'{topic}: {got:.1f} Hz, nominal {rate:g} Hz'
+            kept = 0.5 if topic.endswith('image_raw') else 0.9
+            assert got >= kept * rate, f'{topic}: {got:.1f} Hz, nominal {rate:g} Hz'
+    cams = ('/stereo/left', '/stereo/right')
+    stamps = bag_header_stamps(graph_run['bag'], [c + t for c in cams for t in ('/image_raw', '/camera_info')])
+    for c in cams:
+        images, infos = stamps[c + '/image_raw'], stamps[c + '/camera_info']
+        # both best effort: a camera_info can be lost too, rarely (it is 0.1 % of the bytes)
+        assert images and len(images - infos) <= 0.02 * len(images), (c, len(images - infos))
+        print(f'\n{c}: {len(images)} images of {len(infos)} frames published recorded')
 
 
 def test_the_short_scene_reaches_its_target_like_the_in_process_loop(graph_run):

@@ -31,6 +31,7 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
     p, R = start_base_pose(SCENE)
     for k in range(1, 13):                       # 12 mm in 1 mm frames
         ph.step(p + R[:, 2] * 1e-3 * k, R)
+        pts = ph.inserted_points(2e-3)
         stamp = probe.stamp()
         base = PoseStamped()
         base.header.stamp, base.header.frame_id = stamp, 'world'
@@ -42,7 +43,7 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
         fill_pose(tip.pose, *ph.tip_pose())
         shape = PoseArray()
         shape.header = tip.header
-        for q in ph.inserted_points(2e-3):
+        for q in pts:
             pose = Pose()
             pose.position.x, pose.position.y, pose.position.z = (float(v) for v in q)
             pose.orientation.w = 1.0
@@ -50,8 +51,15 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
         n = len(stiff)
         tip_pub.publish(tip)
         shape_pub.publish(shape)
-        # each frame is processed before the next (the node publishes its state per frame)
-        probe.wait_for(stiff, after=n, timeout=10.0)
+        # each frame is processed before the next (the node publishes its state per frame);
+        # 30 s: a loaded 2-core CI machine, and a first solve that may load (or, after an
+        # edit of kernels.py, compile) the numba kernels
+        try:
+            probe.wait_for(stiff, after=n, timeout=30.0)
+        except AssertionError as e:
+            raise AssertionError(f'frame {k}: {e}; refusals seen: '
+                                 f'{[s.message for _, m in diags.items for s in m.status][-5:]}; '
+                                 f'node log:\n{node.log()[-3000:]}') from None
     msg = probe.wait_for(springs, lambda m: len(m.poses) >= 4, timeout=5.0)
     assert len(msg.poses) == int((ph.depth - 1.25e-3) // 2.5e-3) + 1
     assert probe.wait_for(markers, timeout=5.0).markers

@@ -6,13 +6,20 @@ order, spring i at depth (i + 0.5) * ``spacing``, orientation z = spring plane n
 ``/needle/model/stiffness`` (std_msgs/Float64, K_T, latched),
 ``/needle/tracked/tip`` (PoseStamped; only its z axis is used for the orientation),
 ``/needle/target`` (PointStamped, latched), ``/viper/needle_base_pose`` (PoseStamped).
-Out, at ``rate``: ``/viper/cmd_twist`` (TwistStamped, frame ``base_frame``, reliable
+Out, on each tracked tip (``trigger: tip``, the default) and at least at ``rate``:
+``/viper/cmd_twist`` (TwistStamped, frame ``base_frame``, reliable
 depth 1; a zero twist whenever the controller holds or is done) and ``/diagnostics``
 (status ``needle_controller``: phase, sigma, theta_d, d_m, lateral error, reason; at
 ``diagnostics_rate`` and at once on a change of phase or reason).
 
 Every period the model is rebuilt from the latest springs, K_T and base pose
-(``needle_controller.state``) and ``HybridController.step`` runs on it. A tracked tip,
+(``needle_controller.state``) and ``HybridController.step`` runs on it. A period runs
+when a tracked tip arrives (the twist follows its image by the tracker's and this node's
+processing only: issue 6's latency), and from a ``rate`` timer whenever no period ran
+for 1.5 periods (before tracking, in the approach, in a camera blackout: the
+watchdog that holds on stale inputs); ``trigger: timer`` runs on the timer only. The
+latency image stamp -> twist published of the tip-triggered periods (the last 300) is
+in ``~/stats`` (``latency_ms``) and ``/diagnostics`` (``latency_ms``). A tracked tip,
 base pose or springs message older than ``timeout`` (by its stamp, on this node's
 clock), or none yet, gives a zero twist and the reason. Service ``~/reset``
 (std_srvs/Trigger) clears a finished run; a new target (moved > 1 um) does too.
@@ -39,6 +46,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import deque
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
@@ -50,16 +58,17 @@ from std_srvs.srv import Trigger
 
 from needle_model.errors import NeedleModelError
 from needle_model.needle import Needle
-from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, SetupError,
-                                     declare, diagnostic, guarded, pose_to_matrix,
-                                     refuse_unknown_parameters, run_node, sec_to_stamp,
-                                     stamp_to_sec)
+from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, DurationHistogram,
+                                     NodeStats, SetupError, declare, diagnostic, guarded,
+                                     ms_summary, pose_to_matrix, refuse_unknown_parameters,
+                                     run_node, sec_to_stamp, stamp_to_sec)
 
 from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
                       HybridController)
 from .state import ModelBuilder, ModelStateError, tip_frame
 
 NODE_NAME = 'needle_controller'
+TRIGGERS = ('tip', 'timer')
 LOG_THROTTLE_S = 1.0
 REFUSAL_DIAG_PERIOD_S = 0.1
 
@@ -104,7 +113,10 @@ class ControllerNode(Node):
             cfg = ControllerConfig(**values)
         except ConfigError as e:
             raise SetupError(f'parameter {e}') from None
-        self.rate = D(self, 'rate', 30.0, 'control rate (Hz)', (1.0, 200.0))
+        self.rate = D(self, 'rate', 30.0, 'control rate (Hz): the timer, and the step dt',
+                      (1.0, 200.0))
+        self.trigger = D(self, 'trigger', 'tip', 'tip: a period on each tracked tip (the timer '
+                         'as watchdog); timer: periods on the timer only', choices=TRIGGERS)
         self.timeout = D(self, 'timeout', 0.3, 'tip, base pose or springs older than this: '
                          'zero twist (s)', (0.01, 10.0))
         self.diag_rate = D(self, 'diagnostics_rate', 5.0, 'diagnostics rate (Hz)', (0.1, 100.0))
@@ -150,8 +162,16 @@ class ControllerNode(Node):
         self.refusals = 0
         self._last_refusal = None        # (reason, time) of the last refusal diagnostic
         self._error = ''                 # the last callback exception, for the next period
+        self.last_period = -math.inf     # monotonic time of the last period
+        self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
+        self.latency_run = DurationHistogram()   # the same over the whole run
+        self.periods = {'tip': 0, 'timer': 0}
 
         self.stats = NodeStats(self)
+        self.stats.extra = lambda: {'trigger': self.trigger, 'periods': dict(self.periods),
+                                    'latency_ms': ms_summary(self.latencies),
+                                    'latency_ms_run': self.latency_run.summary(),
+                                    'step_ms': round(self.step_ms, 3)}
         self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
         g = self._guard
@@ -166,8 +186,8 @@ class ControllerNode(Node):
                                  RELIABLE1)
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
-        self.create_timer(1.0 / self.rate, guarded(self, 'control period', self._on_timer,
-                                                   self._on_period_error))
+        self._run_period = guarded(self, 'control period', self._period, self._on_period_error)
+        self.create_timer(1.0 / self.rate, self._on_timer)
         self.get_logger().info(f'controller ready: strategy {cfg.strategy}, {self.rate:g} Hz, '
                                f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm')
 
@@ -257,6 +277,8 @@ class ControllerNode(Node):
         if not np.all(np.isfinite(tip)):
             self._refuse('tracked tip', 'tracked tip position not finite: the robot holds')
         self.tip = (tip, axis, stamp_to_sec(msg.header.stamp))
+        if self.trigger == 'tip':
+            self._run_period('tip')
 
     def _on_base(self, msg: PoseStamped):
         if not self._frame_ok('base pose', msg.header.frame_id):
@@ -313,6 +335,12 @@ class ControllerNode(Node):
         return ''
 
     def _on_timer(self):
+        if self.trigger == 'timer' or time.monotonic() - self.last_period >= 1.5 / self.rate:
+            self._run_period('timer')
+
+    def _period(self, source: str = 'timer'):
+        self.last_period = time.monotonic()
+        self.periods[source] += 1
         now = self._now()
         t0 = time.perf_counter()
         why = self._stale(now)
@@ -331,6 +359,10 @@ class ControllerNode(Node):
             out, level = self._control()
         self.step_ms = (time.perf_counter() - t0) * 1e3
         self._publish(now, out, level)
+        if source == 'tip' and not why:
+            lat = self._now() - self.tip[2]
+            self.latencies.append(lat)
+            self.latency_run.add(lat)
 
     def _approaching(self, now: float) -> bool:
         """The tip is not trackable yet and need not be: the model has no spring, and the
@@ -399,6 +431,7 @@ class ControllerNode(Node):
             'k_nat_per_m': f(out.k_nat, fmt='.3f'), 'depth_mm': f(out.depth, 1e3, '.2f'),
             'springs': str(self.n_springs), 'jacobian_cond': f(out.cond, fmt='.3g'),
             'twist': ' '.join(f'{x:.6f}' for x in out.twist), 'step_ms': f(self.step_ms, fmt='.2f'),
+            'latency_ms': f(self.latencies[-1] if self.latencies else math.nan, 1e3, '.1f'),
             'inputs_refused': str(self.refusals), 'last_refused': refused or (
                 self._last_refusal[0] if self._last_refusal else ''),
             'callback_errors': str(self.stats.callback_errors),

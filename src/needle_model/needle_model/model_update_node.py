@@ -9,7 +9,7 @@ at depth (i + 0.5) * spacing along the cut path, orientation = the spring plane'
 normal), ``/needle/model/stiffness`` (std_msgs/Float64, K_T in N/m^2, latched),
 ``/needle/model/shape`` (PoseArray, base to tip, orientation = tangent),
 ``/needle/model/markers`` (visualization_msgs/MarkerArray for RViz: model, tracked
-shape, springs, target) and ``/diagnostics`` (fit residual, K_T and its standard
+shape, springs, target; at most ``markers_rate``, 5 Hz: a viewer needs no more) and ``/diagnostics`` (fit residual, K_T and its standard
 deviation, springs, the reason of any refusal).
 
 The core is ``needle_model.model_update.ModelUpdater``; this file only converts.
@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Point, PointStamped, Pose, PoseArray, PoseStamped
+from geometry_msgs.msg import Point, PointStamped, PoseArray, PoseStamped
 from rclpy.node import Node
 from std_msgs.msg import ColorRGBA, Float64
 from std_srvs.srv import Trigger
@@ -38,8 +38,9 @@ from visualization_msgs.msg import Marker, MarkerArray
 from .model_update import ModelUpdater, UpdaterConfig
 from .needle import Needle
 from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, SetupError, declare,
-                         diagnostic, guarded, pose_to_matrix, refuse_unknown_parameters, run_node,
-                         stamp_to_sec, tangent_quaternion, vector3)
+                         diagnostic, guarded, pose_array_cdr, pose_to_matrix,
+                         refuse_unknown_parameters, run_node, stamp_to_sec, tangent_quaternions,
+                         vector3)
 
 NODE_NAME = 'model_update'
 LOG_THROTTLE_S = 1.0
@@ -81,6 +82,8 @@ class ModelUpdateNode(Node):
                                'refused (s)', (1e-3, 1e6))
         self.max_future = D(self, 'max_future', 0.5, 'tracked frames stamped further ahead of '
                             'the node clock are refused (s)', (1e-3, 1e6))
+        self.markers_rate = D(self, 'markers_rate', 5.0, 'RViz markers at most this often (Hz; '
+                              'the model topics follow every frame)', (0.1, 100.0))
         refuse_unknown_parameters(self)
         try:
             needle = Needle(length=geo['needle_length'], d_out=geo['needle_d_out'],
@@ -100,6 +103,7 @@ class ModelUpdateNode(Node):
         self.last = None
         self.last_frame = -math.inf          # stamp of the last tracked frame used (s)
         self.last_publish = -math.inf        # stamp of the last model publication (s)
+        self.last_markers = -math.inf        # stamp of the last markers (s)
         self._last_refusal = None            # (reason, time) of the last refusal diagnostic
 
         self.stats = NodeStats(self)
@@ -243,31 +247,18 @@ class ModelUpdateNode(Node):
     def _publish_model(self, stamp, res=None):
         self.last_publish = stamp_to_sec(stamp)
         m = self.updater.model
-        sp = PoseArray()
-        sp.header.stamp = stamp
-        sp.header.frame_id = self.frame_id
-        for rest, n in zip(m.rest, m.normals):
-            pose = Pose()
-            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in rest)
-            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-             pose.orientation.w) = tangent_quaternion(n)
-            sp.poses.append(pose)
-        self.pub_springs.publish(sp)
+        # serialized from the arrays (a PoseArray of Pose objects costs ~3 us a field)
+        self.pub_springs.publish(pose_array_cdr(stamp, self.frame_id, m.rest, tangent_quaternions(m.normals)))
         self.pub_k.publish(Float64(data=float(self.updater.k_t)))
-        shape = PoseArray()
-        shape.header = sp.header
         L = m.needle.length
         s = np.linspace(0.0, L, 64)
         pts = m.point_at(s)
         tg = np.gradient(pts, axis=0)
-        for p, t in zip(pts, tg):
-            pose = Pose()
-            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
-            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-             pose.orientation.w) = tangent_quaternion(t)
-            shape.poses.append(pose)
-        self.pub_shape.publish(shape)
-        self._publish_markers(stamp, pts)
+        self.pub_shape.publish(pose_array_cdr(stamp, self.frame_id, pts, tangent_quaternions(tg)))
+        t = stamp_to_sec(stamp)
+        if not t - self.last_markers < 1.0 / self.markers_rate:
+            self.last_markers = t
+            self._publish_markers(stamp, pts)
         if res is not None:
             level = OK if res.ok and not res.reason else (WARN if res.ok else ERROR)
             self._publish_diag(stamp, level, res.reason or 'tracking', res)

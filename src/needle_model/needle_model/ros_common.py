@@ -21,10 +21,12 @@ with ``yaml.safe_load`` (or a SafeLoader subclass).
 from __future__ import annotations
 
 import json
+import math
 import os
 import pathlib
 import signal
 import stat
+import struct
 import sys
 import time
 import traceback
@@ -53,6 +55,7 @@ OK, WARN, ERROR, STALE = 0, 1, 2, 3
 DISCOVERY_ENV = 'ROS_AUTOMATIC_DISCOVERY_RANGE'
 TRANSPORT_ENV = 'FASTDDS_BUILTIN_TRANSPORTS'
 STATS_PREFIX = 'needle_cell_stats '
+PROFILE_ENV = 'NEEDLE_PROFILE'
 
 TYPE_NAMES = {
     ParameterType.PARAMETER_BOOL: 'bool',
@@ -70,11 +73,12 @@ class SetupError(RuntimeError):
     """The node cannot start: a parameter or a file is bad (the message says which)."""
 
 
-def declare(node, name: str, default, description: str, rng=None, read_only: bool = True):
+def declare(node, name: str, default, description: str, rng=None, read_only: bool = True,
+            choices=None):
     """Declare a typed parameter (type from ``default``) with its range in the descriptor.
 
-    A value of the wrong type, or outside ``rng`` = (lo, hi), raises SetupError naming
-    the parameter, the given value and what is allowed.
+    A value of the wrong type, outside ``rng`` = (lo, hi) or not one of ``choices``,
+    raises SetupError naming the parameter, the given value and what is allowed.
     """
     ptype = PTYPE[type(default)]
     desc = ParameterDescriptor(name=name, type=ptype, description=description, read_only=read_only)
@@ -85,6 +89,8 @@ def declare(node, name: str, default, description: str, rng=None, read_only: boo
             desc.floating_point_range = [FloatingPointRange(from_value=float(rng[0]),
                                                             to_value=float(rng[1]), step=0.0)]
         desc.description = f'{description} [{rng[0]:g}, {rng[1]:g}]'
+    if choices is not None:
+        desc.description = f'{description} [{" | ".join(map(str, choices))}]'
     try:
         value = node.declare_parameter(name, default, desc).value
     except (InvalidParameterValueException, InvalidParameterTypeException,
@@ -97,6 +103,9 @@ def declare(node, name: str, default, description: str, rng=None, read_only: boo
         raise SetupError(f'parameter {name} = {shown} is invalid: allowed {allowed}') from None
     if ptype == ParameterType.PARAMETER_DOUBLE_ARRAY and not np.all(np.isfinite(np.asarray(value, float))):
         raise SetupError(f'parameter {name} = {list(value)} is invalid: allowed finite numbers')
+    if choices is not None and value not in choices:
+        raise SetupError(f'parameter {name} = {value!r} is invalid: allowed one of '
+                         f'{", ".join(map(str, choices))}')
     return value
 
 
@@ -202,6 +211,44 @@ def tangent_quaternion(t) -> tuple[float, float, float, float]:
     w = np.sqrt(0.5 * (1.0 + c))
     # axis z x t = (-t_y, t_x, 0), sin(theta/2) = |z x t| / (2 w)
     return (float(-t[1] / (2 * w)), float(t[0] / (2 * w)), 0.0, float(w))
+
+
+def tangent_quaternions(t) -> np.ndarray:
+    """``tangent_quaternion`` of each row of t (n, 3): (n, 4) as x, y, z, w."""
+    t = np.asarray(t, dtype=float).reshape(-1, 3)
+    t = t / np.linalg.norm(t, axis=1, keepdims=True)
+    q = np.zeros((t.shape[0], 4))
+    flip = t[:, 2] < -1.0 + 1e-12
+    w = np.sqrt(0.5 * (1.0 + np.where(flip, 0.0, t[:, 2])))
+    q[:, 0] = np.where(flip, 1.0, -t[:, 1] / (2 * w))
+    q[:, 1] = np.where(flip, 0.0, t[:, 0] / (2 * w))
+    q[:, 3] = np.where(flip, 0.0, w)
+    return q
+
+
+def pose_array_cdr(stamp, frame_id: str, positions, quaternions) -> bytes:
+    """A geometry_msgs/PoseArray serialized (little-endian CDR, as rmw_fastrtps writes
+    it and ``rclpy.serialization.serialize_message`` gives it), built from arrays.
+
+    ``publisher.publish(bytes)`` sends it as is. Building the message object instead costs
+    about 2 us per field in Python (a 127-pose PoseArray: 0.3-0.7 ms to build, 0.2-0.7 ms
+    to convert on publish, measured here); this is one numpy copy. ``stamp`` is a
+    builtin_interfaces Time; positions (n, 3), quaternions (n, 4) as x, y, z, w.
+    Equality with serialize_message is tested (test_ros_common.py)."""
+    fid = frame_id.encode() + b'\0'
+    head = struct.pack('<4siII', b'\x00\x01\x00\x00', int(stamp.sec), int(stamp.nanosec), len(fid)) + fid
+    n = len(positions)
+    body = len(head) - 4                      # CDR alignment counts from after the 4-byte header
+    head += b'\0' * (-body % 4)
+    head += struct.pack('<I', n)
+    if n == 0:
+        return head
+    body = len(head) - 4
+    head += b'\0' * (-body % 8)
+    data = np.empty((n, 7), '<f8')
+    data[:, :3] = positions
+    data[:, 3:] = quaternions
+    return head + data.tobytes()
 
 
 def diagnostic(name: str, level: int, message: str, values: dict, stamp, hardware_id: str = ''):
@@ -423,6 +470,43 @@ class NodeStats:
         return response
 
 
+def ms_summary(values_s) -> dict:
+    """Count, median, p95 and max (ms) of durations in seconds (NaN/inf ignored), for
+    the ``~/stats`` of the nodes that time themselves (tracker, controller)."""
+    a = np.asarray(list(values_s), float) * 1e3
+    a = a[np.isfinite(a)]
+    if not a.size:
+        return {'n': 0, 'p50': None, 'p95': None, 'max': None}
+    return {'n': int(a.size), 'p50': round(float(np.percentile(a, 50)), 2),
+            'p95': round(float(np.percentile(a, 95)), 2), 'max': round(float(a.max()), 2)}
+
+
+class DurationHistogram:
+    """Durations over a whole run in fixed memory: counts in ``bin_s`` bins up to
+    ``max_s`` (longer ones in the last bin, their maximum kept exactly). ``summary()``:
+    count, median, p95 (bin centres: +- bin_s / 2) and max, in ms."""
+
+    def __init__(self, bin_s: float = 5e-4, max_s: float = 2.0):
+        self.bin_s = bin_s
+        self.counts = np.zeros(int(round(max_s / bin_s)) + 1, np.int64)
+        self.max_s = 0.0
+
+    def add(self, seconds: float) -> None:
+        if math.isfinite(seconds):
+            self.counts[min(max(int(seconds / self.bin_s), 0), self.counts.size - 1)] += 1
+            self.max_s = max(self.max_s, seconds)
+
+    def summary(self) -> dict:
+        n = int(self.counts.sum())
+        if n == 0:
+            return {'n': 0, 'p50': None, 'p95': None, 'max': None}
+        c = np.cumsum(self.counts)
+
+        def q(f):
+            return round((int(np.searchsorted(c, f * n)) + 0.5) * self.bin_s * 1e3, 2)
+        return {'n': n, 'p50': q(0.5), 'p95': q(0.95), 'max': round(float(self.max_s) * 1e3, 2)}
+
+
 def guarded(node, what: str, fn, on_error=None, throttle_s: float = 1.0):
     """``fn`` wrapped so that an exception does not end the node: it is counted
     (``node.stats.callback_errors`` if the node has ``stats``), logged at ERROR
@@ -475,10 +559,17 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     node = None
     code = 0
     log = rclpy.logging.get_logger(name)
+    profile = None
+    if os.environ.get(PROFILE_ENV):
+        # developer aid: NEEDLE_PROFILE=DIR writes DIR/<node>.prof (cProfile of the spin)
+        import cProfile
+        profile = cProfile.Profile()
     try:
         node = factory()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
+        if profile is not None:
+            profile.enable()
         while not stop['signals'] and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
     except setup_errors as e:
@@ -490,6 +581,11 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         log.fatal(f'crashed:\n{traceback.format_exc()}')
         code = 1
     finally:
+        if profile is not None:
+            profile.disable()
+            out = pathlib.Path(os.environ[PROFILE_ENV])
+            out.mkdir(parents=True, exist_ok=True)
+            profile.dump_stats(str(out / f'{name}.prof'))
         if node is not None:
             hook = getattr(node, 'on_shutdown', None)
             if hook is not None:

@@ -43,7 +43,7 @@ import time
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PointStamped, Pose, PoseArray, PoseStamped
+from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -54,10 +54,10 @@ from std_srvs.srv import Trigger
 
 from needle_model.frames import log_so3
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
-                                     SetupError, checked_file, declare, diagnostic, fill_pose,
-                                     find_config, guarded, pose_to_matrix,
-                                     refuse_unknown_parameters, run_node, sec_to_stamp,
-                                     stamp_to_sec, tangent_quaternion)
+                                     SetupError, checked_file, declare, diagnostic,
+                                     find_config, guarded, matrix_to_quaternion, pose_array_cdr,
+                                     pose_to_matrix, refuse_unknown_parameters, run_node,
+                                     sec_to_stamp, stamp_to_sec, tangent_quaternions)
 
 from .physics import TruthPhysics, start_base_pose
 from .render import StereoRenderer
@@ -375,23 +375,14 @@ class PhantomNode(Node):
         m = self.physics.model
         L = m.needle.length
         s = np.linspace(0.0, L, int(round(L / 1e-3)) + 1)
-        pts = m.point_at(s)
-        tg = self.physics.tangents_at(s)
-        msg = PoseArray()
-        msg.header.stamp = stamp
-        msg.header.frame_id = self.frame_id
-        poses = []
-        for p, t in zip(pts, tg):
-            pose = Pose()
-            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
-            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-             pose.orientation.w) = tangent_quaternion(t)
-            poses.append(pose)
+        pts = np.asarray(m.point_at(s), float)
+        q = tangent_quaternions(self.physics.tangents_at(s))
         # the last pose carries the true tip frame (bevel roll included)
         tip, R_tip = m.tip_pose()
-        fill_pose(poses[-1], tip, R_tip)
-        msg.poses = poses
-        self.pub_truth.publish(msg)
+        pts[-1] = tip
+        q[-1] = matrix_to_quaternion(R_tip)
+        # serialized from the arrays: 127 Pose objects a frame cost more than the physics
+        self.pub_truth.publish(pose_array_cdr(stamp, self.frame_id, pts, q))
 
     def _publish_diagnostics(self, stamp, ok: bool):
         lat = self.physics.lateral_deviation()
@@ -409,6 +400,10 @@ class PhantomNode(Node):
             'blackout': ('on' if self.blackout_t0 is not None and not self.blackout_over
                          else 'done' if self.blackout_over else 'off'),
             'outlier_stamp': f'{self.outlier_stamp:.6f}' if self.outlier_stamp is not None else 'none',
+            # the blackout's window on this node's clock (the frames' stamps), for replay
+            'blackout_start': f'{self.blackout_t0:.6f}' if self.blackout_t0 is not None else 'none',
+            'blackout_end': (f'{self.blackout_t0 + self.blackout_duration:.6f}'
+                             if self.blackout_t0 is not None else 'none'),
             'callback_errors': self.stats.callback_errors,
         }
         msg = self.last_reason if level != OK else 'running'

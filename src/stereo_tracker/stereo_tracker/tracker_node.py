@@ -58,7 +58,7 @@ from dataclasses import replace
 import numpy as np
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import Pose, PoseArray, PoseStamped
+from geometry_msgs.msg import PoseArray, PoseStamped
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 ParameterType, SetParametersResult)
 from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
@@ -70,8 +70,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
 from needle_model.ros_common import SetupError as CommonSetupError
-from needle_model.ros_common import (NodeStats, checked_file, guarded, refuse_unknown_parameters,
-                                     run_node)
+from needle_model.ros_common import (NodeStats, checked_file, guarded, ms_summary,
+                                     pose_array_cdr, refuse_unknown_parameters, run_node)
 
 from .camera import camera_info_to_dict
 from .pairing import SIDES, Frame
@@ -303,13 +303,7 @@ class StereoTrackerNode(Node):
         return self.get_clock().now().nanoseconds * 1e-9
 
     def _stats_extra(self) -> dict:
-        def summary(values):
-            a = np.asarray(values, float) * 1e3
-            a = a[np.isfinite(a)]
-            if not a.size:
-                return {'n': 0, 'p50': None, 'p95': None, 'max': None}
-            return {'n': int(a.size), 'p50': round(float(np.percentile(a, 50)), 2),
-                    'p95': round(float(np.percentile(a, 95)), 2), 'max': round(float(a.max()), 2)}
+        summary = ms_summary
         return {'counters': dict(self.tracker.counters), 'queue_max': self.queue_max,
                 'queue_size': self.queue_size, 'future_skipped': self.future_skipped,
                 'latency_ms': summary(self.latencies),          # image stamp -> tip published
@@ -372,20 +366,18 @@ class StereoTrackerNode(Node):
             from rclpy.time import Time
             stamp_msg = Time(nanoseconds=int(round(stamp * 1e9))).to_msg()
         quats = orientations(res.tangents, self.tracker.config.insertion_direction)
-        arr = PoseArray()
-        arr.header.stamp = stamp_msg
-        arr.header.frame_id = self.frame_id
-        for p, q in zip(res.points, quats):
-            pose = Pose()
-            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
-            o = pose.orientation
-            o.x, o.y, o.z, o.w = (float(v) for v in q)
-            arr.poses.append(pose)
-        self.pub_shape.publish(arr)
+        # the tip first: the controller computes on it (latency); then the shape,
+        # serialized from the arrays (Pose objects cost ~3 us a field)
+        q = np.asarray(quats, float).reshape(-1, 4)
         tip = PoseStamped()
-        tip.header = arr.header
-        tip.pose = arr.poses[-1]
+        tip.header.stamp = stamp_msg
+        tip.header.frame_id = self.frame_id
+        p = tip.pose.position
+        p.x, p.y, p.z = (float(v) for v in res.points[-1])
+        o = tip.pose.orientation
+        o.x, o.y, o.z, o.w = (float(v) for v in q[-1])
         self.pub_tip.publish(tip)
+        self.pub_shape.publish(pose_array_cdr(stamp_msg, self.frame_id, res.points, q))
 
     def _publish_diagnostics(self, force: bool = False, error: str = '') -> None:
         tr = self.tracker

@@ -38,13 +38,12 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
-from scipy.spatial.transform import Rotation
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
 from needle_model.ros_common import SetupError as CommonSetupError
-from needle_model.ros_common import (CONFIG_ENV, NodeStats, checked_file, find_config, guarded,
-                                     refuse_unknown_parameters, run_node)
+from needle_model.ros_common import (CONFIG_ENV, NodeStats, checked_file, fill_pose, find_config,
+                                     guarded, refuse_unknown_parameters, run_node)
 
 from .driver import Level, SimulatedViper
 from .kinematics import (ConfigError, RobotConfig, UnreachableError, ViperError, load_config,
@@ -90,6 +89,7 @@ class ViperDriverNode(Node):
         self.q0 = q0.copy()
         self.viper = SimulatedViper(self.cfg, q0)
         self.frame_id = self.get_parameter('frame_id').value
+        self._joint_names = list(self.cfg.joints.names)
         self.required_nodes = self._declare_required_nodes()
         refuse_unknown_parameters(self)
 
@@ -309,22 +309,20 @@ class ViperDriverNode(Node):
 
     def _publish_state(self, now: float, force_diagnostics: bool = False) -> None:
         stamp = Time(nanoseconds=int(round(now * 1e9))).to_msg()
-        js = JointState()
-        js.header.stamp = stamp
-        js.name = list(self.cfg.joints.names)
-        js.position = self.viper.q.tolist()
-        js.velocity = self.viper.q_dot.tolist()
-        self.pub_joints.publish(js)
-
+        # the pose first: the phantom, the model and the controller wait on it
         T = self.viper.needle_base_pose()
         pose = PoseStamped()
         pose.header.stamp = stamp
         pose.header.frame_id = self.frame_id
-        p = pose.pose.position
-        p.x, p.y, p.z = (float(v) for v in T[:3, 3])
-        o = pose.pose.orientation
-        o.x, o.y, o.z, o.w = (float(v) for v in Rotation.from_matrix(T[:3, :3]).as_quat())
+        fill_pose(pose.pose, T[:3, 3], T[:3, :3])
         self.pub_pose.publish(pose)
+
+        js = JointState()
+        js.header.stamp = stamp
+        js.name = self._joint_names
+        js.position = self.viper.q.tolist()
+        js.velocity = self.viper.q_dot.tolist()
+        self.pub_joints.publish(js)
 
         state = self.viper.state(now)
         key = (state.level, state.status)
