@@ -141,14 +141,17 @@ def check_params_file(path: str) -> None:
                                     f'value (number, string, bool or list), got {v!r}')
 
 
-def scene_parameters(scene, scene_path, strategy: str) -> dict:
-    """Per-node parameters the scene decides (overrides of config/cell.yaml)."""
+def scene_parameters(scene, scene_path, strategy: str, plan=None) -> dict:
+    """Per-node parameters the scene decides (overrides of config/cell.yaml). With a
+    ``plan`` (needle_model.selection.build_cell_model) for a scene that asks for an
+    accuracy (``model.tolerance_mm``), the spring spacing of the cheapest model that meets
+    it goes to the model update and the controller."""
     ins, nd = scene.insertion, scene.needle
     point, direction = [float(v) for v in ins.point], [float(v) for v in ins.direction]
     needle = {'needle_length': nd.length, 'needle_d_out': nd.d_out, 'needle_d_in': nd.d_in,
               'needle_young': nd.young, 'needle_bevel_deg': nd.bevel_angle_deg,
               'needle_beveled': nd.beveled}
-    return {
+    out = {
         'sim_phantom': {'scene': str(pathlib.Path(scene_path).resolve())},
         'viper_driver': {'start_insertion_point': point, 'start_direction': direction,
                          'start_roll': math.radians(ins.roll_deg), 'start_standoff': ins.standoff,
@@ -158,6 +161,10 @@ def scene_parameters(scene, scene_path, strategy: str) -> dict:
         'model_update': {'insertion_point': point, 'insertion_direction': direction, **needle},
         'needle_controller': {'strategy': strategy, 'max_depth': scene.physics.max_depth, **needle},
     }
+    if plan is not None and (scene.model_request or {}).get('tolerance_mm') is not None:
+        for name in ('model_update', 'needle_controller'):
+            out[name]['spacing'] = float(plan.updater['spacing'])
+    return out
 
 
 def cell_env(base, domain: int, network: bool = False) -> dict:
@@ -255,13 +262,16 @@ class Monitor:
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
         from geometry_msgs.msg import PointStamped, PoseArray
-        from needle_model.ros_common import LATCHED, SENSOR, pose_to_matrix
+        from needle_model.ros_common import (LATCHED, SENSOR, last_pose_of_pose_array_cdr, pose_to_matrix,
+                                             quaternion_to_matrix)
         from std_msgs.msg import Float64
         from rclpy.signals import SignalHandlerOptions
         rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # start_cell handles signals
         self.rclpy = rclpy
         self.node = rclpy.create_node('cell_supervisor')
         self.pose_to_matrix = pose_to_matrix
+        self.last_pose = last_pose_of_pose_array_cdr
+        self.quaternion_to_matrix = quaternion_to_matrix
         self.seen: dict[str, int] = {}
         self.truth = None
         self.target = None
@@ -269,7 +279,8 @@ class Monitor:
         self.diag: dict[str, dict] = {}
         self.ctrl = controller_name
         n = self.node
-        n.create_subscription(PoseArray, '/phantom/needle_truth', self._truth, 10)
+        # raw: only the last pose (the true tip) is read, straight from the CDR bytes
+        n.create_subscription(PoseArray, '/phantom/needle_truth', self._truth, 10, raw=True)
         n.create_subscription(PointStamped, '/needle/target', self._target, LATCHED)
         n.create_subscription(Float64, '/needle/model/stiffness', self._k, LATCHED)
         n.create_subscription(DiagnosticArray, '/diagnostics', self._diag, 50)
@@ -286,10 +297,10 @@ class Monitor:
     def _count(self, topic):
         self.seen[topic] = self.seen.get(topic, 0) + 1
 
-    def _truth(self, msg):
+    def _truth(self, raw):
         self._count('/phantom/needle_truth')
-        p, R = self.pose_to_matrix(msg.poses[-1])
-        self.truth = (p, R)
+        p, q = self.last_pose(raw)
+        self.truth = (p, self.quaternion_to_matrix(q))
 
     def _target(self, msg):
         self._count('/needle/target')
@@ -386,6 +397,11 @@ def main(argv=None) -> int:
             raise ConfigProblem(f'--speed {args.speed}: allowed 0.05..50')
         if args.domain_id is not None and not (0 <= args.domain_id <= 101):
             raise ConfigProblem(f'--domain-id {args.domain_id}: allowed 0..101')
+        from needle_model.selection import SelectionError, build_cell_model
+        try:
+            plan = build_cell_model(scene)
+        except SelectionError as e:
+            raise ConfigProblem(f'scene model.tolerance_mm: {e}') from None
     except ConfigProblem as e:
         print(f'start_cell: {e}', file=sys.stderr)
         return EXIT_CONFIG
@@ -398,7 +414,7 @@ def main(argv=None) -> int:
     log_dir = pathlib.Path(args.log_dir or tempfile.mkdtemp(prefix='needle_cell_'))
     log_dir.mkdir(parents=True, exist_ok=True)
 
-    per_node = scene_parameters(scene, args.scene, strategy)
+    per_node = scene_parameters(scene, args.scene, strategy, plan)
     per_node['viper_driver']['required_nodes'] = [n for n, _ in NODES if n != 'viper_driver']
     sim = args.speed != 1.0
     if sim:
@@ -436,6 +452,7 @@ def main(argv=None) -> int:
             {p.name: p.popen.pid for p in procs}, indent=2))
         print(f'start_cell: scene {scene.name!r}, strategy {strategy}, domain {domain}, '
               f'logs {log_dir}', flush=True)
+        print(f'start_cell: {plan.report}', flush=True)
         recorder_reported = {'done': False}
 
         def dead():
@@ -479,6 +496,11 @@ def main(argv=None) -> int:
             up = wanted <= mon.node_names()
             flowing = all(mon.seen.get(t, 0) > 0 for t in STARTUP_TOPICS)
             if up and flowing:
+                # the start-up watches go: 2 x 9 MB/s of images into this process for
+                # the whole run cost a quarter of a core of a 2-core machine
+                for sub in mon._watch.values():
+                    mon.node.destroy_subscription(sub)
+                mon._watch.clear()
                 break
             if time.monotonic() > deadline:
                 missing_n = sorted(wanted - mon.node_names())

@@ -125,11 +125,17 @@ def test_phantom_clock_runs_faster_than_real_time(ros_graph):
     probe.wait_for(clock, timeout=25.0)
     probe.wait_for(images, timeout=5.0)
     t0, c0, n0 = probe.now(), clock.messages[-1].clock, len(images)
-    probe.spin_for(2.0)
+    k0 = len(clock)
+    probe.spin_for(3.0)
     t1, c1 = probe.now(), clock.messages[-1].clock
     sim = (c1.sec + c1.nanosec * 1e-9) - (c0.sec + c0.nanosec * 1e-9)
-    # faster than real time (the factor reached depends on the machine's load: at most 2)
-    assert 1.2 < sim / (t1 - t0) <= 2.05
+    # faster than real time (the factor reached depends on the machine's load: at most 2).
+    # The rate is the slope of the clock against its receive times over the window (a
+    # least-squares line through every message): a first form took two single messages,
+    # and one received late on a loaded machine made 2.097 of a true 2.
+    rx = np.array([(t, m.clock.sec + m.clock.nanosec * 1e-9) for t, m in clock.items[k0:]])
+    slope = float(np.polyfit(rx[:, 0], rx[:, 1], 1)[0])
+    assert 1.2 < slope <= 2.02, (slope, len(rx))
     # frames follow simulated time: 10 Hz of it (10 Hz keeps the rendering light, so the
     # factor reached does not hinge on a shared machine's load)
     frames = len(images) - n0

@@ -76,3 +76,28 @@ def test_the_array_built_pose_array_is_byte_for_byte_what_rclpy_serializes(frame
     assert back.header.frame_id == frame_id and back.header.stamp == stamp and len(back.poses) == n
     if n:
         assert back.poses[-1].position.y == pts[-1, 1] and back.poses[-1].orientation.w == q[-1, 3]
+
+
+def test_the_last_pose_is_read_straight_from_the_serialized_bytes():
+    """last_pose_of_pose_array_cdr against rclpy's deserializer; an empty array and
+    bytes that are not CDR are refused."""
+    from geometry_msgs.msg import Pose, PoseArray
+    from rclpy.serialization import serialize_message
+
+    from needle_model.ros_common import last_pose_of_pose_array_cdr, pose_to_matrix, quaternion_to_matrix
+    for fid, n in (('world', 127), ('w', 1), ('abcdefg', 5)):
+        msg = PoseArray()
+        msg.header.frame_id = fid
+        for k in range(n):
+            pose = Pose()
+            pose.position.x, pose.position.y, pose.position.z = 0.1 * k, -0.2, 0.3 + k
+            pose.orientation.x, pose.orientation.w = np.sin(0.1 * k), np.cos(0.1 * k)
+            msg.poses.append(pose)
+        p, q = last_pose_of_pose_array_cdr(serialize_message(msg))
+        last = msg.poses[-1]
+        assert p.tolist() == [last.position.x, last.position.y, last.position.z]
+        assert np.allclose(quaternion_to_matrix(q), pose_to_matrix(last)[1], atol=1e-15)
+    with pytest.raises(ValueError):
+        last_pose_of_pose_array_cdr(serialize_message(PoseArray()))
+    with pytest.raises(ValueError):
+        last_pose_of_pose_array_cdr(b'\x01\x02' + bytes(60))

@@ -89,6 +89,31 @@ def test_build_cell_model_models_only_what_the_scene_needs():
     assert dflt.model == {'spacing': 2.5e-3, 'plane_update': 'converged'} and dflt.homogeneous
 
 
+def test_the_closed_loop_and_start_cell_build_the_model_the_scene_asks_for():
+    """The plan is applied where the cell builds its model: the in-process loop's updater
+    (spacing, plane update), and start_cell's node parameters (the spacing of the model
+    update and the controller); a scene without a tolerance keeps the cell's defaults."""
+    from sim_phantom.closed_loop import ClosedLoop, LoopSettings
+    sys.path.insert(0, str(ROOT / 'scripts'))
+    import start_cell
+    for name in ('tolerance_loose.yaml', 'tolerance_tight.yaml', 'short.yaml'):
+        scene = load_scene(SCENES / name)
+        plan = build_cell_model(scene, truth_tracking=True)
+        loop = ClosedLoop(scene, LoopSettings(truth_tracking=True))
+        assert loop.updater.config.spacing == plan.updater['spacing']
+        assert loop.updater.model.spacing == plan.updater['spacing']
+        assert loop.updater.model.plane_update == plan.model['plane_update']
+        assert loop.plan.report == plan.report
+        params = start_cell.scene_parameters(scene, SCENES / name, 'fused', plan)
+        if scene.model_request.get('tolerance_mm') is None:
+            assert 'spacing' not in params['model_update']
+        else:
+            assert params['model_update']['spacing'] == params['needle_controller']['spacing'] \
+                == plan.updater['spacing']
+    loose = build_cell_model(load_scene(SCENES / 'tolerance_loose.yaml'))
+    assert loose.updater['spacing'] > 2.5e-3        # the loose tolerance buys a coarser model
+
+
 def test_chosen_model_meets_tolerance_on_the_phantom_from_the_committed_table():
     """The committed table's choices, re-measured now on another depth of the phantom."""
     sys.path.insert(0, str(ROOT / 'scripts'))

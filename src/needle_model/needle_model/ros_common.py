@@ -160,14 +160,21 @@ def pose_to_matrix(pose) -> tuple[np.ndarray, np.ndarray]:
     q = np.array([pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w])
     if not (np.all(np.isfinite(p)) and np.all(np.isfinite(q))):
         raise ValueError('pose has NaN or infinite values')
+    return p, quaternion_to_matrix(q)
+
+
+def quaternion_to_matrix(q) -> np.ndarray:
+    """(x, y, z, w) -> R (3, 3); ValueError if not finite or far from unit."""
+    q = np.asarray(q, dtype=float)
+    if not np.all(np.isfinite(q)):
+        raise ValueError('quaternion has NaN or infinite values')
     nq = float(np.linalg.norm(q))
     if abs(nq - 1.0) > 1e-3:
         raise ValueError(f'quaternion norm {nq:.4f} is not 1')
     x, y, z, w = q / nq
-    R = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                  [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-    return p, R
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
 def fill_pose(pose, p, R) -> None:
@@ -249,6 +256,26 @@ def pose_array_cdr(stamp, frame_id: str, positions, quaternions) -> bytes:
     data[:, :3] = positions
     data[:, 3:] = quaternions
     return head + data.tobytes()
+
+
+def last_pose_of_pose_array_cdr(raw: bytes) -> tuple[np.ndarray, np.ndarray]:
+    """(position (3,), quaternion (4,) x, y, z, w) of the last pose of a serialized
+    geometry_msgs/PoseArray (a raw subscription's bytes): the poses are the message's
+    last field, 7 doubles each, so it is the last 56 bytes. ValueError if the bytes are
+    not little-endian CDR or hold no pose."""
+    raw = bytes(raw)
+    if len(raw) < 20 or raw[:2] != b'\x00\x01':
+        raise ValueError('not a little-endian CDR PoseArray')
+    (name_len,) = struct.unpack_from('<I', raw, 12)
+    off = 16 + name_len
+    off += -(off - 4) % 4
+    if off + 4 > len(raw):
+        raise ValueError('truncated PoseArray')
+    (n,) = struct.unpack_from('<I', raw, off)
+    if n == 0 or len(raw) < off + 4 + 56 * n:
+        raise ValueError(f'PoseArray of {n} poses in {len(raw)} bytes')
+    v = np.frombuffer(raw, '<f8', count=7, offset=len(raw) - 56)
+    return v[:3].copy(), v[3:].copy()
 
 
 def diagnostic(name: str, level: int, message: str, values: dict, stamp, hardware_id: str = ''):

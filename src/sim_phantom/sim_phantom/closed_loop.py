@@ -30,6 +30,7 @@ Choices of this loop (``LoopSettings``), measured on the short and paper scenes:
 """
 from __future__ import annotations
 
+import functools
 import math
 import pathlib
 import time
@@ -39,7 +40,9 @@ import cv2
 import numpy as np
 
 from needle_model.frames import rotate_frame_to
+from needle_model.jacobian import jacobian
 from needle_model.model_update import ModelUpdater, UpdaterConfig
+from needle_model.selection import build_cell_model
 
 from .physics import TruthPhysics
 from .render import StereoRenderer
@@ -67,6 +70,7 @@ class LoopSettings:
     roi_render: bool = True               # render only the pixels the tracker reads (_RoiRenderer)
     pre_insert: float = 5e-3              # m: straight insertion before the controller starts (paper IV-C)
     wrist_guard: bool = True              # duty-cycle turns kept within J6's range (_wrist_guard)
+    model_plan: bool = True               # the scene's model (needle_model.selection.build_cell_model)
 
 
 def lateral_axial(tip, tip_R, target):
@@ -233,16 +237,32 @@ class ClosedLoop:
         self.viper = _driver_for(scene)
         T = self.viper.needle_base_pose()
         self.truth = TruthPhysics(scene, T[:3, 3], T[:3, :3])
-        ucfg = UpdaterConfig(**{'fit_every': int(s.fit_every), **s.updater})
+        # the model the scene asks for (its contains / model.tolerance_mm keys; the cell's
+        # defaults without them): spacing and plane update of the measured trade table;
+        # the settings' own overrides win. The plan's cut_rule is not applied: the
+        # updater's model cuts at the measured tip ('given'), which already cuts on the
+        # axis for a symmetric tip.
+        self.plan = build_cell_model(scene, truth_tracking=s.truth_tracking) if s.model_plan else None
+        upd = {'fit_every': int(s.fit_every)}
+        mdl = {}
+        if self.plan is not None:
+            upd.update(self.plan.updater)
+            mdl.update({k: v for k, v in self.plan.model.items() if k not in ('cut_rule', 'spacing')})
+        upd.update(s.updater)
+        mdl.update(s.model)
+        ucfg = UpdaterConfig(**upd)
         self.updater = ModelUpdater(scene.needle_model_needle(), scene.insertion.point,
                                     scene.insertion.direction, ucfg)
-        for k, v in s.model.items():
+        for k, v in mdl.items():
             setattr(self.updater.model, k, v)
+        jac = None
+        if self.plan is not None and self.plan.jacobian != 'fast':
+            jac = functools.partial(jacobian, method=self.plan.jacobian)
         ccfg = dict(scene.controller)
         ccfg.update(s.controller)
         ccfg['strategy'] = s.strategy
         ccfg.setdefault('max_depth', scene.physics.max_depth)
-        self.controller = HybridController(ControllerConfig.from_dict(ccfg))
+        self.controller = HybridController(ControllerConfig.from_dict(ccfg), jacobian=jac)
         if s.wrist_guard:
             # the controller's accumulated roll starts at the wrist angle (J6 = the start
             # roll at the start pose), not at zero; see _wrist_guard
@@ -381,6 +401,7 @@ class ClosedLoop:
             'scene': self.scene.name, 'strategy': self.settings.strategy,
             'truth_tracking': self.settings.truth_tracking,
             'lateral_mm': lat * 1e3, 'axial_mm': ax * 1e3, 'exit_reason': reason,
+            'model_plan': self.plan.report if self.plan is not None else 'off',
             'sim_time_s': self.t, 'run_time_s': wall, 'realtime_factor': self.t / wall if wall > 0 else None,
             'depth_mm': self.truth.depth * 1e3, 'k_t_final': self.updater.k_t,
             'k_t_true': self.scene.phantom.layers[0].k_t,
