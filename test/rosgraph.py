@@ -386,3 +386,34 @@ def ros_graph(tmp_path):
     """A :class:`RosGraph` logging to ``tmp_path``; everything is ended after the test."""
     with RosGraph(tmp_path / 'ros_logs') as graph:
         yield graph
+
+
+# --------------------------------------------------------------------------- messages
+
+def springs_message(model, stamp, frame_id: str = 'world'):
+    """/needle/model/springs as the model-update node publishes it, for ``model``'s
+    springs (rest points, orientation z = plane normal), built from Pose objects (the
+    node serializes from arrays: the two must agree)."""
+    from geometry_msgs.msg import Pose, PoseArray
+
+    from needle_model.ros_common import tangent_quaternion
+    springs = PoseArray()
+    springs.header.stamp, springs.header.frame_id = stamp, frame_id
+    for r, n in zip(model.rest, model.normals):
+        pose = Pose()
+        pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
+        (pose.orientation.x, pose.orientation.y, pose.orientation.z,
+         pose.orientation.w) = tangent_quaternion(n)
+        springs.poses.append(pose)
+    return springs
+
+
+def pose_message(p, R, stamp, frame_id: str = 'world'):
+    """A PoseStamped of position p and rotation R."""
+    from geometry_msgs.msg import PoseStamped
+
+    from needle_model.ros_common import fill_pose
+    m = PoseStamped()
+    m.header.stamp, m.header.frame_id = stamp, frame_id
+    fill_pose(m.pose, p, R)
+    return m

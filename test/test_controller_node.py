@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PointStamped, Pose, PoseArray, PoseStamped, TwistStamped
+from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import SetParameters
 from std_msgs.msg import Float64
@@ -21,8 +21,8 @@ from std_msgs.msg import Float64
 from needle_controller.control import ControllerConfig, HybridController
 from needle_controller.state import ModelBuilder, tip_frame
 from needle_model.demo import insert_straight
-from needle_model.ros_common import LATCHED, RELIABLE1, fill_pose, tangent_quaternion
-from rosgraph import ros_graph  # noqa: F401  (fixture)
+from needle_model.ros_common import LATCHED, RELIABLE1, tangent_quaternion
+from rosgraph import pose_message, ros_graph, springs_message  # noqa: F401  (fixture)
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -92,19 +92,8 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
 
     def stream():
         stamp = probe.stamp()
-        springs = PoseArray()
-        springs.header.stamp, springs.header.frame_id = stamp, 'world'
-        for r, n in zip(model.rest, model.normals):
-            pose = Pose()
-            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
-            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-             pose.orientation.w) = tangent_quaternion(n)
-            springs.poses.append(pose)
-        pub['springs'].publish(springs)
-        base = PoseStamped()
-        base.header.stamp, base.header.frame_id = stamp, 'world'
-        fill_pose(base.pose, model.p_base, model.R_base)
-        pub['base'].publish(base)
+        pub['springs'].publish(springs_message(model, stamp))
+        pub['base'].publish(pose_message(model.p_base, model.R_base, stamp))
         if state['tip']:
             t = PoseStamped()
             t.header.stamp, t.header.frame_id = stamp, 'world'

@@ -39,13 +39,13 @@ import numpy as np
 import pytest
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import PointStamped, Pose, PoseArray, PoseStamped, TwistStamped
+from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
-from needle_model.ros_common import LATCHED, RELIABLE1, fill_pose, tangent_quaternion
-from rosgraph import Probe, RosGraph, domain_id, ros_graph  # noqa: F401  (fixture)
+from needle_model.ros_common import LATCHED, RELIABLE1, tangent_quaternion
+from rosgraph import Probe, RosGraph, domain_id, pose_message, ros_graph, springs_message  # noqa: F401
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -424,19 +424,8 @@ def test_a_solver_that_does_not_converge_or_a_near_singular_jacobian_holds_the_r
 
     def stream():
         stamp = probe.stamp()
-        springs = PoseArray()
-        springs.header.stamp, springs.header.frame_id = stamp, 'world'
-        for r, n in zip(model.rest, model.normals):
-            pose = Pose()
-            pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
-            (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-             pose.orientation.w) = tangent_quaternion(n)
-            springs.poses.append(pose)
-        pubs['/needle/model/springs'].publish(springs)
-        base = PoseStamped()
-        base.header.stamp, base.header.frame_id = stamp, 'world'
-        fill_pose(base.pose, model.p_base, model.R_base)
-        pubs['/viper/needle_base_pose'].publish(base)
+        pubs['/needle/model/springs'].publish(springs_message(model, stamp))
+        pubs['/viper/needle_base_pose'].publish(pose_message(model.p_base, model.R_base, stamp))
         t = PoseStamped()
         t.header.stamp, t.header.frame_id = stamp, 'world'
         t.pose.position.x, t.pose.position.y, t.pose.position.z = (float(v) for v in tip)
