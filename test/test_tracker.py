@@ -433,6 +433,23 @@ def test_triangulation_and_epipolar_matching_recover_world_points(scene):
     np.testing.assert_allclose(Y, X[::7][idx], atol=2e-6)    # polyline interpolation only
 
 
+def test_the_batched_triangulation_is_opencvs(scene):
+    """triangulate (numpy, batched) against cv2.triangulatePoints on the same pixel pairs,
+    exact and with 0.5 px of noise (the noisy case is where two ways of solving the
+    same DLT could part): within 1e-9 m; and no points gives no points."""
+    from stereo_tracker.stereo import triangulate_opencv
+    left, right = (CameraModel.from_camera_info(c.camera_info_dict()) for c in stereo_pair(scene))
+    rng = np.random.default_rng(5)
+    X = scene.insertion.point + rng.uniform([-0.01, -0.01, -0.08], [0.01, 0.01, 0.01], (300, 3))
+    xl, xr = left.project_ideal(X), right.project_ideal(X)
+    for noise in (0.0, 0.5):
+        nl = xl + rng.normal(0.0, noise, xl.shape)
+        nr = xr + rng.normal(0.0, noise, xr.shape)
+        np.testing.assert_allclose(triangulate(left.P, right.P, nl, nr),
+                                   triangulate_opencv(left.P, right.P, nl, nr), rtol=0, atol=1e-9)
+    assert triangulate(left.P, right.P, np.zeros((0, 2)), np.zeros((0, 2))).shape == (0, 3)
+
+
 def test_cubic_fit_resampling_and_cut():
     C = np.array([[0, 0, 0], [0.001, 0.0, 0.01], [0.003, 0.001, 0.02], [0.006, 0.003, 0.03]], float)
     true = CubicCurve(C, 1.0)

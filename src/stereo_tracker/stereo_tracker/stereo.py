@@ -61,7 +61,31 @@ def epipolar_matches(F: np.ndarray, x_left: np.ndarray, x_right: np.ndarray,
 
 def triangulate(P_left: np.ndarray, P_right: np.ndarray, x_left: np.ndarray,
                 x_right: np.ndarray) -> np.ndarray:
-    """World points (n, 3) from ideal pixel pairs (n, 2) (cv2.triangulatePoints, float64)."""
+    """World points (n, 3) from ideal pixel pairs (n, 2): the linear (DLT) triangulation
+    of ``cv2.triangulatePoints``, batched in numpy.
+
+    The same equations as OpenCV's: per point the 4x4 system of rows u P3 - P1,
+    v P3 - P2 of each camera, the point the right singular vector of the smallest
+    singular value. OpenCV solves them one point at a time (about 40 us a point here,
+    the tracker's largest single cost); one batched SVD takes about 3 us a point.
+    ``cv2.triangulatePoints`` is the reference in the tests (agreement to 1e-9 m)."""
+    xl = np.asarray(x_left, np.float64).reshape(-1, 2)
+    xr = np.asarray(x_right, np.float64).reshape(-1, 2)
+    if xl.shape[0] == 0:
+        return np.zeros((0, 3))
+    Pl, Pr = np.asarray(P_left, np.float64), np.asarray(P_right, np.float64)
+    A = np.empty((xl.shape[0], 4, 4))
+    A[:, 0] = xl[:, :1] * Pl[2] - Pl[0]
+    A[:, 1] = xl[:, 1:] * Pl[2] - Pl[1]
+    A[:, 2] = xr[:, :1] * Pr[2] - Pr[0]
+    A[:, 3] = xr[:, 1:] * Pr[2] - Pr[1]
+    Xh = np.linalg.svd(A)[2][:, 3, :]
+    with np.errstate(divide='ignore', invalid='ignore'):
+        return Xh[:, :3] / Xh[:, 3:]
+
+
+def triangulate_opencv(P_left, P_right, x_left, x_right) -> np.ndarray:
+    """``cv2.triangulatePoints`` itself (the reference of :func:`triangulate`)."""
     xl = np.ascontiguousarray(np.asarray(x_left, np.float64).reshape(-1, 2).T)
     xr = np.ascontiguousarray(np.asarray(x_right, np.float64).reshape(-1, 2).T)
     if xl.shape[1] == 0:

@@ -14,8 +14,9 @@ Pipeline per stereo pair (:meth:`StereoTracker.process`):
    plane through the insertion point normal to the insertion direction) to the tip,
    cut exactly at the plane (``shape.cut_at_plane``): 4 control points of the visible
    part from the entry to the tip. The left points are first averaged in blocks of
-   consecutive rows (at most ``MAX_STEREO_POINTS``; ``cv2.triangulatePoints`` costs
-   about 40 us per point);
+   consecutive rows (at most ``MAX_STEREO_POINTS``; the batched DLT of
+   ``stereo.triangulate``, OpenCV's equations, costs about 3 us a point, OpenCV's own
+   one-point-at-a-time solve about 40 us);
 5. the Kalman filter with its Mahalanobis gates (``shape.ShapeFilter``).
 
 It never raises on a frame: every call returns a :class:`TrackResult` with a
