@@ -293,7 +293,7 @@ def closed_loop_case(scene, camera_rate, control_rate, spacing_mm, plane, speed_
 
 def closed_loop_cases(quick):
     base = dict(scene='paper_shifted', camera_rate=30.0, control_rate=None, spacing_mm=2.5,
-                plane='converged', speed_mm_s=1.0, truth_tracking=True, seed=1, max_time=150.0)
+                plane='converged', speed_mm_s=1.0, truth_tracking=True, seed=1, max_time=300.0)
     if quick:
         base.update(scene='short', max_time=60.0)
         return [dict(base, camera_rate=10.0), dict(base)]

@@ -94,7 +94,7 @@ class DetectorSettings:
     needle_diameter: float = 0.7e-3      # m
     search_half_width: float = 0.012     # m, lateral search range around the axis
     above_entry: float = 0.008           # m of shaft above the entry to follow
-    entry_tolerance: float = 0.003       # m, needle distance from the entry pixel
+    entry_tolerance: float = 0.006       # m, needle distance from the entry pixel
     min_contrast: float = 20.0           # grey levels
     min_snr: float = 6.0                 # ridge response / its noise
     max_gap: int = 2                     # missing rows tolerated while tracking

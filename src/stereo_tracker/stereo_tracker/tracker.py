@@ -88,7 +88,7 @@ class TrackerConfig:
     needle_diameter: float = 0.7e-3
     search_half_width: float = 0.012
     above_entry: float = 0.008
-    entry_tolerance: float = 0.003
+    entry_tolerance: float = 0.006
     min_contrast: float = 20.0
     min_snr: float = 6.0
     max_gap: int = 2
