@@ -16,7 +16,11 @@ SCENE = load_scene('config/scenes/default.yaml')
 
 
 def test_model_update_node_grows_springs_from_tracking(ros_graph):
-    node = ros_graph.start_module('model_update', 'needle_model.model_update_node')
+    # max_frame_age 10 s: this test is about growing springs, not stale frames (those are
+    # test_fuzz's); the default 1 s would refuse a frame delivered late on a loaded
+    # machine, the likely cause of one timeout seen here while other jobs ran
+    node = ros_graph.start_module('model_update', 'needle_model.model_update_node',
+                                  params={'max_frame_age': 10.0})
     probe = ros_graph.probe()
     springs = probe.subscribe('/needle/model/springs', PoseArray, LATCHED)
     stiff = probe.subscribe('/needle/model/stiffness', Float64, LATCHED)

@@ -59,7 +59,7 @@ from std_srvs.srv import Trigger
 from needle_model.errors import NeedleModelError
 from needle_model.needle import Needle
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, DurationHistogram,
-                                     NodeStats, SetupError, declare, diagnostic, guarded,
+                                     NodeStats, SetupError, declare, declare_needle, diagnostic, guarded,
                                      ms_summary, pose_to_matrix, refuse_unknown_parameters,
                                      run_node, sec_to_stamp, stamp_to_sec)
 
@@ -124,15 +124,7 @@ class ControllerNode(Node):
         self.max_mismatch = math.radians(D(self, 'max_axis_mismatch_deg', 30.0,
                                            'tracked tip axis against the model tip axis: hold '
                                            'beyond (deg)', (0.1, 180.0)))
-        geo = {}
-        for name, default, desc, rng in (
-                ('needle_length', 0.126, 'needle free length (m)', (1e-3, 1.0)),
-                ('needle_d_out', 0.70e-3, 'outer diameter (m)', (1e-5, 0.05)),
-                ('needle_d_in', 0.48e-3, 'inner diameter (m)', (0.0, 0.05)),
-                ('needle_young', 200e9, 'Young modulus (Pa)', (1e6, 1e13)),
-                ('needle_bevel_deg', 24.0, 'bevel angle (deg)', (1.0, 89.0))):
-            geo[name] = D(self, name, default, desc, rng)
-        beveled = D(self, 'needle_beveled', True, 'beveled (true) or symmetric tip')
+        needle_kw = declare_needle(self)
         self.frame_id = D(self, 'frame_id', 'world', 'frame of the inputs')
         self.base_frame = D(self, 'base_frame', 'needle_base', 'frame of the published twist')
         max_iter = D(self, 'model_max_iter', 60, 'fixed-point iterations of the rebuilt model '
@@ -141,9 +133,7 @@ class ControllerNode(Node):
                 'length/spacing)', (1e-14, 1e-2))
         refuse_unknown_parameters(self)
         try:
-            needle = Needle(length=geo['needle_length'], d_out=geo['needle_d_out'],
-                            d_in=geo['needle_d_in'], young=geo['needle_young'],
-                            bevel_angle=math.radians(geo['needle_bevel_deg']), beveled=beveled)
+            needle = Needle(**needle_kw)
             self.builder = ModelBuilder(needle, spacing, tol=tol, max_iter=max_iter)
         except (ValueError, ModelStateError) as e:
             raise SetupError(f'parameter {e}') from None

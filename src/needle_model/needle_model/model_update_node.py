@@ -38,6 +38,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 from .model_update import ModelUpdater, UpdaterConfig
 from .needle import Needle
 from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, SetupError, declare,
+                         declare_needle,
                          diagnostic, guarded, pose_array_cdr, pose_to_matrix,
                          refuse_unknown_parameters, run_node, stamp_to_sec, tangent_quaternions,
                          vector3)
@@ -68,15 +69,7 @@ class ModelUpdateNode(Node):
                                                      'insertion direction into the tissue'))
         if np.linalg.norm(direction) < 1e-9:
             raise SetupError('parameter insertion_direction = [0, 0, 0] is invalid: allowed a non-zero vector')
-        geo = {}
-        for name, default, desc, rng in (
-                ('needle_length', 0.126, 'needle free length (m)', (1e-3, 1.0)),
-                ('needle_d_out', 0.70e-3, 'outer diameter (m)', (1e-5, 0.05)),
-                ('needle_d_in', 0.48e-3, 'inner diameter (m)', (0.0, 0.05)),
-                ('needle_young', 200e9, 'Young modulus (Pa)', (1e6, 1e13)),
-                ('needle_bevel_deg', 24.0, 'bevel angle (deg)', (1.0, 89.0))):
-            geo[name] = D(self, name, default, desc, rng)
-        beveled = D(self, 'needle_beveled', True, 'beveled (true) or symmetric tip')
+        needle_kw = declare_needle(self)
         self.frame_id = D(self, 'frame_id', 'world', 'frame of every pose')
         self.max_frame_age = D(self, 'max_frame_age', 1.0, 'tracked frames older than this are '
                                'refused (s)', (1e-3, 1e6))
@@ -86,9 +79,7 @@ class ModelUpdateNode(Node):
                               'the model topics follow every frame)', (0.1, 100.0))
         refuse_unknown_parameters(self)
         try:
-            needle = Needle(length=geo['needle_length'], d_out=geo['needle_d_out'],
-                            d_in=geo['needle_d_in'], young=geo['needle_young'],
-                            bevel_angle=math.radians(geo['needle_bevel_deg']), beveled=beveled)
+            needle = Needle(**needle_kw)
             cfg = UpdaterConfig(spacing=spacing, k0=k0, sigma=sigma, min_fit_depth=min_depth,
                                 max_jump_sigma=jump)
         except ValueError as e:

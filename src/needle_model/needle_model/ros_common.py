@@ -109,6 +109,25 @@ def declare(node, name: str, default, description: str, rng=None, read_only: boo
     return value
 
 
+NEEDLE_PARAMETERS = (    # name, default, description, range: as needle_model.needle.Needle
+    ('needle_length', 0.126, 'needle free length (m)', (1e-3, 1.0)),
+    ('needle_d_out', 0.70e-3, 'outer diameter (m)', (1e-5, 0.05)),
+    ('needle_d_in', 0.48e-3, 'inner diameter (m)', (0.0, 0.05)),
+    ('needle_young', 200e9, 'Young modulus (Pa)', (1e6, 1e13)),
+    ('needle_bevel_deg', 24.0, 'bevel angle (deg)', (1.0, 89.0)))
+
+
+def declare_needle(node) -> dict:
+    """Declare the needle geometry parameters (the model update and the controller must
+    agree on them; start_cell passes the scene's) and return ``Needle`` keyword arguments;
+    the Needle itself checks the combination (d_in < d_out, ...)."""
+    v = {name: declare(node, name, default, desc, rng) for name, default, desc, rng in NEEDLE_PARAMETERS}
+    beveled = declare(node, 'needle_beveled', True, 'beveled (true) or symmetric tip')
+    return {'length': v['needle_length'], 'd_out': v['needle_d_out'], 'd_in': v['needle_d_in'],
+            'young': v['needle_young'], 'bevel_angle': math.radians(v['needle_bevel_deg']),
+            'beveled': beveled}
+
+
 def vector3(name: str, value) -> np.ndarray:
     v = np.asarray(value, dtype=float)
     if v.shape != (3,) or not np.all(np.isfinite(v)):
