@@ -112,6 +112,10 @@ def test_the_closed_loop_and_start_cell_build_the_model_the_scene_asks_for():
                 == plan.updater['spacing']
     loose = build_cell_model(load_scene(SCENES / 'tolerance_loose.yaml'))
     assert loose.updater['spacing'] > 2.5e-3        # the loose tolerance buys a coarser model
+    # a scene fed from the truth (contains.tracking: truth) builds no tracker and no images
+    tight = ClosedLoop(load_scene(SCENES / 'tolerance_tight.yaml'))
+    assert tight.settings.truth_tracking and not hasattr(tight, 'tracker') and not hasattr(tight, 'renderer')
+    assert ClosedLoop(load_scene(SCENES / 'tolerance_loose.yaml')).tracker is not None
 
 
 def test_chosen_model_meets_tolerance_on_the_phantom_from_the_committed_table():

@@ -30,6 +30,7 @@ Choices of this loop (``LoopSettings``), measured on the short and paper scenes:
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import pathlib
@@ -231,6 +232,10 @@ class ClosedLoop:
         from stereo_tracker.tracker import StereoTracker, TrackerConfig
         self.scene = scene
         s = self.settings = settings or LoopSettings()
+        if s.model_plan and (scene.contains or {}).get('tracking') == 'truth' and not s.truth_tracking:
+            # the scene declares its tracking fed from the truth: the tracker (and the
+            # images) are not built
+            s = self.settings = dataclasses.replace(s, truth_tracking=True)
         self.rng = np.random.default_rng(scene.seed if s.seed is None else s.seed)
         self.camera_rate = s.camera_rate or scene.cameras.rate_hz
         self.control_rate = s.control_rate or self.camera_rate
