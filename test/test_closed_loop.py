@@ -88,3 +88,20 @@ def test_images_short_run_reaches_the_target():
     tip, R = loop.truth.tip_pose()
     lat, ax = lateral_axial(tip, R, scene.target)
     assert abs(lat * 1e3 - r['lateral_mm']) < 1e-9
+
+
+def test_with_the_cameras_k_t_is_within_10_percent_of_the_phantom_once_20_mm_are_in():
+    """Issue 4's goal in its condition (default scene, default cameras and noise: rendered
+    images, the stereo tracker, the model update started from 1e4 N/m^2): against the
+    phantom's own K_T, within 10 % once 20 mm are inserted and from there on. Measured:
+    +3 to +5 % at 20 mm, within 6 % from 17.5 mm (two seeds). With the truth fed with
+    0.1 mm noise instead (ten times the tracker's error) it is +21 to +39 % at 20 mm."""
+    scene = load_scene(ROOT / 'config' / 'scenes' / 'default.yaml')
+    loop = ClosedLoop(scene, LoopSettings(strategy='none', seed=1, max_time=30.0))
+    loop.run()
+    true = scene.phantom.layers[0].k_t
+    d, k = np.array(loop.log['depth']), np.array(loop.log['k_t'])
+    assert d[-1] > 0.024, d[-1]
+    after = k[d >= 0.020]
+    assert after.size > 30 and np.all(np.abs(after / true - 1.0) <= 0.10), (after.min(), after.max())
+    assert k[0] == pytest.approx(1e4)             # it did start from the initial value
