@@ -30,7 +30,7 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, Pose, PoseArray, PoseStamped, TwistStamped
 from rclpy.qos import QoSProfile, ReliabilityPolicy
-from sensor_msgs.msg import CameraInfo, Image
+from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
@@ -69,6 +69,7 @@ NODES = {
         '/needle/tracked/tip': '/fz/ctrl/tracked/tip',
         '/needle/target': '/fz/ctrl/target',
         '/viper/needle_base_pose': '/fz/ctrl/needle_base_pose',
+        '/joint_states': '/fz/ctrl/joint_states',
         '/viper/cmd_twist': '/fz/ctrl/cmd_twist_out'}),
 }
 INPUTS = {   # remapped topic -> (node, type, qos)
@@ -87,6 +88,7 @@ INPUTS = {   # remapped topic -> (node, type, qos)
     '/fz/ctrl/tracked/tip': ('needle_controller', PoseStamped, RELIABLE1),
     '/fz/ctrl/target': ('needle_controller', PointStamped, LATCHED),
     '/fz/ctrl/needle_base_pose': ('needle_controller', PoseStamped, RELIABLE1),
+    '/fz/ctrl/joint_states': ('needle_controller', JointState, RELIABLE1),
 }
 
 
@@ -188,6 +190,22 @@ def float_cases():
         ('NaN', NAN), ('+inf', INF), ('-inf', -INF), ('negative', -2e4), ('1e300', 1e300))}
 
 
+def joint_state_cases():
+    names = [f'joint_{i}' for i in range(1, 7)]
+
+    def make(name=names, pos=(0.0, 0.0, 0.0, 0.0, 0.0, 0.5), **h):
+        def build(now):
+            m = _header(JointState(), now, **{'frame': '', **h})
+            m.name, m.position = list(name), [float(v) for v in pos]
+            return m
+        return build
+    cases = {'NaN J6': make(pos=(0.0,) * 5 + (NAN,)), 'infinite J6': make(pos=(0.0,) * 5 + (INF,)),
+             'no joint_6': make(name=names[:5], pos=(0.0,) * 5), 'empty': make(name=[], pos=()),
+             'fewer positions than names': make(pos=(0.0, 0.0)), 'J6 1e300 rad': make(pos=(0.0,) * 5 + (1e300,))}
+    cases.update({k: make(**h) for k, h in HEADER_CASES.items() if k != 'empty frame_id'})
+    return cases
+
+
 def image_cases():
     def make(w=640, h=480, enc='mono8', step=None, nbytes=None, dt=0.0, zero=False, frame='left_camera'):
         def build(now):
@@ -238,7 +256,8 @@ def plan():
     """(remapped topic, case name, builder) for every bad message tried."""
     cams = {c.name: c for c in StereoRenderer(SCENE).cameras}
     by_type = {PoseStamped: pose_cases, TwistStamped: twist_cases, PoseArray: pose_array_cases,
-               PointStamped: point_cases, Float64: float_cases, Image: image_cases}
+               PointStamped: point_cases, Float64: float_cases, Image: image_cases,
+               JointState: joint_state_cases}
     out = []
     for topic, (_, mtype, _) in INPUTS.items():
         if mtype is CameraInfo:

@@ -680,3 +680,67 @@ class HybridController:
             c = self.cycle = self._new_cycle(sigma, theta_d, k_nat)
         v, w, phase = self._cycle_command(c, dt)
         return np.array([0, 0, v, 0, 0, w], float), phase
+
+
+WRIST_MARGIN = math.radians(60.0)   # a turn may not end closer than this to a J6 limit
+
+
+def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
+    """Keep the controller's duty-cycle turns within the wrist's range: ``wrist()`` gives
+    the roll joint's angle now (rad; None: not known yet, the controller's own rule is
+    kept), ``q_min``/``q_max`` its limits. Used by the in-process loop (the driver's J6)
+    and the controller node (J6 from /joint_states).
+
+    ``HybridController._new_cycle`` turns by ``2 pi k - sigma``, the sense chosen by
+    ``round(|roll_total + angle| / pi)`` with its accumulated roll ``roll_total`` started at
+    zero. Two faults, measured here: (1) the wrist starts at J6 = the start roll, not 0;
+    (2) the rounding ties any end in [1.5 pi, 2.5 pi], and the tie goes to the shorter
+    turn: from J6 = -90 deg with sigma = -10 deg it turned -350 deg towards -440 deg, the
+    arm stopped on J6's -360 deg limit, the rotation phase never ended (4 of 12 paper
+    runs stuck). Here, with ``wrist()`` the driver's J6 now, a full turn (DC > 0) goes
+    the sense that ends nearer J6 = 0 (the two end with the same bevel orientation,
+    2 pi apart). If even that one ends within ``margin`` of a limit (J6 near the bevel's
+    target angle mod 2 pi: a full turn from J6 = 0 ends on +-360 deg), the cycle is run
+    at DC = 0 instead: the bevel-only turn, then ``l_dc`` inserted with the bevel towards
+    the target, the controller's own cycle for theta_d >= theta_DC (the path curves
+    towards the target: K_nat l_dc^2 / 2 = 0.05 mm over the cycle). A bevel-only turn
+    takes the shortest of -sigma, +-2 pi - sigma that ends at least ``margin`` inside the
+    range (else the one ending farthest inside). The cycle's speeds are recomputed as
+    the controller does. Replacements are counted in ``ctrl.wrist_flips``. Not covered:
+    the roll of the steer phase (eq. 15, the short way to sigma = 0), which can still
+    push J6 onto a limit from within ``margin``."""
+    orig = ctrl._new_cycle
+    ctrl.wrist_flips = 0
+
+    def room(end):
+        return min(end - q_min, q_max - end)
+
+    def new_cycle(sigma, theta_d, k_nat):
+        c = orig(sigma, theta_d, k_nat)
+        q6 = wrist()
+        if q6 is None:
+            return c
+        base = c.angle - TWO_PI * round(c.angle / TWO_PI)      # -sigma, in (-pi, pi]
+        dc = c.dc
+        if dc > 0.0:
+            alt = min((base + TWO_PI, base - TWO_PI), key=lambda a: abs(q6 + a))
+            if room(q6 + alt) < margin:
+                dc = 0.0
+        if dc <= 0.0:
+            cands = (base, base + TWO_PI, base - TWO_PI)
+            ok = [a for a in cands if room(q6 + a) >= margin]
+            alt = min(ok, key=abs) if ok else max(cands, key=lambda a: room(q6 + a))
+        if abs(alt - c.angle) < 1e-9 and dc == c.dc:
+            return c
+        cfg = ctrl.config
+        w = cfg.rotation_speed
+        duration = abs(alt) / w
+        v_rot = dc * cfg.l_dc / duration if duration > 0 else 0.0
+        if v_rot > cfg.insertion_speed:
+            w *= cfg.insertion_speed / v_rot
+            v_rot = cfg.insertion_speed
+        ctrl.wrist_flips += 1
+        return type(c)(dc=dc, angle=alt, rot_speed=w, rot_ins_speed=v_rot,
+                       ins_length=(1.0 - dc) * cfg.l_dc)
+
+    ctrl._new_cycle = new_cycle

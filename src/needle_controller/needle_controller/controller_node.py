@@ -5,7 +5,10 @@ In:
 order, spring i at depth (i + 0.5) * ``spacing``, orientation z = spring plane normal),
 ``/needle/model/stiffness`` (std_msgs/Float64, K_T, latched),
 ``/needle/tracked/tip`` (PoseStamped; only its z axis is used for the orientation),
-``/needle/target`` (PointStamped, latched), ``/viper/needle_base_pose`` (PoseStamped).
+``/needle/target`` (PointStamped, latched), ``/viper/needle_base_pose`` (PoseStamped),
+``/joint_states`` (JointState: the roll joint's angle for the wrist guard, which keeps
+duty-cycle turns within its range, ``wrist_guard``/``wrist_joint``/``wrist_min_deg``/
+``wrist_max_deg``; see ``control.wrist_guard``).
 Out, on each tracked tip (``trigger: tip``, the default) and at least at ``rate``:
 ``/viper/cmd_twist`` (TwistStamped, frame ``base_frame``, reliable
 depth 1; a zero twist whenever the controller holds or is done) and ``/diagnostics``
@@ -53,6 +56,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
+from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
@@ -64,7 +68,7 @@ from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, Durati
                                      run_node, sec_to_stamp, stamp_to_sec)
 
 from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
-                      HybridController)
+                      HybridController, wrist_guard)
 from .state import ModelBuilder, ModelStateError, tip_frame
 
 NODE_NAME = 'needle_controller'
@@ -117,6 +121,11 @@ class ControllerNode(Node):
                       (1.0, 200.0))
         self.trigger = D(self, 'trigger', 'tip', 'tip: a period on each tracked tip (the timer '
                          'as watchdog); timer: periods on the timer only', choices=TRIGGERS)
+        guard = D(self, 'wrist_guard', True, 'keep duty-cycle turns within the roll joint\'s '
+                  'range (its angle from /joint_states)')
+        self.wrist_joint = D(self, 'wrist_joint', 'joint_6', 'the joint that rolls the needle')
+        wmin = D(self, 'wrist_min_deg', -360.0, 'roll joint lower limit (deg)', (-3600.0, 0.0))
+        wmax = D(self, 'wrist_max_deg', 360.0, 'roll joint upper limit (deg)', (0.0, 3600.0))
         self.timeout = D(self, 'timeout', 0.3, 'tip, base pose or springs older than this: '
                          'zero twist (s)', (0.01, 10.0))
         self.diag_rate = D(self, 'diagnostics_rate', 5.0, 'diagnostics rate (Hz)', (0.1, 100.0))
@@ -138,6 +147,12 @@ class ControllerNode(Node):
         except (ValueError, ModelStateError) as e:
             raise SetupError(f'parameter {e}') from None
         self.ctrl = HybridController(cfg)
+        self.q_wrist = None        # the roll joint's angle (rad), from /joint_states
+        self.wrist_range = (math.radians(wmin), math.radians(wmax))
+        if guard:
+            # without it a duty cycle's full turn can end past J6's +-360 deg: the arm
+            # stops on the limit and the rotation phase never ends (seen in make cell)
+            wrist_guard(self.ctrl, lambda: self.q_wrist, math.radians(wmin), math.radians(wmax))
 
         self.springs = None       # (rest (N, 3), normals (N, 3), stamp s)
         self.k_t = None
@@ -174,6 +189,7 @@ class ControllerNode(Node):
         self.create_subscription(PointStamped, '/needle/target', g('target', self._on_target), LATCHED)
         self.create_subscription(PoseStamped, '/viper/needle_base_pose', g('base pose', self._on_base),
                                  RELIABLE1)
+        self.create_subscription(JointState, '/joint_states', g('joint states', self._on_joints), 10)
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._run_period = guarded(self, 'control period', self._period, self._on_period_error)
@@ -278,6 +294,17 @@ class ControllerNode(Node):
         except ValueError as e:
             return self._refuse('base pose', f'base pose ignored: {e}')
         self.base = (p, R, stamp_to_sec(msg.header.stamp))
+
+    def _on_joints(self, msg: JointState):
+        try:
+            q = float(msg.position[list(msg.name).index(self.wrist_joint)])
+        except (ValueError, IndexError):
+            return self._refuse('joint states', f'joint states without {self.wrist_joint!r}: ignored')
+        lo, hi = self.wrist_range
+        if not (math.isfinite(q) and lo - 0.5 <= q <= hi + 0.5):
+            return self._refuse('joint states', f'{self.wrist_joint} = {q!r} rad refused: allowed '
+                                f'within its limits [{lo:.3f}, {hi:.3f}] rad (+-0.5)')
+        self.q_wrist = q
 
     def _on_target(self, msg: PointStamped):
         if not self._frame_ok('target', msg.header.frame_id):

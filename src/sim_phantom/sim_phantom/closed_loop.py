@@ -21,7 +21,8 @@ Choices of this loop (``LoopSettings``), measured on the short and paper scenes:
   controller starts. Without it eq. 17 swings the tip axis 25-45 deg at 3-7 mm depth
   (base up to 20 mm/s sideways: the lateral singular value of tJb is ~0.003 there), and
   for a target 10 mm off at 60 mm the truth solver failed (planes did not converge).
-* ``wrist_guard``: duty-cycle turns kept within J6's +-360 deg (:func:`_wrist_guard`).
+* ``wrist_guard``: duty-cycle turns kept within J6's +-360 deg
+  (:func:`needle_controller.control.wrist_guard`, as the controller node does).
 * ``fit_every`` (3): the K_T fit on every third tracked frame (10 Hz). The updater
   weighs fits closer than ``corr_depth`` (0.5 mm) as one, so fewer fits carry the same
   information: paper runs 0.05-0.17 mm lateral either way, 1.1 ms saved per frame.
@@ -70,7 +71,7 @@ class LoopSettings:
     fit_every: int = 3                    # K_T fit on every n-th tracked frame (updater.fit_every wins)
     roi_render: bool = True               # render only the pixels the tracker reads (_RoiRenderer)
     pre_insert: float = 5e-3              # m: straight insertion before the controller starts (paper IV-C)
-    wrist_guard: bool = True              # duty-cycle turns kept within J6's range (_wrist_guard)
+    wrist_guard: bool = True              # duty-cycle turns kept within J6's range (control.wrist_guard)
     model_plan: bool = True               # the scene's model (needle_model.selection.build_cell_model)
 
 
@@ -97,65 +98,6 @@ def _driver_for(scene: Scene):
     return viper
 
 
-WRIST_MARGIN = math.radians(60.0)   # a turn may not end closer than this to a J6 limit
-
-
-def _wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
-    """Keep the controller's duty-cycle turns within the wrist's range (a work-around
-    in this loop only; the controller's own rule is reported as a bug).
-
-    ``HybridController._new_cycle`` turns by ``2 pi k - sigma``, the sense chosen by
-    ``round(|roll_total + angle| / pi)`` with its accumulated roll ``roll_total`` started at
-    zero. Two faults, measured here: (1) the wrist starts at J6 = the start roll, not 0;
-    (2) the rounding ties any end in [1.5 pi, 2.5 pi], and the tie goes to the shorter
-    turn: from J6 = -90 deg with sigma = -10 deg it turned -350 deg towards -440 deg, the
-    arm stopped on J6's -360 deg limit, the rotation phase never ended (4 of 12 paper
-    runs stuck). Here, with ``wrist()`` the driver's J6 now, a full turn (DC > 0) goes
-    the sense that ends nearer J6 = 0 (the two end with the same bevel orientation,
-    2 pi apart). If even that one ends within ``margin`` of a limit (J6 near the bevel's
-    target angle mod 2 pi: a full turn from J6 = 0 ends on +-360 deg), the cycle is run
-    at DC = 0 instead: the bevel-only turn, then ``l_dc`` inserted with the bevel towards
-    the target, the controller's own cycle for theta_d >= theta_DC (the path curves
-    towards the target: K_nat l_dc^2 / 2 = 0.05 mm over the cycle). A bevel-only turn
-    takes the shortest of -sigma, +-2 pi - sigma that ends at least ``margin`` inside the
-    range (else the one ending farthest inside). The cycle's speeds are recomputed as
-    the controller does. Replacements are counted in ``ctrl.wrist_flips``. Not covered:
-    the roll of the steer phase (eq. 15, the short way to sigma = 0), which can still
-    push J6 onto a limit from within ``margin``."""
-    from needle_controller.control import TWO_PI
-    orig = ctrl._new_cycle
-    ctrl.wrist_flips = 0
-
-    def room(end):
-        return min(end - q_min, q_max - end)
-
-    def new_cycle(sigma, theta_d, k_nat):
-        c = orig(sigma, theta_d, k_nat)
-        q6 = wrist()
-        base = c.angle - TWO_PI * round(c.angle / TWO_PI)      # -sigma, in (-pi, pi]
-        dc = c.dc
-        if dc > 0.0:
-            alt = min((base + TWO_PI, base - TWO_PI), key=lambda a: abs(q6 + a))
-            if room(q6 + alt) < margin:
-                dc = 0.0
-        if dc <= 0.0:
-            cands = (base, base + TWO_PI, base - TWO_PI)
-            ok = [a for a in cands if room(q6 + a) >= margin]
-            alt = min(ok, key=abs) if ok else max(cands, key=lambda a: room(q6 + a))
-        if abs(alt - c.angle) < 1e-9 and dc == c.dc:
-            return c
-        cfg = ctrl.config
-        w = cfg.rotation_speed
-        duration = abs(alt) / w
-        v_rot = dc * cfg.l_dc / duration if duration > 0 else 0.0
-        if v_rot > cfg.insertion_speed:
-            w *= cfg.insertion_speed / v_rot
-            v_rot = cfg.insertion_speed
-        ctrl.wrist_flips += 1
-        return type(c)(dc=dc, angle=alt, rot_speed=w, rot_ins_speed=v_rot,
-                       ins_length=(1.0 - dc) * cfg.l_dc)
-
-    ctrl._new_cycle = new_cycle
 
 
 class _RoiRenderer:
@@ -228,7 +170,7 @@ class _RoiRenderer:
 
 class ClosedLoop:
     def __init__(self, scene: Scene, settings: LoopSettings | None = None):
-        from needle_controller.control import ControllerConfig, HybridController
+        from needle_controller.control import ControllerConfig, HybridController, wrist_guard
         from stereo_tracker.tracker import StereoTracker, TrackerConfig
         self.scene = scene
         s = self.settings = settings or LoopSettings()
@@ -270,9 +212,9 @@ class ClosedLoop:
         self.controller = HybridController(ControllerConfig.from_dict(ccfg), jacobian=jac)
         if s.wrist_guard:
             # the controller's accumulated roll starts at the wrist angle (J6 = the start
-            # roll at the start pose), not at zero; see _wrist_guard
+            # roll at the start pose), not at zero; see needle_controller.control.wrist_guard
             self.controller.roll_total = float(self.viper.q[5])
-            _wrist_guard(self.controller, lambda: float(self.viper.q[5]),
+            wrist_guard(self.controller, lambda: float(self.viper.q[5]),
                          float(self.viper.cfg.joints.q_min[5]), float(self.viper.cfg.joints.q_max[5]))
         if not s.truth_tracking:
             self.renderer = StereoRenderer(scene)
