@@ -7,7 +7,7 @@ PY := $(VENV)/bin/python
 PKGS := src/needle_model src/needle_controller src/stereo_tracker src/viper_driver src/sim_phantom
 STAMP := $(VENV)/.installed
 
-.PHONY: cell demo test setup bench clean
+.PHONY: cell demo test setup warm bench clean
 
 $(VENV)/bin/python:
 	$(PYTHON) -m venv $(VENV)
@@ -16,19 +16,22 @@ $(VENV)/bin/python:
 $(STAMP): requirements.txt $(VENV)/bin/python $(foreach p,$(PKGS),$(p)/setup.py $(p)/package.xml)
 	$(VENV)/bin/pip install --quiet -r requirements.txt
 	$(VENV)/bin/pip install --quiet --no-deps $(foreach p,$(PKGS),-e $(p))
-	$(PY) -m needle_model.warmup
 	touch $(STAMP)
 
-setup: $(STAMP)
+# the numba kernels compiled once (about 30 s the first time, then cached beside
+# kernels.py; about 1 s to check), so no node stalls its first frame on the compile
+warm: $(STAMP)
+	$(PY) -m needle_model.warmup
 
-cell: $(STAMP)
+setup: warm
+
+cell: warm
 	$(PY) scripts/start_cell.py --scene config/scenes/paper_shifted.yaml
 
-demo: $(STAMP)
+demo: warm
 	$(VENV)/bin/needle_demo
 
-test: $(STAMP)
-	$(PY) -m needle_model.warmup
+test: warm
 	$(PY) -m pytest -q test
 
 bench: $(STAMP)

@@ -38,32 +38,12 @@ def main(argv=None) -> int:
     ap.add_argument('--json', default='bench_tracker_rate.json')
     args = ap.parse_args(argv)
 
-    from geometry_msgs.msg import TwistStamped
-    from std_srvs.srv import Trigger
-
-    from needle_model.ros_common import RELIABLE1
-    from rosgraph import RosGraph
+    from rosgraph import RosGraph, TrackerRig
 
     rows = []
     with RosGraph(tempfile.mkdtemp(prefix='bench_tracker_rate_')) as g:
-        g.start_module('sim_phantom', 'sim_phantom.phantom_node',
-                       params={'scene': str(SHORT), 'rate': float(args.rate)})
-        g.start_module('viper_driver', 'viper_driver.driver_node', params={
-            'start_enabled': True, 'start_insertion_point': [0.45, 0.0, 0.22],
-            'start_direction': [0.0, 0.0, -1.0], 'start_standoff': 0.002})
-        g.start_module('stereo_tracker', 'stereo_tracker.tracker_node', params={'scene': str(SHORT)})
-        probe = g.probe('bench_probe')
-        cmd = probe.publisher('/viper/cmd_twist', TwistStamped, RELIABLE1, wait_for_subscribers=1,
-                              timeout=60.0)
-
-        def send():
-            m = TwistStamped()
-            m.header.stamp, m.header.frame_id = probe.stamp(), 'needle_base'
-            m.twist.linear.z = 0.002
-            cmd.publish(m)
-
-        def stats(name):
-            return json.loads(probe.call(Trigger, f'/{name}/stats', timeout=30.0).message)
+        rig = TrackerRig(g, SHORT, args.rate, 'bench_probe')
+        probe, send, stats = rig.probe, rig.send, rig.stats
         probe.spin_for(4.0, send, 0.02)          # 6 mm in before measuring
         for _ in range(args.windows):
             ph0, tr0 = stats('sim_phantom'), stats('stereo_tracker')

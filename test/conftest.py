@@ -1,3 +1,4 @@
+import math
 import warnings
 
 import numpy as np
@@ -35,3 +36,16 @@ def inserted_80mm():
     for _, _, model in insert_straight(2e4, 0.08):
         pass
     return model
+
+
+@pytest.fixture(scope='module')
+def cell_state():
+    """The controller nodes' test state: 30 mm pushed straight into K_T = 2e4 (0.2 mm
+    steps), the tip pose, and a target 20 mm ahead, 6 mm off at 135 deg from the bevel."""
+    from needle_model.demo import insert_straight
+    for _, _, m in insert_straight(2e4, 0.03, step=2e-4):
+        pass
+    tip, R = m.tip_pose()
+    a = math.radians(135.0)
+    target = tip + R @ np.array([0.006 * math.sin(a), -0.006 * math.cos(a), 0.02])
+    return m, tip, R, target

@@ -417,3 +417,40 @@ def pose_message(p, R, stamp, frame_id: str = 'world'):
     m.header.stamp, m.header.frame_id = stamp, frame_id
     fill_pose(m.pose, p, R)
     return m
+
+
+# --------------------------------------------------------------------------- rigs
+
+class TrackerRig:
+    """The 60 Hz graph of issue 7 (test_faults, scripts/bench_tracker_rate.py): the
+    phantom at ``rate`` on ``scene``, the simulated driver enabled at the scene's start,
+    the stereo tracker, and a probe that inserts at 2 mm/s (``send``, one twist) and
+    reads the nodes' ``~/stats`` (``stats``)."""
+
+    def __init__(self, graph: 'RosGraph', scene: str, rate: float, probe_name: str = 'test_probe'):
+        from geometry_msgs.msg import TwistStamped
+
+        from needle_model.ros_common import RELIABLE1
+        self.phantom = graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
+                                          params={'scene': str(scene), 'rate': float(rate)})
+        self.driver = graph.start_module('viper_driver', 'viper_driver.driver_node', params={
+            'start_enabled': True, 'start_insertion_point': [0.45, 0.0, 0.22],
+            'start_direction': [0.0, 0.0, -1.0], 'start_standoff': 0.002})
+        self.tracker = graph.start_module('stereo_tracker', 'stereo_tracker.tracker_node',
+                                          params={'scene': str(scene)})
+        self.probe = graph.probe(probe_name)
+        self._Twist = TwistStamped
+        self._cmd = self.probe.publisher('/viper/cmd_twist', TwistStamped, RELIABLE1,
+                                         wait_for_subscribers=1, timeout=60.0)
+
+    def send(self) -> None:
+        m = self._Twist()
+        m.header.stamp, m.header.frame_id = self.probe.stamp(), 'needle_base'
+        m.twist.linear.z = 0.002
+        self._cmd.publish(m)
+
+    def stats(self, name: str) -> dict:
+        import json
+
+        from std_srvs.srv import Trigger
+        return json.loads(self.probe.call(Trigger, f'/{name}/stats', timeout=30.0).message)

@@ -20,7 +20,6 @@ from std_msgs.msg import Float64
 
 from needle_controller.control import ControllerConfig, HybridController
 from needle_controller.state import ModelBuilder, tip_frame
-from needle_model.demo import insert_straight
 from needle_model.ros_common import LATCHED, RELIABLE1, tangent_quaternion
 from rosgraph import pose_message, ros_graph, springs_message  # noqa: F401  (fixture)
 
@@ -43,16 +42,6 @@ def values(status):
 def twist_of(msg):
     t = msg.twist
     return np.array([t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z])
-
-
-@pytest.fixture(scope='module')
-def cell_state():
-    for _, _, m in insert_straight(2e4, 0.03, step=2e-4):
-        pass
-    tip, R = m.tip_pose()
-    a = math.radians(135.0)
-    target = tip + R @ np.array([0.006 * math.sin(a), -0.006 * math.cos(a), 0.02])
-    return m, tip, R, target
 
 
 def set_strategy(probe, value):

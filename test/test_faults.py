@@ -45,7 +45,8 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
 from needle_model.ros_common import LATCHED, RELIABLE1, tangent_quaternion
-from rosgraph import Probe, RosGraph, domain_id, pose_message, ros_graph, springs_message  # noqa: F401
+from rosgraph import (Probe, RosGraph, TrackerRig, domain_id, pose_message, ros_graph,  # noqa: F401
+                      springs_message)
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -380,17 +381,6 @@ def test_a_5mm_tip_outlier_is_rejected_and_the_twist_does_not_jump(faulty_run):
 
 # --------------------------------------------------------------------------- the model fails
 
-@pytest.fixture(scope='module')
-def cell_state():
-    from needle_model.demo import insert_straight
-    for _, _, m in insert_straight(2e4, 0.03, step=2e-4):
-        pass
-    tip, R = m.tip_pose()
-    a = math.radians(135.0)
-    target = tip + R @ np.array([0.006 * math.sin(a), -0.006 * math.cos(a), 0.02])
-    return m, tip, R, target
-
-
 def test_a_solver_that_does_not_converge_or_a_near_singular_jacobian_holds_the_robot(
         ros_graph, cell_state):
     """Three controllers on one state (30 mm in K_T = 2e4): the reference moves, one whose
@@ -525,26 +515,10 @@ def test_at_60_hz_the_tracker_drops_frames_not_latency(ros_graph):
     machine (processing p50 6-9 ms), 60-120 ms when other jobs shared the 2 cores and
     89-117 ms on the CI machine, where a first form of this test asserted it and failed;
     the bounds above hold at every load. Up to three 8 s windows are tried."""
-    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node', params={
-        'scene': str(SHORT), 'rate': 60.0})
-    ros_graph.start_module('viper_driver', 'viper_driver.driver_node', params={
-        'start_enabled': True, 'start_insertion_point': [0.45, 0.0, 0.22],
-        'start_direction': [0.0, 0.0, -1.0], 'start_standoff': 0.002})
-    tracker = ros_graph.start_module('stereo_tracker', 'stereo_tracker.tracker_node', params={
-        'scene': str(SHORT)})
-    probe = ros_graph.probe()
+    rig = TrackerRig(ros_graph, SHORT, 60.0)
+    probe, send, stats = rig.probe, rig.send, rig.stats
+    phantom, tracker = rig.phantom, rig.tracker
     tips = probe.subscribe('/needle/tracked/tip', PoseStamped, RELIABLE_DEEP)
-    cmd = probe.publisher('/viper/cmd_twist', TwistStamped, RELIABLE1, wait_for_subscribers=1,
-                          timeout=30.0)
-
-    def send():
-        m = TwistStamped()
-        m.header.stamp, m.header.frame_id = probe.stamp(), 'needle_base'
-        m.twist.linear.z = 0.002
-        cmd.publish(m)
-
-    def stats(name):
-        return json.loads(probe.call(Trigger, f'/{name}/stats', timeout=30.0).message)
     # the needle 6 mm into the phantom before measuring
     probe.spin_for(4.0, send, 0.02)
     probe.wait_until(lambda: len(tips) > 0, 20.0, 'a tracked tip')

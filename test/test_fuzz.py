@@ -35,7 +35,7 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
 from needle_model.ros_common import LATCHED, RELIABLE1, SENSOR, fill_pose
-from rosgraph import ros_graph  # noqa: F401  (fixture)
+from rosgraph import ros_graph, springs_message  # noqa: F401  (fixture)
 from sim_phantom.physics import start_base_pose
 from sim_phantom.render import StereoRenderer
 from sim_phantom.scene import load_scene
@@ -391,14 +391,7 @@ def test_bad_messages_while_steering_never_make_the_controller_move_more(ros_gra
 
     def good(topic, now):
         if topic == '/needle/model/springs':
-            m = _header(PoseArray(), now)
-            for r, n in zip(model.rest, model.normals):
-                pose = Pose()
-                pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
-                (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-                 pose.orientation.w) = tangent_quaternion(n)
-                m.poses.append(pose)
-            return m
+            return springs_message(model, _stamp(now))
         if topic == '/needle/model/stiffness':
             return Float64(data=float(model.k_t))
         if topic == '/needle/target':
