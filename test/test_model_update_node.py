@@ -61,8 +61,9 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
         try:
             probe.wait_for(stiff, after=n, timeout=30.0)
         except AssertionError as e:
-            raise AssertionError(f'frame {k}: {e}; refusals seen: '
-                                 f'{[s.message for _, m in diags.items for s in m.status][-5:]}; '
+            seen = list(dict.fromkeys(s.message for _, m in diags.items for s in m.status
+                                      if s.name == 'model_update'))
+            raise AssertionError(f'frame {k}: {e}; model_update diagnostics seen: {seen}; '
                                  f'node log:\n{node.log()[-3000:]}') from None
     msg = probe.wait_for(springs, lambda m: len(m.poses) >= 4, timeout=5.0)
     assert len(msg.poses) == int((ph.depth - 1.25e-3) // 2.5e-3) + 1
