@@ -105,33 +105,27 @@ def params_file(rate: float | None, out: pathlib.Path) -> pathlib.Path:
     return out
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'short.yaml'))
-    ap.add_argument('--speed', type=float, default=1.0)
-    ap.add_argument('--rate', type=float, default=0.0, help='camera rate (Hz; 0: the scene\'s)')
-    ap.add_argument('--json', default='bench_graph.json')
-    args = ap.parse_args(argv)
-
+def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
+    """One run of the cell on ``scene`` with every node on ``executor``: the result dict."""
     from std_srvs.srv import Trigger
     from rosgraph import Probe, domain_id, graph_env
     import tempfile
     domain = domain_id()
-    env = graph_env(domain, {'CELL_BENCH_TAG': str(os.getpid())})
+    env = graph_env(domain, {'CELL_BENCH_TAG': str(os.getpid()), 'NEEDLE_EXECUTOR': executor})
     work = pathlib.Path(tempfile.mkdtemp(prefix='bench_graph_'))
     out_json = work / 'result.json'
     nominal = dict(NOMINAL)
-    if args.rate:        # every 30 Hz topic follows the cameras
-        nominal.update({t: float(args.rate) for t, r in NOMINAL.items() if r == 30.0})
-    cell = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', args.scene,
-                             '--domain-id', str(domain), '--speed', str(args.speed), '--json', str(out_json),
-                             '--params', str(params_file(args.rate, work / 'params.yaml')),
+    if rate:        # every 30 Hz topic follows the cameras
+        nominal.update({t: float(rate) for t, r in NOMINAL.items() if r == 30.0})
+    cell = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', scene,
+                             '--domain-id', str(domain), '--speed', str(speed), '--json', str(out_json),
+                             '--params', str(params_file(rate, work / 'params.yaml')),
                              '--log-dir', str(work / 'logs'), '--quiet'],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, start_new_session=True)
     probe = Probe(domain, 'bench_probe')
     samples: list[tuple[dict, dict]] = []     # ({node: stats}, ...) every 2 s once tracking
-    tracker_last = {}
+    tracker_last, phantom_last = {}, {}
     pids, cpu0, cpu_last, t_cpu0, t_cpu1 = {}, {}, {}, None, None
     wall0 = time.monotonic()
     try:
@@ -149,6 +143,7 @@ def main(argv=None) -> int:
                 continue                   # measure from the first tracked tip on
             samples.append(stats)
             tracker_last = stats['stereo_tracker']
+            phantom_last = stats['sim_phantom']
             if not pids:
                 pids = node_pids(os.getpid())
                 cpu0 = {n: proc_cpu(p) for n, p in pids.items()}
@@ -178,7 +173,7 @@ def main(argv=None) -> int:
             for n in NODE_NAMES:
                 c0, c1 = a[n]['published'].get(t), b[n]['published'].get(t)
                 if c0 is not None and c1 is not None and b[n]['time'] > a[n]['time']:
-                    rates[t] = max(rates[t], (c1 - c0) / (b[n]['time'] - a[n]['time']) / args.speed)
+                    rates[t] = max(rates[t], (c1 - c0) / (b[n]['time'] - a[n]['time']) / speed)
     span = (t_cpu1 - t_cpu0) if t_cpu0 and t_cpu1 and t_cpu1 > t_cpu0 else float('nan')
     cpu = {n: (cpu_last[n] - cpu0[n]) / span for n in pids} if pids else {}
     res = {
@@ -187,28 +182,98 @@ def main(argv=None) -> int:
         'tracker_latency_ms': tracker_last.get('latency_ms'),
         'tracker_processing_ms': tracker_last.get('processing_ms'),
         'tracker_queue_max': tracker_last.get('queue_max'),
+        # where the time goes (last 300 frames each, ms): the phantom's physics, render and
+        # publication after the stamp; the tracker's image arrival (stamp -> callback),
+        # the pair's second image, the wait for the drain, the processing
+        'stages_ms': {'phantom_physics': phantom_last.get('physics_ms'),
+                      'phantom_render': phantom_last.get('render_ms'),
+                      'phantom_publish': phantom_last.get('publish_ms'),
+                      'tracker_arrival': tracker_last.get('arrival_ms'),
+                      'tracker_pair_arrival': tracker_last.get('pair_arrival_ms'),
+                      'tracker_wait': tracker_last.get('wait_ms'),
+                      'tracker_processing': tracker_last.get('processing_ms'),
+                      'tracker_latency': tracker_last.get('latency_ms')},
         'controller_step_ms': ctrl.get('step_ms'), 'controller_periods': ctrl.get('periods'),
         'topic_rates': rates, 'nominal_rates': nominal,
         'rate_fraction_min': min(rates[t] / nominal[t] for t in nominal) if rates else None,
-        'cpu_share': cpu, 'speed': args.speed, 'camera_rate': args.rate or 30.0,
+        'cpu_share': cpu, 'speed': speed, 'camera_rate': rate or 30.0, 'executor': executor,
         # camera frames come at the scene's rate of simulated time: their wall rate over
         # that rate is the real-time factor reached
-        'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * args.speed / (args.rate or 30.0),
+        'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * speed / (rate or 30.0),
         'cell': result,
     }
-    print(f'camera rate {res["camera_rate"]:g} Hz, speed {args.speed:g}')
+    return res
+
+
+def report(res: dict) -> None:
+    lat = {'p50': res['latency_ms_median'], 'p95': res['latency_ms_p95'],
+           'max': res['latency_ms_max'], 'n': res['latency_samples']}
+    print(f'executor {res["executor"]}, camera rate {res["camera_rate"]:g} Hz, speed {res["speed"]:g}')
     print(f'latency image stamp -> twist (controller, whole run): median {lat["p50"]} ms, '
           f'p95 {lat["p95"]} ms, max {lat["max"]} ms ({lat["n"]} periods; targets at 30 Hz: 15 / 33)')
     tl = res['tracker_latency_ms'] or {}
     print(f'latency image stamp -> tracked tip (tracker, last 300): median {tl.get("p50")} ms, '
           f'p95 {tl.get("p95")} ms (target at 60 Hz: p95 < 50); queue max {res["tracker_queue_max"]}')
+    print('stages (median / p95 ms): ' + ', '.join(
+        f'{k} {v.get("p50")}/{v.get("p95")}' for k, v in res['stages_ms'].items() if v))
+    rates, nominal = res['topic_rates'], res['nominal_rates']
     print(f'{"topic":<32} {"Hz":>7} {"nominal":>8} {"ratio":>6}')
     for t in nominal:
         print(f'{t:<32} {rates[t]:7.1f} {nominal[t]:8.1f} {rates[t] / nominal[t]:6.2f}')
-    print('CPU share per node:', {n: round(v, 3) for n, v in cpu.items()})
-    print(f'cell: {result.get("exit_reason")}, lateral {result.get("lateral_mm")} mm')
+    print('CPU share per node:', {n: round(v, 3) for n, v in res['cpu_share'].items()})
+    print(f'cell: {res["cell"].get("exit_reason")}, lateral {res["cell"].get("lateral_mm")} mm')
+
+
+def _median(values):
+    import statistics
+    v = [x for x in values if x is not None]
+    return statistics.median(v) if v else None
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'short.yaml'))
+    ap.add_argument('--speed', type=float, default=1.0)
+    ap.add_argument('--rate', type=float, default=0.0, help='camera rate (Hz; 0: the scene\'s)')
+    ap.add_argument('--executor', choices=('events', 'single', 'both'), default='events',
+                    help='executor of every node (NEEDLE_EXECUTOR); both: alternate runs of each')
+    ap.add_argument('--repeat', type=int, default=1, help='runs per executor (alternated)')
+    ap.add_argument('--json', default='bench_graph.json')
+    args = ap.parse_args(argv)
+    kinds = ('events', 'single') if args.executor == 'both' else (args.executor,)
+    runs = {k: [] for k in kinds}
+    for _ in range(max(1, args.repeat)):
+        for k in kinds:
+            res = bench_once(args.scene, args.speed, args.rate, k)
+            report(res)
+            runs[k].append(res)
+    # the first executor's last run carries the keys of a single run; medians per executor
+    out = dict(runs[kinds[0]][-1])
+    if len(kinds) > 1 or args.repeat > 1:
+        summary = {}
+        for k, rs in runs.items():
+            summary[k] = {key: _median([r[key] for r in rs]) for key in
+                          ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min')}
+            summary[k]['cpu_total'] = _median([sum(r['cpu_share'].values()) for r in rs])
+            summary[k]['runs'] = len(rs)
+        out['by_executor'] = summary
+        out['runs'] = {k: [{key: r[key] for key in ('latency_ms_median', 'latency_ms_p95',
+                                                     'rate_fraction_min', 'cpu_share')} for r in rs]
+                       for k, rs in runs.items()}
+        print(f'{"executor":<10} {"runs":>4} {"median ms":>10} {"p95 ms":>8} {"min rate":>9} {"CPU":>6}')
+        for k, v in summary.items():
+            f = lambda x, d=1: '-' if x is None else f'{x:.{d}f}'
+            print(f'{k:<10} {v["runs"]:4d} {f(v["latency_ms_median"]):>10} {f(v["latency_ms_p95"]):>8} '
+                  f'{f(v["rate_fraction_min"], 2):>9} {f(v["cpu_total"], 2):>6}')
+        if len(kinds) > 1 and all(summary[k]['latency_ms_median'] for k in kinds):
+            out['single_over_events_median'] = summary['single']['latency_ms_median'] / \
+                summary['events']['latency_ms_median']
+            out['single_over_events_p95'] = summary['single']['latency_ms_p95'] / \
+                summary['events']['latency_ms_p95']
+            print(f'single / events: median x{out["single_over_events_median"]:.2f}, '
+                  f'p95 x{out["single_over_events_p95"]:.2f}')
     with open(args.json, 'w') as f:
-        json.dump(res, f, indent=2)
+        json.dump(out, f, indent=2)
     return 0
 
 

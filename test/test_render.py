@@ -390,6 +390,20 @@ def test_images_are_deterministic_for_a_seed(scene, renderer):
     assert first[0].tobytes() != second[0].tobytes()
 
 
+def test_noise_drawn_ahead_gives_the_same_images(scene):
+    """The phantom node draws the next frame's noise right after publishing a frame
+    (draw_noise): the image sequence is the one drawing it inside render gives."""
+    pts = [needle_points(scene, d, bend=0.002) for d in (0.02, 0.03, 0.04)]
+    inline, ahead = StereoRenderer(scene), StereoRenderer(scene)
+    rng_a, rng_b = np.random.default_rng(3), np.random.default_rng(3)
+    for p in pts:
+        a = inline.render(p, rng_a)
+        b = ahead.render(p, rng_b)
+        ahead.draw_noise(rng_b)
+        ahead.draw_noise(rng_b)          # a second call draws nothing more
+        for x, y in zip(a, b):
+            assert x.tobytes() == y.tobytes()
+
 def test_noise_is_gaussian_with_the_scene_std_and_independent(scene, renderer):
     rng = np.random.default_rng(9)
     left, right = renderer.render(np.empty((0, 3)), rng)

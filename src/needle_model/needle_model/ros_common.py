@@ -56,6 +56,10 @@ DISCOVERY_ENV = 'ROS_AUTOMATIC_DISCOVERY_RANGE'
 TRANSPORT_ENV = 'FASTDDS_BUILTIN_TRANSPORTS'
 STATS_PREFIX = 'needle_cell_stats '
 PROFILE_ENV = 'NEEDLE_PROFILE'
+#: executor of ``run_node``: ``events`` (rclpy.experimental.EventsExecutor, C++ dispatch)
+#: or ``single`` (rclpy's SingleThreadedExecutor); see ``make_executor``
+EXECUTOR_ENV = 'NEEDLE_EXECUTOR'
+EXECUTORS = ('events', 'single')
 
 TYPE_NAMES = {
     ParameterType.PARAMETER_BOOL: 'bool',
@@ -553,6 +557,30 @@ class DurationHistogram:
         return {'n': n, 'p50': q(0.5), 'p95': q(0.95), 'max': round(float(self.max_s) * 1e3, 2)}
 
 
+class Deferred:
+    """Run ``callback`` once, soon, after the callbacks already waiting: ``trigger()``
+    from a callback; triggers before it runs merge into one run.
+
+    A one-shot timer on the steady clock (so it fires with ``use_sim_time`` too, where
+    /clock may be slower than the wall), cancelled until triggered: every executor of
+    ``make_executor`` runs timers, where the EventsExecutor has no guard conditions.
+    Events already queued (the images that came in while a pair was processed) are
+    dispatched before it fires, so a drain sees the newest input."""
+
+    def __init__(self, node, callback, delay_s: float = 1e-4):
+        from rclpy.clock import Clock, ClockType
+
+        def fire():
+            self._timer.cancel()
+            callback()
+        self._timer = node.create_timer(delay_s, fire, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._timer.cancel()
+
+    def trigger(self) -> None:
+        if self._timer.is_canceled():
+            self._timer.reset()
+
+
 def guarded(node, what: str, fn, on_error=None, throttle_s: float = 1.0):
     """``fn`` wrapped so that an exception does not end the node: it is counted
     (``node.stats.callback_errors`` if the node has ``stats``), logged at ERROR
@@ -579,6 +607,22 @@ def guarded(node, what: str, fn, on_error=None, throttle_s: float = 1.0):
                     pass
             return None
     return wrapper
+
+
+def make_executor(kind: str | None = None):
+    """The executor a node spins on: ``kind`` or ``$NEEDLE_EXECUTOR``, default ``events``.
+
+    ``events`` is rclpy's EventsExecutor (rclpy.experimental, in Jazzy's rclpy 7.1): the
+    middleware's events are dispatched from C++ instead of rebuilding a wait set in Python
+    on every ``spin_once``; ``single`` is the SingleThreadedExecutor. Anything else is a
+    SetupError naming the variable and the allowed values."""
+    kind = (kind if kind is not None else os.environ.get(EXECUTOR_ENV, '')).strip() or 'events'
+    if kind not in EXECUTORS:
+        raise SetupError(f'environment {EXECUTOR_ENV}={kind!r}: allowed one of {list(EXECUTORS)}')
+    if kind == 'events':
+        from rclpy.experimental import EventsExecutor
+        return EventsExecutor()
+    return SingleThreadedExecutor()
 
 
 def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
@@ -611,8 +655,8 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         import cProfile
         profile = cProfile.Profile()
     try:
+        executor = make_executor()
         node = factory()
-        executor = SingleThreadedExecutor()
         executor.add_node(node)
         if profile is not None:
             profile.enable()

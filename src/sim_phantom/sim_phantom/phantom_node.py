@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import deque
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
@@ -55,7 +56,8 @@ from std_srvs.srv import Trigger
 from needle_model.frames import log_so3
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
                                      SetupError, checked_file, declare, diagnostic,
-                                     find_config, guarded, matrix_to_quaternion, pose_array_cdr,
+                                     find_config, guarded, matrix_to_quaternion, ms_summary,
+                                     pose_array_cdr,
                                      pose_to_matrix, refuse_unknown_parameters, run_node,
                                      sec_to_stamp, stamp_to_sec, tangent_quaternions)
 
@@ -129,6 +131,10 @@ class PhantomNode(Node):
         refuse_unknown_parameters(self)
 
         self.stats = NodeStats(self)
+        # ms per frame of the last 300 frames: physics step, render of both images, the
+        # publication of the images (their stamp is taken before the physics)
+        self.frame_ms = {k: deque(maxlen=300) for k in ('physics', 'render', 'publish')}
+        self.stats.extra = lambda: {f'{k}_ms': ms_summary(v) for k, v in self.frame_ms.items()}
         self.fault_rng = np.random.default_rng(self.fault_seed)
         self.rng = np.random.default_rng(sc.seed)
         self.rejected_poses = 0
@@ -354,6 +360,8 @@ class PhantomNode(Node):
         left, right = self.renderer.render(points, self.rng)
         t2 = time.perf_counter()
         self.timing = {'physics_ms': (t1 - t0) * 1e3, 'render_ms': (t2 - t1) * 1e3}
+        self.frame_ms['physics'].append(t1 - t0)
+        self.frame_ms['render'].append(t2 - t1)
         for pub, pinfo, info_msg, img in zip(self.pub_img, self.pub_info, self.infos, (left, right)):
             msg = Image()
             msg.header.stamp = stamp
@@ -365,6 +373,9 @@ class PhantomNode(Node):
             pub.publish(msg)
             info_msg.header.stamp = stamp
             pinfo.publish(info_msg)
+        self.frame_ms['publish'].append(time.perf_counter() - t2)
+        # the next frame's sensor noise, drawn now: out of that frame's latency
+        self.renderer.draw_noise(self.rng)
         self._publish_truth(stamp)
         self.frames += 1
         if (self.frames % max(1, int(self.rate)) == 0 or not info.ok

@@ -215,6 +215,7 @@ class CameraRenderer:
         self.static = bg.astype(np.float32)
         self._work = np.empty((H, W), np.float32)
         self._noise = np.empty((H, W), np.float32)
+        self._noise_ready = False       # _noise holds the next render's noise (draw_noise)
 
     def _draw_edge(self, img, a_world, b_world):
         cam = self.camera
@@ -284,12 +285,21 @@ class CameraRenderer:
         roi += cover * (self.needle_grey - roi)
         return out
 
+    def draw_noise(self, rng: np.random.Generator) -> None:
+        """Draw the sensor noise of the next ``render`` now (the noise does not depend on
+        the scene, so a node can draw it after publishing a frame, out of the next
+        frame's latency). The same draws from ``rng`` as drawing it in ``render``."""
+        if self.noise_std > 0.0 and not self._noise_ready:
+            cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
+            cv2.randn(self._noise, 0.0, self.noise_std)
+            self._noise_ready = True
+
     def render(self, points_world, rng: np.random.Generator) -> np.ndarray:
         out = self._compose(points_world)
         if self.noise_std > 0.0:
-            cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
-            cv2.randn(self._noise, 0.0, self.noise_std)
+            self.draw_noise(rng)
             out += self._noise
+            self._noise_ready = False
         out += 0.5
         np.clip(out, 0.0, 255.0, out=out)
         return out.astype(np.uint8)
@@ -314,6 +324,12 @@ class StereoRenderer:
     def render(self, needle_points_world, rng: np.random.Generator):
         return (self.left.render(needle_points_world, rng),
                 self.right.render(needle_points_world, rng))
+
+    def draw_noise(self, rng: np.random.Generator) -> None:
+        """The next ``render``'s noise of both cameras, drawn now (same draws, same
+        images: see CameraRenderer.draw_noise)."""
+        self.left.draw_noise(rng)
+        self.right.draw_noise(rng)
 
 
 # --------------------------------------------------------------------------------------

@@ -22,7 +22,8 @@ when the status or reason changes.
 
 Work: the image callbacks only convert and pair (``StereoPairer``); complete pairs go
 to a bounded drop-oldest queue (``queue_size``; a pair pushed out counts as dropped)
-drained by a guard-condition callback, so one slow frame never blocks reception; the
+drained by a deferred callback (``Deferred``: runs after the callbacks already waiting),
+so one slow frame never blocks reception; the
 drain takes the newest waiting pair only (older ones are dropped and counted). The
 image subscriptions keep only the ``image_depth`` newest images per camera (default 1):
 when processing cannot keep up (60 Hz images, a loaded machine) the tracker drops frames
@@ -70,7 +71,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
 from needle_model.ros_common import SetupError as CommonSetupError
-from needle_model.ros_common import (NodeStats, checked_file, guarded, ms_summary,
+from needle_model.ros_common import (Deferred, NodeStats, checked_file, guarded, ms_summary,
                                      pose_array_cdr, refuse_unknown_parameters, run_node)
 
 from .camera import camera_info_to_dict
@@ -157,6 +158,8 @@ class StereoTrackerNode(Node):
         self.queue_max = 0          # largest queue depth seen
         self.latencies = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> tip published
         self.arrivals = deque(maxlen=LATENCY_WINDOW)    # s, image stamp -> image callback
+        self.pair_arrivals = deque(maxlen=LATENCY_WINDOW)  # s, stamp -> the pair's second image
+        self.waits = deque(maxlen=LATENCY_WINDOW)       # s, pair complete -> its processing
         self.processing = deque(maxlen=LATENCY_WINDOW)  # s, one pair through the core
         self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
@@ -180,8 +183,7 @@ class StereoTrackerNode(Node):
                 CameraInfo, f'/stereo/{side}/camera_info',
                 guarded(self, f'{side} camera_info', lambda m, s=side: self._on_info(s, m),
                         self._on_error), qos_profile_sensor_data)
-        self._work = self.create_guard_condition(guarded(self, 'processing', self._drain,
-                                                         self._on_error))
+        self._work = Deferred(self, guarded(self, 'processing', self._drain, self._on_error))
         self._last_key = None
         self.create_timer(float(self.get_parameter('diagnostics_period').value),
                           guarded(self, 'diagnostics', lambda: self._publish_diagnostics(force=True)))
@@ -308,6 +310,8 @@ class StereoTrackerNode(Node):
                 'queue_size': self.queue_size, 'future_skipped': self.future_skipped,
                 'latency_ms': summary(self.latencies),          # image stamp -> tip published
                 'arrival_ms': summary(self.arrivals),           # image stamp -> its callback
+                'pair_arrival_ms': summary(self.pair_arrivals),  # stamp -> the pair complete
+                'wait_ms': summary(self.waits),                 # pair complete -> processed
                 'processing_ms': summary(self.processing)}      # the core, per pair
 
     def _on_image(self, side: str, msg: Image) -> None:
@@ -330,7 +334,9 @@ class StereoTrackerNode(Node):
                 for k in list(self._stamps)[:32]:
                     del self._stamps[k]
         for pair in self.tracker.pair(side, frame):
-            self.queue.append(pair)
+            if now > 0 and math.isfinite(frame.stamp):
+                self.pair_arrivals.append(now - frame.stamp)
+            self.queue.append((pair, time.perf_counter()))
             while len(self.queue) > self.queue_size:
                 self.queue.popleft()
                 self.tracker.counters['dropped'] += 1
@@ -346,7 +352,8 @@ class StereoTrackerNode(Node):
                 self.queue.popleft()
                 self.tracker.counters['dropped'] += 1
                 self.tracker.last_drop_reason = 'a newer pair was waiting: older pair dropped'
-            left, right = self.queue.popleft()
+            (left, right), t_complete = self.queue.popleft()
+            self.waits.append(time.perf_counter() - t_complete)
             res = self.tracker.process(left, right)
             self.processing.append(res.timings_ms.get('total', float('nan')) * 1e-3)
             if res.ok:
