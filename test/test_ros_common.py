@@ -101,3 +101,48 @@ def test_the_last_pose_is_read_straight_from_the_serialized_bytes():
         last_pose_of_pose_array_cdr(serialize_message(PoseArray()))
     with pytest.raises(ValueError):
         last_pose_of_pose_array_cdr(b'\x01\x02' + bytes(60))
+
+
+@pytest.mark.parametrize('frame_id', ['', 'l', 'left_camera', 'abc'])
+@pytest.mark.parametrize('encoding, shape', [('mono8', (480, 640)), ('mono8', (3, 5)),
+                                             ('rgb8', (2, 3, 3)), ('8UC1', (7, 1))])
+def test_the_array_built_image_is_what_rclpy_serializes_and_reads_back(frame_id, encoding, shape):
+    """image_cdr against rclpy's serializer (same length; rclpy's deserializer gives the
+    same message: the bytes differ only in rclpy's uninitialised padding), and RawImage
+    against the message rclpy serialized: every field, the pixels as a view."""
+    from builtin_interfaces.msg import Time
+    from rclpy.serialization import deserialize_message, serialize_message
+    from sensor_msgs.msg import Image
+
+    from needle_model.ros_common import RawImage, image_cdr
+    a = np.random.default_rng(len(frame_id)).integers(0, 256, shape, dtype=np.uint8)
+    stamp = Time(sec=1797070427, nanosec=935123456)
+    ref = Image()
+    ref.header.stamp, ref.header.frame_id = stamp, frame_id
+    ref.height, ref.width = shape[:2]
+    ref.encoding, ref.step, ref.data = encoding, a.size // shape[0], a.tobytes()
+    want = serialize_message(ref)
+    raw = image_cdr(stamp, frame_id, a, encoding)
+    assert len(raw) == len(want)
+    assert deserialize_message(raw, Image) == ref
+    got = RawImage(want)
+    assert got.stamp == (stamp.sec, stamp.nanosec) and got.frame_id == frame_id
+    assert (got.height, got.width, got.step) == (ref.height, ref.width, ref.step)
+    assert got.encoding == encoding and not got.is_bigendian
+    assert isinstance(got.data, memoryview) and bytes(got.data) == a.tobytes()
+
+
+def test_bytes_that_are_not_an_image_are_refused():
+    """Truncated anywhere, a length past the end, or not CDR: a ValueError, never an
+    out-of-bounds read."""
+    from builtin_interfaces.msg import Time
+
+    from needle_model.ros_common import RawImage, image_cdr
+    raw = image_cdr(Time(sec=1, nanosec=2), 'left_camera', np.zeros((4, 6), np.uint8))
+    for cut in range(len(raw) - 1):
+        with pytest.raises(ValueError):
+            RawImage(raw[:cut])
+    with pytest.raises(ValueError):
+        RawImage(b'\x01\x00' + raw[2:])                # big-endian CDR: not what rmw writes
+    with pytest.raises(ValueError):
+        image_cdr(Time(), 'x', np.zeros((0, 4), np.uint8))

@@ -494,6 +494,35 @@ def test_orientations_put_z_on_the_tangent_and_stay_steady():
     assert np.all(x[:3] @ x[0] > 0.999)     # x barely turns for small tangent changes
 
 
+@pytest.mark.parametrize('ref', [[0, 0, -1.0], [0, 0, 1.0], [0.3, -0.2, -0.9], [1.0, 0, 0]])
+def test_orientations_equal_scipys_composition_of_smallest_rotations(ref):
+    """The vectorised quaternions against scipy's Rotation algebra: the smallest rotation
+    ref -> t (from its axis-angle: axis ref x t, angle acos(ref . t)) after the smallest
+    rotation z -> ref; tangents include ref itself and its opposite (a half turn)."""
+    from scipy.spatial.transform import Rotation
+    ref = np.asarray(ref, float) / np.linalg.norm(ref)
+    rng = np.random.default_rng(4)
+    t = np.vstack([ref, -ref, rng.normal(size=(20, 3)), ref + 0.05 * rng.normal(size=(5, 3))])
+    t /= np.linalg.norm(t, axis=1, keepdims=True)
+    q = orientations(t, ref)
+
+    def smallest(a, b):
+        ax = np.cross(a, b)
+        ang = math.atan2(np.linalg.norm(ax), float(a @ b))
+        if np.linalg.norm(ax) < 1e-9:
+            if a @ b > 0:
+                return Rotation.identity()
+            ax = np.cross(a, [1.0, 0, 0])
+            if np.linalg.norm(ax) < 1e-6:
+                ax = np.cross(a, [0, 1.0, 0])
+        return Rotation.from_rotvec(ang * ax / np.linalg.norm(ax))
+    base = smallest(np.array([0, 0, 1.0]), ref)
+    for qi, ti in zip(q, t):
+        expect = (smallest(ref, ti) * base).as_matrix()
+        np.testing.assert_allclose(Rotation.from_quat(qi).as_matrix(), expect, atol=1e-9)
+        np.testing.assert_allclose(np.linalg.norm(qi), 1.0, atol=1e-12)
+
+
 def test_bench_tracker_runs():
     """The benchmark entry point (its 10 ms target is reported, not timed here)."""
     ms = bench_tracker(3)

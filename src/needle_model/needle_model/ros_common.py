@@ -281,6 +281,85 @@ def pose_array_cdr(stamp, frame_id: str, positions, quaternions) -> bytes:
     return head + data.tobytes()
 
 
+def _cdr_string(s: str, offset: int) -> bytes:
+    """A CDR string (uint32 length with the NUL, the bytes, NUL) preceded by the padding
+    that aligns its length field to 4 when it starts at ``offset`` (after the 4-byte
+    encapsulation header)."""
+    b = s.encode() + b'\0'
+    return b'\0' * (-offset % 4) + struct.pack('<I', len(b)) + b
+
+
+def image_cdr(stamp, frame_id: str, image: np.ndarray, encoding: str = 'mono8') -> bytes:
+    """A sensor_msgs/Image serialized (little-endian CDR, as serialize_message gives
+    it) from an HxW (or HxWxC) uint8 array, rows packed (step = W * C): one copy of the
+    pixels, where building an Image message and having rclpy serialize it costs about
+    0.2 ms per 640x480 image here. Equality with serialize_message is tested."""
+    a = np.ascontiguousarray(image)
+    if a.dtype != np.uint8 or a.ndim not in (2, 3) or a.size == 0:
+        raise ValueError(f'image_cdr: a non-empty HxW(xC) uint8 array, got {a.dtype} {a.shape}')
+    h, w = a.shape[:2]
+    step = a.size // h
+    head = b'\x00\x01\x00\x00' + struct.pack('<iI', int(stamp.sec), int(stamp.nanosec))
+    head += _cdr_string(frame_id, len(head) - 4)
+    head += b'\0' * (-(len(head) - 4) % 4) + struct.pack('<II', h, w)
+    head += _cdr_string(encoding, len(head) - 4)
+    head += b'\0'                                         # is_bigendian
+    head += b'\0' * (-(len(head) - 4) % 4) + struct.pack('<II', step, a.size)
+    return head + a.tobytes()
+
+
+class RawImage:
+    """The fields of a serialized sensor_msgs/Image (a raw subscription's bytes), the
+    pixels a zero-copy view: ``stamp`` (sec, nanosec), ``frame_id``, ``height``,
+    ``width``, ``encoding``, ``is_bigendian``, ``step``, ``data`` (memoryview).
+    ValueError if the bytes are not a little-endian CDR Image (truncated, lengths
+    past the end)."""
+
+    __slots__ = ('stamp', 'frame_id', 'height', 'width', 'encoding', 'is_bigendian', 'step', 'data')
+
+    def __init__(self, raw: bytes):
+        buf = memoryview(raw)
+        n = len(buf)
+        if n < 12 or bytes(buf[:2]) != b'\x00\x01':
+            raise ValueError('not a little-endian CDR Image')
+        off = 4
+
+        def u32(align=True):
+            nonlocal off
+            if align:
+                off += -(off - 4) % 4
+            if off + 4 > n:
+                raise ValueError('truncated Image')
+            (v,) = struct.unpack_from('<I', buf, off)
+            off += 4
+            return v
+
+        def string():
+            nonlocal off
+            ln = u32()
+            if ln == 0 or off + ln > n:
+                raise ValueError('Image string past the end of the message')
+            v = bytes(buf[off:off + ln - 1]).decode(errors='replace')
+            off += ln
+            return v
+        sec = struct.unpack_from('<i', buf, 4)[0]
+        off = 8
+        nsec = u32()
+        self.stamp = (sec, nsec)
+        self.frame_id = string()
+        self.height, self.width = u32(), u32()
+        self.encoding = string()
+        if off + 1 > n:
+            raise ValueError('truncated Image')
+        self.is_bigendian = buf[off] != 0
+        off += 1
+        self.step = u32()
+        size = u32()
+        if off + size > n:
+            raise ValueError(f'Image data of {size} bytes past the end of the message')
+        self.data = buf[off:off + size]
+
+
 def last_pose_of_pose_array_cdr(raw: bytes) -> tuple[np.ndarray, np.ndarray]:
     """(position (3,), quaternion (4,) x, y, z, w) of the last pose of a serialized
     geometry_msgs/PoseArray (a raw subscription's bytes): the poses are the message's

@@ -56,7 +56,8 @@ from std_srvs.srv import Trigger
 from needle_model.frames import log_so3
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
                                      SetupError, checked_file, declare, diagnostic,
-                                     find_config, guarded, matrix_to_quaternion, ms_summary,
+                                     find_config, guarded, image_cdr, matrix_to_quaternion,
+                                     ms_summary,
                                      pose_array_cdr,
                                      pose_to_matrix, refuse_unknown_parameters, run_node,
                                      sec_to_stamp, stamp_to_sec, tangent_quaternions)
@@ -363,14 +364,8 @@ class PhantomNode(Node):
         self.frame_ms['physics'].append(t1 - t0)
         self.frame_ms['render'].append(t2 - t1)
         for pub, pinfo, info_msg, img in zip(self.pub_img, self.pub_info, self.infos, (left, right)):
-            msg = Image()
-            msg.header.stamp = stamp
-            msg.header.frame_id = info_msg.header.frame_id
-            msg.height, msg.width = img.shape
-            msg.encoding = 'mono8'
-            msg.step = img.shape[1]
-            msg.data = img.tobytes()
-            pub.publish(msg)
+            # serialized from the array (an Image message costs ~0.2 ms to convert)
+            pub.publish(image_cdr(stamp, info_msg.header.frame_id, img, 'mono8'))
             info_msg.header.stamp = stamp
             pinfo.publish(info_msg)
         self.frame_ms['publish'].append(time.perf_counter() - t2)

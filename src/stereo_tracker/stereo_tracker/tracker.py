@@ -32,7 +32,6 @@ import time
 from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from .camera import CameraInfoError, CameraModel, fundamental_matrix
 from .detect import DetectorSettings, ImageError, ViewGeometry, detect_needle, to_mono
@@ -184,16 +183,33 @@ class TrackResult:
         return self.status == 'ok'
 
 
-def _minimal_rotation(a, b) -> Rotation:
-    """Smallest rotation taking unit vector a onto unit vector b."""
-    c = float(np.dot(a, b))
-    if c < -1.0 + 1e-12:
+def _minimal_rotations(a, B) -> np.ndarray:
+    """Quaternions (n, 4, x y z w) of the smallest rotations taking unit vector ``a``
+    onto each unit row of ``B`` (n, 3): q = (a x b, 1 + a.b) normalised; for b = -a, a
+    half turn about an axis normal to a."""
+    a = np.asarray(a, float)
+    B = np.asarray(B, float).reshape(-1, 3)
+    q = np.empty((len(B), 4))
+    q[:, :3] = np.cross(a, B)
+    q[:, 3] = 1.0 + B @ a
+    flip = q[:, 3] < 1e-12
+    if np.any(flip):
         axis = np.cross(a, [1.0, 0.0, 0.0])
         if np.linalg.norm(axis) < 1e-6:
             axis = np.cross(a, [0.0, 1.0, 0.0])
-        return Rotation.from_rotvec(math.pi * axis / np.linalg.norm(axis))
-    q = np.append(np.cross(a, b), 1.0 + c)
-    return Rotation.from_quat(q / np.linalg.norm(q))
+        q[flip, :3] = axis / np.linalg.norm(axis)
+        q[flip, 3] = 0.0
+    return q / np.linalg.norm(q, axis=1, keepdims=True)
+
+
+def _quat_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Hamilton products p q of quaternions (n, 4) and (4,), x y z w."""
+    pv, pw = p[:, :3], p[:, 3:]
+    qv, qw = q[:3], q[3]
+    out = np.empty_like(p)
+    out[:, :3] = pw * qv + qw * pv + np.cross(pv, qv)
+    out[:, 3] = pw[:, 0] * qw - pv @ qv
+    return out
 
 
 def orientations(tangents: np.ndarray, reference) -> np.ndarray:
@@ -202,14 +218,15 @@ def orientations(tangents: np.ndarray, reference) -> np.ndarray:
     Built as (smallest rotation reference -> tangent) after a fixed rotation taking z
     onto ``reference`` (the insertion direction), so the x/y axes stay steady even
     when the needle points along -z (where the smallest rotation z -> tangent flips).
+    Vectorised (a scipy Rotation per pose cost 3 ms for a 22-point shape, the largest
+    step between the tracker's fit and its tip publication).
     """
     ref = np.asarray(reference, float)
     ref = ref / np.linalg.norm(ref)
-    base = _minimal_rotation(np.array([0.0, 0.0, 1.0]), ref)
-    out = np.empty((len(tangents), 4))
-    for i, t in enumerate(np.asarray(tangents, float)):
-        out[i] = (_minimal_rotation(ref, t / np.linalg.norm(t)) * base).as_quat()
-    return out
+    base = _minimal_rotations(np.array([0.0, 0.0, 1.0]), ref)[0]
+    t = np.asarray(tangents, float).reshape(-1, 3)
+    t = t / np.linalg.norm(t, axis=1, keepdims=True)
+    return _quat_multiply(_minimal_rotations(ref, t), base)
 
 
 class StereoTracker:

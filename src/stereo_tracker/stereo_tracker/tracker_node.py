@@ -1,6 +1,10 @@
 """ROS 2 node ``stereo_tracker``: stereo images in, tracked needle shape and tip out
 (wiring only; the maths is in ``tracker.py``).
 
+Images are taken serialized (a raw subscription parsed by ``RawImage``: the pixels are a
+zero-copy view, where rclpy's conversion to an Image message costs ~0.25 ms a 640x480
+image); bytes that are not an Image are skipped with a reason like any bad image.
+
 Subscribes (sensor data QoS): ``/stereo/{left,right}/image_raw`` (sensor_msgs/Image:
 mono8, mono16, rgb8, bgr8, rgba8, bgra8; anything else is skipped with a reason) and
 ``/stereo/{left,right}/camera_info`` (sensor_msgs/CameraInfo, the P = world -> pixel
@@ -58,6 +62,7 @@ from dataclasses import replace
 
 import numpy as np
 import yaml
+from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseArray, PoseStamped
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
@@ -71,7 +76,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
 from needle_model.ros_common import SetupError as CommonSetupError
-from needle_model.ros_common import (Deferred, NodeStats, checked_file, guarded, ms_summary,
+from needle_model.ros_common import (Deferred, NodeStats, RawImage, checked_file, guarded, ms_summary,
                                      pose_array_cdr, refuse_unknown_parameters, run_node)
 
 from .camera import camera_info_to_dict
@@ -121,9 +126,10 @@ def scene_defaults(path: str) -> dict:
         raise SetupError(f'parameter scene = {path!r}: cannot read the insertion from it: {e}') from None
 
 
-def image_to_frame(msg: Image) -> Frame:
-    """Image message -> core Frame (array view of the data; ``error`` if unusable)."""
-    stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+def image_to_frame(msg: RawImage) -> Frame:
+    """Serialized Image (``RawImage``, from the raw subscription) -> core Frame (a
+    zero-copy array view of the pixels; ``error`` if unusable)."""
+    stamp = msg.stamp[0] + msg.stamp[1] * 1e-9
     enc = msg.encoding
     if enc not in _BYTES:
         return Frame(None, enc, stamp)      # the core names the unsupported encoding
@@ -178,7 +184,7 @@ class StereoTrackerNode(Node):
             self.create_subscription(
                 Image, f'/stereo/{side}/image_raw',
                 guarded(self, f'{side} image', lambda m, s=side: self._on_image(s, m),
-                        self._on_error), images)
+                        self._on_error), images, raw=True)
             self.create_subscription(
                 CameraInfo, f'/stereo/{side}/camera_info',
                 guarded(self, f'{side} camera_info', lambda m, s=side: self._on_info(s, m),
@@ -314,9 +320,18 @@ class StereoTrackerNode(Node):
                 'wait_ms': summary(self.waits),                 # pair complete -> processed
                 'processing_ms': summary(self.processing)}      # the core, per pair
 
-    def _on_image(self, side: str, msg: Image) -> None:
-        frame = image_to_frame(msg)
+    def _on_image(self, side: str, raw: bytes) -> None:
         now = self._now()
+        try:
+            msg = RawImage(raw)
+        except ValueError as e:
+            self.tracker.counters['skipped'] += 1
+            self.stats.refused(f'{side} image')
+            reason = f'{side} image: {e}: skipped'
+            self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
+            self._publish_diagnostics(error=reason)
+            return
+        frame = image_to_frame(msg)
         if now > 0 and math.isfinite(frame.stamp):
             self.arrivals.append(now - frame.stamp)
         if now > 0 and frame.stamp > now + self.max_future:
@@ -329,7 +344,7 @@ class StereoTrackerNode(Node):
             self._publish_diagnostics(error=reason)
             return
         if side == 'left':
-            self._stamps[frame.stamp] = msg.header.stamp
+            self._stamps[frame.stamp] = TimeMsg(sec=msg.stamp[0], nanosec=msg.stamp[1])
             if len(self._stamps) > 64:
                 for k in list(self._stamps)[:32]:
                     del self._stamps[k]
