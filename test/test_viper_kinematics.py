@@ -483,3 +483,54 @@ def test_start_pose_puts_the_tip_at_the_standoff_along_the_direction(cfg, q_star
 def test_roll_zero_vertical_start_matches_the_rest_orientation(cfg):
     R_rest = kin.needle_base_pose(cfg, cfg.driver.rest_pose)[:3, :3]
     np.testing.assert_allclose(kin.start_pose([0.4, 0, 0.2])[:3, :3], R_rest, atol=1e-12)
+
+
+def _rcl_timer_calls(period, start, delays):
+    """Times a timer with rcl's rule calls back: due every ``period`` from ``start``;
+    the callback runs ``delay`` after it is due; if it runs more than a period late, rcl
+    moves the next due time past now (the missed calls are skipped)."""
+    due, calls = start + period, []
+    for d in delays:
+        now = due + d
+        calls.append(now)
+        due += period
+        if due < now:
+            due += period * (1 + (now - due) // period)
+    return calls
+
+
+@pytest.mark.parametrize('late_fraction', [0.0, 0.05, 0.3])
+def test_the_driver_publishes_every_controller_cycle_when_its_timer_is_late(late_fraction):
+    """CycleGrid against rcl's timer rule on a loaded machine: jitter within a period
+    gives one cycle per call; a call later than a period (rcl skips the next) catches up
+    the skipped cycles, so the count of cycles equals the grid's elapsed periods and the
+    times increase."""
+    from viper_driver.driver import CycleGrid
+    P, t0 = 0.01, 100.0
+    rng = np.random.default_rng(int(late_fraction * 100))
+    n = 2000
+    delays = rng.uniform(0.0, 0.6 * P, n)
+    late = rng.random(n) < late_fraction
+    delays[late] = rng.uniform(1.0 * P, 2.9 * P, late.sum())   # a wake-up 1-3 periods late
+    grid = CycleGrid(P, t0)
+    cycles = [t for now in _rcl_timer_calls(P, t0, delays) for t in grid.due(now)]
+    span = cycles[-1] - t0
+    assert abs(len(cycles) - span / P) <= 1.0, (len(cycles), span / P)
+    assert np.all(np.diff(cycles) > 0)
+    if late_fraction:
+        calls = _rcl_timer_calls(P, t0, delays)
+        assert len(calls) < 0.97 * span / P      # rcl did skip: the catch-up is what fills it
+
+
+def test_the_cycle_grid_resyncs_on_a_clock_jump_and_caps_a_long_gap():
+    from viper_driver.driver import MAX_CATCH_UP, CycleGrid
+    g = CycleGrid(0.01, 5.0)
+    assert g.due(5.0105) == [5.0105]
+    late = g.due(9.0)                                   # 4 s gap: capped, then re-synced
+    assert len(late) == MAX_CATCH_UP and late[-1] == 9.0 and np.all(np.diff(late) > 0)
+    assert g.due(9.0102) == [9.0102]
+    assert g.due(1.0) == [1.0]                          # simulated time reset: back in time
+    assert g.due(1.0101) == [1.0101]
+    assert g.due(float('nan')) == []
+    with pytest.raises(ValueError):
+        CycleGrid(0.0, 0.0)

@@ -45,7 +45,7 @@ from needle_model.ros_common import SetupError as CommonSetupError
 from needle_model.ros_common import (CONFIG_ENV, NodeStats, checked_file, fill_pose, find_config,
                                      guarded, refuse_unknown_parameters, run_node)
 
-from .driver import Level, SimulatedViper
+from .driver import CycleGrid, Level, SimulatedViper
 from .kinematics import (ConfigError, RobotConfig, UnreachableError, ViperError, load_config,
                          start_configuration, validate_start, with_overrides)
 
@@ -107,6 +107,7 @@ class ViperDriverNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self._last_step = self._now()
+        self._cycles = CycleGrid(1.0 / self.cfg.driver.rate, self._last_step)
         self._last_key = None            # (level, status) last published
         self._next_diag = -math.inf
         self._last_rejection = None      # (reason, time) of the last rejection diagnostic
@@ -266,12 +267,13 @@ class ViperDriverNode(Node):
         self._publish_diagnostics(self._now())
 
     def _on_timer(self) -> None:
-        now = self._now()
-        # measured period, capped at the timeout (a longer gap stops the robot anyway)
-        dt = min(max(now - self._last_step, 0.0), self.viper.command_timeout)
-        self._last_step = now
-        self.viper.step(dt, now)
-        self._publish_state(now)
+        # each controller cycle this wake-up stands for (a late one catches up the cycles
+        # the timer skipped: CycleGrid); measured step, capped at the timeout
+        for t in self._cycles.due(self._now()):
+            dt = min(max(t - self._last_step, 0.0), self.viper.command_timeout)
+            self._last_step = t
+            self.viper.step(dt, t)
+            self._publish_state(t)
 
     def _on_stop(self, request, response):
         self.viper.stop()
