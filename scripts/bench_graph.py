@@ -190,6 +190,7 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
                       'phantom_publish': phantom_last.get('publish_ms'),
                       'tracker_arrival': tracker_last.get('arrival_ms'),
                       'tracker_pair_arrival': tracker_last.get('pair_arrival_ms'),
+                      'tracker_predetect': tracker_last.get('predetect_ms'),
                       'tracker_wait': tracker_last.get('wait_ms'),
                       'tracker_processing': tracker_last.get('processing_ms'),
                       'tracker_latency': tracker_last.get('latency_ms')},

@@ -527,3 +527,39 @@ def test_bench_tracker_runs():
     """The benchmark entry point (its 10 ms target is reported, not timed here)."""
     ms = bench_tracker(3)
     assert np.isfinite(ms) and ms > 0
+
+
+def test_a_view_detected_before_its_pair_gives_the_same_result(scene, renderer):
+    """predetect (the node runs it on the first image of a pair while the other is on
+    its way) against detecting both views in process: the same tip, shape and status
+    frame after frame; a detection made before the camera changed is not used."""
+    rng = np.random.default_rng(11)
+    pairs = [renderer.render(straight_needle(scene, 0.02 + 0.0001 * k), rng) for k in range(6)]
+    plain, early = make_tracker(scene, renderer.cameras), make_tracker(scene, renderer.cameras)
+    for k, (a, b) in enumerate(pairs):
+        t = k / 30.0
+        r0 = plain.process(Frame(a, 'mono8', t), Frame(b, 'mono8', t))
+        left = Frame(a, 'mono8', t)
+        assert early.predetect('left', left) and left.detection is not None
+        r1 = early.process(left, Frame(b, 'mono8', t))
+        assert r0.status == r1.status == 'ok', (r0.reason, r1.reason)
+        assert r1.detections[0] is left.detection[1]
+        np.testing.assert_array_equal(r0.points, r1.points)
+        np.testing.assert_array_equal(r0.tip, r1.tip)
+    # a new camera_info after the early detection: process detects again
+    a, b = pairs[0]
+    left = Frame(a, 'mono8', 1.0)
+    early.predetect('left', left)
+    stale = left.detection
+    info = renderer.cameras[0].camera_info_dict()
+    info['k'] = list(info['k'])
+    info['p'] = list(info['p'])
+    info['k'][2] += 0.5                      # the principal point moved half a pixel
+    info['p'][2] += 0.5 * info['p'][10]
+    assert early.set_camera_info('left', info) == ''
+    res = early.process(left, Frame(b, 'mono8', 1.0))
+    assert res.detections[0] is not stale[1]
+    # an unusable frame is not detected early; process reports it as before
+    bad = Frame(None, 'mono8', 2.0, error='empty image (0x0)')
+    assert not early.predetect('left', bad) and bad.detection is None
+    assert early.process(bad, Frame(b, 'mono8', 2.0)).status == 'skipped'

@@ -358,17 +358,24 @@ class PhantomNode(Node):
             self.faults['outliers'] += 1
             self.get_logger().warning(f'fault injection: outlier frame, tip {self.outlier_offset * 1e3:g}'
                                       f' mm off, stamp {now:.6f} at depth {self.physics.depth * 1e3:.2f} mm')
-        left, right = self.renderer.render(points, self.rng)
-        t2 = time.perf_counter()
-        self.timing = {'physics_ms': (t1 - t0) * 1e3, 'render_ms': (t2 - t1) * 1e3}
-        self.frame_ms['physics'].append(t1 - t0)
-        self.frame_ms['render'].append(t2 - t1)
-        for pub, pinfo, info_msg, img in zip(self.pub_img, self.pub_info, self.infos, (left, right)):
+        # each camera's image published as soon as it is rendered (the left one travels
+        # and is searched by the tracker while the right one renders), same stamp
+        render_s = publish_s = 0.0
+        for pub, pinfo, info_msg, cam in zip(self.pub_img, self.pub_info, self.infos,
+                                             (self.renderer.left, self.renderer.right)):
+            ta = time.perf_counter()
+            img = cam.render(points, self.rng)
+            tb = time.perf_counter()
             # serialized from the array (an Image message costs ~0.2 ms to convert)
             pub.publish(image_cdr(stamp, info_msg.header.frame_id, img, 'mono8'))
             info_msg.header.stamp = stamp
             pinfo.publish(info_msg)
-        self.frame_ms['publish'].append(time.perf_counter() - t2)
+            render_s += tb - ta
+            publish_s += time.perf_counter() - tb
+        self.timing = {'physics_ms': (t1 - t0) * 1e3, 'render_ms': render_s * 1e3}
+        self.frame_ms['physics'].append(t1 - t0)
+        self.frame_ms['render'].append(render_s)
+        self.frame_ms['publish'].append(publish_s)
         # the next frame's sensor noise, drawn now: out of that frame's latency
         self.renderer.draw_noise(self.rng)
         self._publish_truth(stamp)

@@ -315,6 +315,39 @@ class StereoTracker:
         self.last = res
         return res
 
+    def _mono(self, side: str, fr: Frame):
+        """The grey image of a frame for its camera, or why it cannot be used (str)."""
+        cam = self.cameras[side]
+        if cam is None:
+            return self.camera_errors[side] or f'no {side} camera_info'
+        if fr.error:
+            return f'{side} image: {fr.error}'
+        try:
+            mono = to_mono(fr.image, fr.encoding)
+        except ImageError as e:
+            return f'{side} image: {e}'
+        if mono.shape != (cam.height, cam.width):
+            return (f'{side} image is {mono.shape[1]}x{mono.shape[0]} but its camera_info '
+                    f'says {cam.width}x{cam.height}')
+        return mono
+
+    def predetect(self, side: str, frame: Frame) -> bool:
+        """Detect the needle in one view now, before its partner arrives (a node does it
+        while the other camera's image is still on its way): the detection is kept on
+        the frame and used by :meth:`process` if the camera has not changed since.
+        True if it ran; an unusable frame is left for ``process`` to report. Never
+        raises."""
+        try:
+            mono = self._mono(side, frame)
+            if isinstance(mono, str):
+                return False
+            g = self._geometry(side)
+            frame.detection = (g, detect_needle(mono, g))
+            return True
+        except Exception:  # noqa: BLE001 - process() detects again and reports
+            frame.detection = None
+            return False
+
     def _process(self, left: Frame, right: Frame, stamp: float) -> TrackResult:
         cfg = self.config
         if not math.isfinite(stamp):
@@ -324,26 +357,19 @@ class StereoTracker:
                                f'{self.last_stamp:.6f})', stamp)
         monos = {}
         for side, fr in (('left', left), ('right', right)):
-            cam = self.cameras[side]
-            if cam is None:
-                return TrackResult('skipped', self.camera_errors[side] or
-                                   f'no {side} camera_info', stamp)
-            if fr.error:
-                return TrackResult('skipped', f'{side} image: {fr.error}', stamp)
-            try:
-                mono = to_mono(fr.image, fr.encoding)
-            except ImageError as e:
-                return TrackResult('skipped', f'{side} image: {e}', stamp)
-            if mono.shape != (cam.height, cam.width):
-                return TrackResult('skipped', f'{side} image is {mono.shape[1]}x{mono.shape[0]} '
-                                   f'but its camera_info says {cam.width}x{cam.height}', stamp)
+            mono = self._mono(side, fr)
+            if isinstance(mono, str):
+                return TrackResult('skipped', mono, stamp)
             monos[side] = mono
         self.last_stamp = stamp
         t0 = time.perf_counter()
         dets = {}
-        for side in SIDES:
+        for side, fr in (('left', left), ('right', right)):
             g = self._geometry(side)
-            d = detect_needle(monos[side], g)
+            if fr.detection is not None and fr.detection[0] is g:
+                d = fr.detection[1]          # detected before the pair was complete
+            else:
+                d = detect_needle(monos[side], g)
             if not d.ok:
                 status = 'ambiguous' if d.status == 'ambiguous' else 'not_found'
                 return TrackResult(status, f'{side}: {d.reason}', stamp, curve=self.filter.curve,

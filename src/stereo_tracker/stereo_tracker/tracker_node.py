@@ -28,7 +28,9 @@ Work: the image callbacks only convert and pair (``StereoPairer``); complete pai
 to a bounded drop-oldest queue (``queue_size``; a pair pushed out counts as dropped)
 drained by a deferred callback (``Deferred``: runs after the callbacks already waiting),
 so one slow frame never blocks reception; the
-drain takes the newest waiting pair only (older ones are dropped and counted). The
+drain takes the newest waiting pair only (older ones are dropped and counted). The first
+image of a pair is searched for the needle at once when nothing waits
+(``StereoTracker.predetect``), while the other camera's image is still on its way. The
 image subscriptions keep only the ``image_depth`` newest images per camera (default 1):
 when processing cannot keep up (60 Hz images, a loaded machine) the tracker drops frames
 instead of piling up latency. ``/diagnostics`` carries the latency (image stamp to the
@@ -166,6 +168,7 @@ class StereoTrackerNode(Node):
         self.arrivals = deque(maxlen=LATENCY_WINDOW)    # s, image stamp -> image callback
         self.pair_arrivals = deque(maxlen=LATENCY_WINDOW)  # s, stamp -> the pair's second image
         self.waits = deque(maxlen=LATENCY_WINDOW)       # s, pair complete -> its processing
+        self.predetections = deque(maxlen=LATENCY_WINDOW)  # s, one view detected early
         self.processing = deque(maxlen=LATENCY_WINDOW)  # s, one pair through the core
         self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
@@ -318,6 +321,7 @@ class StereoTrackerNode(Node):
                 'arrival_ms': summary(self.arrivals),           # image stamp -> its callback
                 'pair_arrival_ms': summary(self.pair_arrivals),  # stamp -> the pair complete
                 'wait_ms': summary(self.waits),                 # pair complete -> processed
+                'predetect_ms': summary(self.predetections),    # first view, before its pair
                 'processing_ms': summary(self.processing)}      # the core, per pair
 
     def _on_image(self, side: str, raw: bytes) -> None:
@@ -348,7 +352,14 @@ class StereoTrackerNode(Node):
             if len(self._stamps) > 64:
                 for k in list(self._stamps)[:32]:
                     del self._stamps[k]
-        for pair in self.tracker.pair(side, frame):
+        pairs = self.tracker.pair(side, frame)
+        if not pairs and not self.queue:
+            # the first image of a pair, the tracker idle: detect in it now, while the
+            # other camera's image is still on its way (process() then uses it)
+            t0 = time.perf_counter()
+            if self.tracker.predetect(side, frame):
+                self.predetections.append(time.perf_counter() - t0)
+        for pair in pairs:
             if now > 0 and math.isfinite(frame.stamp):
                 self.pair_arrivals.append(now - frame.stamp)
             self.queue.append((pair, time.perf_counter()))
