@@ -248,7 +248,8 @@ def main(argv=None) -> int:
             res = bench_once(args.scene, args.speed, args.rate, k)
             report(res)
             runs[k].append(res)
-    # the first executor's last run carries the keys of a single run; medians per executor
+    # the first executor's last run carries the keys of a single run (the headline
+    # latencies and rate: medians over that executor's runs); medians per executor
     out = dict(runs[kinds[0]][-1])
     if len(kinds) > 1 or args.repeat > 1:
         summary = {}
@@ -258,6 +259,9 @@ def main(argv=None) -> int:
             summary[k]['cpu_total'] = _median([sum(r['cpu_share'].values()) for r in rs])
             summary[k]['runs'] = len(rs)
         out['by_executor'] = summary
+        # the headline keys: medians over the runs of the first executor
+        for key in ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min'):
+            out[key] = summary[kinds[0]][key]
         out['runs'] = {k: [{key: r[key] for key in ('latency_ms_median', 'latency_ms_p95',
                                                      'rate_fraction_min', 'cpu_share')} for r in rs]
                        for k, rs in runs.items()}

@@ -222,7 +222,20 @@ def image_cases():
             'encoding 32FC1': make(enc='32FC1', step=640 * 4), 'encoding garbage': make(enc='#!?'),
             'width 1e9 with no data': make(w=1_000_000_000, h=1_000_000_000, nbytes=10),
             'stamp 100 s in the future': make(dt=100.0), 'stamp 100 s in the past': make(dt=-100.0),
-            'stamp zero': make(zero=True)}
+            'stamp zero': make(zero=True),
+            # serialized bytes that are not an Image (the tracker takes images raw)
+            'bytes: not CDR': lambda now: b'\x07' * 64,
+            'bytes: cut after the encoding': lambda now: _raw_image(now)[:60],
+            'bytes: data length past the end': lambda now: _raw_image(now)[:-1000]}
+
+
+def _raw_image(now):
+    from builtin_interfaces.msg import Time
+
+    from needle_model.ros_common import image_cdr
+    sec = int(now)
+    return image_cdr(Time(sec=sec, nanosec=int((now - sec) * 1e9)), 'left_camera',
+                     np.zeros((480, 640), np.uint8))
 
 
 def camera_info_cases(cam):
