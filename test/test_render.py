@@ -265,6 +265,28 @@ def test_coverage_equals_a_supersampled_reference(scene, renderer):
                 assert got == pytest.approx(ref, abs=0.02), (i, u, v)
 
 
+@pytest.mark.parametrize('seed', range(4))
+def test_the_compiled_coverage_equals_the_numpy_reference(seed):
+    """needle_coverage (numba, per pixel) against needle_coverage_reference (numpy, per
+    segment box): the same float32 coverage bit for bit, on random polylines of every
+    direction, widths below and above a pixel, both end kinds and image offsets, with
+    pixels already covered (max-combined)."""
+    from sim_phantom.render import needle_coverage, needle_coverage_reference
+    rng = np.random.default_rng(seed)
+    for _ in range(50):
+        n = int(rng.integers(2, 12))
+        uv = np.cumsum(rng.normal(0.0, 8.0, (n, 2)), axis=0) + rng.uniform(20, 100, 2)
+        w = rng.uniform(0.3, 4.0, n)
+        fs, fe = bool(rng.integers(2)), bool(rng.integers(2))
+        xo, yo = (int(v) for v in rng.integers(-5, 6, 2))
+        base = (rng.random((120, 130)) * (rng.random((120, 130)) < 0.05)).astype(np.float32)
+        a, b = base.copy(), base.copy()
+        needle_coverage(a, uv, w, fs, fe, xo, yo)
+        needle_coverage_reference(b, uv, w, fs, fe, xo, yo)
+        np.testing.assert_array_equal(a, b)
+        assert (a > base).any() or not (b > base).any()
+
+
 def test_width_and_centre_of_an_oblique_needle(scene, renderer):
     # a straight needle tilted 35 deg in the image plane, closer to the left camera
     c = np.array([0.45, -0.02, 0.18])
