@@ -598,3 +598,51 @@ def test_duty_cycle_turns_alternate_so_the_roll_stays_bounded(model30):
         worst = max(worst, abs(total))
     assert cycles >= 3
     assert worst <= 2 * math.pi + 0.5
+
+
+class _SteerOnly:
+    """A controller stand-in in the steer phase: the roll of eq. 15 (sliding mode, the
+    short way to sigma = 0) and a constant insertion; the bevel error follows the roll."""
+
+    def __init__(self, sigma0):
+        from needle_controller.control import ControllerConfig
+        self.config = ControllerConfig()
+        self.sigma = sigma0
+
+    def _new_cycle(self, sigma, theta_d, k_nat):
+        raise AssertionError('no duty cycle in this test')
+
+    def step(self, model, tip_p, tip_R, target, dt):
+        from needle_controller.control import ControlOutput
+        w = -self.config.omega_z_max * float(np.clip(self.sigma / 0.05, -1.0, 1.0))
+        return ControlOutput(twist=np.array([0, 0, 1e-3, 0, 0, w]), phase='steer', sigma=self.sigma)
+
+
+@pytest.mark.parametrize('q6_deg, sigma_deg', [(-340.0, 30.0), (345.0, -40.0), (-300.0, 80.0)])
+def test_the_steer_roll_near_a_wrist_limit_turns_the_long_way_round(q6_deg, sigma_deg):
+    """The steer phase rolls the short way to sigma = 0; with J6 near a limit that way
+    runs into it (make cell, session 4: the driver held, the insertion stopped). The
+    guard turns the other way round in place instead: J6 stays inside its range by the
+    margin, the bevel comes back to sigma = 0 (the same orientation, 2 pi away), the
+    insertion is zero meanwhile, and steering resumes after."""
+    from needle_controller.control import WRIST_MARGIN, wrist_guard
+    lim = math.radians(360.0)
+    ctrl = _SteerOnly(math.radians(sigma_deg))
+    q6 = [math.radians(q6_deg)]
+    wrist_guard(ctrl, lambda: q6[0], -lim, lim)
+    dt, phases, lowest_room = 0.02, [], math.inf
+    for _ in range(3000):
+        out = ctrl.step(None, None, None, None, dt)
+        phases.append(out.phase)
+        if out.phase == 'wrist_unwind':
+            assert out.twist[2] == 0.0 and out.reason
+        roll = out.twist[5] * dt
+        q6[0] += roll
+        ctrl.sigma = (ctrl.sigma + roll + math.pi) % (2 * math.pi) - math.pi
+        lowest_room = min(lowest_room, lim - abs(q6[0]))
+        if out.phase == 'steer' and 'wrist_unwind' in phases and abs(ctrl.sigma) < 1e-3:
+            break
+    assert ctrl.wrist_unwinds == 1 and 'wrist_unwind' in phases
+    assert phases[-1] == 'steer' and abs(ctrl.sigma) < 1e-3
+    assert lowest_room > 0.0                            # never on the limit
+    assert abs(q6[0]) < lim - WRIST_MARGIN + math.radians(1.0)   # ended well inside

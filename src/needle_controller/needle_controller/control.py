@@ -361,7 +361,7 @@ class ControlOutput:
     """One step of the controller. Angles in rad, lengths in m."""
 
     twist: np.ndarray                 # (6,) base screw, needle-base frame
-    phase: str                        # steer | dc_rotate | dc_insert | insert | done | hold
+    phase: str                        # steer | dc_rotate | dc_insert | insert | done | hold | wrist_unwind
     sigma: float = float('nan')       # eq. 14
     theta_d: float = float('nan')     # eq. 22
     d_m: float = float('nan')         # eq. 16
@@ -683,6 +683,7 @@ class HybridController:
 
 
 WRIST_MARGIN = math.radians(60.0)   # a turn may not end closer than this to a J6 limit
+WRIST_UNWIND_DONE = math.radians(5.0)   # |sigma| that ends a steer-phase unwind
 
 
 def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
@@ -706,9 +707,11 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
     towards the target: K_nat l_dc^2 / 2 = 0.05 mm over the cycle). A bevel-only turn
     takes the shortest of -sigma, +-2 pi - sigma that ends at least ``margin`` inside the
     range (else the one ending farthest inside). The cycle's speeds are recomputed as
-    the controller does. Replacements are counted in ``ctrl.wrist_flips``. Not covered:
-    the roll of the steer phase (eq. 15, the short way to sigma = 0), which can still
-    push J6 onto a limit from within ``margin``."""
+    the controller does. Replacements are counted in ``ctrl.wrist_flips``. The steer
+    phase's roll (eq. 15, the short way to sigma = 0) is guarded too: within ``margin``
+    of a limit a roll towards it becomes a turn the long way round, in place (phase
+    ``wrist_unwind``, counted in ``ctrl.wrist_unwinds``), until sigma is back within
+    5 deg after at least half a turn."""
     orig = ctrl._new_cycle
     ctrl.wrist_flips = 0
 
@@ -744,3 +747,40 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
                        ins_length=(1.0 - dc) * cfg.l_dc)
 
     ctrl._new_cycle = new_cycle
+
+    # the steer phase's roll (eq. 15, the short way to sigma = 0): found by `make cell`
+    # (paper_shifted through the graph, session 4): with J6 near -360 deg, the short way
+    # pushed it onto the limit, the driver held the whole twist and the insertion stopped
+    # 5 mm before the target. Within ``margin`` of a limit, a roll towards it is replaced
+    # by the long way round: the base turns the other sense about the needle axis, not
+    # inserting (the path does not change while the bevel turns), until the bevel is
+    # back at sigma ~ 0 having turned at least half a turn; then steering resumes.
+    orig_step = ctrl.step
+    unwind = {'sense': 0.0, 'q0': 0.0}
+    ctrl.wrist_unwinds = 0
+
+    def step(model, tip_p, tip_R, target, dt):
+        out = orig_step(model, tip_p, tip_R, target, dt)
+        q6 = wrist()
+        if q6 is None or out.phase != 'steer':
+            unwind['sense'] = 0.0               # hold, done, a duty cycle: theirs
+            return out
+        w = float(out.twist[5])
+        if not unwind['sense']:
+            towards_min = q6 - q_min < q_max - q6
+            pushes = w < 0.0 if towards_min else w > 0.0
+            if not (pushes and room(q6) < margin):
+                return out
+            unwind['sense'], unwind['q0'] = (1.0 if w < 0.0 else -1.0), q6
+            ctrl.wrist_unwinds += 1
+        elif abs(q6 - unwind['q0']) >= math.pi and abs(out.sigma) < WRIST_UNWIND_DONE:
+            unwind['sense'] = 0.0
+            return out
+        speed = ctrl.config.omega_z_max or ctrl.config.rotation_speed
+        out.twist = np.array([0.0, 0.0, 0.0, 0.0, 0.0, unwind['sense'] * speed])
+        out.phase = 'wrist_unwind'
+        out.reason = (f'J6 {math.degrees(q6):.0f} deg near its limit: the bevel turns the long '
+                      f'way round to sigma = 0, not inserting')
+        return out
+
+    ctrl.step = step
