@@ -324,10 +324,9 @@ class RawImage:
             raise ValueError('not a little-endian CDR Image')
         off = 4
 
-        def u32(align=True):
+        def u32():
             nonlocal off
-            if align:
-                off += -(off - 4) % 4
+            off += -(off - 4) % 4                 # aligned from after the 4-byte header
             if off + 4 > n:
                 raise ValueError('truncated Image')
             (v,) = struct.unpack_from('<I', buf, off)

@@ -324,29 +324,31 @@ class StereoTrackerNode(Node):
                 'predetect_ms': summary(self.predetections),    # first view, before its pair
                 'processing_ms': summary(self.processing)}      # the core, per pair
 
+    def _skip_image(self, side: str, reason: str) -> None:
+        """An image refused at the edge: counted as skipped and refused, and said on
+        /diagnostics (the caller has logged it)."""
+        self.tracker.counters['skipped'] += 1
+        self.stats.refused(f'{side} image')
+        self._publish_diagnostics(error=reason)
+
     def _on_image(self, side: str, raw: bytes) -> None:
         now = self._now()
         try:
             msg = RawImage(raw)
         except ValueError as e:
-            self.tracker.counters['skipped'] += 1
-            self.stats.refused(f'{side} image')
             reason = f'{side} image: {e}: skipped'
+            # one log call site per reason: rclpy throttles per call site
             self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
-            self._publish_diagnostics(error=reason)
-            return
+            return self._skip_image(side, reason)
         frame = image_to_frame(msg)
         if now > 0 and math.isfinite(frame.stamp):
             self.arrivals.append(now - frame.stamp)
         if now > 0 and frame.stamp > now + self.max_future:
             self.future_skipped += 1
-            self.tracker.counters['skipped'] += 1
-            self.stats.refused(f'{side} image')
             reason = (f'{side} image stamped {frame.stamp - now:.3f} s in the future (max_future '
                       f'{self.max_future:g} s): skipped')
             self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
-            self._publish_diagnostics(error=reason)
-            return
+            return self._skip_image(side, reason)
         if side == 'left':
             self._stamps[frame.stamp] = TimeMsg(sec=msg.stamp[0], nanosec=msg.stamp[1])
             if len(self._stamps) > 64:
