@@ -129,12 +129,25 @@ def test_phantom_clock_runs_faster_than_real_time(ros_graph):
     probe.spin_for(3.0)
     t1, c1 = probe.now(), clock.messages[-1].clock
     sim = (c1.sec + c1.nanosec * 1e-9) - (c0.sec + c0.nanosec * 1e-9)
-    # faster than real time (the factor reached depends on the machine's load: at most 2).
-    # The rate is the slope of the clock against its receive times over the window (a
-    # least-squares line through every message): a first form took two single messages,
-    # and one received late on a loaded machine made 2.097 of a true 2.
+    # faster than real time (the factor reached depends on the machine's load: at most 2,
+    # as the phantom advances its clock by speed x its own wall time).
+    # What the probe sees is that clock through a varying delivery delay. A first form took
+    # two single messages, and one received late on a loaded machine made 2.097 of a true 2;
+    # a least-squares line through every message (the second form) still read 2.036 in CI,
+    # where the probe was held up early in the window and received a burst. Delay is never
+    # negative, so the messages delivered fastest bound the clock: from the first and the
+    # last second of the window, take the message least delayed (smallest receive time less
+    # sim / 2; over one second the choice hardly depends on that 2) and measure the rate
+    # between those two. Its error is the difference of two minimal delays (well under a
+    # millisecond) over about two seconds.
     rx = np.array([(t, m.clock.sec + m.clock.nanosec * 1e-9) for t, m in clock.items[k0:]])
-    slope = float(np.polyfit(rx[:, 0], rx[:, 1], 1)[0])
+    rx = rx[np.argsort(rx[:, 0], kind='stable')]
+    lag = rx[:, 0] - rx[:, 1] / 2.0
+    first = np.flatnonzero(rx[:, 0] <= rx[0, 0] + 1.0)
+    last = np.flatnonzero(rx[:, 0] >= rx[-1, 0] - 1.0)
+    i, j = first[np.argmin(lag[first])], last[np.argmin(lag[last])]
+    slope = float((rx[j, 1] - rx[i, 1]) / (rx[j, 0] - rx[i, 0]))
+    assert rx[j, 0] - rx[i, 0] > 1.0, rx[[i, j]]
     assert 1.2 < slope <= 2.02, (slope, len(rx))
     # frames follow simulated time: 10 Hz of it (10 Hz keeps the rendering light, so the
     # factor reached does not hinge on a shared machine's load)
