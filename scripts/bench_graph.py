@@ -193,6 +193,8 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
                       'tracker_predetect': tracker_last.get('predetect_ms'),
                       'tracker_wait': tracker_last.get('wait_ms'),
                       'tracker_processing': tracker_last.get('processing_ms'),
+                      'tracker_processed': tracker_last.get('processed_ms'),
+                      'tracker_tip': tracker_last.get('tip_ms'),
                       'tracker_latency': tracker_last.get('latency_ms')},
         'controller_step_ms': ctrl.get('step_ms'), 'controller_periods': ctrl.get('periods'),
         'topic_rates': rates, 'nominal_rates': nominal,

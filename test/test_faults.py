@@ -488,8 +488,14 @@ def test_enable_is_refused_while_a_node_is_missing_and_stop_always_works(ros_gra
     assert np.linalg.norm(pose_vec(poses.messages[-1])[:3] - pose_vec(poses.messages[0])[:3]) > 1e-3
     t_stop = time.time()
     assert probe.call(Trigger, '/viper_driver/stop').success
+    t_answered = time.time()
     probe.spin_for(1.0, send, 0.02)                         # commands keep coming: ignored
-    assert last_motion_after(poses, t_stop) < 0.05
+    # at once: no pose stamped after the stop's answer moved. (A first form allowed 50 ms
+    # after the request was sent, which timed the service round trip too: 76 ms in CI on
+    # a loaded clean clone, the driver still right. Poses are stamped on the driver's
+    # cycle grid, never ahead of its clock, so the answer bounds the last motion.)
+    assert last_motion_after(poses, t_answered) <= 1e-3, (last_motion_after(poses, t_stop),
+                                                          t_answered - t_stop)
     assert probe.call(Trigger, '/viper_driver/stop').success  # twice: still fine
     # stop works while garbage floods the command topic, and while a node is missing
     stand_in.close()

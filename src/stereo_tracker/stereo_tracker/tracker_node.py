@@ -170,6 +170,8 @@ class StereoTrackerNode(Node):
         self.waits = deque(maxlen=LATENCY_WINDOW)       # s, pair complete -> its processing
         self.predetections = deque(maxlen=LATENCY_WINDOW)  # s, one view detected early
         self.processing = deque(maxlen=LATENCY_WINDOW)  # s, one pair through the core
+        self.processed = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> core done
+        self.tip_out = deque(maxlen=LATENCY_WINDOW)     # s, image stamp -> tip published
         self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
         self._info_keys = {s: None for s in SIDES}
@@ -322,7 +324,9 @@ class StereoTrackerNode(Node):
                 'pair_arrival_ms': summary(self.pair_arrivals),  # stamp -> the pair complete
                 'wait_ms': summary(self.waits),                 # pair complete -> processed
                 'predetect_ms': summary(self.predetections),    # first view, before its pair
-                'processing_ms': summary(self.processing)}      # the core, per pair
+                'processing_ms': summary(self.processing),      # the core, per pair
+                'processed_ms': summary(self.processed),        # stamp -> the core done
+                'tip_ms': summary(self.tip_out)}                # stamp -> tip published
 
     def _skip_image(self, side: str, reason: str) -> None:
         """An image refused at the edge: counted as skipped and refused, and said on
@@ -384,11 +388,15 @@ class StereoTrackerNode(Node):
             self.waits.append(time.perf_counter() - t_complete)
             res = self.tracker.process(left, right)
             self.processing.append(res.timings_ms.get('total', float('nan')) * 1e-3)
+            stamp = float(max(left.stamp, right.stamp))
+            now = self._now()
+            if now > 0:
+                self.processed.append(now - stamp)
             if res.ok:
-                self._publish(res, self._stamps.get(left.stamp, None), left.stamp)
+                self._publish(res, self._stamps.get(left.stamp, None), left.stamp, stamp)
                 now = self._now()
                 if now > 0:
-                    self.latencies.append(now - float(max(left.stamp, right.stamp)))
+                    self.latencies.append(now - stamp)
             else:
                 self.get_logger().warning(f'{res.status}: {res.reason}',
                                           throttle_duration_sec=LOG_THROTTLE_S)
@@ -396,7 +404,7 @@ class StereoTrackerNode(Node):
 
     # ------------------------------------------------------------------ output
 
-    def _publish(self, res, stamp_msg, stamp: float) -> None:
+    def _publish(self, res, stamp_msg, stamp: float, pair_stamp: float) -> None:
         if stamp_msg is None:
             from rclpy.time import Time
             stamp_msg = Time(nanoseconds=int(round(stamp * 1e9))).to_msg()
@@ -412,6 +420,9 @@ class StereoTrackerNode(Node):
         o = tip.pose.orientation
         o.x, o.y, o.z, o.w = (float(v) for v in q[-1])
         self.pub_tip.publish(tip)
+        now = self._now()
+        if now > 0:
+            self.tip_out.append(now - pair_stamp)
         self.pub_shape.publish(pose_array_cdr(stamp_msg, self.frame_id, res.points, q))
 
     def _publish_diagnostics(self, force: bool = False, error: str = '') -> None:
