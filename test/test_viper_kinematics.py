@@ -505,14 +505,15 @@ def test_the_driver_publishes_every_controller_cycle_when_its_timer_is_late(late
     gives one cycle per call; a call later than a period (rcl skips the next) catches up
     the skipped cycles, so the count of cycles equals the grid's elapsed periods and the
     times increase."""
-    from viper_driver.driver import CycleGrid
+    from needle_model.cycles import CycleGrid
+    from viper_driver.driver import MAX_CATCH_UP_S
     P, t0 = 0.01, 100.0
     rng = np.random.default_rng(int(late_fraction * 100))
     n = 2000
     delays = rng.uniform(0.0, 0.6 * P, n)
     late = rng.random(n) < late_fraction
     delays[late] = rng.uniform(1.0 * P, 2.9 * P, late.sum())   # a wake-up 1-3 periods late
-    grid = CycleGrid(P, t0)
+    grid = CycleGrid.covering(P, t0, MAX_CATCH_UP_S)
     cycles = [t for now in _rcl_timer_calls(P, t0, delays) for t in grid.due(now)]
     span = cycles[-1] - t0
     assert abs(len(cycles) - span / P) <= 1.0, (len(cycles), span / P)
@@ -522,15 +523,41 @@ def test_the_driver_publishes_every_controller_cycle_when_its_timer_is_late(late
         assert len(calls) < 0.97 * span / P      # rcl did skip: the catch-up is what fills it
 
 
+@pytest.mark.parametrize('period', [0.01, 1.0 / 30.0])
+def test_the_cycle_grid_catches_up_the_stalls_this_machine_has(period):
+    """Stalls of 50-130 ms, about one a second (what a bare sleep loop saw on this VM,
+    idle: 8 over 20 ms in 5 s, the longest 73-137 ms): a 100 Hz controller (the driver) or a 30 Hz camera (the phantom) keeps
+    every cycle, each at its grid time; rcl's timer alone loses them."""
+    from needle_model.cycles import CycleGrid
+    from viper_driver.driver import MAX_CATCH_UP_S
+    t0, n = 50.0, 3000
+    rng = np.random.default_rng(7)
+    delays = rng.uniform(0.0, 0.3 * period, n)
+    stall = rng.random(n) < period        # about one a second
+    delays[stall] = rng.uniform(0.05, 0.13, stall.sum())
+    grid = CycleGrid.covering(period, t0, MAX_CATCH_UP_S)
+    calls = _rcl_timer_calls(period, t0, delays)
+    cycles = [t for now in calls for t in grid.due(now)]
+    span = cycles[-1] - t0
+    assert abs(len(cycles) - span / period) <= 1.0, (len(cycles), span / period)
+    assert len(calls) < 0.97 * span / period
+    grid_times = np.asarray(cycles[:-1])
+    assert np.all(np.diff(grid_times) > 0)
+
+
 def test_the_cycle_grid_resyncs_on_a_clock_jump_and_caps_a_long_gap():
-    from viper_driver.driver import MAX_CATCH_UP, CycleGrid
-    g = CycleGrid(0.01, 5.0)
+    from needle_model.cycles import CycleGrid
+    from viper_driver.driver import MAX_CATCH_UP_S
+    g = CycleGrid.covering(0.01, 5.0, MAX_CATCH_UP_S)
+    assert g.max_cycles == 25                           # 0.25 s of 100 Hz cycles
     assert g.due(5.0105) == [5.0105]
     late = g.due(9.0)                                   # 4 s gap: capped, then re-synced
-    assert len(late) == MAX_CATCH_UP and late[-1] == 9.0 and np.all(np.diff(late) > 0)
+    assert len(late) == 25 and late[-1] == 9.0 and np.all(np.diff(late) > 0)
     assert g.due(9.0102) == [9.0102]
     assert g.due(1.0) == [1.0]                          # simulated time reset: back in time
     assert g.due(1.0101) == [1.0101]
     assert g.due(float('nan')) == []
     with pytest.raises(ValueError):
-        CycleGrid(0.0, 0.0)
+        CycleGrid(0.0, 0.0, 5)
+    with pytest.raises(ValueError):
+        CycleGrid(0.01, 0.0, 0)

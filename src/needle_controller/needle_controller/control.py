@@ -779,8 +779,9 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
         speed = ctrl.config.omega_z_max or ctrl.config.rotation_speed
         out.twist = np.array([0.0, 0.0, 0.0, 0.0, 0.0, unwind['sense'] * speed])
         out.phase = 'wrist_unwind'
-        out.reason = (f'J6 {math.degrees(q6):.0f} deg near its limit: the bevel turns the long '
-                      f'way round to sigma = 0, not inserting')
+        # the J6 of the unwind's start: one reason for the whole unwind (logged once)
+        out.reason = (f'J6 at {math.degrees(unwind["q0"]):.0f} deg, near its limit: the bevel '
+                      f'turns the long way round to sigma = 0, not inserting')
         return out
 
     ctrl.step = step

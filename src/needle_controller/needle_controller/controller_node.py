@@ -48,6 +48,7 @@ forgets the inputs of the previous run) and ``~/stats`` (published counts, JSON)
 from __future__ import annotations
 
 import math
+import re
 import time
 from collections import deque
 
@@ -74,6 +75,7 @@ from .state import ModelBuilder, ModelStateError, tip_frame
 NODE_NAME = 'needle_controller'
 TRIGGERS = ('tip', 'timer')
 LOG_THROTTLE_S = 1.0
+_NUMBER = re.compile(r'[-+]?\d+(\.\d*)?(e[-+]?\d+)?')
 REFUSAL_DIAG_PERIOD_S = 0.1
 
 DESCRIPTIONS = {
@@ -424,7 +426,10 @@ class ControllerNode(Node):
         msg.twist.linear.x, msg.twist.linear.y, msg.twist.linear.z = v[:3]
         msg.twist.angular.x, msg.twist.angular.y, msg.twist.angular.z = v[3:]
         self.pub_twist.publish(msg)
-        key = (out.phase, out.reason)
+        # a reason's kind: its words, numbers left out ('base pose stale: 0.308 s old'
+        # and '... 0.342 s old' are one): a reason with a changing number (an age, an
+        # angle) is logged once, not every period, and /diagnostics follow at diag_rate
+        key = (out.phase, _NUMBER.sub('#', out.reason))
         if key != self.last_key and out.reason:
             # one call site per severity: rclpy's logger refuses a site changing severity
             if out.done:

@@ -9,9 +9,15 @@ R identity, no rectification: see sim_phantom.cameras), ``/phantom/needle_truth`
 tangent; evaluation only, never the cell) and ``/diagnostics``. Once, latched:
 ``/needle/target`` (geometry_msgs/PointStamped).
 
-Time: wall clock by default. With ``publish_clock`` the node is the clock of the cell:
-it publishes ``/clock`` (every ``clock_step`` of simulated time) and runs ``speed``
-times faster than real time; every other node then runs with ``use_sim_time``.
+Time: wall clock by default. The cameras are triggered, as hardware ones are: a frame
+is exposed every period of the clock, stamped with its grid time; after a stall of
+this process longer than a period (up to ``FRAME_CATCH_UP_S``), the frames it missed are
+rendered and published in order, each with the base pose current at its time
+(``needle_model.cycles.CycleGrid``), rather than lost. With ``publish_clock`` the node
+is the clock of the cell: it publishes ``/clock`` (every ``clock_step`` of simulated
+time) and runs ``speed`` times faster than real time (a frame that cannot be rendered
+in time is skipped: the speed is then more than the machine gives); every other node
+then runs with ``use_sim_time``.
 
 Parameters: ``scene`` (file; a change applies at the next ``~/reset``), ``rate`` (Hz,
 default the scene's), ``publish_clock``, ``speed``, ``clock_step``, ``frame_id``,
@@ -53,6 +59,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from rcl_interfaces.msg import SetParametersResult
 from std_srvs.srv import Trigger
 
+from needle_model.cycles import CycleGrid
 from needle_model.frames import log_so3
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
                                      SetupError, checked_file, declare, diagnostic,
@@ -68,6 +75,11 @@ from .scene import SceneError, load_scene
 
 NODE_NAME = 'sim_phantom'
 LOG_THROTTLE_S = 1.0
+#: the longest stall of this process whose camera frames are still rendered (s): this
+#: machine stalls up to ~130 ms (rcl's timer alone lost 6 % of the 30 Hz frames)
+FRAME_CATCH_UP_S = 0.25
+#: accepted base poses kept, to render a caught-up frame with the pose of its time
+BASE_HISTORY = 64
 
 
 def outlier_points(points: np.ndarray, entry, direction, offset: float) -> np.ndarray:
@@ -135,13 +147,15 @@ class PhantomNode(Node):
         # ms per frame of the last 300 frames: physics step, render of both images, the
         # publication of the images (their stamp is taken before the physics)
         self.frame_ms = {k: deque(maxlen=300) for k in ('physics', 'render', 'publish')}
-        self.stats.extra = lambda: {f'{k}_ms': ms_summary(v) for k, v in self.frame_ms.items()}
+        self.stats.extra = lambda: {**{f'{k}_ms': ms_summary(v) for k, v in self.frame_ms.items()},
+                                    'frames': self.frames, 'frames_caught_up': self.frames_caught_up}
         self.fault_rng = np.random.default_rng(self.fault_seed)
         self.rng = np.random.default_rng(sc.seed)
         self.rejected_poses = 0
         self.failures = 0
         self.last_reason = ''
         self.frames = 0
+        self.frames_caught_up = 0    # frames rendered late, at their grid time, after a stall
         self.timing = {'physics_ms': 0.0, 'render_ms': 0.0}
         self.faults = {'frames_dropped': 0, 'blackout_frames': 0, 'outliers': 0}
         self._start_world(sc)
@@ -170,7 +184,9 @@ class PhantomNode(Node):
                               guarded(self, 'clock tick', self._on_clock_tick, self._on_error),
                               clock=wall)
         else:
-            self.create_timer(1.0 / self.rate, guarded(self, 'frame', self._on_frame, self._on_error))
+            self._frames = CycleGrid.covering(1.0 / self.rate, self._now(), FRAME_CATCH_UP_S)
+            self.create_timer(1.0 / self.rate,
+                              guarded(self, 'frame', self._on_frame_timer, self._on_error))
         self._publish_target()
         faults = [f'{k} {v:g}' for k, v in (('drop_probability', self.drop_probability),
                                              ('blackout_depth', self.blackout_depth),
@@ -196,6 +212,7 @@ class PhantomNode(Node):
         self.renderer = StereoRenderer(sc)
         self.base = start_base_pose(sc)
         self.base_stamp = None
+        self.base_history = deque(maxlen=BASE_HISTORY)   # (stamp, pose) accepted, in order
         self.blackout_t0 = None          # phantom time the blackout began
         self.blackout_over = False
         self.outlier_stamp = None        # stamp (s) of the outlier frame once shown
@@ -254,6 +271,7 @@ class PhantomNode(Node):
         if reason is None:
             self.base = pose
             self.base_stamp = stamp_to_sec(msg.header.stamp)
+            self.base_history.append((self.base_stamp, pose))
             return
         self.rejected_poses += 1
         self.stats.refused('needle_base_pose')
@@ -330,10 +348,26 @@ class PhantomNode(Node):
             self.next_frame += period * max(1, math.floor((self.sim_time - self.next_frame) / period) + 1)
             self._on_frame()
 
-    def _on_frame(self):
-        now = self._now()
+    def _base_at(self, t: float):
+        """The base pose current at time ``t``: the last accepted one stamped at or
+        before it (the latest if none is older: the best known)."""
+        for stamp, pose in reversed(self.base_history):
+            if stamp <= t:
+                return pose
+        return self.base
+
+    def _on_frame_timer(self):
+        due = self._frames.due(self._now())
+        for t in due[:-1]:
+            self.frames_caught_up += 1
+            self._on_frame(t, self._base_at(t))    # missed while stalled: at its grid time
+        if due:
+            self._on_frame(due[-1])
+
+    def _on_frame(self, now=None, base=None):
+        now = self._now() if now is None else now
         t0 = time.perf_counter()
-        info = self.physics.step(*self.base)
+        info = self.physics.step(*(self.base if base is None else base))
         t1 = time.perf_counter()
         if not info.ok:
             self.failures += 1
@@ -407,6 +441,7 @@ class PhantomNode(Node):
             'physics_ms': f'{self.timing["physics_ms"]:.2f}',
             'render_ms': f'{self.timing["render_ms"]:.2f}',
             'frames': self.frames,
+            'frames_caught_up': self.frames_caught_up,
             'rejected_poses': self.rejected_poses,
             'solver_failures': self.failures,
             **self.faults,

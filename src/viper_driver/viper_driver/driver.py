@@ -30,43 +30,11 @@ import numpy as np
 from .kinematics import (N_JOINTS, RobotConfig, Status, VelocityResult,
                          base_twist_to_joint_velocity, forward_kinematics, integrate)
 
+#: the longest stall of the driver process whose controller cycles are caught up (s):
+#: this machine stalls up to ~130 ms (a 50 ms cap lost 2.5 % of the 100 Hz cycles); a
+#: longer gap is one long step (the command watchdog covers it)
+MAX_CATCH_UP_S = 0.25
 
-
-#: most controller cycles one late wake-up of the driver process catches up (0.05 s at
-#: 100 Hz); a longer gap is one long step (the command watchdog covers it)
-MAX_CATCH_UP = 5
-
-
-class CycleGrid:
-    """The controller cycles each wake-up of the driver process stands for.
-
-    The simulated controller runs on a fixed ``period`` of its clock, as the real one
-    does; the process simulating it wakes on a timer, which a loaded machine can deliver
-    late by more than a period (rcl then skips the missed call). ``due(now)`` returns
-    the times of the cycles to step and publish: one per timer call (at ``now``)
-    normally; after a wake-up later than a period, first each grid cycle it missed (at
-    most ``max_cycles`` in all), at its grid time, like the buffered states of a real
-    controller. The grid re-syncs to ``now`` when the clock jumps (a
-    reset of simulated time) or after a gap longer than ``max_cycles`` periods."""
-
-    def __init__(self, period: float, start: float, max_cycles: int = MAX_CATCH_UP):
-        if not period > 0:
-            raise ValueError(f'period {period!r}: allowed > 0')
-        self.period = float(period)
-        self.max_cycles = int(max_cycles)
-        self.next = float(start) + self.period
-
-    def due(self, now: float) -> list[float]:
-        P = self.period
-        if not math.isfinite(now):
-            return []
-        lag = now - self.next
-        n = int(min(max(1, math.floor(lag / P) + 1), self.max_cycles))
-        times = [self.next + k * P for k in range(n - 1)] + [now]   # missed ones on the grid
-        self.next += n * P
-        if not (now - P < self.next <= now + P):       # clock jump, or a gap past the cap
-            self.next = now + P
-        return times
 
 class Level(enum.IntEnum):
     """Diagnostic level (same values as diagnostic_msgs/DiagnosticStatus)."""

@@ -45,7 +45,9 @@ from needle_model.ros_common import SetupError as CommonSetupError
 from needle_model.ros_common import (CONFIG_ENV, NodeStats, checked_file, fill_pose, find_config,
                                      guarded, refuse_unknown_parameters, run_node)
 
-from .driver import CycleGrid, Level, SimulatedViper
+from needle_model.cycles import CycleGrid
+
+from .driver import MAX_CATCH_UP_S, Level, SimulatedViper
 from .kinematics import (ConfigError, RobotConfig, UnreachableError, ViperError, load_config,
                          start_configuration, validate_start, with_overrides)
 
@@ -107,7 +109,7 @@ class ViperDriverNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self._last_step = self._now()
-        self._cycles = CycleGrid(1.0 / self.cfg.driver.rate, self._last_step)
+        self._cycles = CycleGrid.covering(1.0 / self.cfg.driver.rate, self._last_step, MAX_CATCH_UP_S)
         self._last_key = None            # (level, status) last published
         self._next_diag = -math.inf
         self._last_rejection = None      # (reason, time) of the last rejection diagnostic
