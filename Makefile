@@ -23,6 +23,7 @@ $(STAMP): requirements.txt $(VENV)/bin/python $(foreach p,$(PKGS),$(p)/setup.py 
 warm: $(STAMP)
 	$(PY) -m needle_model.warmup
 	$(PY) -m sim_phantom.warmup
+	$(PY) -m stereo_tracker.warmup
 
 setup: warm
 

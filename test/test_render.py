@@ -426,6 +426,30 @@ def test_noise_drawn_ahead_gives_the_same_images(scene):
         for x, y in zip(a, b):
             assert x.tobytes() == y.tobytes()
 
+@pytest.mark.parametrize('noise', [2.0, 0.0])
+def test_the_needle_box_render_equals_the_whole_image_composition(scene, noise):
+    """render (the needle-free image made with the noise, only the needle's box composed
+    per frame) against render_reference (the whole image composed, noise added and
+    rounded per frame), the same draws: the same bytes, over frames with the needle
+    deep, shallow, leaving the image at the top, out of view and absent, with and
+    without sensor noise."""
+    from dataclasses import replace
+    sc = scene if noise else replace(scene, cameras=replace(scene.cameras, noise_std=0.0))
+    fast, ref = StereoRenderer(sc), StereoRenderer(sc)
+    rng_a, rng_b = np.random.default_rng(11), np.random.default_rng(11)
+    far = needle_points(scene, 0.04) + [5.0, 0.0, 0.0]
+    frames = [needle_points(scene, d, bend=b) for d, b in
+              ((0.06, 0.004), (0.005, 0.0), (-0.02, 0.001), (0.09, -0.003))] + [far, np.zeros((0, 3))]
+    for i, p in enumerate(frames):
+        for cf, cr in zip((fast.left, fast.right), (ref.left, ref.right)):
+            a = cf.render(p, rng_a)
+            b = cr.render_reference(p, rng_b)
+            assert a.tobytes() == b.tobytes(), i
+        if i % 2:
+            fast.draw_noise(rng_a)               # drawn ahead, as the node does
+            ref.draw_noise(rng_b)
+
+
 def test_noise_is_gaussian_with_the_scene_std_and_independent(scene, renderer):
     rng = np.random.default_rng(9)
     left, right = renderer.render(np.empty((0, 3)), rng)

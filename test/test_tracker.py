@@ -563,3 +563,50 @@ def test_a_view_detected_before_its_pair_gives_the_same_result(scene, renderer):
     bad = Frame(None, 'mono8', 2.0, error='empty image (0x0)')
     assert not early.predetect('left', bad) and bad.detection is None
     assert early.process(bad, Frame(b, 'mono8', 2.0)).status == 'skipped'
+
+
+# --------------------------------------------------------------------------- compiled kernels
+
+def test_the_compiled_line_following_is_the_numpy_one():
+    """follow_ridge (numba) against follow_ridge_reference (numpy argmax) on random
+    responses with ties (quantised values), gaps (below threshold) and -inf borders,
+    float32 strided views (what detect passes) and float64, both directions."""
+    from stereo_tracker.detect import follow_ridge, follow_ridge_reference
+    rng = np.random.default_rng(3)
+    n = 0
+    for trial in range(300):
+        T, W = int(rng.integers(5, 120)), int(rng.integers(3, 30))
+        full = np.round(rng.normal(0.0, 1.0, (T, W + 4)) * 2) / 2     # many equal values
+        full[:, :2] = -np.inf
+        full[rng.random((T, W + 4)) < 0.05] = -np.inf
+        R = full[:, 2:2 + W]
+        R = R.astype(np.float32) if trial % 3 else R
+        start, col = int(rng.integers(0, T)), int(rng.integers(0, W))
+        thr = float(rng.choice([-0.5, 0.0, 0.25, 1.0]))
+        gap = int(rng.integers(0, 4))
+        for step in (-1, 1):
+            a = follow_ridge(R, start, col, step, thr, gap)
+            b = follow_ridge_reference(R, start, col, step, thr, gap)
+            np.testing.assert_array_equal(a[0], b[0])
+            np.testing.assert_array_equal(a[1], b[1])
+            n += len(a[0])
+    assert n > 2000         # the lines were followed, not stopped at once
+
+
+def test_detection_with_the_compiled_kernel_is_identical_on_rendered_images(scene, renderer,
+                                                                            monkeypatch):
+    from stereo_tracker import detect
+    tr = make_tracker(scene, renderer.cameras)
+    rng = np.random.default_rng(5)
+    pts = straight_needle(scene, 0.04) + np.outer(np.linspace(0, 1, 2521) ** 2, [0.002, 0.0, 0.0])
+    for _ in range(3):
+        a, b = renderer.render(pts, rng)
+        for side, img in (('left', a), ('right', b)):
+            g = tr._geometry(side)
+            fast = detect.detect_needle(img, g)
+            with monkeypatch.context() as m:
+                m.setattr(detect, 'follow_ridge', detect.follow_ridge_reference)
+                ref = detect.detect_needle(img, g)
+            assert fast.ok and ref.ok
+            np.testing.assert_array_equal(fast.uv, ref.uv)
+            assert fast.tip_uv.tolist() == ref.tip_uv.tolist()

@@ -290,6 +290,9 @@ class CameraRenderer:
         self._work = np.empty((H, W), np.float32)
         self._noise = np.empty((H, W), np.float32)
         self._noise_ready = False       # _noise holds the next render's noise (draw_noise)
+        # the next render's image without the needle (static + noise, rounded, uint8),
+        # made with the noise: a render then only redoes the needle's box
+        self._base_u8 = None if self.noise_std > 0.0 else self._to_u8(self.static.copy())
 
     def _draw_edge(self, img, a_world, b_world):
         cam = self.camera
@@ -333,15 +336,21 @@ class CameraRenderer:
         """Noise-free float32 image (background, edges, needle): a new array."""
         return self._compose(points_world).copy()
 
-    def _compose(self, points_world) -> np.ndarray:
-        """Noise-free image in the work buffer (overwritten by the next call)."""
-        out = self._work
-        np.copyto(out, self.static)
-        H, W = out.shape
+    @staticmethod
+    def _to_u8(img: np.ndarray) -> np.ndarray:
+        """Grey levels (float32, noise added) -> uint8: + 0.5, clipped, truncated (in place)."""
+        img += 0.5
+        np.clip(img, 0.0, 255.0, out=img)
+        return img.astype(np.uint8)
+
+    def _needle_cover(self, points_world):
+        """The needle's coverage over its bounding box: (cover float32, (y0, y1, x0, x1)),
+        or None if no part of it is in the image."""
+        H, W = self.static.shape
         pieces = [(uv[k], w[k]) for uv, w in self.needle_runs(points_world)
                   for k in _visible_pieces(uv, w, W, H)]
         if not pieces:
-            return out
+            return None
         pieces = [(uv[k], w[k]) for uv, w in pieces for k in (_simplify(uv, w),)]
         r = max(0.5 * float(w.max()) for _, w in pieces) + 2.0
         lo = np.min([uv.min(axis=0) for uv, _ in pieces], axis=0)
@@ -351,32 +360,60 @@ class CameraRenderer:
         y0 = max(int(np.floor(lo[1] - r)), 0)
         y1 = min(int(np.ceil(hi[1] + r)), H - 1)
         if x0 > x1 or y0 > y1:
-            return out
+            return None
         cover = np.zeros((y1 - y0 + 1, x1 - x0 + 1), np.float32)
         for uv, w in pieces:   # max-combined: overlapping pieces do not darken twice
             needle_coverage(cover, uv, w, x_off=x0, y_off=y0)
-        roi = out[y0:y1 + 1, x0:x1 + 1]
-        roi += cover * (self.needle_grey - roi)
+        return cover, (y0, y1 + 1, x0, x1 + 1)
+
+    def _compose(self, points_world) -> np.ndarray:
+        """Noise-free image in the work buffer (overwritten by the next call)."""
+        out = self._work
+        np.copyto(out, self.static)
+        nc = self._needle_cover(points_world)
+        if nc is not None:
+            cover, (a, b, c, d) = nc
+            roi = out[a:b, c:d]
+            roi += cover * (self.needle_grey - roi)
         return out
 
     def draw_noise(self, rng: np.random.Generator) -> None:
-        """Draw the sensor noise of the next ``render`` now (the noise does not depend on
-        the scene, so a node can draw it after publishing a frame, out of the next
-        frame's latency). The same draws from ``rng`` as drawing it in ``render``."""
+        """Draw the sensor noise of the next ``render`` now, with that render's image
+        without the needle (neither depends on the scene, so a node can make them after
+        publishing a frame, out of the next frame's latency). The same draws from ``rng``
+        as drawing it in ``render``."""
         if self.noise_std > 0.0 and not self._noise_ready:
             cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
             cv2.randn(self._noise, 0.0, self.noise_std)
+            self._base_u8 = self._to_u8(self.static + self._noise)
             self._noise_ready = True
 
     def render(self, points_world, rng: np.random.Generator) -> np.ndarray:
+        """The image (uint8): ``render_reference``'s pixels (tested equal), from the
+        needle-free image made with the noise (``draw_noise``), with only the needle's
+        box composed again: 4 passes over the whole float image were ~0.8 ms of it."""
+        if self.noise_std > 0.0:
+            self.draw_noise(rng)
+            self._noise_ready = False
+        img = self._base_u8.copy()
+        nc = self._needle_cover(points_world)
+        if nc is not None:
+            cover, (a, b, c, d) = nc
+            roi = self.static[a:b, c:d].copy()
+            roi += cover * (self.needle_grey - roi)
+            if self.noise_std > 0.0:
+                roi += self._noise[a:b, c:d]
+            img[a:b, c:d] = self._to_u8(roi)
+        return img
+
+    def render_reference(self, points_world, rng: np.random.Generator) -> np.ndarray:
+        """The image composed whole: static scene and needle, noise, rounded to uint8."""
         out = self._compose(points_world)
         if self.noise_std > 0.0:
             self.draw_noise(rng)
             out += self._noise
             self._noise_ready = False
-        out += 0.5
-        np.clip(out, 0.0, 255.0, out=out)
-        return out.astype(np.uint8)
+        return self._to_u8(out)
 
 
 class StereoRenderer:

@@ -42,6 +42,7 @@ from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
+from numba import njit
 
 from .camera import CameraModel
 
@@ -250,6 +251,79 @@ def _window_sums(S, rows, centres, h, f):
     return area, cen
 
 
+def follow_ridge_reference(R, start: int, col: int, step: int, thr: float, max_gap: int):
+    """Step 2's line following, in numpy (the reference of :func:`follow_ridge`): from
+    row ``start`` (ridge at column ``col``) row by row in direction ``step`` (+-1), the
+    strongest response within 2 px (+ the current gap) of the previous column; a row
+    whose best response is not above ``thr`` is a gap; more than ``max_gap`` in a row
+    end the line. (rows, cols) found, in the order visited."""
+    T, ncols = R.shape
+    thr = R.dtype.type(thr)
+    rows, cols = [], []
+    prev, i, gap = int(col), start + step, 0
+    while 0 <= i < T:
+        lo, hi = max(prev - 2 - gap, 0), min(prev + 3 + gap, ncols)
+        seg = R[i, lo:hi]
+        j = int(seg.argmax())
+        if seg[j] > thr:
+            prev = lo + j
+            rows.append(i)
+            cols.append(prev)
+            gap = 0
+        else:
+            gap += 1
+            if gap > max_gap:
+                break
+        i += step
+    return np.array(rows, np.intp), np.array(cols, np.intp)
+
+
+@njit(cache=True)
+def _follow_kernel(R, start, col, step, thr, max_gap, rows, cols):    # pragma: no cover
+    T, ncols = R.shape
+    n, prev, i, gap = 0, col, start + step, 0
+    while 0 <= i < T:
+        lo, hi = max(prev - 2 - gap, 0), min(prev + 3 + gap, ncols)
+        j, v = lo, R[i, lo]
+        for c in range(lo + 1, hi):          # the first of equal maxima, as argmax
+            if R[i, c] > v:
+                j, v = c, R[i, c]
+        if v > thr:
+            prev = j
+            rows[n], cols[n] = i, j
+            n += 1
+            gap = 0
+        else:
+            gap += 1
+            if gap > max_gap:
+                break
+        i += step
+    return n
+
+
+def follow_ridge(R, start: int, col: int, step: int, thr: float, max_gap: int):
+    """:func:`follow_ridge_reference` compiled (numba; the same rows and columns, tested):
+    its loop over rows in Python cost ~0.4 ms per direction per image."""
+    T = R.shape[0]
+    rows = np.empty(T, np.intp)
+    cols = np.empty(T, np.intp)
+    n = _follow_kernel(R, int(start), int(col), int(step), R.dtype.type(thr), int(max_gap),
+                       rows, cols)
+    return rows[:n], cols[:n]
+
+
+def warm() -> float:
+    """Compile (or load from the cache) the line-following kernel: seconds it took."""
+    import time
+    t0 = time.perf_counter()
+    R = np.zeros((8, 5), np.float32)
+    R[:, 2] = 1.0
+    follow_ridge(R, 0, 2, 1, 0.5, 1)
+    follow_ridge(R[:, 1:4], 7, 1, -1, 0.5, 1)      # the strided view detect passes
+    follow_ridge(R.astype(float), 0, 2, 1, 0.5, 1)
+    return time.perf_counter() - t0
+
+
 def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     """Detect the needle in a grey image with the strip geometry of its camera."""
     if not geom.ok:
@@ -296,32 +370,10 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
         return _fail('not_found', 'no dark line at the insertion point (needle not inserted, '
                      'or not where the insertion point says)', noise=noise)
     ncols = Rs.shape[1]
-    Rl = Rs  # local lookups
-
-    def follow(step):
-        rows, cols = [], []
-        prev = int(best[start])
-        i, gap = start + step, 0
-        while 0 <= i < T:
-            lo, hi = max(prev - 2 - gap, 0), min(prev + 3 + gap, ncols)
-            seg = Rl[i, lo:hi]
-            j = int(seg.argmax())
-            if seg[j] > thr:
-                prev = lo + j
-                rows.append(i)
-                cols.append(prev)
-                gap = 0
-            else:
-                gap += 1
-                if gap > st.max_gap:
-                    break
-            i += step
-        return rows, cols
-
-    up_r, up_c = follow(-1)
-    dn_r, dn_c = follow(+1)
-    rows = np.array(up_r[::-1] + [start] + dn_r, dtype=np.intp)
-    cols = np.array(up_c[::-1] + [int(best[start])] + dn_c, dtype=np.intp)
+    up_r, up_c = follow_ridge(Rs, start, int(best[start]), -1, thr, st.max_gap)
+    dn_r, dn_c = follow_ridge(Rs, start, int(best[start]), +1, thr, st.max_gap)
+    rows = np.concatenate([up_r[::-1], [start], dn_r]).astype(np.intp)
+    cols = np.concatenate([up_c[::-1], [int(best[start])], dn_c]).astype(np.intp)
     i_end = int(rows[-1])
     if i_end >= T - 1 - (h + 1):
         return _fail('not_found', 'the needle reaches the image border: tip out of view',
