@@ -31,6 +31,7 @@ import pathlib
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 
@@ -94,6 +95,46 @@ def final_stats(log: pathlib.Path) -> dict:
     return found
 
 
+class StallMeter:
+    """How much of the run this machine stalls a sleeping process: a thread of this
+    (otherwise idle) process sleeps 2 ms at a time and sums the wake-ups later than a
+    camera period. On this VM, idle, such stalls take 5-8 % of the time (41 in 30 s,
+    up to 99 ms): a frame exposed during one is either published late (in the latency's
+    tail) or lost (off the topic's rate), whatever the software does."""
+
+    def __init__(self, period: float):
+        self.period, self.gaps, self.t0, self.t1 = period, [], None, None
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self):
+        self.t0 = last = time.monotonic()
+        while not self._stop.is_set():
+            time.sleep(0.002)
+            now = time.monotonic()
+            if now - last > self.period:
+                self.gaps.append(now - last)
+            last = now
+        self.t1 = last
+
+    def __enter__(self):
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._stop.set()
+        self._thread.join(1.0)
+
+    def summary(self) -> dict:
+        span = (self.t1 or time.monotonic()) - (self.t0 or time.monotonic())
+        if not span > 0:
+            return {}
+        return {'over_period_per_s': round(len(self.gaps) / span, 3),
+                'time_fraction': round(sum(self.gaps) / span, 4),
+                'max_ms': round(max(self.gaps, default=0.0) * 1e3, 1),
+                'period_ms': round(self.period * 1e3, 2)}
+
+
 def params_file(rate: float | None, out: pathlib.Path) -> pathlib.Path:
     """config/cell.yaml, with the camera rate (and the controller's watchdog) at ``rate``."""
     import yaml
@@ -128,6 +169,7 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
     tracker_last, phantom_last = {}, {}
     pids, cpu0, cpu_last, t_cpu0, t_cpu1 = {}, {}, {}, None, None
     wall0 = time.monotonic()
+    stalls = StallMeter(1.0 / ((rate or 30.0) * speed)).__enter__()
     try:
         while cell.poll() is None and time.monotonic() - wall0 < 900:
             probe.spin_for(2.0)
@@ -157,6 +199,7 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
             t_cpu1 = time.monotonic()
         cell.communicate(timeout=120)
     finally:
+        stalls.__exit__()
         if cell.poll() is None:
             os.killpg(cell.pid, signal.SIGINT)
             cell.wait(60)
@@ -203,6 +246,7 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
         # camera frames come at the scene's rate of simulated time: their wall rate over
         # that rate is the real-time factor reached
         'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * speed / (rate or 30.0),
+        'machine_stalls': stalls.summary(),
         'cell': result,
     }
     return res
@@ -224,6 +268,11 @@ def report(res: dict) -> None:
     for t in nominal:
         print(f'{t:<32} {rates[t]:7.1f} {nominal[t]:8.1f} {rates[t] / nominal[t]:6.2f}')
     print('CPU share per node:', {n: round(v, 3) for n, v in res['cpu_share'].items()})
+    st = res.get('machine_stalls') or {}
+    if st:
+        print(f'machine stalls (a sleeping thread of the bench woken later than a camera period):'
+              f' {st["over_period_per_s"]}/s, {st["time_fraction"] * 100:.1f} % of the run, '
+              f'longest {st["max_ms"]} ms')
     print(f'cell: {res["cell"].get("exit_reason")}, lateral {res["cell"].get("lateral_mm")} mm')
 
 
@@ -265,7 +314,8 @@ def main(argv=None) -> int:
         for key in ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min'):
             out[key] = summary[kinds[0]][key]
         out['runs'] = {k: [{key: r[key] for key in ('latency_ms_median', 'latency_ms_p95',
-                                                     'rate_fraction_min', 'cpu_share')} for r in rs]
+                                                     'rate_fraction_min', 'cpu_share',
+                                                     'machine_stalls')} for r in rs]
                        for k, rs in runs.items()}
         print(f'{"executor":<10} {"runs":>4} {"median ms":>10} {"p95 ms":>8} {"min rate":>9} {"CPU":>6}')
         for k, v in summary.items():

@@ -191,7 +191,8 @@ class ControllerNode(Node):
         self.create_subscription(PointStamped, '/needle/target', g('target', self._on_target), LATCHED)
         self.create_subscription(PoseStamped, '/viper/needle_base_pose', g('base pose', self._on_base),
                                  RELIABLE1)
-        self.create_subscription(JointState, '/joint_states', g('joint states', self._on_joints), 10)
+        self.create_subscription(JointState, '/joint_states', g('joint states', self._on_joints),
+                                 RELIABLE1)   # J6 now: the newest only (a catch-up burst is 25)
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._run_period = guarded(self, 'control period', self._period, self._on_period_error)

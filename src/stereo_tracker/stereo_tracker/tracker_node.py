@@ -28,12 +28,19 @@ Work: the image callbacks only convert and pair (``StereoPairer``); complete pai
 to a bounded drop-oldest queue (``queue_size``; a pair pushed out counts as dropped)
 drained by a deferred callback (``Deferred``: runs after the callbacks already waiting),
 so one slow frame never blocks reception; the
-drain takes the newest waiting pair only (older ones are dropped and counted). The first
+drain (``drain: all``, the default) processes the waiting pairs in order, oldest
+first: a burst (the frames a stall of the cameras' host caught up) is tracked whole,
+and at most ``queue_size`` - 1 pairs' processing is ever added to a pair's latency
+(when processing cannot keep up, the oldest are pushed out: frames dropped, not
+latency piled up). ``drain: newest`` processes only the newest waiting pair: the
+lowest latency, the older frames of a burst dropped (the tracked tip's rate falls by
+the share of frames a stall delays: 7 % at worst here). The first
 image of a pair is searched for the needle at once when nothing waits
 (``StereoTracker.predetect``), while the other camera's image is still on its way. The
-image subscriptions keep only the ``image_depth`` newest images per camera (default 1):
-when processing cannot keep up (60 Hz images, a loaded machine) the tracker drops frames
-instead of piling up latency. ``/diagnostics`` carries the latency (image stamp to the
+image subscriptions keep the ``image_depth`` newest images per camera (default 3: a
+burst of caught-up frames arrives 2-3 ms apart, faster than a pair is processed; with
+1, the reader overwrote all but the last); the bounded queue, not the readers, decides
+what is dropped. ``/diagnostics`` carries the latency (image stamp to the
 publication of the tip: last, p95 over the last 300 frames) and the largest queue depth.
 
 Bad input (issue 7): images of an unknown encoding, of the wrong size, with short data
@@ -48,7 +55,7 @@ Parameters (descriptors carry the ranges; a bad value stops the start with a mes
 exit code 2): ``scene`` (scene YAML whose insertion and needle give the defaults,
 default ``config/scenes/default.yaml`` found above the package or in
 ``$NEEDLE_CELL_CONFIG_DIR/scenes``), ``insertion_point``, ``insertion_direction``,
-``world_frame``, ``queue_size``, ``image_depth``, ``max_future``,
+``world_frame``, ``queue_size``, ``drain``, ``image_depth``, ``max_future``,
 ``diagnostics_period`` and every entry of ``tracker.PARAMETERS`` (pairing tolerance,
 needle diameter, Kalman noises, gates...), which can also be changed at run time. A
 parameter this node does not declare stops the start too.
@@ -89,6 +96,7 @@ from .tracker import PARAMETERS, ConfigError, StereoTracker, TrackerConfig, orie
 NODE_NAME = 'stereo_tracker'
 CONFIG_ENV = 'NEEDLE_CELL_CONFIG_DIR'
 LOG_THROTTLE_S = 2.0
+DRAINS = ('all', 'newest')
 _BYTES = {'mono8': (1, np.uint8), '8UC1': (1, np.uint8), 'mono16': (1, np.uint16),
           '16UC1': (1, np.uint16), 'rgb8': (3, np.uint8), 'bgr8': (3, np.uint8),
           'rgba8': (4, np.uint8), 'bgra8': (4, np.uint8)}
@@ -162,6 +170,7 @@ class StereoTrackerNode(Node):
         self.frame_id = self.get_parameter('world_frame').value
         self.queue = deque()
         self.queue_size = int(self.get_parameter('queue_size').value)
+        self.drain_newest = self.get_parameter('drain').value == 'newest'
         self.max_future = float(self.get_parameter('max_future').value)
         self.queue_max = 0          # largest queue depth seen
         self.latencies = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> tip published
@@ -257,8 +266,13 @@ class StereoTrackerNode(Node):
             raise SetupError('parameter world_frame: empty; allowed a non-empty frame name')
         self._declare('queue_size', 2, 'stereo pairs waiting for processing (drop-oldest)', I,
                       (1, 100), read_only=True)
-        self._declare('image_depth', 1, 'images kept per camera while waiting for a callback '
+        self._declare('image_depth', 3, 'images kept per camera while waiting for a callback '
                       '(newest first)', I, (1, 100), read_only=True)
+        drain = self._declare('drain', 'all', 'which waiting pairs are processed: all (oldest '
+                              'first) or newest (older ones dropped)', S, read_only=True)
+        if drain not in DRAINS:
+            raise SetupError(f'parameter drain = {drain!r} is invalid: allowed one of '
+                             f'{", ".join(DRAINS)}')
         self._declare('max_future', 0.5, 'images stamped further ahead of the node clock are '
                       'skipped (s)', D, (1e-3, 1e6), read_only=True)
         self._declare('diagnostics_period', 1.0, 'period of the /diagnostics status (s)', D,
@@ -378,9 +392,10 @@ class StereoTrackerNode(Node):
 
     def _drain(self) -> None:
         while self.queue:
-            # the newest pair only: an older one would be processed late (drop frames,
-            # not latency)
-            while len(self.queue) > 1:
+            # oldest first, every pair the bounded queue kept: the tracked tip's rate
+            # follows the cameras' (a drain taking the newest only dropped 3-7 % of the
+            # 30 Hz pairs, the older of each burst after a stall)
+            while self.drain_newest and len(self.queue) > 1:
                 self.queue.popleft()
                 self.tracker.counters['dropped'] += 1
                 self.tracker.last_drop_reason = 'a newer pair was waiting: older pair dropped'
