@@ -610,3 +610,22 @@ def test_detection_with_the_compiled_kernel_is_identical_on_rendered_images(scen
             assert fast.ok and ref.ok
             np.testing.assert_array_equal(fast.uv, ref.uv)
             assert fast.tip_uv.tolist() == ref.tip_uv.tolist()
+
+
+def test_the_compiled_closest_point_search_is_the_numpy_one():
+    """shape._closest_params (numba) against closest_params_reference (numpy) on random
+    polylines, with repeated samples (zero-length segments) and points exactly on
+    samples (ties between the two neighbouring segments): the same bytes."""
+    from stereo_tracker.shape import _closest_params, closest_params_reference
+    rng = np.random.default_rng(0)
+    for t in range(300):
+        m, n = int(rng.integers(8, 80)), int(rng.integers(1, 150))
+        pts = np.cumsum(rng.normal(size=(m, 3)) * 1e-3, axis=0)
+        if t % 7 == 0:
+            pts[3:6] = pts[3]
+        s_cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
+        X = pts[rng.integers(0, m, n)] + rng.normal(size=(n, 3)) * 1e-4
+        if t % 5 == 0:
+            X[:n // 2] = pts[rng.integers(0, m, n // 2)]
+        a, b = _closest_params(pts, s_cum, X), closest_params_reference(pts, s_cum, X)
+        assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), t

@@ -33,6 +33,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from filterpy.common import Q_discrete_white_noise
 from filterpy.kalman import KalmanFilter
 from scipy.stats import chi2
@@ -116,7 +117,7 @@ class FitResult:
     reason: str = ''
 
 
-def _closest_params(curve_pts, s_cum, X):
+def closest_params_reference(curve_pts, s_cum, X):
     """Arc-length fraction (n,) and distance (n,) of each point X to a densely sampled
     curve (m, 3) with cumulative lengths s_cum (m,), refined on the segment."""
     d2 = ((X[:, None, :] - curve_pts[None, :, :]) ** 2).sum(axis=2)
@@ -140,6 +141,45 @@ def _closest_params(curve_pts, s_cum, X):
         out_s = np.where(better, s, out_s)
     out_d = best_d
     return out_s, out_d
+
+
+@njit(cache=True)
+def _closest_kernel(P, s_cum, X, out_s, out_d):                      # pragma: no cover
+    n, m = X.shape[0], P.shape[0]
+    for i in range(n):
+        x0, x1, x2 = X[i, 0], X[i, 1], X[i, 2]
+        j, best = 0, np.inf
+        for k in range(m):                       # nearest sample (first of equals)
+            d0, d1, d2 = x0 - P[k, 0], x1 - P[k, 1], x2 - P[k, 2]
+            v = d0 * d0 + d1 * d1 + d2 * d2
+            if v < best:
+                j, best = k, v
+        bd, bs = np.inf, 0.0
+        for a_off in (-1, 0):                    # both neighbouring segments, the nearer
+            a = min(max(j + a_off, 0), m - 2)
+            s0, s1, s2 = P[a + 1, 0] - P[a, 0], P[a + 1, 1] - P[a, 1], P[a + 1, 2] - P[a, 2]
+            L2 = max(s0 * s0 + s1 * s1 + s2 * s2, 1e-30)
+            tau = ((x0 - P[a, 0]) * s0 + (x1 - P[a, 1]) * s1 + (x2 - P[a, 2]) * s2) / L2
+            tau = min(max(tau, 0.0), 1.0)
+            e0 = x0 - (P[a, 0] + tau * s0)
+            e1 = x1 - (P[a, 1] + tau * s1)
+            e2 = x2 - (P[a, 2] + tau * s2)
+            d = np.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+            if d < bd:
+                bd, bs = d, s_cum[a] + tau * (s_cum[a + 1] - s_cum[a])
+        out_s[i], out_d[i] = bs, bd
+
+
+def _closest_params(curve_pts, s_cum, X):
+    """:func:`closest_params_reference` compiled (numba; equal to it, tested): three
+    calls a pair cost ~0.35 ms in numpy."""
+    P = np.ascontiguousarray(curve_pts, dtype=np.float64)
+    Xc = np.ascontiguousarray(X, dtype=np.float64)
+    out_s, out_d = np.empty(len(Xc)), np.empty(len(Xc))
+    if len(Xc) and len(P) >= 2:
+        _closest_kernel(P, np.ascontiguousarray(s_cum, dtype=np.float64), Xc, out_s, out_d)
+        return out_s, out_d
+    return closest_params_reference(curve_pts, s_cum, X)
 
 
 def _solve(u, X, w, degree):
