@@ -146,3 +146,29 @@ def test_bytes_that_are_not_an_image_are_refused():
         RawImage(b'\x01\x00' + raw[2:])                # big-endian CDR: not what rmw writes
     with pytest.raises(ValueError):
         image_cdr(Time(), 'x', np.zeros((0, 4), np.uint8))
+
+
+def test_the_vectorised_z_axes_are_quaternion_to_matrix_columns():
+    """quaternion_z_axes against quaternion_to_matrix(q)[:, 2] one by one: random unit
+    quaternions (and near-unit ones, within its 1e-3 tolerance) to 1e-15; NaN rows
+    exactly where quaternion_to_matrix raises (NaN, inf, zero, norm 1.01)."""
+    from needle_model.ros_common import quaternion_to_matrix, quaternion_z_axes
+    rng = np.random.default_rng(4)
+    q = rng.normal(size=(200, 4))
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    q[:50] *= 1.0 + rng.uniform(-9e-4, 9e-4, (50, 1))
+    q[50] = [np.nan, 0, 0, 1]
+    q[51] = [0, np.inf, 0, 1]
+    q[52] = 0.0
+    q[53] = [0, 0, 0, 1.01]
+    z = quaternion_z_axes(q)
+    assert z.shape == (200, 3)
+    for i in range(200):
+        try:
+            ref = quaternion_to_matrix(q[i])[:, 2]
+        except ValueError:
+            assert np.all(np.isnan(z[i])), i
+            continue
+        np.testing.assert_allclose(z[i], ref, rtol=0, atol=1e-15)
+    assert np.isnan(z[50:54]).all() and np.isfinite(np.delete(z, range(50, 54), 0)).all()
+    assert quaternion_z_axes([]).shape == (0, 3)

@@ -65,7 +65,8 @@ from needle_model.errors import NeedleModelError
 from needle_model.needle import Needle
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, DurationHistogram,
                                      NodeStats, SetupError, declare, declare_needle, diagnostic, guarded,
-                                     ms_summary, pose_to_matrix, refuse_unknown_parameters,
+                                     ms_summary, pose_to_matrix, quaternion_z_axes,
+                                     refuse_unknown_parameters,
                                      run_node, sec_to_stamp, stamp_to_sec)
 
 from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
@@ -251,13 +252,8 @@ class ControllerNode(Node):
         if not self._frame_ok('springs', msg.header.frame_id):
             return
         rest = np.array([[q.position.x, q.position.y, q.position.z] for q in msg.poses]).reshape(-1, 3)
-        normals = []
-        for q in msg.poses:
-            try:
-                normals.append(pose_to_matrix(q)[1][:, 2])
-            except ValueError:
-                normals.append(np.full(3, np.nan))
-        normals = np.array(normals).reshape(-1, 3)
+        normals = quaternion_z_axes([[q.orientation.x, q.orientation.y, q.orientation.z,
+                                      q.orientation.w] for q in msg.poses])
         if not (np.all(np.isfinite(rest)) and np.all(np.isfinite(normals))):
             # the model is unusable: hold (the build refuses it too), do not keep moving
             # on the previous springs

@@ -200,6 +200,21 @@ def quaternion_to_matrix(q) -> np.ndarray:
                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
+def quaternion_z_axes(q) -> np.ndarray:
+    """(n, 4) quaternions (x, y, z, w) -> (n, 3): the third column of each rotation, as
+    ``quaternion_to_matrix`` gives it (tested), NaN rows for a quaternion that is not
+    finite or far from unit (where that raises). One pass over the array: a PoseArray's
+    33 spring normals, one ``quaternion_to_matrix`` each, took 0.5 ms."""
+    q = np.asarray(q, dtype=float).reshape(-1, 4)
+    with np.errstate(invalid='ignore'):
+        nq = np.sqrt((q * q).sum(axis=1))
+        bad = ~(np.isfinite(q).all(axis=1) & (np.abs(nq - 1.0) <= 1e-3))
+        x, y, z, w = (q / nq[:, None]).T
+        out = np.column_stack([2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)])
+    out[bad] = np.nan
+    return out
+
+
 def fill_pose(pose, p, R) -> None:
     """Write position p and rotation R into a geometry_msgs/Pose."""
     pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
