@@ -164,3 +164,43 @@ def test_phantom_refuses_a_bad_scene(ros_graph, tmp_path):
                                   params={'scene': str(bad)})
     assert node.wait(25.0) == 2
     assert 'phantom.layers[0].k_t' in node.log()
+
+
+@pytest.mark.parametrize('catch_up', [0.0, 0.5])
+def test_a_stalled_phantom_skips_frames_or_catches_them_up_on_its_grid(ros_graph, catch_up):
+    """The phantom process frozen (SIGSTOP) for 0.3 s, 9 frame periods at 30 Hz: by
+    default the frames of the stall are lost (a gap in the stamps); with ``catch_up`` 0.5
+    s they are rendered after it, late, each stamped on the 30 Hz grid, in order."""
+    import os
+    import signal
+    import time
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
+                                     params={'catch_up': catch_up})
+    probe = ros_graph.probe()
+    infos = probe.subscribe('/stereo/left/camera_info', CameraInfo,
+                            QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT))
+    probe.wait_for(infos, timeout=30.0)
+    probe.spin_for(1.0)
+    n0 = len(infos)
+    os.killpg(phantom.pid, signal.SIGSTOP)
+    try:
+        time.sleep(0.3)
+    finally:
+        os.killpg(phantom.pid, signal.SIGCONT)
+    probe.spin_for(1.5)
+    stamps = np.array([stamp(m) for m in infos.messages[n0 - 5:]])
+    gaps = np.diff(stamps)
+    assert np.all(gaps > 0), gaps                       # in order, never twice
+    P = 1.0 / 30.0
+    # frames over the window against the 30 Hz grid's: each wake-up's last frame is at
+    # its own time (a timer call is stamped when it runs, within a period of its grid
+    # time), the missed ones before it at their grid times
+    missing = (stamps[-1] - stamps[0]) / P + 1 - len(stamps)
+    if catch_up:
+        assert abs(missing) <= 1.0, np.round(gaps * 1e3, 1)   # every frame is there
+        assert np.sum(np.abs(gaps - P) < 1e-4) >= 7          # the caught-up ones on the grid
+    else:
+        assert missing >= 7, missing                          # the stall's frames are lost
+        assert gaps.max() > 0.25, gaps.max()
+    assert phantom.stop() == 0, phantom.log()

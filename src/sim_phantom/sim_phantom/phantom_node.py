@@ -9,18 +9,21 @@ R identity, no rectification: see sim_phantom.cameras), ``/phantom/needle_truth`
 tangent; evaluation only, never the cell) and ``/diagnostics``. Once, latched:
 ``/needle/target`` (geometry_msgs/PointStamped).
 
-Time: wall clock by default. The cameras are triggered, as hardware ones are: a frame
-is exposed every period of the clock, stamped with its grid time; after a stall of
-this process longer than a period (up to ``FRAME_CATCH_UP_S``), the frames it missed are
-rendered and published in order, each with the base pose current at its time
-(``needle_model.cycles.CycleGrid``), rather than lost. With ``publish_clock`` the node
-is the clock of the cell: it publishes ``/clock`` (every ``clock_step`` of simulated
+Time: wall clock by default. A frame is rendered every period of the clock; one that a
+stall of this process makes the timer skip is lost, as with a free-running camera whose
+driver keeps only the newest frame. With ``catch_up`` > 0 (s) the cameras are
+triggered, as hardware ones are: after a stall of up to that long, the frames it missed
+are rendered and published in order, late, each stamped with its grid time and drawn
+with the base pose current at that time (``needle_model.cycles.CycleGrid``): every
+frame is there (a bag of the run has them all), and each counts in the latency's tail
+(measured: p95 image-to-twist 25-32 -> 78 ms on this VM, the topic rates 0.97-0.98 ->
+0.98-1.00). With ``publish_clock`` the node is the clock of the cell: it publishes ``/clock`` (every ``clock_step`` of simulated
 time) and runs ``speed`` times faster than real time (a frame that cannot be rendered
 in time is skipped: the speed is then more than the machine gives); every other node
 then runs with ``use_sim_time``.
 
 Parameters: ``scene`` (file; a change applies at the next ``~/reset``), ``rate`` (Hz,
-default the scene's), ``publish_clock``, ``speed``, ``clock_step``, ``frame_id``,
+default the scene's), ``catch_up``, ``publish_clock``, ``speed``, ``clock_step``, ``frame_id``,
 ``max_pose_age``, ``max_base_step``, ``max_base_turn`` (base poses stamped more than
 ``max_pose_age`` s away from this node's clock, or further than ``max_base_step`` m /
 ``max_base_turn`` rad from the last accepted one, are refused and the previous pose
@@ -75,9 +78,6 @@ from .scene import SceneError, load_scene
 
 NODE_NAME = 'sim_phantom'
 LOG_THROTTLE_S = 1.0
-#: the longest stall of this process whose camera frames are still rendered (s): this
-#: machine stalls up to ~130 ms (rcl's timer alone lost 6 % of the 30 Hz frames)
-FRAME_CATCH_UP_S = 0.25
 #: accepted base poses kept, to render a caught-up frame with the pose of its time
 BASE_HISTORY = 64
 
@@ -111,6 +111,9 @@ class PhantomNode(Node):
         sc = self.scene
         self.rate = declare(self, 'rate', float(sc.cameras.rate_hz), 'camera frame rate (Hz)',
                             (1.0, 240.0))
+        self.catch_up = declare(self, 'catch_up', 0.0, 'longest stall of this process whose '
+                                'missed camera frames are still rendered, late, at their grid '
+                                'times (s; 0: a frame missed is skipped)', (0.0, 1.0))
         self.publish_clock = declare(self, 'publish_clock', False,
                                      'publish /clock and run on simulated time')
         self.speed = declare(self, 'speed', 1.0, 'simulated seconds per wall second (with '
@@ -184,7 +187,7 @@ class PhantomNode(Node):
                               guarded(self, 'clock tick', self._on_clock_tick, self._on_error),
                               clock=wall)
         else:
-            self._frames = CycleGrid.covering(1.0 / self.rate, self._now(), FRAME_CATCH_UP_S)
+            self._frames = CycleGrid.covering(1.0 / self.rate, self._now(), self.catch_up)
             self.create_timer(1.0 / self.rate,
                               guarded(self, 'frame', self._on_frame_timer, self._on_error))
         self._publish_target()

@@ -28,19 +28,18 @@ Work: the image callbacks only convert and pair (``StereoPairer``); complete pai
 to a bounded drop-oldest queue (``queue_size``; a pair pushed out counts as dropped)
 drained by a deferred callback (``Deferred``: runs after the callbacks already waiting),
 so one slow frame never blocks reception; the
-drain (``drain: all``, the default) processes the waiting pairs in order, oldest
-first: a burst (the frames a stall of the cameras' host caught up) is tracked whole,
-and at most ``queue_size`` - 1 pairs' processing is ever added to a pair's latency
-(when processing cannot keep up, the oldest are pushed out: frames dropped, not
-latency piled up). ``drain: newest`` processes only the newest waiting pair: the
-lowest latency, the older frames of a burst dropped (the tracked tip's rate falls by
-the share of frames a stall delays: 7 % at worst here). The first
+drain (``drain: newest``, the default) processes only the newest waiting pair, older
+ones dropped and counted: a pair is never processed behind another (frames dropped,
+not latency piled up). ``drain: all`` processes every pair the queue kept, oldest
+first: a burst (the frames a stall of the cameras' host caught up, phantom
+``catch_up``) is tracked whole, at the cost of up to ``queue_size`` - 1 pairs'
+processing added to a pair's latency. The first
 image of a pair is searched for the needle at once when nothing waits
 (``StereoTracker.predetect``), while the other camera's image is still on its way. The
-image subscriptions keep the ``image_depth`` newest images per camera (default 3: a
-burst of caught-up frames arrives 2-3 ms apart, faster than a pair is processed; with
-1, the reader overwrote all but the last); the bounded queue, not the readers, decides
-what is dropped. ``/diagnostics`` carries the latency (image stamp to the
+image subscriptions keep only the ``image_depth`` newest images per camera (default 1;
+with ``drain: all`` behind a catching-up phantom take 3: a burst of caught-up frames
+arrives 2-3 ms apart, faster than a pair is processed, and a reader of 1 overwrites all
+but the last). ``/diagnostics`` carries the latency (image stamp to the
 publication of the tip: last, p95 over the last 300 frames) and the largest queue depth.
 
 Bad input (issue 7): images of an unknown encoding, of the wrong size, with short data
@@ -266,10 +265,10 @@ class StereoTrackerNode(Node):
             raise SetupError('parameter world_frame: empty; allowed a non-empty frame name')
         self._declare('queue_size', 2, 'stereo pairs waiting for processing (drop-oldest)', I,
                       (1, 100), read_only=True)
-        self._declare('image_depth', 3, 'images kept per camera while waiting for a callback '
+        self._declare('image_depth', 1, 'images kept per camera while waiting for a callback '
                       '(newest first)', I, (1, 100), read_only=True)
-        drain = self._declare('drain', 'all', 'which waiting pairs are processed: all (oldest '
-                              'first) or newest (older ones dropped)', S, read_only=True)
+        drain = self._declare('drain', 'newest', 'which waiting pairs are processed: newest '
+                              '(older ones dropped) or all (oldest first)', S, read_only=True)
         if drain not in DRAINS:
             raise SetupError(f'parameter drain = {drain!r} is invalid: allowed one of '
                              f'{", ".join(DRAINS)}')
@@ -392,9 +391,8 @@ class StereoTrackerNode(Node):
 
     def _drain(self) -> None:
         while self.queue:
-            # oldest first, every pair the bounded queue kept: the tracked tip's rate
-            # follows the cameras' (a drain taking the newest only dropped 3-7 % of the
-            # 30 Hz pairs, the older of each burst after a stall)
+            # newest (default): an older pair would be processed late (drop frames, not
+            # latency); all: every pair the bounded queue kept, oldest first
             while self.drain_newest and len(self.queue) > 1:
                 self.queue.popleft()
                 self.tracker.counters['dropped'] += 1
