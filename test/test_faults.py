@@ -257,7 +257,12 @@ def faulty_run(tmp_path_factory):
           'tips': p.subscribe('/needle/tracked/tip', PoseStamped, RELIABLE_DEEP),
           'truth': p.subscribe('/phantom/needle_truth', PoseArray, 200),
           'diags': p.subscribe('/diagnostics', DiagnosticArray, 500)}
-    run = CellRun(tmp, domain_id(), params={'sim_phantom': CAMERA_FAULTS})
+    # the tracker processes every pair it receives (drain: all): the outlier frame then
+    # surely reaches its filter's gate. With the default newest-only drain, the outlier
+    # pair was itself once dropped behind a newer one under CI load: nothing published
+    # (right), no rejection either (the gate untested)
+    run = CellRun(tmp, domain_id(), params={'sim_phantom': CAMERA_FAULTS,
+                                            'stereo_tracker': {'drain': 'all', 'image_depth': 3}})
     try:
         pids = run.pids()
         wait_base_travel(p, rx['poses'], run, 5e-3, timeout=150.0)
