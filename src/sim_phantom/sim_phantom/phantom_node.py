@@ -17,10 +17,10 @@ are rendered and published in order, late, each stamped with its grid time and d
 with the base pose current at that time (``needle_model.cycles.CycleGrid``): every
 frame is there (a bag of the run has them all), and each counts in the latency's tail
 (measured: p95 image-to-twist 25-32 -> 78 ms on this VM, the topic rates 0.97-0.98 ->
-0.98-1.00). With ``publish_clock`` the node is the clock of the cell: it publishes ``/clock`` (every ``clock_step`` of simulated
-time) and runs ``speed`` times faster than real time (a frame that cannot be rendered
-in time is skipped: the speed is then more than the machine gives); every other node
-then runs with ``use_sim_time``.
+0.98-1.00). With ``publish_clock`` the node is the clock of the cell: it publishes
+``/clock`` (every ``clock_step`` of simulated time) and runs ``speed`` times faster
+than real time (a frame that cannot be rendered in time is skipped: the speed is then
+more than the machine gives); every other node then runs with ``use_sim_time``.
 
 Parameters: ``scene`` (file; a change applies at the next ``~/reset``), ``rate`` (Hz,
 default the scene's), ``catch_up``, ``publish_clock``, ``speed``, ``clock_step``, ``frame_id``,
@@ -274,7 +274,8 @@ class PhantomNode(Node):
         if reason is None:
             self.base = pose
             self.base_stamp = stamp_to_sec(msg.header.stamp)
-            self.base_history.append((self.base_stamp, pose))
+            if self.catch_up > 0.0:     # only a caught-up frame looks a pose up
+                self.base_history.append((self.base_stamp, pose))
             return
         self.rejected_poses += 1
         self.stats.refused('needle_base_pose')

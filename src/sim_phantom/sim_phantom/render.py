@@ -344,8 +344,9 @@ class CameraRenderer:
         return img.astype(np.uint8)
 
     def _needle_cover(self, points_world):
-        """The needle's coverage over its bounding box: (cover float32, (y0, y1, x0, x1)),
-        or None if no part of it is in the image."""
+        """The needle's coverage over its bounding box: (cover float32, (a, b, c, d)) with
+        the box rows a:b and columns c:d of the image, or None if no part of it is in the
+        image."""
         H, W = self.static.shape
         pieces = [(uv[k], w[k]) for uv, w in self.needle_runs(points_world)
                   for k in _visible_pieces(uv, w, W, H)]

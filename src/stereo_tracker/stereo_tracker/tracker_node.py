@@ -84,8 +84,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
 from needle_model.ros_common import SetupError as CommonSetupError
-from needle_model.ros_common import (Deferred, NodeStats, RawImage, checked_file, guarded, ms_summary,
-                                     pose_array_cdr, refuse_unknown_parameters, run_node)
+from needle_model.ros_common import (Deferred, NodeStats, RawImage, checked_file, declare, guarded,
+                                     ms_summary, pose_array_cdr, refuse_unknown_parameters, run_node)
 
 from .camera import camera_info_to_dict
 from .pairing import SIDES, Frame
@@ -267,11 +267,8 @@ class StereoTrackerNode(Node):
                       (1, 100), read_only=True)
         self._declare('image_depth', 1, 'images kept per camera while waiting for a callback '
                       '(newest first)', I, (1, 100), read_only=True)
-        drain = self._declare('drain', 'newest', 'which waiting pairs are processed: newest '
-                              '(older ones dropped) or all (oldest first)', S, read_only=True)
-        if drain not in DRAINS:
-            raise SetupError(f'parameter drain = {drain!r} is invalid: allowed one of '
-                             f'{", ".join(DRAINS)}')
+        declare(self, 'drain', 'newest', 'which waiting pairs are processed: newest (older '
+                'ones dropped) or all (oldest first)', choices=DRAINS)
         self._declare('max_future', 0.5, 'images stamped further ahead of the node clock are '
                       'skipped (s)', D, (1e-3, 1e6), read_only=True)
         self._declare('diagnostics_period', 1.0, 'period of the /diagnostics status (s)', D,
