@@ -190,12 +190,13 @@ def jacobian_fast(model, passes: int = 30, tol: float = 1e-4):
     ``jacobian_fast_reference`` is the same computation on numpy / LAPACK.
     """
     _, _, f, mtip = model.tip_load_vectors()
+    fw, iw = kernels.workspace(*kernels.jacobian_sizes(model.coef.size))
     J, g, npass = kernels.jacobian_fast(
         model.coef, model.seglen, np.ascontiguousarray(model.normals, dtype=float),
         np.ascontiguousarray(model.rest, dtype=float), model.depth, model.spring_stiffness(),
         model.k_t, np.ascontiguousarray(model.R_base), np.ascontiguousarray(model.R_tip),
         model.H, model.EI, float(f), float(mtip), model.plane_update == 'frozen', int(passes),
-        float(tol))
+        float(tol), fw, iw)
     if npass < 0:
         raise np.linalg.LinAlgError(f'singular virtual-springs matrix (zero pivot {-npass})')
     model._jacobian_passes = npass

@@ -32,6 +32,7 @@ process loads the machine code from there.
 from __future__ import annotations
 
 import math
+import threading
 
 import numpy as np
 from numba import njit
@@ -183,19 +184,27 @@ def gbtrs(ab, piv, b):
 
 
 @njit(cache=True)
-def compress_lu(ab):
+def compress_lu(ab, iw=None, fw=None):
     """The non-zeros of the factors of ``gbtrf``, column by column, for repeated solves:
     (lptr, lrow, lval) the multipliers below the diagonal, (uptr, urow, uval) the entries
     of U above it, diag its diagonal. About 8 of the 22 band entries a column are not
-    zero, so ``solve6`` does a third of the work of ``gbtrs``."""
+    zero, so ``solve6`` does a third of the work of ``gbtrs``. iw, fw: integer and float
+    buffers of at least ``lu_sizes(n)`` to carve the arrays from (else allocated)."""
     n = ab.shape[0]
-    lptr = np.zeros(n + 1, dtype=np.int64)
-    uptr = np.zeros(n + 1, dtype=np.int64)
-    lrow = np.empty(n * KL, dtype=np.int64)
-    lval = np.empty(n * KL)
-    urow = np.empty(n * KV, dtype=np.int64)
-    uval = np.empty(n * KV)
-    diag = np.empty(n)
+    ni, nf = lu_sizes(n)
+    if iw is None:
+        iw = np.empty(ni, dtype=np.int64)
+    if fw is None:
+        fw = np.empty(nf)
+    lptr = iw[0:n + 1]
+    uptr = iw[n + 1:2 * n + 2]
+    lrow = iw[2 * n + 2:2 * n + 2 + n * KL]
+    urow = iw[2 * n + 2 + n * KL:ni]
+    lval = fw[0:n * KL]
+    uval = fw[n * KL:n * (KL + KV)]
+    diag = fw[n * (KL + KV):nf]
+    lptr[0] = 0
+    uptr[0] = 0
     nl = 0
     nu = 0
     for j in range(n):
@@ -215,6 +224,12 @@ def compress_lu(ab):
                 nu += 1
         uptr[j + 1] = nu
     return lptr, lrow, lval, uptr, urow, uval, diag
+
+
+@njit(cache=True)
+def lu_sizes(n):
+    """(integers, floats) ``compress_lu`` needs for n unknowns."""
+    return 2 * n + 2 + n * (KL + KV), n * (KL + KV + 1)
 
 
 @njit(cache=True, fastmath={'contract'})
@@ -818,18 +833,55 @@ def _load_rhs(B, rates, f, mtip, H, EI, out):
 
 
 @njit(cache=True)
+def jacobian_sizes(n):
+    """(floats, integers) of work buffer ``jacobian_fast`` needs for n unknowns."""
+    li, lf = lu_sizes(n)
+    return n * LDAB + 4 * n * 6 + lf, n + li
+
+
+_WORK = threading.local()
+
+
+def workspace(nf, ni):
+    """Work buffers (float64 (>= nf,), int64 (>= ni,)) for the kernels, kept per thread
+    and grown as needed. The large temporaries of a kernel are carved from them instead
+    of allocated per call: at N = 400 a Jacobian's dozen arrays of 0.2-0.9 MB cost about
+    40 % of its time in fresh pages on this VM (the allocator returns them to the system
+    on every free)."""
+    buf = getattr(_WORK, 'buf', None)
+    if buf is None or buf[0].shape[0] < nf or buf[1].shape[0] < ni:
+        old_f, old_i = (0, 0) if buf is None else (buf[0].shape[0], buf[1].shape[0])
+        buf = (np.empty(max(nf, old_f)), np.empty(max(ni, old_i), dtype=np.int64))
+        _WORK.buf = buf
+    return buf
+
+
+@njit(cache=True)
 def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI, f, mtip,
-                  frozen, passes, tol):
+                  frozen, passes, tol, fw, iw):
     """``jacobian.jacobian_fast`` compiled: returns (J (6, 6), grad_dm (6,), passes).
 
     f, mtip: the (ramped) bevel load magnitudes. The linearisation is that of
     ``jacobian._Linearisation`` (its docstrings); directions k = 0..5 are the base screw
-    components v_x, v_y, v_z, w_x, w_y, w_z.
+    components v_x, v_y, v_z, w_x, w_y, w_z. fw, iw: float and integer work buffers of
+    at least ``jacobian_sizes(n)`` (``workspace``): the large arrays are carved from them.
     """
     S = seglen.shape[0]
     N = S - 1
     n = 12 * S
     K = 6
+    nf, ni = jacobian_sizes(n)
+    if fw.shape[0] < nf or iw.shape[0] < ni:
+        raise ValueError('jacobian_fast: work buffers too small')
+    o = n * LDAB
+    ab = fw[0:o].reshape(n, LDAB)
+    B = fw[o:o + n * K].reshape(n, K)
+    Bk = fw[o + n * K:o + 2 * n * K].reshape(n, K)
+    X = fw[o + 2 * n * K:o + 3 * n * K].reshape(n, K)
+    dc = fw[o + 3 * n * K:o + 4 * n * K].reshape(K, S, 4, 3)
+    fw_lu = fw[o + 4 * n * K:nf]
+    piv = iw[0:n]
+    iw_lu = iw[n:ni]
     h = 1e-8
     loaded = f != 0.0 or mtip != 0.0
     # ---- the factorisation of the converged system
@@ -842,16 +894,14 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
     e1 = np.empty((N, 3))
     e2 = np.empty((N, 3))
     plane_basis(normals, e1, e2)
-    ab = np.empty((n, LDAB))
     assemble_band(lam, kappa, e1, e2, normals, ab)
-    piv = np.empty(n, dtype=np.int64)
     info = gbtrf(ab, piv)
     J = np.zeros((6, 6))
     g = np.zeros(6)
     if info != 0:
         return J, g, -info
     # ---- right-hand sides of the six base screws
-    B = np.zeros((n, K))
+    B[:, :] = 0.0
     for k in range(3):
         for j in range(3):
             B[j, k] = Rb[j, k]
@@ -904,20 +954,18 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
                 that[s, q, j] /= sp
             arc_rate[s] += (sp / H) * GL_W[q]
     # ---- the passes
-    dc = np.zeros((K, S, 4, 3))
+    dc[:] = 0.0
     dL = np.zeros((K, S))
     dn = np.zeros((K, N, 3))
     da = np.empty((K, S))
     rates = np.zeros((K, 3, 3))
-    Bk = np.empty((n, K))
-    X = np.empty((n, K))
     if loaded:
         _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, True, rates)
         _load_rhs(B, rates, f, mtip, H, EI, Bk)
     else:
         Bk[:, :] = B
     X[:, :] = Bk
-    lu = compress_lu(ab)
+    lu = compress_lu(ab, iw_lu, fw_lu)
     solve6(piv, lu, X)
     for k in range(K):
         dck = dc[k].reshape(n)
