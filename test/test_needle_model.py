@@ -525,6 +525,43 @@ def test_compiled_jacobian_equals_reference(inserted_80mm, mode):
     assert np.abs(g - gr).max() <= 1e-10 * max(np.abs(gr).max(), 1e-300)
 
 
+def test_kernel_work_buffers_carry_no_state(inserted_80mm):
+    """The solve and the Jacobian carve their large arrays from per-thread buffers
+    (kernels.workspace): garbage left there changes nothing, and threads each have their
+    own (two models of different sizes solved and differentiated side by side give what
+    each gives alone)."""
+    import threading
+    from needle_model import kernels
+    m = inserted_80mm
+    J0, g0 = jacobian_fast(m)
+    s0 = m.copy()
+    s0.set_base_pose(m.p_base + np.array([1e-4, 0, 1e-4]), m.R_base)
+    s0.solve()
+    fw, iw = kernels.workspace(1, 1)       # this thread's buffers, as they are
+    fw[:] = np.nan
+    iw[:] = -7
+    J1, g1 = jacobian_fast(m)
+    s1 = m.copy()
+    s1.set_base_pose(m.p_base + np.array([1e-4, 0, 1e-4]), m.R_base)
+    s1.solve()
+    assert np.array_equal(J1, J0) and np.array_equal(g1, g0)
+    assert np.array_equal(s1.coef, s0.coef) and np.array_equal(s1.normals, s0.normals)
+    other = static_model(k_t=2e4, spacing=1e-3, needle=Needle())
+    alone = {'small': [jacobian_fast(m)[0] for _ in range(3)],
+             'large': [jacobian_fast(other)[0] for _ in range(3)]}
+    got = {}
+
+    def work(name, model):
+        got[name] = [jacobian_fast(model)[0] for _ in range(40)]
+    ts = [threading.Thread(target=work, args=a) for a in (('small', m), ('large', other))]
+    for t in ts:
+        t.start()
+    for t in ts:
+        t.join()
+    for name in alone:
+        assert all(np.array_equal(J, alone[name][0]) for J in got[name] + alone[name])
+
+
 def test_compiled_fit_residuals_equal_reference(inserted_80mm):
     from needle_model.estimator import _shape_sensitivity, residuals, residuals_reference, shape_sensitivity
     m = inserted_80mm

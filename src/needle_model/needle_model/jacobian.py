@@ -3,16 +3,15 @@
 Columns are base screws in the needle-base frame, [v_x, v_y, v_z, w_x, w_y, w_z];
 rows are the tip screw in the tip frame. Two methods:
 
-* ``fast``: five of the six base motions (two lateral translations, two lateral
-  rotations, the roll about the shaft) change only the right-hand side of the linear
-  system (the base rows and the direction of the bevel load), so one LU factorisation
-  gives their sensitivities for five right-hand sides at once, with the spring planes
-  and segment lengths held at their converged values. A few sensitivity passes then
-  add, to first order, what the plane and length updates of ``solve`` would change:
-  each pass differentiates the residual of the equations along the current planes /
-  lengths sensitivity and solves again with the same factors. Insertion (v_z) moves the
-  needle through the springs, changing the geometry: that column is a forward
-  difference with one warm-started solve.
+* ``fast``: every base motion changes only the right-hand side of the linear system
+  (the base rows and the direction of the bevel load) while the spring planes and
+  segment lengths are held at their converged values, so one LU factorisation gives
+  the six sensitivities at once. A few sensitivity passes then add, to first order,
+  what the plane and length updates of ``solve`` would change: each pass
+  differentiates the residual of the equations along the current planes / lengths
+  sensitivity and solves again with the same factors. Insertion (v_z) is one of them:
+  the needle slides through the springs, which the length sensitivity carries (the
+  last segment takes up the length the others give).
 * ``fd``: every column by full re-solves of perturbed copies (central differences,
   insertion forwards, NUMERICS.md section 3). The reference.
 """

@@ -235,7 +235,9 @@ def lu_sizes(n):
 @njit(cache=True, fastmath={'contract'})
 def solve6(piv, lu, b):
     """``gbtrs`` for six right-hand sides b (n, 6) with the factors of ``compress_lu``
-    (the same operations on the non-zeros, in the same order)."""
+    (the same operations on the non-zeros, in the same order). The six values of the
+    pivot row are held in registers: the compiler cannot prove rows i and j distinct,
+    so reading them from b each time would reload them after every store."""
     lptr, lrow, lval, uptr, urow, uval, diag = lu
     n = b.shape[0]
     for j in range(n - 1):
@@ -245,20 +247,30 @@ def solve6(piv, lu, b):
                 t = b[p, k]
                 b[p, k] = b[j, k]
                 b[j, k] = t
+        b0, b1, b2, b3, b4, b5 = b[j, 0], b[j, 1], b[j, 2], b[j, 3], b[j, 4], b[j, 5]
         for q in range(lptr[j], lptr[j + 1]):
             i = lrow[q]
             l = lval[q]
-            for k in range(6):
-                b[i, k] -= l * b[j, k]
+            b[i, 0] -= l * b0
+            b[i, 1] -= l * b1
+            b[i, 2] -= l * b2
+            b[i, 3] -= l * b3
+            b[i, 4] -= l * b4
+            b[i, 5] -= l * b5
     for j in range(n - 1, -1, -1):
         d = diag[j]
-        for k in range(6):
-            b[j, k] = b[j, k] / d
+        b0, b1, b2 = b[j, 0] / d, b[j, 1] / d, b[j, 2] / d
+        b3, b4, b5 = b[j, 3] / d, b[j, 4] / d, b[j, 5] / d
+        b[j, 0], b[j, 1], b[j, 2], b[j, 3], b[j, 4], b[j, 5] = b0, b1, b2, b3, b4, b5
         for q in range(uptr[j], uptr[j + 1]):
             i = urow[q]
             u = uval[q]
-            for k in range(6):
-                b[i, k] -= u * b[j, k]
+            b[i, 0] -= u * b0
+            b[i, 1] -= u * b1
+            b[i, 2] -= u * b2
+            b[i, 3] -= u * b3
+            b[i, 4] -= u * b4
+            b[i, 5] -= u * b5
 
 
 # ---------------------------------------------------------------------------- assembly
@@ -580,13 +592,15 @@ def _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H, cfa
 @njit(cache=True)
 def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, coef,
                       H, EI, L, tol, f, m, cap, frozen, loaded, init_frame, final_linear,
-                      overrun, chord_geo=True):
+                      overrun, chord_geo=True, fw=None, iw=None):
     """The iteration of ``VirtualSpringsModel.solve`` (its docstring), in place on the
     arrays seglen (S,), normals (N, 3), R_tip (3, 3) and coef (S, 4, 3).
 
     f, m: the bevel load magnitudes (F_tip, M_tip, already ramped), their direction the
     tip frame's y axis. Returns (status, iterations, change, overrun, transported,
-    info): status ST_*; transported tells that R_tip was carried from R_base.
+    info): status ST_*; transported tells that R_tip was carried from R_base. fw, iw:
+    work buffers of at least (n LDAB, n) for the band and its pivots (``workspace``),
+    else allocated.
     """
     S = seglen.shape[0]
     N = S - 1
@@ -598,8 +612,12 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
     e1 = np.empty((N, 3))
     e2 = np.empty((N, 3))
     rhs = np.empty(n)
-    ab = np.empty((n, LDAB))
-    piv = np.empty(n, dtype=np.int64)
+    if fw is None or iw is None or fw.shape[0] < n * LDAB or iw.shape[0] < n:
+        ab = np.empty((n, LDAB))
+        piv = np.empty(n, dtype=np.int64)
+    else:
+        ab = fw[0:n * LDAB].reshape(n, LDAB)
+        piv = iw[0:n]
     x = np.empty(n)
     work = np.empty(n)
     arc = np.empty(S)
@@ -953,6 +971,9 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
             for j in range(3):
                 that[s, q, j] /= sp
             arc_rate[s] += (sp / H) * GL_W[q]
+    Wl = np.empty((S, 3, 3))
+    wd = np.empty(S)
+    length_weights(Bm, d2, that, Wl, wd)
     # ---- the passes
     dc[:] = 0.0
     dL = np.zeros((K, S))
@@ -976,7 +997,7 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
         if frozen:
             break
         _normals_derivative(dc, c1n, normals, dn)
-        _length_update(dc, dL, lam, H, Bm, d2, that, arc_rate, da)
+        _length_update(dc, dL, lam, H, Wl, wd, arc_rate, da)
         if loaded and it == 1:
             _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, False, rates)
             _load_rhs(B, rates, f, mtip, H, EI, Bk)
@@ -997,7 +1018,7 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
             break
     npass = it + 1 if passes else 0
     _normals_derivative(dc, c1n, normals, dn)
-    _length_update(dc, dL, lam, H, Bm, d2, that, arc_rate, da)
+    _length_update(dc, dL, lam, H, Wl, wd, arc_rate, da)
     # ---- the tip screw and the d_m gradient
     _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, False, rates)
     u = lam_last
@@ -1052,28 +1073,46 @@ def _normals_derivative(dc, c1n, nrm, out):
 
 
 @njit(cache=True)
-def _length_update(dc, dL, lam, H, Bm, d2, that, arc_rate, da):
-    """dL <- the linearised length update (jacobian._Linearisation.length_update)."""
+def _length_update(dc, dL, lam, H, W, wd, arc_rate, da):
+    """dL <- the linearised length update (jacobian._Linearisation.length_update).
+
+    W (S, 3, 3), wd (S,): the Gauss sums of ``length_weights``: the arc-length change of
+    segment s is lam_s (sum_j W[s, a, j] dc[s, a + 1, j] + wd_s dL_s / H) + arc_rate_s dL_s."""
     K = dc.shape[0]
     S = dL.shape[1]
     N = S - 1
     for k in range(K):
         for s in range(S):
-            acc = 0.0
-            for q in range(4):
-                du = (dL[k, s] / H) * GL_X[q]
-                sp = 0.0
-                for j in range(3):
-                    dd = (Bm[s, q, 0] * dc[k, s, 1, j] + Bm[s, q, 1] * dc[k, s, 2, j]
-                          + Bm[s, q, 2] * dc[k, s, 3, j]) + du * d2[s, q, j]
-                    sp += dd * that[s, q, j]
-                acc += sp * GL_W[q]
+            acc = wd[s] * (dL[k, s] / H)
+            for a in range(3):
+                acc += (W[s, a, 0] * dc[k, s, a + 1, 0] + W[s, a, 1] * dc[k, s, a + 1, 1]
+                        + W[s, a, 2] * dc[k, s, a + 1, 2])
             da[k, s] = dL[k, s] * arc_rate[s] + acc * lam[s]
         tot = 0.0
         for s in range(N):
             dL[k, s] = da[k, s]
             tot += da[k, s]
         dL[k, N] = dL[k, N] + (-tot - da[k, N])
+
+
+@njit(cache=True)
+def length_weights(Bm, d2, that, W, wd):
+    """The direction-independent sums of ``_length_update``, per segment: the Gauss rule
+    over the 4 nodes q of that . d(H S')/dc_a (W[s, a, j], a = 1..3 as 0..2) and of
+    x_q that . d(H S')/du (wd[s])."""
+    S = Bm.shape[0]
+    for s in range(S):
+        wd[s] = 0.0
+        for a in range(3):
+            for j in range(3):
+                W[s, a, j] = 0.0
+        for q in range(4):
+            acc = 0.0
+            for j in range(3):
+                acc += d2[s, q, j] * that[s, q, j]
+                for a in range(3):
+                    W[s, a, j] += GL_W[q] * Bm[s, q, a] * that[s, q, j]
+            wd[s] += GL_W[q] * GL_X[q] * acc
 
 
 @njit(cache=True)

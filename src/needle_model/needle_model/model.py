@@ -422,7 +422,8 @@ class VirtualSpringsModel:
             seglen, normals, np.ascontiguousarray(self.rest, dtype=float), self.depth,
             self.spring_stiffness(), self.p_base, self.R_base, R_tip, coef, self.H, self.EI,
             self.needle.length, self.tol, f, m, cap, mode == 'frozen', loaded, init,
-            mode != 'converged', self.overrun, self._chord_on_geometry)
+            mode != 'converged', self.overrun, self._chord_on_geometry,
+            *kernels.workspace(coef.size * kernels.LDAB, coef.size))
         self.seglen = seglen
         self.normals = normals
         self.R_tip = R_tip
