@@ -83,7 +83,7 @@ NODE_NAMES = ('sim_phantom', 'viper_driver', 'stereo_tracker', 'model_update', '
 
 def final_stats(log: pathlib.Path) -> dict:
     """The node's last ``needle_cell_stats {json}`` line (printed on its way out)."""
-    from needle_model.ros_common import STATS_PREFIX
+    from needle_model.edge import STATS_PREFIX
     found = {}
     if log.is_file():
         for line in log.read_text(errors='replace').splitlines():

@@ -184,7 +184,7 @@ def main(argv=None) -> int:
     from rclpy.node import Node
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-    from needle_model.ros_common import localhost_defaults
+    from needle_model.edge import localhost_defaults
     localhost_defaults()            # this host only, unless the environment says otherwise
     rclpy.init()
     node = Node('recorder')

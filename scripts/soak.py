@@ -112,7 +112,7 @@ def same_cell(a, b) -> str:
 
 def final_stats(log_path: pathlib.Path) -> dict | None:
     """The last ``needle_cell_stats {json}`` line a node printed on its way out."""
-    from needle_model.ros_common import STATS_PREFIX
+    from needle_model.edge import STATS_PREFIX
     try:
         lines = log_path.read_text(errors='replace').splitlines()
     except OSError:
@@ -175,7 +175,7 @@ class Soak:
         self.report['scenes'] = [sc.name for _, sc in self.scenes]
 
     def start(self):
-        from needle_model.ros_common import PROFILE_ENVS
+        from needle_model.edge import PROFILE_ENVS
         a = self.args
         first_path, first = self.scenes[0]
         strategy = first.controller.get('strategy', 'fused')
@@ -271,7 +271,7 @@ class Soak:
             self.mon.node.destroy_client(cli)
 
     def rss(self) -> dict[str, float]:
-        from needle_model.ros_common import rss_mb
+        from needle_model.edge import rss_mb
         return {n: round(rss_mb(p.popen.pid), 2) for n, p in self.procs.items() if p.alive()}
 
     def rss_detail(self) -> dict[str, dict]:

@@ -9,7 +9,7 @@ viper_driver, stereo_tracker, model_update, needle_controller; and the recorder 
 --record), their names and pids in LOG_DIR/processes.json. Discovery is limited to this
 host unless --network: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, and the cell's Fast DDS
 profile config/fastdds.xml (8 MB shared-memory segment; without that file a shared-
-memory-only profile: see needle_model.ros_common.localhost_defaults) unless you set
+memory-only profile: see needle_model.edge.localhost_defaults) unless you set
 FASTRTPS_DEFAULT_PROFILES_FILE or FASTDDS_BUILTIN_TRANSPORTS yourself; --network sets
 SUBNET (the shared-memory-only fallback is then dropped). The script waits until
 every node is on the graph and every contract topic is flowing, enables the robot (the
@@ -170,9 +170,9 @@ def scene_parameters(scene, scene_path, strategy: str, plan=None) -> dict:
 def cell_env(base, domain: int, network: bool = False) -> dict:
     """The environment of the cell's processes: ``base`` on ``domain``, discovery on this
     host only (``LOCALHOST`` and the shared-memory Fast DDS profile of
-    ``needle_model.ros_common.localhost_defaults``) unless ``network`` (``SUBNET``, Fast
+    ``needle_model.edge.localhost_defaults``) unless ``network`` (``SUBNET``, Fast
     DDS's own transports), unbuffered output, no RMW override."""
-    from needle_model.ros_common import PROFILE_ENVS, fastdds_profile_file, localhost_defaults
+    from needle_model.edge import PROFILE_ENVS, fastdds_profile_file, localhost_defaults
     env = dict(base)
     env['ROS_DOMAIN_ID'] = str(domain)
     env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'SUBNET' if network else 'LOCALHOST'
@@ -262,8 +262,9 @@ class Monitor:
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
         from geometry_msgs.msg import PointStamped, PoseArray
-        from needle_model.ros_common import (LATCHED, SENSOR, last_pose_of_pose_array_cdr, pose_to_matrix,
-                                             quaternion_to_matrix)
+        from needle_model.edge import (last_pose_of_pose_array_cdr, pose_to_matrix,
+                                       quaternion_to_matrix)
+        from needle_model.ros_common import LATCHED, SENSOR
         from std_msgs.msg import Float64
         from rclpy.signals import SignalHandlerOptions
         rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # start_cell handles signals
@@ -408,7 +409,7 @@ def main(argv=None) -> int:
 
     domain = args.domain_id if args.domain_id is not None else 1 + os.getpid() % 100
     env = cell_env(os.environ, domain, args.network)
-    from needle_model.ros_common import PROFILE_ENVS
+    from needle_model.edge import PROFILE_ENVS
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')
                        + PROFILE_ENVS if k in env})
     log_dir = pathlib.Path(args.log_dir or tempfile.mkdtemp(prefix='needle_cell_'))

@@ -396,7 +396,7 @@ def springs_message(model, stamp, frame_id: str = 'world'):
     node serializes from arrays: the two must agree)."""
     from geometry_msgs.msg import Pose, PoseArray
 
-    from needle_model.ros_common import tangent_quaternion
+    from needle_model.edge import tangent_quaternion
     springs = PoseArray()
     springs.header.stamp, springs.header.frame_id = stamp, frame_id
     for r, n in zip(model.rest, model.normals):
@@ -412,7 +412,7 @@ def pose_message(p, R, stamp, frame_id: str = 'world'):
     """A PoseStamped of position p and rotation R."""
     from geometry_msgs.msg import PoseStamped
 
-    from needle_model.ros_common import fill_pose
+    from needle_model.edge import fill_pose
     m = PoseStamped()
     m.header.stamp, m.header.frame_id = stamp, frame_id
     fill_pose(m.pose, p, R)

@@ -173,7 +173,7 @@ def test_file_paths_from_parameters_are_validated(ros_graph, tmp_path):
 
 def test_discovery_is_local_by_default_and_opened_by_a_flag(tmp_path):
     import start_cell
-    from needle_model.ros_common import FASTDDS_PROFILE, PROFILE_ENVS, localhost_defaults
+    from needle_model.edge import FASTDDS_PROFILE, PROFILE_ENVS, localhost_defaults
     # the default: localhost discovery and the cell's profile (config/fastdds.xml)
     env = {}
     localhost_defaults(env)
@@ -217,7 +217,7 @@ def _python_files():
 #: what runs in the cell (nodes, their helpers, the cell's scripts): no unpickling there
 #: either; the experiment tooling's result cache (sim_phantom.sweep, trade_study.py)
 #: unpickles files of its own cache folder, reported, not refused
-CELL_RUNTIME = ('_node.py', 'ros_common.py', 'start_cell.py', 'record.py', 'soak.py', 'monitor.py',
+CELL_RUNTIME = ('_node.py', 'ros_common.py', 'edge.py', 'start_cell.py', 'record.py', 'soak.py', 'monitor.py',
                 'driver.py', 'tracker.py', 'control.py', 'state.py', 'model_update.py', 'scene.py')
 
 

@@ -6,7 +6,6 @@ what arrives: a finite twist equal to what the core computes from the same state
 strategy change refused while inserting, a zero twist and a diagnostic with the reason
 within the timeout once the tip stream stops, and a clean failure on a bad parameter.
 """
-import math
 import pathlib
 import time
 
@@ -20,7 +19,8 @@ from std_msgs.msg import Float64
 
 from needle_controller.control import ControllerConfig, HybridController
 from needle_controller.state import ModelBuilder, tip_frame
-from needle_model.ros_common import LATCHED, RELIABLE1, tangent_quaternion
+from needle_model.edge import tangent_quaternion
+from needle_model.ros_common import LATCHED, RELIABLE1
 from rosgraph import pose_message, ros_graph, springs_message  # noqa: F401  (fixture)
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')

@@ -44,8 +44,9 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
-from needle_model.ros_common import LATCHED, RELIABLE1, tangent_quaternion
-from rosgraph import (Probe, RosGraph, TrackerRig, domain_id, pose_message, ros_graph,  # noqa: F401
+from needle_model.edge import tangent_quaternion
+from needle_model.ros_common import LATCHED, RELIABLE1
+from rosgraph import (Probe, TrackerRig, domain_id, pose_message, ros_graph,  # noqa: F401
                       springs_message)
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')

@@ -34,7 +34,8 @@ from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
-from needle_model.ros_common import LATCHED, RELIABLE1, SENSOR, fill_pose
+from needle_model.edge import fill_pose
+from needle_model.ros_common import LATCHED, RELIABLE1, SENSOR
 from rosgraph import ros_graph, springs_message  # noqa: F401  (fixture)
 from sim_phantom.physics import start_base_pose
 from sim_phantom.render import StereoRenderer
@@ -232,7 +233,7 @@ def image_cases():
 def _raw_image(now):
     from builtin_interfaces.msg import Time
 
-    from needle_model.ros_common import image_cdr
+    from needle_model.edge import image_cdr
     sec = int(now)
     return image_cdr(Time(sec=sec, nanosec=int((now - sec) * 1e9)), 'left_camera',
                      np.zeros((480, 640), np.uint8))
@@ -386,7 +387,7 @@ def test_bad_messages_while_steering_never_make_the_controller_move_more(ros_gra
     twist stays finite, within max_linear / max_angular and no larger than the steering
     twist of the valid state; no exception, no crash."""
     from needle_model.demo import insert_straight
-    from needle_model.ros_common import tangent_quaternion
+    from needle_model.edge import tangent_quaternion
     for _, _, model in insert_straight(2e4, 0.03, step=2e-4):
         pass
     tip, R = model.tip_pose()

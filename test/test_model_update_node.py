@@ -1,12 +1,12 @@
 """The model_update node in a real process: tracked frames in, springs and K_T out."""
-import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 from std_msgs.msg import Float64
 from visualization_msgs.msg import MarkerArray
 
-from needle_model.ros_common import LATCHED, fill_pose
+from needle_model.edge import fill_pose
+from needle_model.ros_common import LATCHED
 from rosgraph import ros_graph  # noqa: F401  (fixture)
 from sim_phantom.physics import TruthPhysics, start_base_pose
 from sim_phantom.scene import load_scene

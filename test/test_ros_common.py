@@ -1,8 +1,9 @@
-"""The small shared pieces of the nodes (needle_model.ros_common), without a graph."""
+"""The small shared pieces of the nodes (needle_model.edge, needle_model.ros_common),
+without a graph."""
 import numpy as np
 import pytest
 
-from needle_model.ros_common import DurationHistogram, ms_summary
+from needle_model.edge import DurationHistogram, ms_summary
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -45,7 +46,7 @@ def test_the_array_built_pose_array_is_byte_for_byte_what_rclpy_serializes(frame
     from geometry_msgs.msg import Pose, PoseArray
     from rclpy.serialization import deserialize_message, serialize_message
 
-    from needle_model.ros_common import pose_array_cdr, tangent_quaternion, tangent_quaternions
+    from needle_model.edge import pose_array_cdr, tangent_quaternion, tangent_quaternions
     rng = np.random.default_rng(n)
     pts = rng.normal(size=(n, 3))
     tg = rng.normal(size=(n, 3))
@@ -84,7 +85,7 @@ def test_the_last_pose_is_read_straight_from_the_serialized_bytes():
     from geometry_msgs.msg import Pose, PoseArray
     from rclpy.serialization import serialize_message
 
-    from needle_model.ros_common import last_pose_of_pose_array_cdr, pose_to_matrix, quaternion_to_matrix
+    from needle_model.edge import last_pose_of_pose_array_cdr, pose_to_matrix, quaternion_to_matrix
     for fid, n in (('world', 127), ('w', 1), ('abcdefg', 5)):
         msg = PoseArray()
         msg.header.frame_id = fid
@@ -114,7 +115,7 @@ def test_the_array_built_image_is_what_rclpy_serializes_and_reads_back(frame_id,
     from rclpy.serialization import deserialize_message, serialize_message
     from sensor_msgs.msg import Image
 
-    from needle_model.ros_common import RawImage, image_cdr
+    from needle_model.edge import RawImage, image_cdr
     a = np.random.default_rng(len(frame_id)).integers(0, 256, shape, dtype=np.uint8)
     stamp = Time(sec=1797070427, nanosec=935123456)
     ref = Image()
@@ -137,7 +138,7 @@ def test_bytes_that_are_not_an_image_are_refused():
     out-of-bounds read."""
     from builtin_interfaces.msg import Time
 
-    from needle_model.ros_common import RawImage, image_cdr
+    from needle_model.edge import RawImage, image_cdr
     raw = image_cdr(Time(sec=1, nanosec=2), 'left_camera', np.zeros((4, 6), np.uint8))
     for cut in range(len(raw) - 1):
         with pytest.raises(ValueError):
@@ -152,7 +153,7 @@ def test_the_vectorised_z_axes_are_quaternion_to_matrix_columns():
     """quaternion_z_axes against quaternion_to_matrix(q)[:, 2] one by one: random unit
     quaternions (and near-unit ones, within its 1e-3 tolerance) to 1e-15; NaN rows
     exactly where quaternion_to_matrix raises (NaN, inf, zero, norm 1.01)."""
-    from needle_model.ros_common import quaternion_to_matrix, quaternion_z_axes
+    from needle_model.edge import quaternion_to_matrix, quaternion_z_axes
     rng = np.random.default_rng(4)
     q = rng.normal(size=(200, 4))
     q /= np.linalg.norm(q, axis=1)[:, None]
@@ -172,3 +173,27 @@ def test_the_vectorised_z_axes_are_quaternion_to_matrix_columns():
         np.testing.assert_allclose(z[i], ref, rtol=0, atol=1e-15)
     assert np.isnan(z[50:54]).all() and np.isfinite(np.delete(z, range(50, 54), 0)).all()
     assert quaternion_z_axes([]).shape == (0, 3)
+
+
+def test_the_cores_import_without_rclpy():
+    """Every module of the five packages but the nodes (``*_node.py``) and their rclpy
+    helper (``needle_model.ros_common``) imports in a fresh interpreter without bringing
+    in rclpy or a ROS message package: the cores, ``edge`` included, run without ROS."""
+    import pathlib
+    import subprocess
+    import sys
+    root = pathlib.Path(__file__).resolve().parents[1] / 'src'
+    mods = sorted(f'{p.parent.name}.{p.stem}' for p in root.glob('*/*/*.py')
+                  if p.parent.name == p.parent.parent.name and not p.stem.endswith('_node')
+                  and p.stem not in ('__init__', 'ros_common'))
+    assert 'needle_model.edge' in mods and 'needle_model.model' in mods and len(mods) >= 25
+    code = ('import importlib, sys\n'
+            f'for m in {mods!r}:\n'
+            '    importlib.import_module(m)\n'
+            'ros = sorted(k for k in sys.modules if k.split(".")[0] in ("rclpy", "geometry_msgs",\n'
+            '             "sensor_msgs", "std_msgs", "diagnostic_msgs", "rcl_interfaces",\n'
+            '             "builtin_interfaces"))\n'
+            'print(ros)\n')
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == '[]', f'ROS modules imported by the cores: {out.stdout}'

@@ -63,11 +63,11 @@ from std_srvs.srv import Trigger
 
 from needle_model.errors import NeedleModelError
 from needle_model.needle import Needle
-from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, DurationHistogram,
-                                     NodeStats, SetupError, declare, declare_needle, diagnostic, guarded,
-                                     ms_summary, pose_to_matrix, quaternion_z_axes,
-                                     refuse_unknown_parameters,
-                                     run_node, sec_to_stamp, stamp_to_sec)
+from needle_model.edge import (DurationHistogram, SetupError, ms_summary, pose_to_matrix,
+                               quaternion_z_axes, stamp_to_sec)
+from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare,
+                                     declare_needle, diagnostic, guarded,
+                                     refuse_unknown_parameters, run_node, sec_to_stamp)
 
 from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
                       HybridController, wrist_guard)

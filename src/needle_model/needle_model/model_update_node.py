@@ -37,11 +37,10 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from .model_update import ModelUpdater, UpdaterConfig
 from .needle import Needle
-from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, SetupError, declare,
-                         declare_needle,
-                         diagnostic, guarded, pose_array_cdr, pose_to_matrix,
-                         refuse_unknown_parameters, run_node, stamp_to_sec, tangent_quaternions,
-                         vector3)
+from .edge import (SetupError, pose_array_cdr, pose_to_matrix, stamp_to_sec, tangent_quaternions,
+                   vector3)
+from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare, declare_needle,
+                         diagnostic, guarded, refuse_unknown_parameters, run_node)
 
 NODE_NAME = 'model_update'
 LOG_THROTTLE_S = 1.0

@@ -63,14 +63,13 @@ from rcl_interfaces.msg import SetParametersResult
 from std_srvs.srv import Trigger
 
 from needle_model.cycles import CycleGrid
+from needle_model.edge import (SetupError, checked_file, find_config, image_cdr,
+                               matrix_to_quaternion, ms_summary, pose_array_cdr, pose_to_matrix,
+                               stamp_to_sec, tangent_quaternions)
 from needle_model.frames import log_so3
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
-                                     SetupError, checked_file, declare, diagnostic,
-                                     find_config, guarded, image_cdr, matrix_to_quaternion,
-                                     ms_summary,
-                                     pose_array_cdr,
-                                     pose_to_matrix, refuse_unknown_parameters, run_node,
-                                     sec_to_stamp, stamp_to_sec, tangent_quaternions)
+                                     declare, diagnostic, guarded, refuse_unknown_parameters,
+                                     run_node, sec_to_stamp)
 
 from .physics import TruthPhysics, start_base_pose
 from .render import StereoRenderer

@@ -83,9 +83,10 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityP
 from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
-from needle_model.ros_common import SetupError as CommonSetupError
-from needle_model.ros_common import (Deferred, NodeStats, RawImage, checked_file, declare, guarded,
-                                     ms_summary, pose_array_cdr, refuse_unknown_parameters, run_node)
+from needle_model.edge import SetupError as CommonSetupError
+from needle_model.edge import RawImage, checked_file, ms_summary, pose_array_cdr
+from needle_model.ros_common import (Deferred, NodeStats, declare, guarded,
+                                     refuse_unknown_parameters, run_node)
 
 from .camera import camera_info_to_dict
 from .pairing import SIDES, Frame

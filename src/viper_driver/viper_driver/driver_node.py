@@ -41,9 +41,9 @@ from rclpy.time import Time
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
-from needle_model.ros_common import SetupError as CommonSetupError
-from needle_model.ros_common import (CONFIG_ENV, NodeStats, checked_file, fill_pose, find_config,
-                                     guarded, refuse_unknown_parameters, run_node)
+from needle_model.edge import SetupError as CommonSetupError
+from needle_model.edge import CONFIG_ENV, checked_file, fill_pose, find_config
+from needle_model.ros_common import NodeStats, guarded, refuse_unknown_parameters, run_node
 
 from needle_model.cycles import CycleGrid
 
@@ -70,7 +70,7 @@ class SetupError(ViperError):
 
 
 def default_config_path() -> str:
-    """The robot config: see ``needle_model.ros_common.find_config`` ('' if none)."""
+    """The robot config: see ``needle_model.edge.find_config`` ('' if none)."""
     return find_config(CONFIG_FILE)
 
 
