@@ -233,6 +233,17 @@ def lu_sizes(n):
 
 
 @njit(cache=True, fastmath={'contract'})
+def _row_sub6(b, i, c, b0, b1, b2, b3, b4, b5):
+    """b[i, :6] -= c * (b0, ..., b5)."""
+    b[i, 0] -= c * b0
+    b[i, 1] -= c * b1
+    b[i, 2] -= c * b2
+    b[i, 3] -= c * b3
+    b[i, 4] -= c * b4
+    b[i, 5] -= c * b5
+
+
+@njit(cache=True, fastmath={'contract'})
 def solve6(piv, lu, b):
     """``gbtrs`` for six right-hand sides b (n, 6) with the factors of ``compress_lu``
     (the same operations on the non-zeros, in the same order). The six values of the
@@ -251,12 +262,7 @@ def solve6(piv, lu, b):
         for q in range(lptr[j], lptr[j + 1]):
             i = lrow[q]
             l = lval[q]
-            b[i, 0] -= l * b0
-            b[i, 1] -= l * b1
-            b[i, 2] -= l * b2
-            b[i, 3] -= l * b3
-            b[i, 4] -= l * b4
-            b[i, 5] -= l * b5
+            _row_sub6(b, i, l, b0, b1, b2, b3, b4, b5)
     for j in range(n - 1, -1, -1):
         d = diag[j]
         b0, b1, b2 = b[j, 0] / d, b[j, 1] / d, b[j, 2] / d
@@ -265,12 +271,7 @@ def solve6(piv, lu, b):
         for q in range(uptr[j], uptr[j + 1]):
             i = urow[q]
             u = uval[q]
-            b[i, 0] -= u * b0
-            b[i, 1] -= u * b1
-            b[i, 2] -= u * b2
-            b[i, 3] -= u * b3
-            b[i, 4] -= u * b4
-            b[i, 5] -= u * b5
+            _row_sub6(b, i, u, b0, b1, b2, b3, b4, b5)
 
 
 # ---------------------------------------------------------------------------- assembly
