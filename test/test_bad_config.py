@@ -102,6 +102,8 @@ PARAMS = {
                      'parameter spacing = 0.5 is invalid: allowed a double in [0.0001, 0.05]', True),
     'not a choice': (_set('needle_controller', 'trigger', 'image'),
                      "parameter trigger = 'image' is invalid: allowed one of tip, timer", True),
+    'tracker out of range': (_set('stereo_tracker', 'queue_size', 0),
+                             'parameter queue_size = 0 is invalid: allowed an integer in [1, 100]', True),
     'not a drain': (_set('stereo_tracker', 'drain', 'oldest'),
                     "parameter drain = 'oldest' is invalid: allowed one of all, newest", True),
 }

@@ -86,7 +86,8 @@ def declare(node, name: str, default, description: str, rng=None, read_only: boo
         value = node.declare_parameter(name, default, desc).value
     except (InvalidParameterValueException, InvalidParameterTypeException,
             ParameterUninitializedException):
-        allowed = f'a {TYPE_NAMES.get(ptype, "value")}'
+        kind = TYPE_NAMES.get(ptype, 'value')
+        allowed = f'{"an" if kind[0] in "aeiou" else "a"} {kind}'
         if rng is not None:
             allowed += f' in [{rng[0]:g}, {rng[1]:g}]'
         given = getattr(node, '_parameter_overrides', {}).get(name)

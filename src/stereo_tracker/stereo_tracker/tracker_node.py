@@ -73,10 +73,7 @@ import yaml
 from builtin_interfaces.msg import Time as TimeMsg
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseArray, PoseStamped
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                ParameterType, SetParametersResult)
-from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
-                              ParameterUninitializedException)
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
@@ -218,62 +215,35 @@ class StereoTrackerNode(Node):
 
     # ------------------------------------------------------------------ parameters
 
-    def _declare(self, name, default, description, ptype, rng=None, read_only=False):
-        desc = ParameterDescriptor(name=name, type=ptype, description=description,
-                                   read_only=read_only)
-        if rng is not None:
-            if ptype == ParameterType.PARAMETER_INTEGER:
-                desc.integer_range = [IntegerRange(from_value=int(rng[0]), to_value=int(rng[1]), step=1)]
-            else:
-                desc.floating_point_range = [FloatingPointRange(from_value=float(rng[0]),
-                                                                to_value=float(rng[1]), step=0.0)]
-            desc.description = f'{description} [{rng[0]:g}, {rng[1]:g}]'
-        try:
-            return self.declare_parameter(name, default, desc).value
-        except (InvalidParameterValueException, InvalidParameterTypeException,
-                ParameterUninitializedException) as e:
-            given = getattr(self, '_parameter_overrides', {}).get(name)
-            value = repr(given.value) if given is not None else '?'
-            allowed = f' in [{rng[0]:g}, {rng[1]:g}]' if rng is not None else ''
-            raise SetupError(f'parameter {name} = {value} is invalid: allowed a '
-                             f'{type(default).__name__}{allowed} ({type(e).__name__})') from None
-
     def _load_parameters(self) -> TrackerConfig:
-        S, D, I, A = (ParameterType.PARAMETER_STRING, ParameterType.PARAMETER_DOUBLE,
-                      ParameterType.PARAMETER_INTEGER, ParameterType.PARAMETER_DOUBLE_ARRAY)
-        scene = self._declare('scene', default_scene_path(),
-                              'scene YAML giving the default insertion and needle diameter', S,
-                              read_only=True)
+        scene = declare(self, 'scene', default_scene_path(),
+                        'scene YAML giving the default insertion and needle diameter')
         dflt = TrackerConfig()
         sd = scene_defaults(checked_file('scene', scene)) if scene else {}
         values = {}
-        values['insertion_point'] = self._declare(
-            'insertion_point', sd.get('insertion_point', list(dflt.insertion_point)),
-            'insertion point on the phantom surface, world frame (m) [3 values]', A, read_only=True)
-        values['insertion_direction'] = self._declare(
-            'insertion_direction', sd.get('insertion_direction', list(dflt.insertion_direction)),
-            'insertion direction into the tissue, world frame (normalised) [3 values]', A,
-            read_only=True)
+        values['insertion_point'] = declare(
+            self, 'insertion_point', [float(v) for v in sd.get('insertion_point', dflt.insertion_point)],
+            'insertion point on the phantom surface, world frame (m) [3 values]')
+        values['insertion_direction'] = declare(
+            self, 'insertion_direction',
+            [float(v) for v in sd.get('insertion_direction', dflt.insertion_direction)],
+            'insertion direction into the tissue, world frame (normalised) [3 values]')
         for name, (kind, lo, hi, text) in PARAMETERS.items():
             default = sd.get(name, getattr(dflt, name))
-            if kind == 'int':
-                values[name] = self._declare(name, int(default), text, I, (lo, hi))
-            else:
-                values[name] = self._declare(name, float(default), text, D, (lo, hi))
-        frame = self._declare('world_frame', 'world', 'frame of the published shape and tip', S,
-                              read_only=True)
+            # reconfigurable at run time (``_on_set_parameters``)
+            values[name] = declare(self, name, int(default) if kind == 'int' else float(default),
+                                   text, (lo, hi), read_only=False)
+        frame = declare(self, 'world_frame', 'world', 'frame of the published shape and tip')
         if not frame:
             raise SetupError('parameter world_frame: empty; allowed a non-empty frame name')
-        self._declare('queue_size', 2, 'stereo pairs waiting for processing (drop-oldest)', I,
-                      (1, 100), read_only=True)
-        self._declare('image_depth', 1, 'images kept per camera while waiting for a callback '
-                      '(newest first)', I, (1, 100), read_only=True)
+        declare(self, 'queue_size', 2, 'stereo pairs waiting for processing (drop-oldest)', (1, 100))
+        declare(self, 'image_depth', 1, 'images kept per camera while waiting for a callback '
+                '(newest first)', (1, 100))
         declare(self, 'drain', 'newest', 'which waiting pairs are processed: newest (older '
                 'ones dropped) or all (oldest first)', choices=DRAINS)
-        self._declare('max_future', 0.5, 'images stamped further ahead of the node clock are '
-                      'skipped (s)', D, (1e-3, 1e6), read_only=True)
-        self._declare('diagnostics_period', 1.0, 'period of the /diagnostics status (s)', D,
-                      (0.05, 60.0), read_only=True)
+        declare(self, 'max_future', 0.5, 'images stamped further ahead of the node clock are '
+                'skipped (s)', (1e-3, 1e6))
+        declare(self, 'diagnostics_period', 1.0, 'period of the /diagnostics status (s)', (0.05, 60.0))
         try:
             return TrackerConfig(**{k: (tuple(v) if isinstance(v, (list, tuple)) or
                                         hasattr(v, 'tolist') else v) for k, v in values.items()})
