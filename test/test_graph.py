@@ -233,3 +233,9 @@ def test_each_node_runs_alone_from_its_console_script(ros_graph, exe, status):
     assert node.poll() is None, node.log()
     assert node.stop() == 0, node.log()
     assert 'Traceback' not in node.log()
+    # its last line: what it did, the garbage collector's pauses of the run included
+    # (the start-up objects frozen by run_node, its own collection not counted)
+    last = [ln for ln in node.log().splitlines() if ln.startswith('needle_cell_stats ')]
+    assert last, node.log()
+    gc_run = json.loads(last[-1].split(' ', 1)[1])['gc']
+    assert set(gc_run) == {'gen0', 'gen1', 'gen2'} and all(v['n'] >= 0 for v in gc_run.values())

@@ -197,3 +197,23 @@ def test_the_cores_import_without_rclpy():
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == '[]', f'ROS modules imported by the cores: {out.stdout}'
+
+
+def test_gc_pauses_counts_each_generation_and_resets():
+    """Against collections made on purpose: a full one is counted under gen2 with its
+    duration (as long as the collect call, at most), a young one under gen0."""
+    import gc
+    import time
+
+    from needle_model.edge import gc_pauses
+    g = gc_pauses()
+    g.reset()
+    t = time.perf_counter()
+    gc.collect()
+    took = time.perf_counter() - t
+    gc.collect(0)
+    s = g.summary()
+    assert s['gen2']['n'] == 1 and 0 < s['gen2']['max_ms'] <= took * 1e3 + 1e-6
+    assert s['gen0']['n'] >= 1
+    g.reset()
+    assert g.summary()['gen2'] == {'n': 0, 'total_ms': 0.0, 'max_ms': 0.0}

@@ -11,14 +11,17 @@ needing ROS to run (cores, scripts and tests use it without importing rclpy).
   ``find_config`` (``$NEEDLE_CELL_CONFIG_DIR`` or ``config/`` above the package, or a
   colcon install's share), ``localhost_defaults`` (discovery and transport limited to
   this host unless the environment opens them) and the Fast DDS profile it writes.
-* Statistics: ``ms_summary``, ``DurationHistogram``, ``rss_mb``.
+* Statistics: ``ms_summary``, ``DurationHistogram``, ``rss_mb``, ``gc_pauses`` (the
+  process's garbage-collector pauses).
 
 ``ros_common`` is the rclpy half (parameters, QoS, NodeStats, run_node, ...).
 """
 from __future__ import annotations
 
+import gc
 import math
 import os
+import time
 import pathlib
 import stat
 import struct
@@ -445,3 +448,48 @@ class DurationHistogram:
         def q(f):
             return round((int(np.searchsorted(c, f * n)) + 0.5) * self.bin_s * 1e3, 2)
         return {'n': n, 'p50': q(0.5), 'p95': q(0.95), 'max': round(float(self.max_s) * 1e3, 2)}
+
+
+class GcPauses:
+    """The garbage collector's pauses in this process, per generation: count, total and
+    longest (ms), from ``gc.callbacks``. A full collection of a node process just
+    started (about 110 000 tracked objects: rclpy, numpy, scipy, OpenCV) takes 25-30 ms
+    here, a camera period; ``run_node`` freezes the start-up objects so that one looks
+    only at what came after."""
+
+    def __init__(self):
+        self._t0 = None
+        self.reset()
+        gc.callbacks.append(self._on_gc)
+
+    def reset(self) -> None:
+        """Forget the pauses so far (``run_node``: the start-up's own collection)."""
+        self.count = [0, 0, 0]
+        self.total_s = [0.0, 0.0, 0.0]
+        self.max_s = [0.0, 0.0, 0.0]
+
+    def _on_gc(self, phase, info):
+        if phase == 'start':
+            self._t0 = time.perf_counter()
+        elif self._t0 is not None:
+            g = min(int(info.get('generation', 0)), 2)
+            d = time.perf_counter() - self._t0
+            self._t0 = None
+            self.count[g] += 1
+            self.total_s[g] += d
+            self.max_s[g] = max(self.max_s[g], d)
+
+    def summary(self) -> dict:
+        return {f'gen{g}': {'n': self.count[g], 'total_ms': round(self.total_s[g] * 1e3, 2),
+                            'max_ms': round(self.max_s[g] * 1e3, 3)} for g in range(3)}
+
+
+_GC_PAUSES = None
+
+
+def gc_pauses() -> GcPauses:
+    """This process's ``GcPauses`` (installed on the first call)."""
+    global _GC_PAUSES
+    if _GC_PAUSES is None:
+        _GC_PAUSES = GcPauses()
+    return _GC_PAUSES

@@ -19,6 +19,7 @@ read with ``yaml.safe_load`` (or a SafeLoader subclass).
 """
 from __future__ import annotations
 
+import gc
 import json
 import math
 import os
@@ -38,7 +39,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.time import Time
 
-from .edge import STATS_PREFIX, SetupError, localhost_defaults, rss_mb
+from .edge import STATS_PREFIX, SetupError, gc_pauses, localhost_defaults, rss_mb
 
 SENSOR = qos_profile_sensor_data
 RELIABLE1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
@@ -47,6 +48,8 @@ LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
 
 OK, WARN, ERROR, STALE = 0, 1, 2, 3
 PROFILE_ENV = 'NEEDLE_PROFILE'
+#: ``0``: ``run_node`` leaves the garbage collector as Python sets it (no freeze)
+GC_FREEZE_ENV = 'NEEDLE_GC_FREEZE'
 #: executor of ``run_node``: ``events`` (rclpy.experimental.EventsExecutor, C++ dispatch)
 #: or ``single`` (rclpy's SingleThreadedExecutor); see ``make_executor``
 EXECUTOR_ENV = 'NEEDLE_EXECUTOR'
@@ -177,6 +180,7 @@ class NodeStats:
         self.refused_inputs: dict[str, int] = {}
         self.callback_errors = 0
         self.started = time.time()
+        gc_pauses()
         self.extra = None            # optional () -> dict merged into as_dict (node specifics)
         from std_srvs.srv import Trigger
         node.create_service(Trigger, '~/stats', self._on_stats)
@@ -221,7 +225,7 @@ class NodeStats:
         return {'node': self.node.get_name(), 'pid': os.getpid(), 'time': time.time(),
                 'published': self.published(), 'refused_inputs': dict(self.refused_inputs),
                 'callback_errors': self.callback_errors, 'rss_mb': round(rss_mb(), 2),
-                'uptime_s': round(time.time() - self.started, 3),
+                'uptime_s': round(time.time() - self.started, 3), 'gc': gc_pauses().summary(),
                 **(self.extra() if self.extra is not None else {})}
 
     def _on_stats(self, request, response):
@@ -330,6 +334,13 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         executor = make_executor()
         node = factory()
         executor.add_node(node)
+        if os.environ.get(GC_FREEZE_ENV, '1') != '0':
+            # the objects of the start-up (modules, the node, its publishers) live as long
+            # as the process: frozen, a full collection no longer walks them (25-30 ms
+            # for ~110 000 objects here, a camera period, at an unpredictable moment)
+            gc.collect()
+            gc.freeze()
+        gc_pauses().reset()          # ~/stats: the pauses of the run, not of the start
         if profile is not None:
             profile.enable()
         while not stop['signals'] and rclpy.ok():
