@@ -63,6 +63,7 @@ from std_srvs.srv import Trigger
 
 from needle_model.errors import NeedleModelError
 from needle_model.needle import Needle
+from needle_model.warmup import warm as warm_kernels
 from needle_model.edge import (DurationHistogram, SetupError, ms_summary, pose_to_matrix,
                                quaternion_z_axes, stamp_to_sec)
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare,
@@ -198,8 +199,11 @@ class ControllerNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._run_period = guarded(self, 'control period', self._period, self._on_period_error)
         self.create_timer(1.0 / self.rate, self._on_timer)
+        # the model's compiled kernels loaded now, not on the first tracked frames
+        t_warm = warm_kernels(('solve', 'jacobian'))
         self.get_logger().info(f'controller ready: strategy {cfg.strategy}, {self.rate:g} Hz, '
-                               f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm')
+                               f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm '
+                               f'(kernels loaded in {t_warm:.2f} s)')
 
     # ------------------------------------------------------------------ parameters
     def _on_set_parameters(self, params) -> SetParametersResult:

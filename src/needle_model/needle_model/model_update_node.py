@@ -35,12 +35,13 @@ from std_msgs.msg import ColorRGBA, Float64
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker, MarkerArray
 
-from .model_update import ModelUpdater, UpdaterConfig
-from .needle import Needle
 from .edge import (SetupError, pose_array_cdr, pose_to_matrix, stamp_to_sec, tangent_quaternions,
                    vector3)
+from .model_update import ModelUpdater, UpdaterConfig
+from .needle import Needle
 from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare, declare_needle,
                          diagnostic, guarded, refuse_unknown_parameters, run_node)
+from .warmup import warm as warm_kernels
 
 NODE_NAME = 'model_update'
 LOG_THROTTLE_S = 1.0
@@ -115,8 +116,10 @@ class ModelUpdateNode(Node):
         self._publish_model(self.get_clock().now().to_msg())
         # a 1 Hz heartbeat: the operator sees the node and its state even before tracking
         self.create_timer(1.0, self._heartbeat)
+        # the model's compiled kernels loaded now, not on the first tracked frames
+        t_warm = warm_kernels(('solve', 'fit'))
         self.get_logger().info(f'model update ready: springs every {spacing * 1e3:g} mm, '
-                               f'K_T from {k0:g} N/m^2')
+                               f'K_T from {k0:g} N/m^2 (kernels loaded in {t_warm:.2f} s)')
 
     # ------------------------------------------------------------------ inputs
     def _guard(self, what, fn):

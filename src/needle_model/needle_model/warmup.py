@@ -12,16 +12,26 @@ from __future__ import annotations
 import time
 
 
-def warm() -> float:
-    """Run each kernel once; returns the seconds it took (compile or cache load)."""
+PARTS = ('solve', 'jacobian', 'fit')
+
+
+def warm(parts=PARTS) -> float:
+    """Run each kernel of ``parts`` once; returns the seconds it took (compile, or load
+    from the cache). The nodes call it at start for the parts they use: with a warm
+    cache, loading the machine code still takes 0.35-0.45 s in a new process here (each
+    kernel on its first call), which would otherwise fall on the first tracked frames;
+    with a cold cache (no ``make warm``) the compile, tens of seconds, happens at the
+    node's start rather than in the middle of an insertion."""
     t0 = time.perf_counter()
     from .demo import insert_straight
-    from .estimator import fit_stiffness
-    from .jacobian import jacobian
     for _, _, model in insert_straight(2e4, 0.02, step=1e-3):
         pass
-    jacobian(model, 'fast')
-    fit_stiffness(model, model.shape(), 1e-4)
+    if 'jacobian' in parts:
+        from .jacobian import jacobian
+        jacobian(model, 'fast')
+    if 'fit' in parts:
+        from .estimator import fit_stiffness
+        fit_stiffness(model, model.shape(), 1e-4)
     return time.perf_counter() - t0
 
 

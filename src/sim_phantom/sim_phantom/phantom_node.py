@@ -70,9 +70,11 @@ from needle_model.frames import log_so3
 from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
                                      declare, diagnostic, guarded, refuse_unknown_parameters,
                                      run_node, sec_to_stamp)
+from needle_model.warmup import warm as warm_kernels
 
 from .physics import TruthPhysics, start_base_pose
 from .render import StereoRenderer
+from .render import warm as warm_render
 from .scene import SceneError, load_scene
 
 NODE_NAME = 'sim_phantom'
@@ -194,9 +196,12 @@ class PhantomNode(Node):
                                              ('blackout_depth', self.blackout_depth),
                                              ('outlier_depth', self.outlier_depth))
                   if (v > 0 if k == 'drop_probability' else v >= 0)]
+        # the compiled kernels (truth model, render) loaded now, not on the first frames
+        t_warm = warm_kernels(('solve',)) + warm_render()
         self.get_logger().info(
             f'phantom {sc.name!r} ready: K_T {[l.k_t for l in sc.phantom.layers]} N/m^2, '
-            f'{self.rate:g} Hz cameras, spacing {sc.physics.spacing * 1e3:g} mm'
+            f'{self.rate:g} Hz cameras, spacing {sc.physics.spacing * 1e3:g} mm '
+            f'(kernels loaded in {t_warm:.2f} s)'
             + (f', publishing /clock at x{self.speed:g}' if self.publish_clock else '')
             + (f'; FAULT INJECTION: {", ".join(faults)}' if faults else ''))
 

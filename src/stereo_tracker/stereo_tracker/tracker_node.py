@@ -89,6 +89,7 @@ from .camera import camera_info_to_dict
 from .pairing import SIDES, Frame
 from .shape import ShapeFilter
 from .tracker import PARAMETERS, ConfigError, StereoTracker, TrackerConfig, orientations
+from .warmup import warm as warm_kernels
 
 NODE_NAME = 'stereo_tracker'
 CONFIG_ENV = 'NEEDLE_CELL_CONFIG_DIR'
@@ -207,9 +208,11 @@ class StereoTrackerNode(Node):
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         c = self.tracker.config
+        t_warm = warm_kernels()      # loaded now, not on the first frames
         self.get_logger().info(
             f'tracking the needle from {np.round(c.insertion_point, 4).tolist()} along '
             f'{np.round(c.insertion_direction, 4).tolist()} (world frame {self.frame_id!r}); '
+            f'kernels loaded in {t_warm:.2f} s; '
             'waiting for /stereo/{left,right}/image_raw and camera_info')
         self._publish_diagnostics(force=True)
 

@@ -1,22 +1,28 @@
 """Compile the tracker's numba kernels once, at set-up (``make warm`` runs this, with the
 other packages' warm-ups): the line following of ``detect`` and the closest-point search
 of ``shape`` are ``cache=True``, so a new tracker process loads the machine code instead
-of compiling it on its first image."""
+of compiling it on its first image. The tracker node calls ``warm`` at start, so that the
+loading does not fall on its first frames either."""
 from __future__ import annotations
 
 
-def main() -> int:
+def warm() -> float:
+    """Run each kernel once; the seconds it took (compile, or load from the cache)."""
     import time
 
     import numpy as np
 
-    from .detect import warm
+    from .detect import warm as warm_detect
     from .shape import _closest_params
     t0 = time.perf_counter()
-    warm()
+    warm_detect()
     pts = np.linspace(0.0, 1.0, 12).reshape(4, 3)
     _closest_params(pts, np.arange(4.0), pts[:2] + 0.1)
-    print(f'stereo_tracker kernels ready ({time.perf_counter() - t0:.1f} s)')
+    return time.perf_counter() - t0
+
+
+def main() -> int:
+    print(f'stereo_tracker kernels ready ({warm():.1f} s)')
     return 0
 
 
