@@ -238,4 +238,8 @@ def test_each_node_runs_alone_from_its_console_script(ros_graph, exe, status):
     last = [ln for ln in node.log().splitlines() if ln.startswith('needle_cell_stats ')]
     assert last, node.log()
     gc_run = json.loads(last[-1].split(' ', 1)[1])['gc']
-    assert set(gc_run) == {'gen0', 'gen1', 'gen2'} and all(v['n'] >= 0 for v in gc_run.values())
+    assert set(gc_run) == {'gen0', 'gen1', 'gen2'}
+    assert all(set(v) == {'n', 'total_ms', 'max_ms'} for v in gc_run.values())
+    # the start-up's own full collection (run_node's, before the freeze) is not counted:
+    # a node up for a few seconds makes at most a few of its own (none in 5 s here)
+    assert gc_run['gen2']['n'] <= 3, gc_run

@@ -33,6 +33,20 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
 
     ph = TruthPhysics(SCENE)
     p, R = start_base_pose(SCENE)
+    # the base pose first, until the node shows it has one (it publishes its model on a
+    # base pose while no frame is tracked): the first sample of a new publisher can be
+    # lost while the node's side of the match is still being discovered (seen on CI:
+    # frame 1 skipped with 'no base pose yet', and nothing published for it)
+    n0 = len(stiff)
+    for _ in range(100):
+        base = PoseStamped()
+        base.header.stamp, base.header.frame_id = probe.stamp(), 'world'
+        fill_pose(base.pose, ph.model.p_base, ph.model.R_base)
+        base_pub.publish(base)
+        probe.spin_for(0.1)
+        if len(stiff) > n0:
+            break
+    assert len(stiff) > n0, 'the node never published its state on a base pose'
     for k in range(1, 13):                       # 12 mm in 1 mm frames
         ph.step(p + R[:, 2] * 1e-3 * k, R)
         pts = ph.inserted_points(2e-3)

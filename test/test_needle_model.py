@@ -550,9 +550,11 @@ def test_kernel_work_buffers_carry_no_state(inserted_80mm):
     alone = {'small': [jacobian_fast(m)[0] for _ in range(3)],
              'large': [jacobian_fast(other)[0] for _ in range(3)]}
     got = {}
+    buffers = {'main': id(kernels.workspace(1, 1)[0])}
 
     def work(name, model):
         got[name] = [jacobian_fast(model)[0] for _ in range(40)]
+        buffers[name] = id(kernels.workspace(1, 1)[0])
     ts = [threading.Thread(target=work, args=a) for a in (('small', m), ('large', other))]
     for t in ts:
         t.start()
@@ -560,6 +562,9 @@ def test_kernel_work_buffers_carry_no_state(inserted_80mm):
         t.join()
     for name in alone:
         assert all(np.array_equal(J, alone[name][0]) for J in got[name] + alone[name])
+    # (the kernels hold the GIL, so the threads never run one at the same time: what
+    # keeps them apart when they do is that each has buffers of its own)
+    assert len(set(buffers.values())) == 3
 
 
 def test_compiled_fit_residuals_equal_reference(inserted_80mm):

@@ -190,9 +190,9 @@ def test_the_cores_import_without_rclpy():
     code = ('import importlib, sys\n'
             f'for m in {mods!r}:\n'
             '    importlib.import_module(m)\n'
-            'ros = sorted(k for k in sys.modules if k.split(".")[0] in ("rclpy", "geometry_msgs",\n'
-            '             "sensor_msgs", "std_msgs", "diagnostic_msgs", "rcl_interfaces",\n'
-            '             "builtin_interfaces"))\n'
+            'top = {k.split(".")[0] for k in sys.modules}\n'
+            'ros = sorted(t for t in top if t.endswith(("_msgs", "_srvs", "_interfaces"))\n'
+            '             or t.startswith(("rclpy", "rcl_", "rosidl", "rosbag2", "rmw")))\n'
             'print(ros)\n')
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
@@ -213,7 +213,7 @@ def test_gc_pauses_counts_each_generation_and_resets():
     took = time.perf_counter() - t
     gc.collect(0)
     s = g.summary()
-    assert s['gen2']['n'] == 1 and 0 < s['gen2']['max_ms'] <= took * 1e3 + 1e-6
+    assert s['gen2']['n'] == 1 and 0 < s['gen2']['max_ms'] <= took * 1e3 + 1e-3   # rounded to us
     assert s['gen0']['n'] >= 1
     g.reset()
     assert g.summary()['gen2'] == {'n': 0, 'total_ms': 0.0, 'max_ms': 0.0}

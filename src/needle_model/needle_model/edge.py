@@ -452,10 +452,10 @@ class DurationHistogram:
 
 class GcPauses:
     """The garbage collector's pauses in this process, per generation: count, total and
-    longest (ms), from ``gc.callbacks``. A full collection of a node process just
-    started (about 110 000 tracked objects: rclpy, numpy, scipy, OpenCV) takes 25-30 ms
-    here, a camera period; ``run_node`` freezes the start-up objects so that one looks
-    only at what came after."""
+    longest (ms), from ``gc.callbacks``. A full collection of a node process (about
+    110 000 tracked objects: rclpy, numpy, scipy, OpenCV) takes 25-30 ms in an idle
+    process here and 35-65 ms measured in the running cell, one to two camera periods;
+    ``run_node`` freezes the start-up objects so that one looks only at what came after."""
 
     def __init__(self):
         self._t0 = None

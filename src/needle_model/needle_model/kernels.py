@@ -184,14 +184,14 @@ def gbtrs(ab, piv, b):
 
 
 @njit(cache=True)
-def compress_lu(ab, iw=None, fw=None):
+def compress_lu(ab, fw=None, iw=None):
     """The non-zeros of the factors of ``gbtrf``, column by column, for repeated solves:
     (lptr, lrow, lval) the multipliers below the diagonal, (uptr, urow, uval) the entries
     of U above it, diag its diagonal. About 8 of the 22 band entries a column are not
-    zero, so ``solve6`` does a third of the work of ``gbtrs``. iw, fw: integer and float
+    zero, so ``solve6`` does a third of the work of ``gbtrs``. fw, iw: float and integer
     buffers of at least ``lu_sizes(n)`` to carve the arrays from (else allocated)."""
     n = ab.shape[0]
-    ni, nf = lu_sizes(n)
+    nf, ni = lu_sizes(n)
     if iw is None:
         iw = np.empty(ni, dtype=np.int64)
     if fw is None:
@@ -228,8 +228,8 @@ def compress_lu(ab, iw=None, fw=None):
 
 @njit(cache=True)
 def lu_sizes(n):
-    """(integers, floats) ``compress_lu`` needs for n unknowns."""
-    return 2 * n + 2 + n * (KL + KV), n * (KL + KV + 1)
+    """(floats, integers) ``compress_lu`` needs for n unknowns."""
+    return n * (KL + KV + 1), 2 * n + 2 + n * (KL + KV)
 
 
 @njit(cache=True, fastmath={'contract'})
@@ -854,7 +854,7 @@ def _load_rhs(B, rates, f, mtip, H, EI, out):
 @njit(cache=True)
 def jacobian_sizes(n):
     """(floats, integers) of work buffer ``jacobian_fast`` needs for n unknowns."""
-    li, lf = lu_sizes(n)
+    lf, li = lu_sizes(n)
     return n * LDAB + 4 * n * 6 + lf, n + li
 
 
@@ -987,7 +987,7 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
     else:
         Bk[:, :] = B
     X[:, :] = Bk
-    lu = compress_lu(ab, iw_lu, fw_lu)
+    lu = compress_lu(ab, fw_lu, iw_lu)
     solve6(piv, lu, X)
     for k in range(K):
         dck = dc[k].reshape(n)
@@ -1078,7 +1078,8 @@ def _length_update(dc, dL, lam, H, W, wd, arc_rate, da):
     """dL <- the linearised length update (jacobian._Linearisation.length_update).
 
     W (S, 3, 3), wd (S,): the Gauss sums of ``length_weights``: the arc-length change of
-    segment s is lam_s (sum_j W[s, a, j] dc[s, a + 1, j] + wd_s dL_s / H) + arc_rate_s dL_s."""
+    segment s is lam_s (sum_{a,j} W[s, a, j] dc[s, a + 1, j] + wd_s dL_s / H)
+    + arc_rate_s dL_s."""
     K = dc.shape[0]
     S = dL.shape[1]
     N = S - 1

@@ -309,7 +309,10 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     SIGINT and SIGTERM end the spin (a second one interrupts the shutdown itself). A node
     with ``stats`` (NodeStats) prints ``needle_cell_stats {json}`` on its way out.
     Discovery defaults to this host (``localhost_defaults``). An exception escaping a
-    callback ends the node with exit code 1 and its traceback.
+    callback ends the node with exit code 1 and its traceback. After construction the
+    start-up objects are frozen for the garbage collector (``gc.freeze``; set
+    ``NEEDLE_GC_FREEZE=0`` to leave it as Python sets it), and ``~/stats`` reports the
+    collector's pauses of the run (``edge.GcPauses``).
     """
     localhost_defaults()
     from rclpy.signals import SignalHandlerOptions
@@ -336,8 +339,8 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         executor.add_node(node)
         if os.environ.get(GC_FREEZE_ENV, '1') != '0':
             # the objects of the start-up (modules, the node, its publishers) live as long
-            # as the process: frozen, a full collection no longer walks them (25-30 ms
-            # for ~110 000 objects here, a camera period, at an unpredictable moment)
+            # as the process: frozen, a full collection no longer walks them (~110 000
+            # objects, 35-65 ms measured in the running cell, at an unpredictable moment)
             gc.collect()
             gc.freeze()
         gc_pauses().reset()          # ~/stats: the pauses of the run, not of the start
