@@ -34,6 +34,7 @@ import sys
 import threading
 import time
 
+import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'test'))
@@ -104,6 +105,7 @@ class StallMeter:
 
     def __init__(self, period: float):
         self.period, self.gaps, self.t0, self.t1 = period, [], None, None
+        self.intervals = []          # (start, end) of each stall, wall-clock seconds
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
 
@@ -114,6 +116,8 @@ class StallMeter:
             now = time.monotonic()
             if now - last > self.period:
                 self.gaps.append(now - last)
+                end = time.time()
+                self.intervals.append((end - (now - last), end))
             last = now
         self.t1 = last
 
@@ -135,6 +139,32 @@ class StallMeter:
                 'period_ms': round(self.period * 1e3, 2)}
 
 
+#: a period counts as met by a stall when a stall overlaps the way from its image's
+#: stamp to its twist, or ended less than this before its stamp (the backlog after one)
+STALL_SHADOW_S = 0.15
+
+
+def latency_against_stalls(series, intervals, bound_ms: float) -> dict:
+    """Split the controller's periods ([wall time of the twist, latency s]) into those a
+    stall of the machine met (``STALL_SHADOW_S``) and the others: their count, median
+    and p95 (ms), and how many of them took over ``bound_ms`` (``over_bound``)."""
+    if not series:
+        return {}
+    t = np.array([p[0] for p in series])
+    lat = np.array([p[1] for p in series]) * 1e3
+    met = np.zeros(t.size, bool)
+    for s, e in intervals:
+        met |= (s < t) & (e + STALL_SHADOW_S > t - lat * 1e-3)
+
+    def part(mask):
+        a = lat[mask]
+        return {'n': int(a.size), 'p50': round(float(np.percentile(a, 50)), 2) if a.size else None,
+                'p95': round(float(np.percentile(a, 95)), 2) if a.size else None,
+                'over_bound': int((a > bound_ms).sum())}
+    return {'met_by_stalls': part(met), 'clear_of_stalls': part(~met), 'shadow_s': STALL_SHADOW_S,
+            'bound_ms': round(bound_ms, 2)}
+
+
 def params_file(rate: float | None, out: pathlib.Path) -> pathlib.Path:
     """config/cell.yaml, with the camera rate (and the controller's watchdog) at ``rate``."""
     import yaml
@@ -152,8 +182,9 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
     from rosgraph import Probe, domain_id, graph_env
     import tempfile
     domain = domain_id()
-    env = graph_env(domain, {'CELL_BENCH_TAG': str(os.getpid()), 'NEEDLE_EXECUTOR': executor})
     work = pathlib.Path(tempfile.mkdtemp(prefix='bench_graph_'))
+    env = graph_env(domain, {'CELL_BENCH_TAG': str(os.getpid()), 'NEEDLE_EXECUTOR': executor,
+                             'NEEDLE_LATENCY_LOG': str(work / 'latency.json')})
     out_json = work / 'result.json'
     nominal = dict(NOMINAL)
     if rate:        # every 30 Hz topic follows the cameras
@@ -206,6 +237,11 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
         probe.close()
     result = json.loads(out_json.read_text()) if out_json.exists() else {}
     ctrl = final_stats(work / 'logs' / 'needle_controller.log')
+    try:
+        series = json.loads((work / 'latency.json').read_text())
+    except (OSError, ValueError):
+        series = []
+    period_ms = 1e3 / ((rate or 30.0) * speed)
     lat = ctrl.get('latency_ms_run', {'n': 0, 'p50': None, 'p95': None, 'max': None})
     rates = {t: 0.0 for t in nominal}
     if len(samples) >= 3:
@@ -247,6 +283,8 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
         # that rate is the real-time factor reached
         'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * speed / (rate or 30.0),
         'machine_stalls': stalls.summary(),
+        # the same latency, the periods a stall met apart from the others
+        'latency_vs_stalls': latency_against_stalls(series, stalls.intervals, period_ms),
         'cell': result,
     }
     return res
@@ -273,6 +311,12 @@ def report(res: dict) -> None:
         print(f'machine stalls (a sleeping thread of the bench woken later than a camera period):'
               f' {st["over_period_per_s"]}/s, {st["time_fraction"] * 100:.1f} % of the run, '
               f'longest {st["max_ms"]} ms')
+    vs = res.get('latency_vs_stalls') or {}
+    for k in ('met_by_stalls', 'clear_of_stalls'):
+        if vs.get(k):
+            d = vs[k]
+            print(f'  periods {k.replace("_", " ")}: {d["n"]}, median {d["p50"]} ms, p95 {d["p95"]} ms, '
+                  f'over a camera period {d["over_bound"]}')
     print(f'cell: {res["cell"].get("exit_reason")}, lateral {res["cell"].get("lateral_mm")} mm')
 
 
@@ -315,7 +359,8 @@ def main(argv=None) -> int:
             out[key] = summary[kinds[0]][key]
         out['runs'] = {k: [{key: r[key] for key in ('latency_ms_median', 'latency_ms_p95',
                                                      'rate_fraction_min', 'cpu_share',
-                                                     'machine_stalls')} for r in rs]
+                                                     'machine_stalls', 'latency_vs_stalls')}
+                           for r in rs]
                        for k, rs in runs.items()}
         print(f'{"executor":<10} {"runs":>4} {"median ms":>10} {"p95 ms":>8} {"min rate":>9} {"CPU":>6}')
         for k, v in summary.items():

@@ -47,7 +47,10 @@ forgets the inputs of the previous run) and ``~/stats`` (published counts, JSON)
 """
 from __future__ import annotations
 
+import json
 import math
+import os
+import pathlib
 import re
 import time
 from collections import deque
@@ -79,6 +82,9 @@ TRIGGERS = ('tip', 'timer')
 LOG_THROTTLE_S = 1.0
 _NUMBER = re.compile(r'[-+]?\d+(\.\d*)?(e[-+]?\d+)?')
 REFUSAL_DIAG_PERIOD_S = 0.1
+#: a file the node writes at shutdown: [wall time s, image-to-twist latency s] of every
+#: tip-triggered period of the run, as JSON (for benchmarks; unset: nothing kept)
+LATENCY_LOG_ENV = 'NEEDLE_LATENCY_LOG'
 
 DESCRIPTIONS = {
     'speed': '|v_t^d| of eq. 25 (m/s)',
@@ -174,6 +180,10 @@ class ControllerNode(Node):
         self.last_period = -math.inf     # monotonic time of the last period
         self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
         self.latency_run = DurationHistogram()   # the same over the whole run
+        # (wall time, latency) of every tip-triggered period, written at shutdown to the
+        # file named by $NEEDLE_LATENCY_LOG (bench_graph: the latency against the stalls)
+        self.latency_log = os.environ.get(LATENCY_LOG_ENV, '')
+        self.latency_series = deque(maxlen=200_000) if self.latency_log else None
         self.periods = {'tip': 0, 'timer': 0}
 
         self.stats = NodeStats(self)
@@ -383,6 +393,8 @@ class ControllerNode(Node):
             lat = self._now() - self.tip[2]
             self.latencies.append(lat)
             self.latency_run.add(lat)
+            if self.latency_series is not None:
+                self.latency_series.append((time.time(), lat))
 
     def _approaching(self, now: float) -> bool:
         """The tip is not trackable yet and need not be: the model has no spring, and the
@@ -463,7 +475,12 @@ class ControllerNode(Node):
         self.pub_diag.publish(diagnostic(NODE_NAME, level, message, values, sec_to_stamp(now)))
 
     def on_shutdown(self):
-        """Leave the robot with a zero command."""
+        """Leave the robot with a zero command (and write the latency log, if asked)."""
+        if self.latency_series is not None:
+            try:
+                pathlib.Path(self.latency_log).write_text(json.dumps(list(self.latency_series)))
+            except OSError as e:
+                self.get_logger().error(f'latency log {self.latency_log!r} not written: {e}')
         msg = TwistStamped()
         msg.header.stamp = sec_to_stamp(self._now())
         msg.header.frame_id = self.base_frame

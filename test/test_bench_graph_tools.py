@@ -1,0 +1,34 @@
+"""The benchmark's own arithmetic (scripts/bench_graph.py), without a graph."""
+import importlib.util
+import pathlib
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def _bench_graph():
+    spec = importlib.util.spec_from_file_location('bench_graph', ROOT / 'scripts' / 'bench_graph.py')
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_latency_against_stalls_splits_the_periods_a_stall_met():
+    """30 Hz periods of 12 ms latency, and one stall of 100 ms: the periods whose way from
+    stamp to twist it overlaps (or that start within the shadow after it) are late by the
+    stall; they, and only they, are counted as met by it."""
+    bg = _bench_graph()
+    t_img = 100.0 + np.arange(300) / 30.0                 # image stamps, wall seconds
+    lat = np.full(t_img.size, 0.012)
+    s, e = 103.0, 103.1
+    hit = (t_img < e) & (t_img + lat > s)                  # in flight during the stall
+    lat[hit] = e - t_img[hit] + 0.012                      # delivered after it
+    series = [[float(a + b), float(b)] for a, b in zip(t_img, lat)]
+    shadow = (t_img >= e) & (t_img < e + bg.STALL_SHADOW_S)
+    out = bg.latency_against_stalls(series, [(s, e)], 1e3 / 30.0)
+    met, clear = out['met_by_stalls'], out['clear_of_stalls']
+    assert met['n'] == int((hit | shadow).sum()) and met['n'] + clear['n'] == 300
+    assert clear['p50'] == clear['p95'] == 12.0 and clear['over_bound'] == 0
+    assert met['over_bound'] == int((lat * 1e3 > 1e3 / 30.0).sum()) >= 2
+    assert bg.latency_against_stalls([], [(s, e)], 33.3) == {}
