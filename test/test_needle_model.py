@@ -479,12 +479,42 @@ def test_compiled_band_solve_equals_lapack(name):
     assert np.linalg.norm(xk - x_ref) <= 1e-12 * np.linalg.norm(x_ref)
 
 
+def _roundoff_spread(m, ref, trials=3):
+    """How far the reference's own solution moves when its inputs (rest points, base
+    position) are perturbed by about one ulp: the round-off sensitivity of the scene,
+    (coef relative to its largest, normals, seglen relative to L, R_tip), the largest
+    over a few seeded perturbations. Two implementations of the same iteration that order
+    their arithmetic differently cannot agree better than this."""
+    rng = np.random.default_rng(7)
+    scale = np.abs(ref.coef).max()
+    spread = np.zeros(4)
+    for _ in range(trials):
+        p = m.copy()
+        p.rest = p.rest * (1 + np.finfo(float).eps * rng.standard_normal(p.rest.shape))
+        p.p_base = p.p_base * (1 + np.finfo(float).eps * rng.standard_normal(3))
+        p._solve_reference()
+        spread = np.maximum(spread, [np.abs(p.coef - ref.coef).max() / scale,
+                                     np.abs(p.normals - ref.normals).max(),
+                                     np.abs(p.seglen - ref.seglen).max() / m.needle.length,
+                                     np.abs(p.R_tip - ref.R_tip).max()])
+    return spread
+
+
 @pytest.mark.parametrize('name', SCENES)
 def test_compiled_iteration_equals_reference(name):
     """The compiled fixed point (kernels.solve_fixed_point) is the iteration of
     _solve_reference: with the reference's chord rule, the same passes (to one) and the same
     shape, planes, lengths and tip frame to round-off; with its own chord rule, the
-    same fixed point within the solver tolerance."""
+    same fixed point within the solver tolerance.
+
+    "To round-off" is a fixed floor or 10 times the scene's own round-off sensitivity
+    (``_roundoff_spread``), whichever is larger. A fixed 1e-12 on the normals alone was
+    wrong: in the K_T = 1e4 scene the reference itself moves its normals and tip frame by
+    1.6e-12 when its inputs move by one ulp (the fixed point amplifies round-off about
+    7000x there, 2000x at K_T = 100, at most 300x in the other scenes), and the compiled
+    kernel (numba, vectorised for the host CPU) and LAPACK (OpenBLAS picks its kernels by
+    CPU) order their arithmetic differently on each machine: 1.5e-12 on an AVX2 host,
+    under 1e-12 on the one the bound was set on."""
     m = _scene(name)
     m.set_base_pose(m.p_base + np.array([1e-5, -2e-5, 3e-5]), m.R_base @ rot_axis('y', 2e-3))
     ref = m.copy()
@@ -495,12 +525,13 @@ def test_compiled_iteration_equals_reference(name):
     # (round-off of the chord residual may flip one borderline chord/refactor decision
     # of the slow K_T = 1e9 iteration)
     assert abs(info.iterations - info_ref.iterations) <= 1 and info.converged
+    spread = 10 * _roundoff_spread(m, ref)
     scale = np.abs(ref.coef).max()
-    assert np.abs(same.coef - ref.coef).max() <= 1e-12 * scale
-    assert np.abs(same.normals - ref.normals).max() <= 1e-12
+    assert np.abs(same.coef - ref.coef).max() <= max(1e-12, spread[0]) * scale
+    assert np.abs(same.normals - ref.normals).max() <= max(1e-12, spread[1])
     # (the last length is L minus the sum of the others: round-off of the sum, eps L)
-    assert np.abs(same.seglen - ref.seglen).max() <= 1e-12 * m.needle.length
-    assert np.abs(same.R_tip - ref.R_tip).max() <= 1e-11
+    assert np.abs(same.seglen - ref.seglen).max() <= max(1e-12, spread[2]) * m.needle.length
+    assert np.abs(same.R_tip - ref.R_tip).max() <= max(1e-11, spread[3])
     own = m.copy()
     assert own.solve().converged
     assert np.abs(own.coef - ref.coef).max() <= 1e-8 * scale
