@@ -10,6 +10,7 @@ sim_phantom:
     publish_clock: false     # true: the phantom is the cell's clock (start_cell --speed)
     speed: 1.0               # simulated seconds per wall second with publish_clock
     clock_step: 0.01         # simulated time between /clock messages (s)
+    noise_delay: 0.5         # frame periods after a frame: the next frame's noise drawn (0..0.9)
 
 viper_driver:
   ros__parameters:

@@ -104,6 +104,9 @@ PARAMS = {
                      "parameter trigger = 'image' is invalid: allowed one of tip, timer", True),
     'tracker out of range': (_set('stereo_tracker', 'queue_size', 0),
                              'parameter queue_size = 0 is invalid: allowed an integer in [1, 100]', True),
+    'phantom out of range': (_set('sim_phantom', 'noise_delay', 1.5),
+                             'parameter noise_delay = 1.5 is invalid: allowed a double in [0, 0.9]',
+                             True),
     'not a drain': (_set('stereo_tracker', 'drain', 'oldest'),
                     "parameter drain = 'oldest' is invalid: allowed one of all, newest", True),
 }

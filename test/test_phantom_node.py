@@ -204,3 +204,46 @@ def test_a_stalled_phantom_skips_frames_or_catches_them_up_on_its_grid(ros_graph
         assert missing >= 7, missing                          # the stall's frames are lost
         assert gaps.max() > 0.25, gaps.max()
     assert phantom.stop() == 0, phantom.log()
+
+
+@pytest.mark.parametrize('noise_delay', [0.0, 0.5])
+def test_the_images_are_the_seeded_sequence_whenever_the_noise_is_drawn(ros_graph, noise_delay):
+    """Drawing the next frame's sensor noise later (``noise_delay`` of a frame period after
+    a frame, to leave the CPU to the tracker meanwhile) changes no pixel: every image the
+    node publishes is, byte for byte, a frame of the sequence rendered in process from the
+    scene's seed (frame after frame, the noise drawn inside each render), and they come in
+    that sequence's order. A draw skipped, repeated or taken out of order would make
+    images that are not in it."""
+    from sim_phantom.physics import TruthPhysics, start_base_pose
+    from sim_phantom.render import StereoRenderer
+    import time
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    t_start = time.monotonic()
+    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
+                                     params={'noise_delay': noise_delay})
+    probe = ros_graph.probe()
+    qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT)
+    left = probe.subscribe('/stereo/left/image_raw', Image, qos)
+    right = probe.subscribe('/stereo/right/image_raw', Image, qos)
+    probe.wait_for(right, timeout=30.0)
+    probe.spin_for(1.0)
+    assert phantom.stop() == 0, phantom.log()
+    # at most one frame a period from the start to the stop (no catch-up): the reference
+    # holds at least as many
+    n_frames = int((time.monotonic() - t_start) * SCENE.cameras.rate_hz) + 2
+    physics, renderer = TruthPhysics(SCENE), StereoRenderer(SCENE)
+    rng = np.random.default_rng(SCENE.seed)
+    base = start_base_pose(SCENE)
+    index = {'left': {}, 'right': {}}
+    for n in range(n_frames):
+        physics.step(*base)
+        points = physics.shape_points(5e-4)
+        for side, cam in (('left', renderer.left), ('right', renderer.right)):
+            index[side].setdefault(cam.render(points, rng).tobytes(), n)
+    for side, sub in (('left', left), ('right', right)):
+        msgs = sub.messages
+        assert len(msgs) >= 20, len(msgs)
+        found = [index[side].get(bytes(m.data)) for m in msgs]
+        assert None not in found, f'{side}: {found.count(None)} of {len(msgs)} images not in the sequence'
+        assert np.all(np.diff(found) > 0), found
+        assert np.all(np.diff([stamp(m) for m in msgs]) > 0)

@@ -23,7 +23,9 @@ than real time (a frame that cannot be rendered in time is skipped: the speed is
 more than the machine gives); every other node then runs with ``use_sim_time``.
 
 Parameters: ``scene`` (file; a change applies at the next ``~/reset``), ``rate`` (Hz,
-default the scene's), ``catch_up``, ``publish_clock``, ``speed``, ``clock_step``, ``frame_id``,
+default the scene's), ``catch_up``, ``noise_delay`` (frame periods after a frame at
+which the next one's sensor noise is drawn, default 0.5), ``publish_clock``, ``speed``,
+``clock_step``, ``frame_id``,
 ``max_pose_age``, ``max_base_step``, ``max_base_turn`` (base poses stamped more than
 ``max_pose_age`` s away from this node's clock, or further than ``max_base_step`` m /
 ``max_base_turn`` rad from the last accepted one, are refused and the previous pose
@@ -67,7 +69,7 @@ from needle_model.edge import (SetupError, checked_file, find_config, image_cdr,
                                matrix_to_quaternion, ms_summary, pose_array_cdr, pose_to_matrix,
                                stamp_to_sec, tangent_quaternions)
 from needle_model.frames import log_so3
-from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
+from needle_model.ros_common import (Deferred, ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
                                      declare, diagnostic, guarded, refuse_unknown_parameters,
                                      run_node, sec_to_stamp)
 from needle_model.warmup import warm as warm_kernels
@@ -115,6 +117,10 @@ class PhantomNode(Node):
         self.catch_up = declare(self, 'catch_up', 0.0, 'longest stall of this process whose '
                                 'missed camera frames are still rendered, late, at their grid '
                                 'times (s; 0: a frame missed is skipped)', (0.0, 1.0))
+        self.noise_delay = declare(self, 'noise_delay', 0.5, 'when the next frame\'s sensor '
+                                   'noise is drawn, in frame periods after this frame (0: right '
+                                   'after publishing it; later leaves the CPU to the tracker '
+                                   'while it works on the frame)', (0.0, 0.9))
         self.publish_clock = declare(self, 'publish_clock', False,
                                      'publish /clock and run on simulated time')
         self.speed = declare(self, 'speed', 1.0, 'simulated seconds per wall second (with '
@@ -191,6 +197,15 @@ class PhantomNode(Node):
             self._frames = CycleGrid.covering(1.0 / self.rate, self._now(), self.catch_up)
             self.create_timer(1.0 / self.rate,
                               guarded(self, 'frame', self._on_frame_timer, self._on_error))
+        # the next frame's sensor noise (about 2 ms of CPU an image) drawn noise_delay of a
+        # frame period after this frame, once the tracker has worked on it; a frame due
+        # before then draws its noise itself (the same draws, in the same order)
+        self._noise_later = None
+        if self.noise_delay > 0.0:
+            wall_period = 1.0 / (self.rate * (self.speed if self.publish_clock else 1.0))
+            self._noise_later = Deferred(
+                self, guarded(self, 'noise', lambda: self.renderer.draw_noise(self.rng),
+                              self._on_error), self.noise_delay * wall_period)
         self._publish_target()
         faults = [f'{k} {v:g}' for k, v in (('drop_probability', self.drop_probability),
                                              ('blackout_depth', self.blackout_depth),
@@ -418,8 +433,11 @@ class PhantomNode(Node):
         self.frame_ms['physics'].append(t1 - t0)
         self.frame_ms['render'].append(render_s)
         self.frame_ms['publish'].append(publish_s)
-        # the next frame's sensor noise, drawn now: out of that frame's latency
-        self.renderer.draw_noise(self.rng)
+        # the next frame's sensor noise: out of that frame's latency
+        if self._noise_later is None:
+            self.renderer.draw_noise(self.rng)
+        else:
+            self._noise_later.trigger()
         self._publish_truth(stamp)
         self.frames += 1
         if (self.frames % max(1, int(self.rate)) == 0 or not info.ok
