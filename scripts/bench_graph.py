@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Benchmark of the cell as a ROS 2 graph (issues 6 and 7): prints a table and writes JSON.
 
-    scripts/bench_graph.py [--scene FILE] [--speed X] [--rate HZ] [--json FILE]
+    scripts/bench_graph.py [--scene FILE] [--speed X] [--rate HZ] [--repeat N]
+                           [--executor events|single|both] [--variant NODE.PARAM=VALUE ...]
+                           [--json FILE]
 
 Runs scripts/start_cell.py on the scene (its own domain) and measures, without adding
 load to the graph (the probe subscribes to nothing; it calls ``~/stats`` services):
@@ -16,7 +18,14 @@ load to the graph (the probe subscribes to nothing; it calls ``~/stats`` service
 - the CPU share of each node process (/proc utime + stime over the run / wall time);
 - the real-time factor (simulated / wall time) with --speed.
 ``--rate HZ`` runs the cameras (and the controller's watchdog) at HZ instead of the
-scene's 30 Hz.
+scene's 30 Hz. ``--variant NODE.PARAM=VALUE`` (repeatable) alternates runs of
+config/cell.yaml as it is (``base``) with runs of it changed so (``variant``), ``--repeat``
+pairs of them, and reports both side by side with the ratio of each pair: on a machine
+whose speed drifts within minutes, only such pairs compare two settings.
+Beside each run: the machine's stalls (``machine_stalls``) and its speed, a fixed
+pure-Python loop timed just before and just after the run (``host_probe_ms``; on this VM
+21-24 ms in a fast hour and twice that in a slow one): every stage of the cell slows
+with it.
 Targets on this 2-core machine: at 30 Hz latency median <= 15 ms and p95 <= 33 ms, no
 contract topic below 95 % of its nominal rate (issue 6); at 60 Hz the tracker's latency
 p95 < 50 ms (issue 7). JSON keys: latency_ms_median, latency_ms_p95, topic_rates,
@@ -165,19 +174,52 @@ def latency_against_stalls(series, intervals, bound_ms: float) -> dict:
             'bound_ms': round(bound_ms, 2)}
 
 
-def params_file(rate: float | None, out: pathlib.Path) -> pathlib.Path:
-    """config/cell.yaml, with the camera rate (and the controller's watchdog) at ``rate``."""
+def host_probe_ms(repeat: int = 5, n: int = 250_000) -> float:
+    """The machine's speed as this process sees it: median ms of a fixed pure-Python loop
+    (``n`` additions; the cell's nodes are Python-bound the same way)."""
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        acc = 0
+        for i in range(n):
+            acc += i
+        times.append(time.perf_counter() - t0)
+    return round(float(np.median(times)) * 1e3, 2)
+
+
+def parse_variant(items) -> dict:
+    """``['node.param=value', ...]`` -> ``{node: {param: value}}`` (values read as YAML:
+    numbers, booleans, strings). A malformed item raises ValueError saying which."""
+    import yaml
+    out: dict = {}
+    for item in items or ():
+        key, sep, value = item.partition('=')
+        node, dot, param = key.partition('.')
+        if not sep or not dot or not node or not param or not value:
+            raise ValueError(f'--variant {item!r}: expected NODE.PARAM=VALUE, e.g. '
+                             'sim_phantom.noise_delay=0.0')
+        out.setdefault(node, {})[param] = yaml.safe_load(value)
+    return out
+
+
+def params_file(rate: float | None, out: pathlib.Path, overrides: dict | None = None) -> pathlib.Path:
+    """config/cell.yaml, with the camera rate (and the controller's watchdog) at ``rate``
+    and ``overrides`` ({node: {param: value}}) applied."""
     import yaml
     d = yaml.safe_load((ROOT / 'config' / 'cell.yaml').read_text())
     if rate:
         for node in ('sim_phantom', 'needle_controller'):
             d.setdefault(node, {'ros__parameters': {}})['ros__parameters']['rate'] = float(rate)
+    for node, params in (overrides or {}).items():
+        d.setdefault(node, {'ros__parameters': {}})['ros__parameters'].update(params)
     out.write_text(yaml.safe_dump(d))
     return out
 
 
-def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
-    """One run of the cell on ``scene`` with every node on ``executor``: the result dict."""
+def bench_once(scene: str, speed: float, rate: float, executor: str,
+               overrides: dict | None = None) -> dict:
+    """One run of the cell on ``scene`` with every node on ``executor`` (and the
+    parameter ``overrides``): the result dict."""
     from std_srvs.srv import Trigger
     from rosgraph import Probe, domain_id, graph_env
     import tempfile
@@ -189,9 +231,10 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
     nominal = dict(NOMINAL)
     if rate:        # every 30 Hz topic follows the cameras
         nominal.update({t: float(rate) for t, r in NOMINAL.items() if r == 30.0})
+    probe_before = host_probe_ms()
     cell = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', scene,
                              '--domain-id', str(domain), '--speed', str(speed), '--json', str(out_json),
-                             '--params', str(params_file(rate, work / 'params.yaml')),
+                             '--params', str(params_file(rate, work / 'params.yaml', overrides)),
                              '--log-dir', str(work / 'logs'), '--quiet'],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, start_new_session=True)
@@ -228,13 +271,17 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
                 except OSError:
                     pass
             t_cpu1 = time.monotonic()
-        cell.communicate(timeout=120)
+        cell_out, _ = cell.communicate(timeout=120)
+        if cell.returncode != 0:
+            tail = '\n'.join((cell_out or '').strip().splitlines()[-10:])
+            raise SystemExit(f'start_cell exited with {cell.returncode}:\n{tail}')
     finally:
         stalls.__exit__()
         if cell.poll() is None:
             os.killpg(cell.pid, signal.SIGINT)
             cell.wait(60)
         probe.close()
+    probe_after = host_probe_ms()
     result = json.loads(out_json.read_text()) if out_json.exists() else {}
     ctrl = final_stats(work / 'logs' / 'needle_controller.log')
     try:
@@ -283,6 +330,8 @@ def bench_once(scene: str, speed: float, rate: float, executor: str) -> dict:
         # that rate is the real-time factor reached
         'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * speed / (rate or 30.0),
         'machine_stalls': stalls.summary(),
+        'host_probe_ms': {'before': probe_before, 'after': probe_after},
+        'overrides': overrides or {},
         # the same latency, the periods a stall met apart from the others
         'latency_vs_stalls': latency_against_stalls(series, stalls.intervals, period_ms),
         'cell': result,
@@ -311,6 +360,9 @@ def report(res: dict) -> None:
         print(f'machine stalls (a sleeping thread of the bench woken later than a camera period):'
               f' {st["over_period_per_s"]}/s, {st["time_fraction"] * 100:.1f} % of the run, '
               f'longest {st["max_ms"]} ms')
+    hp = res.get('host_probe_ms') or {}
+    if hp:
+        print(f'host probe (fixed Python loop, ms): {hp["before"]} before, {hp["after"]} after')
     vs = res.get('latency_vs_stalls') or {}
     for k in ('met_by_stalls', 'clear_of_stalls'):
         if vs.get(k):
@@ -326,6 +378,12 @@ def _median(values):
     return statistics.median(v) if v else None
 
 
+def paired_ratios(base: list, variant: list, key: str) -> list:
+    """variant / base of ``key`` for each pair of runs made one after the other."""
+    return [round(v[key] / b[key], 3) for b, v in zip(base, variant)
+            if b.get(key) and v.get(key) is not None]
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'short.yaml'))
@@ -333,47 +391,78 @@ def main(argv=None) -> int:
     ap.add_argument('--rate', type=float, default=0.0, help='camera rate (Hz; 0: the scene\'s)')
     ap.add_argument('--executor', choices=('events', 'single', 'both'), default='events',
                     help='executor of every node (NEEDLE_EXECUTOR); both: alternate runs of each')
-    ap.add_argument('--repeat', type=int, default=1, help='runs per executor (alternated)')
+    ap.add_argument('--variant', action='append', metavar='NODE.PARAM=VALUE',
+                    help='alternate runs of config/cell.yaml (base) with runs of it changed '
+                         'so (variant); repeatable')
+    ap.add_argument('--repeat', type=int, default=1, help='runs per configuration (alternated)')
     ap.add_argument('--json', default='bench_graph.json')
     args = ap.parse_args(argv)
-    kinds = ('events', 'single') if args.executor == 'both' else (args.executor,)
-    runs = {k: [] for k in kinds}
+    try:
+        variant = parse_variant(args.variant)
+    except ValueError as e:
+        ap.error(str(e))
+    unknown = sorted(set(variant) - set(NODE_NAMES))
+    if unknown:
+        ap.error(f'--variant: unknown node {unknown[0]!r}; allowed: {", ".join(NODE_NAMES)}')
+    if variant and args.executor == 'both':
+        ap.error('--variant and --executor both: compare one thing at a time')
+    # (label, executor, overrides) of each configuration, run in turn
+    if args.executor == 'both':
+        configs = [('events', 'events', {}), ('single', 'single', {})]
+    elif variant:
+        configs = [('base', args.executor, {}), ('variant', args.executor, variant)]
+    else:
+        configs = [(args.executor, args.executor, {})]
+    runs = {label: [] for label, _, _ in configs}
     for _ in range(max(1, args.repeat)):
-        for k in kinds:
-            res = bench_once(args.scene, args.speed, args.rate, k)
+        for label, executor, overrides in configs:
+            res = bench_once(args.scene, args.speed, args.rate, executor, overrides)
             report(res)
-            runs[k].append(res)
-    # the first executor's last run carries the keys of a single run (the headline
-    # latencies and rate: medians over that executor's runs); medians per executor
-    out = dict(runs[kinds[0]][-1])
-    if len(kinds) > 1 or args.repeat > 1:
+            runs[label].append(res)
+    # the first configuration's last run carries the keys of a single run (the headline
+    # latencies and rate: medians over that configuration's runs); medians per configuration
+    first = configs[0][0]
+    out = dict(runs[first][-1])
+    if len(configs) > 1 or args.repeat > 1:
         summary = {}
         for k, rs in runs.items():
             summary[k] = {key: _median([r[key] for r in rs]) for key in
                           ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min')}
             summary[k]['cpu_total'] = _median([sum(r['cpu_share'].values()) for r in rs])
+            summary[k]['host_probe_ms'] = _median([r['host_probe_ms']['before'] for r in rs]
+                                                  + [r['host_probe_ms']['after'] for r in rs])
             summary[k]['runs'] = len(rs)
-        out['by_executor'] = summary
-        # the headline keys: medians over the runs of the first executor
+        out['by_executor' if args.executor == 'both' else 'by_config'] = summary
+        # the headline keys: medians over the runs of the first configuration
         for key in ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min'):
-            out[key] = summary[kinds[0]][key]
+            out[key] = summary[first][key]
         out['runs'] = {k: [{key: r[key] for key in ('latency_ms_median', 'latency_ms_p95',
                                                      'rate_fraction_min', 'cpu_share',
-                                                     'machine_stalls', 'latency_vs_stalls')}
+                                                     'machine_stalls', 'host_probe_ms',
+                                                     'latency_vs_stalls')}
                            for r in rs]
                        for k, rs in runs.items()}
-        print(f'{"executor":<10} {"runs":>4} {"median ms":>10} {"p95 ms":>8} {"min rate":>9} {"CPU":>6}')
+        print(f'{"config":<10} {"runs":>4} {"median ms":>10} {"p95 ms":>8} {"min rate":>9} '
+              f'{"CPU":>6} {"probe ms":>9}')
         for k, v in summary.items():
             f = lambda x, d=1: '-' if x is None else f'{x:.{d}f}'
             print(f'{k:<10} {v["runs"]:4d} {f(v["latency_ms_median"]):>10} {f(v["latency_ms_p95"]):>8} '
-                  f'{f(v["rate_fraction_min"], 2):>9} {f(v["cpu_total"], 2):>6}')
-        if len(kinds) > 1 and all(summary[k]['latency_ms_median'] for k in kinds):
-            out['single_over_events_median'] = summary['single']['latency_ms_median'] / \
-                summary['events']['latency_ms_median']
-            out['single_over_events_p95'] = summary['single']['latency_ms_p95'] / \
-                summary['events']['latency_ms_p95']
-            print(f'single / events: median x{out["single_over_events_median"]:.2f}, '
-                  f'p95 x{out["single_over_events_p95"]:.2f}')
+                  f'{f(v["rate_fraction_min"], 2):>9} {f(v["cpu_total"], 2):>6} '
+                  f'{f(v["host_probe_ms"]):>9}')
+        if len(configs) > 1:
+            (a, _, _), (b, _, overrides) = configs
+            pairs = {key: paired_ratios(runs[a], runs[b], key)
+                     for key in ('latency_ms_median', 'latency_ms_p95')}
+            out['paired_ratios'] = {'of': f'{b} / {a}', **pairs}
+            if overrides:
+                out['variant'] = overrides
+            print(f'{b} / {a}, pair by pair: median ' + ' '.join(f'{x:.2f}' for x in pairs['latency_ms_median'])
+                  + ', p95 ' + ' '.join(f'{x:.2f}' for x in pairs['latency_ms_p95']))
+            if args.executor == 'both' and all(summary[k]['latency_ms_median'] for k in ('events', 'single')):
+                out['single_over_events_median'] = summary['single']['latency_ms_median'] / \
+                    summary['events']['latency_ms_median']
+                out['single_over_events_p95'] = summary['single']['latency_ms_p95'] / \
+                    summary['events']['latency_ms_p95']
     with open(args.json, 'w') as f:
         json.dump(out, f, indent=2)
     return 0

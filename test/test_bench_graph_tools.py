@@ -32,3 +32,35 @@ def test_latency_against_stalls_splits_the_periods_a_stall_met():
     assert clear['p50'] == clear['p95'] == 12.0 and clear['over_bound'] == 0
     assert met['over_bound'] == int((lat * 1e3 > 1e3 / 30.0).sum()) >= 2
     assert bg.latency_against_stalls([], [(s, e)], 33.3) == {}
+
+
+def test_a_variant_is_parsed_and_applied_to_the_cell_parameters(tmp_path):
+    """``--variant NODE.PARAM=VALUE``: values read as YAML, merged into config/cell.yaml
+    for the variant's runs only; a malformed item is refused naming it."""
+    import pytest
+    import yaml
+    bg = _bench_graph()
+    v = bg.parse_variant(['sim_phantom.noise_delay=0.0', 'stereo_tracker.drain=all',
+                          'sim_phantom.catch_up=0.25'])
+    assert v == {'sim_phantom': {'noise_delay': 0.0, 'catch_up': 0.25},
+                 'stereo_tracker': {'drain': 'all'}}
+    base = yaml.safe_load((ROOT / 'config' / 'cell.yaml').read_text())
+    d = yaml.safe_load(bg.params_file(60.0, tmp_path / 'p.yaml', v).read_text())
+    assert d['sim_phantom']['ros__parameters']['noise_delay'] == 0.0
+    assert d['sim_phantom']['ros__parameters']['rate'] == 60.0
+    assert d['stereo_tracker']['ros__parameters']['drain'] == 'all'
+    # everything else as the file has it
+    assert d['viper_driver'] == base['viper_driver']
+    assert d['sim_phantom']['ros__parameters']['speed'] == base['sim_phantom']['ros__parameters']['speed']
+    assert yaml.safe_load(bg.params_file(None, tmp_path / 'q.yaml').read_text()) == base
+    for bad in ('sim_phantom.noise_delay', 'noise_delay=0', '.x=1', 'a.=1', 'a.b='):
+        with pytest.raises(ValueError, match='expected NODE.PARAM=VALUE'):
+            bg.parse_variant([bad])
+
+
+def test_paired_ratios_compare_each_run_with_the_one_beside_it():
+    bg = _bench_graph()
+    base = [{'m': 20.0}, {'m': 30.0}, {'m': None}]
+    var = [{'m': 17.0}, {'m': 24.0}, {'m': 10.0}]
+    assert bg.paired_ratios(base, var, 'm') == [0.85, 0.8]
+    assert bg.host_probe_ms(repeat=3, n=10_000) > 0.0
