@@ -629,3 +629,30 @@ def test_the_compiled_closest_point_search_is_the_numpy_one():
             X[:n // 2] = pts[rng.integers(0, m, n // 2)]
         a, b = _closest_params(pts, s_cum, X), closest_params_reference(pts, s_cum, X)
         assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), t
+
+
+def test_the_hot_path_helpers_equal_numpy_and_filterpy():
+    """shape.median, white_noise_q2 and kron_eye3 (the tracker's per-frame shortcuts)
+    against what they replace: np.median (odd and even sizes, ties, float32 and float64,
+    infinities, strided views), filterpy's Q_discrete_white_noise and np.kron."""
+    from filterpy.common import Q_discrete_white_noise
+    from stereo_tracker.shape import kron_eye3, median, white_noise_q2
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 3, 4, 7, 10, 201, 1000):
+        for dtype in (np.float32, np.float64):
+            a = rng.normal(size=n).astype(dtype)
+            assert median(a) == float(np.median(a))
+            b = np.round(a * 2) / 2                          # many ties
+            assert median(b) == float(np.median(b))
+    c = rng.normal(size=(40, 30)).astype(np.float32)
+    c[3, 4] = -np.inf
+    assert median(c[::2, ::3]) == float(np.median(c[::2, ::3]))
+    assert median(c) == float(np.median(c))
+    assert math.isnan(median(np.array([])))
+    for dt in (1e-3, 1.0 / 30.0, 0.5, 2.0):
+        for var in (1e-8, 1.0):
+            np.testing.assert_allclose(white_noise_q2(dt, var), Q_discrete_white_noise(2, dt, var),
+                                       rtol=1e-15, atol=0)
+    for n in (1, 4):
+        M = rng.normal(size=(n, n))
+        assert np.array_equal(kron_eye3(M), np.kron(M, np.eye(3)))

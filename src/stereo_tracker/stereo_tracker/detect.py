@@ -45,6 +45,7 @@ import numpy as np
 from numba import njit
 
 from .camera import CameraModel
+from .shape import median
 
 __all__ = ['ImageError', 'to_mono', 'SUPPORTED_ENCODINGS', 'DetectorSettings', 'ViewGeometry',
            'Detection2D', 'detect_needle']
@@ -332,7 +333,7 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     S = geom.strip(mono)
     T, N = S.shape
     k, h, f = geom.k, geom.h, geom.f
-    bg_level = float(np.median(S[::4, ::4]))
+    bg_level = median(S[::4, ::4])
     if bg_level < 2.0 * st.min_contrast:
         return _fail('not_found', f'image too dark around the needle (median grey {bg_level:.0f})')
 
@@ -344,14 +345,14 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     c_lo, c_hi = geom.half - geom.search, geom.half + geom.search
     Rs = R[:, c_lo:c_hi + 1]
     sub = Rs[::2, ::3]
-    med = float(np.median(sub))
-    noise = 1.4826 * float(np.median(np.abs(sub - med))) + 1e-6
+    med = median(sub)
+    noise = 1.4826 * median(np.abs(sub - med)) + 1e-6
     best = Rs.argmax(axis=1)
     rmax = Rs[np.arange(T), best]
     thr = max(st.min_snr * noise + med, st.min_contrast)
     det = rmax > thr
     if det.sum() >= 5:
-        thr = max(thr, 0.35 * float(np.median(rmax[det])))
+        thr = max(thr, 0.35 * median(rmax[det]))
         det = rmax > thr
     if not det.any():
         return _fail('not_found', 'no dark line near the insertion axis', noise=noise)
@@ -414,7 +415,7 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
         last = np.arange(max(len(rows_ok) - 4, 0))[-12:]
     if len(last) < 2:
         return _fail('not_found', 'needle too short in the image to locate its tip', noise=noise)
-    C = float(np.median(area[last]))
+    C = median(area[last])
     if not C > 0:
         return _fail('not_found', 'needle contrast not measurable near the tip', noise=noise)
     fit_t, fit_n = t[last], n[last]

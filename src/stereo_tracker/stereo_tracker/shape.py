@@ -34,7 +34,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
-from filterpy.common import Q_discrete_white_noise
 from filterpy.kalman import KalmanFilter
 from scipy.stats import chi2
 
@@ -42,6 +41,39 @@ __all__ = ['NODES', 'lagrange_basis', 'lagrange_derivative', 'CubicCurve', 'FitR
            'fit_curve', 'cut_at_plane', 'resample_matrix', 'ShapeFilter', 'FilterOutcome', 'FilterSettings']
 
 NODES = np.array([0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0])
+_EYE3 = np.eye(3)
+
+
+def white_noise_q2(dt: float, var: float) -> np.ndarray:
+    """Process noise of a constant-velocity state (position, rate) under white
+    acceleration noise of variance ``var`` over ``dt``: filterpy's
+    ``Q_discrete_white_noise(2, dt, var)`` written out (equal, tested; ~2 us a call
+    instead of ~100 us)."""
+    return var * np.array([[0.25 * dt ** 4, 0.5 * dt ** 3], [0.5 * dt ** 3, dt * dt]])
+
+
+def median(a) -> float:
+    """``np.median`` of a finite array, by one partition (the same value: the middle
+    element, or the mean of the two middle ones): np.median's checks and dispatch cost
+    ~50 us a call, ten calls a stereo pair, against ~5 us for the partition."""
+    a = np.ravel(a)
+    n = a.size
+    if n == 0:
+        return float('nan')
+    k = n // 2
+    if n % 2:
+        return float(np.partition(a, k)[k])
+    part = np.partition(a, (k - 1, k))
+    return float(part[k - 1:k + 1].mean())
+
+
+def kron_eye3(M: np.ndarray) -> np.ndarray:
+    """``np.kron(M, np.eye(3))`` for a square M, by broadcasting (equal, tested; np.kron
+    costs ~50 us a call, four calls a frame)."""
+    n = M.shape[0]
+    return (M[:, None, :, None] * _EYE3[None, :, None, :]).reshape(3 * n, 3 * n)
+
+
 # monomial coefficients (columns: 1, u, u^2, u^3) of the Lagrange basis on NODES
 _V = np.vander(NODES, 4, increasing=True)
 _LAGRANGE = np.linalg.inv(_V)            # l_k(u) = [1 u u^2 u^3] @ _LAGRANGE[:, k]
@@ -228,7 +260,7 @@ def fit_curve(points: np.ndarray, weights: np.ndarray | None = None, direction=N
         u = s / s_cum[-1]
         u[0], u[-1] = 0.0, 1.0          # the entry and tip samples define the ends
         if it == iterations - 1 and outlier_sigma > 0:
-            sig = 1.4826 * np.median(dist[keep])
+            sig = 1.4826 * median(dist[keep])
             lim = max(outlier_sigma * sig, min_outlier_distance)
             new_keep = dist <= lim
             new_keep[0] = new_keep[-1] = True
@@ -337,12 +369,12 @@ class ShapeFilter:
             return
         ratio = new_length / self.length
         M = resample_matrix(ratio)
-        big = np.kron(M, np.eye(3))
+        big = kron_eye3(M)
         self.kf.x = big @ self.kf.x
         P = big @ self.kf.P @ big.T
         ext = np.maximum(NODES * new_length - self.length, 0.0)   # beyond the old tip
         infl = (self.settings.growth_noise * ext) ** 2
-        P += np.kron(np.diag(infl), np.eye(3))
+        P += np.diag(np.repeat(infl, 3))
         self.kf.P = 0.5 * (P + P.T)
         self.length = float(new_length)
 
@@ -363,7 +395,7 @@ class ShapeFilter:
         self.last_stamp = stamp
         # --- predict
         self.kf_len.F = np.array([[1.0, dt], [0.0, 1.0]])
-        self.kf_len.Q = Q_discrete_white_noise(2, dt, s.length_process_noise ** 2)
+        self.kf_len.Q = white_noise_q2(dt, s.length_process_noise ** 2)
         self.kf_len.predict()
         L_pred = float(self.kf_len.x[0, 0])
         if not L_pred > 0:
