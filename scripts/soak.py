@@ -25,7 +25,9 @@ Reported (printed, and with --json; keys):
   once the recorder records every contract topic and every continuous stream has
   reached it (what is published before is the discovery start-up, excluded and
   reported as ``published_before_window``) and closes when the nodes have stopped
-  publishing (the recorder is stopped last). The opening snapshot asks the recorder
+  publishing (the recorder is stopped last; each node once the recorder has caught up
+  with it, ``recorder_catch_up_s``: a node that exits while the recorder lags takes the
+  messages not yet read with it). The opening snapshot asks the recorder
   first, then the nodes: a message in flight then counts as recorded but not published
   in the window, so ``lost`` can only err low, by at most the messages of the snapshot's
   few milliseconds (``snapshot_ms``); it never reports a loss that did not happen.
@@ -69,6 +71,9 @@ DEFAULT_SCENES = (str(ROOT / 'config' / 'scenes' / 'short.yaml'),
                   str(ROOT / 'config' / 'scenes' / 'default.yaml'))
 RSS_TARGET_MB = 20.0
 STALL_S = 40.0              # a run whose true depth does not grow for this long has stalled
+#: how long the shutdown waits for the recorder to catch up with a node before stopping it
+RECORDER_CATCH_UP_S = 10.0
+
 #: topics published all the time once the graph is up (the window opens once each has
 #: reached the recorder); the others (tracked shape/tip) only flow while inserting
 CONTINUOUS = ('/stereo/left/image_raw', '/stereo/right/image_raw', '/stereo/left/camera_info',
@@ -443,17 +448,53 @@ class Soak:
         self.report['rss_detail_mb']['end'] = self.rss_detail()
         return EXIT_OK
 
+    def recorder_caught_up(self, name, timeout=RECORDER_CATCH_UP_S) -> float | None:
+        """Wait until the recorder has taken, of every topic only ``name`` publishes, as
+        many messages since the window opened as ``name`` says it has published since
+        then: a node that exits while the recorder still lags takes the messages not yet
+        read with it (its shared-memory segment goes), and they would count as lost
+        though the running cell lost nothing. Seconds waited, or None (no stats, no
+        window, or still behind after ``timeout``: what is missing then is reported)."""
+        if not hasattr(self, 'r0'):
+            return None
+        t0 = time.monotonic()
+        end = t0 + timeout
+        while time.monotonic() < end:
+            st, rec = self.stats(name, timeout=2.0), self.stats(cell.RECORDER, timeout=2.0)
+            if st is None or rec is None:
+                return None
+            own = [t for t in st['published'] if t in self.p0.get(name, {})
+                   and not any(t in self.p0.get(n, {}) for n, _ in cell.NODES if n != name)]
+            behind = [t for t in own if rec['recorded'].get(t, 0) - self.r0.get(t, 0)
+                      < st['published'][t] - self.p0[name][t]]
+            if not behind:
+                return time.monotonic() - t0
+            self.mon.spin(0.05)
+        return None
+
     def shutdown(self):
-        """Robot first, then the nodes (their final counts), the recorder last."""
+        """Robot first, then the nodes (their final counts), the recorder last; each node
+        stopped once the recorder has caught up with it (``recorder_caught_up``)."""
+        order = ['viper_driver'] + [n for n, _ in cell.NODES if n != 'viper_driver']
         if self.mon is not None:
             try:
                 self.trigger('/viper_driver/stop', timeout=2.0)
             except Exception:  # noqa: BLE001 - shutdown goes on
                 pass
-            self.mon.close()
-        for name in ['viper_driver'] + [n for n, _ in cell.NODES if n != 'viper_driver'] + [cell.RECORDER]:
+        waits = {}
+        for name in order + [cell.RECORDER]:
+            if (self.mon is not None and name != cell.RECORDER and name in self.procs
+                    and not self.report.get('interrupted')):        # Ctrl+C: no waiting
+                try:
+                    w = self.recorder_caught_up(name)
+                    waits[name] = None if w is None else round(w, 3)
+                except Exception:  # noqa: BLE001 - shutdown goes on
+                    waits[name] = None
+            if name == cell.RECORDER and self.mon is not None:
+                self.mon.close()
             if name in self.procs:
                 self.procs[name].stop()
+        self.report['recorder_catch_up_s'] = waits
 
     def account(self):
         """Published vs recorded per topic over the window (see the module docstring)."""
