@@ -471,6 +471,21 @@ def main(argv=None) -> int:
                           f'NEW_FOLDER', file=sys.stderr, flush=True)
             return [p for p in gone if p.name != RECORDER]
 
+        def startup_death(p) -> int:
+            """Report a process that ended before the robot was enabled: its refusal of
+            its configuration (exit 2: EXIT_CONFIG) or its exit (EXIT_STARTUP)."""
+            refused = p.popen.returncode == 2
+            lines = [ln for ln in p.tail(40).splitlines() if 'cannot start' in ln]
+            why = lines[-1].split('cannot start:', 1)[-1].strip() if lines else p.tail(5)
+            summary['exit_reason'] = (f'node {p.name} refused its configuration: {why}' if refused
+                                      else f'node {p.name} exited during start-up '
+                                           f'(exit code {p.popen.returncode})')
+            summary['dead_node'] = p.name
+            print(f'start_cell: {summary["exit_reason"]}', file=sys.stderr, flush=True)
+            if not refused:
+                print(p.tail(), file=sys.stderr, flush=True)
+            return EXIT_CONFIG if refused else EXIT_STARTUP
+
         # ------------------------------------------------------------ wait for the graph
         wanted = {n for n, _ in NODES}
         deadline = time.monotonic() + args.startup_timeout
@@ -479,18 +494,7 @@ def main(argv=None) -> int:
             watch_topics(mon, STARTUP_TOPICS)
             gone = [p for p in procs if not p.alive()]      # the recorder included
             if gone:
-                p = gone[0]
-                refused = p.popen.returncode == 2
-                lines = [ln for ln in p.tail(40).splitlines() if 'cannot start' in ln]
-                why = lines[-1].split('cannot start:', 1)[-1].strip() if lines else p.tail(5)
-                summary['exit_reason'] = (f'node {p.name} refused its configuration: {why}' if refused
-                                          else f'node {p.name} exited during start-up '
-                                               f'(exit code {p.popen.returncode})')
-                summary['dead_node'] = p.name
-                print(f'start_cell: {summary["exit_reason"]}', file=sys.stderr, flush=True)
-                if not refused:
-                    print(p.tail(), file=sys.stderr, flush=True)
-                code = EXIT_CONFIG if refused else EXIT_STARTUP
+                code = startup_death(gone[0])
                 break
             if stop_requested['sig']:
                 break
@@ -519,7 +523,13 @@ def main(argv=None) -> int:
                 if time.monotonic() > end or dead() or stop_requested['sig']:
                     break
                 mon.spin(0.3)
-            if res is None or not res.success:
+            gone = dead()
+            if gone and not (res is not None and res.success):
+                # a node seen on the graph as it came up, then gone (it refused its
+                # configuration after creating its node): that is the reason, not the
+                # driver's refusal that followed from it
+                code = startup_death(gone[0])
+            elif res is None or not res.success:
                 summary['exit_reason'] = ('the driver refused ~/enable'
                                           + (f': {res.message}' if res is not None else ' (no answer)'))
                 code = EXIT_STARTUP
@@ -546,6 +556,10 @@ def main(argv=None) -> int:
                                          f'{(time.monotonic() - t_seen) * 1e3:.0f} ms)'
                                          if stopped is not None and stopped.success else
                                          'stop not confirmed (the driver watchdog stops it)')
+                if p.popen.returncode == 2 and 'cannot start' in p.tail(40):
+                    # it refused its configuration, only later than the graph check saw it
+                    code = startup_death(p)
+                    break
                 print(f'start_cell: node {p.name} died (exit {p.popen.returncode}); robot: '
                       f'{summary["robot_stop"]}; last log lines:\n{p.tail()}',
                       file=sys.stderr, flush=True)
