@@ -194,12 +194,16 @@ def main(argv=None) -> int:
     skipped = set()
     code = 0
 
-    def qos_for(topic):
+    def qos_for(topic, ros_type=''):
         infos = node.get_publishers_info_by_topic(topic)
         best_effort = any(i.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT for i in infos)
         latched = infos and all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
         return QoSProfile(
-            depth=100,
+            # the messages this process may fall behind by: 100 images (3 s at 30 Hz, 30
+            # MB), 1000 of anything else (10 s of the driver's 100 Hz streams; a depth of
+            # 100 lost 77-88 of each in a 2-minute soak on a slow host, the recorder more
+            # than 1 s behind for a while, and none of the 30 Hz ones)
+            depth=100 if ros_type.endswith('/Image') else 1000,
             reliability=ReliabilityPolicy.BEST_EFFORT if best_effort else ReliabilityPolicy.RELIABLE,
             durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
 
@@ -220,7 +224,7 @@ def main(argv=None) -> int:
                 def cb(data, topic=topic):
                     bag.write(topic, time.time_ns(), data)
                 subs[topic] = node.create_subscription(msg_class, topic, cb,
-                                                       qos_for(topic), raw=True)
+                                                       qos_for(topic, ros_type), raw=True)
                 node.get_logger().info(f'recording {topic} [{ros_type}]')
 
     from std_srvs.srv import Trigger
