@@ -26,8 +26,9 @@ Reported (printed, and with --json; keys):
   reached it (what is published before is the discovery start-up, excluded and
   reported as ``published_before_window``) and closes when the nodes have stopped
   publishing (the recorder is stopped last; each node once the recorder has caught up
-  with it, ``recorder_catch_up_s``: a node that exits while the recorder lags takes the
-  messages not yet read with it). The opening snapshot asks the recorder
+  with it, ``recorder_catch_up_s``, so a message still queued in the recorder when its
+  writer exits is not at risk; None for a node the recorder never caught up with, whose
+  missing messages are then reported as lost). The opening snapshot asks the recorder
   first, then the nodes: a message in flight then counts as recorded but not published
   in the window, so ``lost`` can only err low, by at most the messages of the snapshot's
   few milliseconds (``snapshot_ms``); it never reports a loss that did not happen.
@@ -451,10 +452,9 @@ class Soak:
     def recorder_caught_up(self, name, timeout=RECORDER_CATCH_UP_S) -> float | None:
         """Wait until the recorder has taken, of every topic only ``name`` publishes, as
         many messages since the window opened as ``name`` says it has published since
-        then: a node that exits while the recorder still lags takes the messages not yet
-        read with it (its shared-memory segment goes), and they would count as lost
-        though the running cell lost nothing. Seconds waited, or None (no stats, no
-        window, or still behind after ``timeout``: what is missing then is reported)."""
+        then, so that no message is still queued in the recorder when its writer exits.
+        Seconds waited, or None (no stats, no window, or still behind after ``timeout``:
+        what is missing then is reported as lost)."""
         if not hasattr(self, 'r0'):
             return None
         t0 = time.monotonic()
