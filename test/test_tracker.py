@@ -610,6 +610,59 @@ def test_detection_with_the_compiled_kernel_is_identical_on_rendered_images(scen
             assert fast.ok and ref.ok
             np.testing.assert_array_equal(fast.uv, ref.uv)
             assert fast.tip_uv.tolist() == ref.tip_uv.tolist()
+            # every compiled step by its numpy/OpenCV reference: the same rows, centres
+            # to float32 round-off (the kernels sum in another order)
+            with monkeypatch.context() as m:
+                m.setattr(detect, 'follow_ridge', detect.follow_ridge_reference)
+                m.setattr(detect, 'ridge', detect.ridge_reference)
+                m.setattr(detect, 'second_ridge_rows', detect.second_ridge_rows_reference)
+                m.setattr(detect, '_window_sums', detect.window_sums_reference)
+                ref = detect.detect_needle(img, g)
+            assert ref.ok
+            np.testing.assert_array_equal(fast.t, ref.t)
+            np.testing.assert_allclose(fast.uv, ref.uv, rtol=0, atol=1e-4)
+            np.testing.assert_allclose(fast.tip_uv, ref.tip_uv, rtol=0, atol=1e-4)
+            assert fast.second_ridge_rows == ref.second_ridge_rows
+
+
+def test_the_compiled_ridge_and_window_sums_are_the_numpy_ones():
+    """ridge (numba) against ridge_reference (numpy + cv2.blur): the same float32
+    responses and the same strongest columns, on random strips with ties (quantised
+    grey levels) and with search columns past the flanks (-inf); second_ridge_rows
+    against its numpy count; _window_sums against window_sums_reference to float32
+    round-off, on windows with positive, zero and negative darkness."""
+    from stereo_tracker import detect
+    rng = np.random.default_rng(4)
+    rows_seen = 0
+    for trial in range(200):
+        T, N = int(rng.integers(3, 90)), int(rng.integers(12, 60))
+        S = (np.round(rng.uniform(0, 255, (T, N)) / 8) * 8).astype(np.float32)
+        k = int(rng.integers(2, 4))
+        c_lo = int(rng.integers(0, N // 3))
+        c_hi = int(rng.integers(N // 2, N))
+        a = detect.ridge(S, k, c_lo, c_hi)
+        b = detect.ridge_reference(S, k, c_lo, c_hi)
+        assert a[0].tobytes() == np.ascontiguousarray(b[0]).tobytes(), trial
+        np.testing.assert_array_equal(a[1], b[1])
+        np.testing.assert_array_equal(a[2], b[2])
+        Rs = a[0]
+        rows = np.sort(rng.choice(T, size=min(T, 20), replace=False))
+        cols = rng.integers(0, Rs.shape[1], len(rows))
+        sep, thr = int(rng.integers(1, 6)), float(rng.choice([-10.0, 0.0, 5.0, 20.0]))
+        assert (detect.second_ridge_rows(Rs, rows, cols, sep, thr)
+                == detect.second_ridge_rows_reference(Rs, rows, cols, sep, thr))
+        h, f = int(rng.integers(2, 6)), int(rng.integers(1, 4))
+        if N <= 2 * (h + f) + 1:
+            continue
+        centres = rng.integers(h + f, N - h - f, len(rows))
+        S[rows[::3], :] = 100.0                          # flat rows: zero darkness
+        area, cen = detect._window_sums(S, rows, centres, h, f)
+        area_r, cen_r = detect.window_sums_reference(S, rows, centres, h, f)
+        np.testing.assert_allclose(area, area_r, rtol=1e-5, atol=1e-3)
+        np.testing.assert_array_equal(np.isnan(cen), np.isnan(cen_r))
+        np.testing.assert_allclose(cen, cen_r, rtol=0, atol=1e-4)
+        rows_seen += int(np.count_nonzero(np.isfinite(cen)))
+    assert rows_seen > 500
 
 
 def test_the_compiled_closest_point_search_is_the_numpy_one():
@@ -631,10 +684,42 @@ def test_the_compiled_closest_point_search_is_the_numpy_one():
         assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), t
 
 
+def test_the_compiled_least_squares_is_lstsq():
+    """shape._solve (numba, normal equations in powers of u - 1/2) against
+    solve_reference (np.linalg.lstsq): the control points of weighted fits of degree 1,
+    2 and 3 to noisy needle-like points with a heavy tip weight agree to 1e-10 m (the
+    normal equations square the condition number, up to 7600 here with 4 points and a
+    tip weight of 1000; the largest difference over 2000 such fits was 7e-12 m, a
+    millionth of the tracking noise); an
+    exact cubic is reproduced (its control points are its values at the nodes); a system
+    with fewer distinct parameters than coefficients gets lstsq's minimum-norm answer."""
+    from stereo_tracker.shape import NODES, _solve, solve_reference
+    rng = np.random.default_rng(8)
+    for trial in range(200):
+        n = int(rng.integers(4, 60))
+        u = np.sort(rng.uniform(0.0, 1.0, n))
+        u[0], u[-1] = 0.0, 1.0
+        X = np.column_stack([0.01 * u ** 2, 0.002 * u ** 3, 0.06 * u]) + rng.normal(0, 1e-4, (n, 3))
+        w = np.ones(n)
+        w[-1] = float(rng.choice([1.0, 100.0, 1000.0]))
+        for degree in (1, 2, 3):
+            np.testing.assert_allclose(_solve(u, X, w, degree), solve_reference(u, X, w, degree),
+                                       rtol=0, atol=1e-10)
+    coef = rng.normal(size=(4, 3))
+    u = np.linspace(0.0, 1.0, 9)
+    X = np.vander(u, 4, increasing=True) @ coef
+    np.testing.assert_allclose(_solve(u, X, np.ones(9), 3), np.vander(NODES, 4, increasing=True) @ coef,
+                               rtol=0, atol=1e-13)
+    u = np.array([0.0, 0.0, 1.0, 1.0, 1.0])                 # two distinct values, a cubic
+    X = rng.normal(size=(5, 3))
+    np.testing.assert_array_equal(_solve(u, X, np.ones(5), 3), solve_reference(u, X, np.ones(5), 3))
+
+
 def test_the_hot_path_helpers_equal_numpy_and_filterpy():
-    """shape.median, white_noise_q2 and kron_eye3 (the tracker's per-frame shortcuts)
-    against what they replace: np.median (odd and even sizes, ties, float32 and float64,
-    infinities, strided views), filterpy's Q_discrete_white_noise and np.kron."""
+    """shape.median, white_noise_q2, kron_eye3 and tracker._cross (the tracker's
+    per-frame shortcuts) against what they replace: np.median (odd and even sizes, ties,
+    float32, float64 and uint8, infinities, strided views), filterpy's
+    Q_discrete_white_noise, np.kron and np.cross (the same bytes)."""
     from filterpy.common import Q_discrete_white_noise
     from stereo_tracker.shape import kron_eye3, median, white_noise_q2
     rng = np.random.default_rng(3)
@@ -644,11 +729,17 @@ def test_the_hot_path_helpers_equal_numpy_and_filterpy():
             assert median(a) == float(np.median(a))
             b = np.round(a * 2) / 2                          # many ties
             assert median(b) == float(np.median(b))
+        u = rng.integers(200, 256, n).astype(np.uint8)      # integers: no overflow in the mean
+        assert median(u) == float(np.median(u))
     c = rng.normal(size=(40, 30)).astype(np.float32)
     c[3, 4] = -np.inf
     assert median(c[::2, ::3]) == float(np.median(c[::2, ::3]))
     assert median(c) == float(np.median(c))
     assert math.isnan(median(np.array([])))
+    from stereo_tracker.tracker import _cross
+    a, B = rng.normal(size=3), rng.normal(size=(21, 3))
+    for x, y in ((a, B), (B, a), (a, a), (B, B), (a, [1.0, 0.0, 0.0]), (B[:, :3], a)):
+        assert _cross(x, y).tobytes() == np.cross(x, y).tobytes()
     for dt in (1e-3, 1.0 / 30.0, 0.5, 2.0):
         for var in (1e-8, 1.0):
             np.testing.assert_allclose(white_noise_q2(dt, var), Q_discrete_white_noise(2, dt, var),

@@ -222,6 +222,50 @@ class ViewGeometry:
 
 
 def _window_sums(S, rows, centres, h, f):
+    """:func:`window_sums_reference` compiled (numba; equal to float32 round-off,
+    tested): its dozen numpy temporaries cost ~0.1 ms a call, two calls a view."""
+    rows = np.ascontiguousarray(rows, np.intp)
+    centres = np.ascontiguousarray(centres, np.intp)
+    area = np.empty(len(rows), np.float32)
+    cen = np.empty(len(rows), np.float64)
+    _window_kernel(S, rows, centres, int(h), int(f), area, cen)
+    return area, cen
+
+
+@njit(cache=True)
+def _window_kernel(S, rows, centres, h, f, area, cen):                  # pragma: no cover
+    w = 2 * h + 1
+    G = np.empty(w, np.float32)
+    for r in range(len(rows)):
+        i, c = rows[r], centres[r]
+        bg = np.float32(0.0)
+        for j in range(f):
+            bg += S[i, c - h - f + j]
+        for j in range(f):
+            bg += S[i, c + h + 1 + j]
+        bg = bg / np.float32(2 * f)
+        acc = np.float32(0.0)
+        for j in range(w):
+            acc += bg - S[i, c - h + j]
+            G[j] = acc
+        half = np.float32(0.5) * acc
+        idx = 0
+        for j in range(w):
+            if G[j] >= half:
+                idx = j
+                break
+        g_hi = G[idx]
+        g_lo = G[idx - 1] if idx > 0 else np.float32(0.0)
+        frac = (half - g_lo) / (g_hi - g_lo) if g_hi != g_lo else np.float32(np.nan)
+        if frac < 0.0:
+            frac = np.float32(0.0)
+        elif frac > 1.0:
+            frac = np.float32(1.0)
+        area[r] = acc
+        cen[r] = idx - h - 0.5 + frac if acc > 0 else np.nan
+
+
+def window_sums_reference(S, rows, centres, h, f):
     """Background-subtracted darkness in windows of +-h around integer ``centres``:
     (area, centre offset) per row. Background: mean of f-px flanks on both sides.
 
@@ -250,6 +294,93 @@ def _window_sums(S, rows, centres, h, f):
     cen = idx - h - 0.5 + frac
     cen = np.where(area > 0, cen, np.nan)
     return area, cen
+
+
+def ridge_reference(S, k: int, c_lo: int, c_hi: int):
+    """Step 1 in numpy and OpenCV (the reference of :func:`ridge`): the ridge response
+    ``(S[n-k] + S[n+k]) / 2 - S[n]`` (float32; -inf where a flank leaves the strip)
+    averaged over 3 rows (``cv2.blur``, border replicated), in strip columns c_lo..c_hi;
+    each row's strongest column (the first of equal maxima) and its response."""
+    T, N = S.shape
+    R = np.full_like(S, -np.inf)
+    R[:, k:N - k] = 0.5 * (S[:, :N - 2 * k] + S[:, 2 * k:]) - S[:, k:N - k]
+    core = R[:, k:N - k]
+    core[:] = cv2.blur(np.ascontiguousarray(core), (1, 3), borderType=cv2.BORDER_REPLICATE)
+    Rs = R[:, c_lo:c_hi + 1]
+    best = Rs.argmax(axis=1)
+    return Rs, best, Rs[np.arange(T), best]
+
+
+@njit(cache=True)
+def _ridge_kernel(S, k, c_lo, c_hi, Rs, best, rmax):                   # pragma: no cover
+    T, N = S.shape
+    nc = c_hi - c_lo + 1
+    j0 = min(max(k - c_lo, 0), nc)             # columns with both flanks in the strip
+    j1 = max(min(N - k - c_lo, nc), j0)
+    half = np.float32(0.5)
+    ninf = np.float32(-np.inf)
+    raw = np.empty((T, nc), np.float32)
+    for i in range(T):
+        for j in range(j0, j1):
+            c = c_lo + j
+            raw[i, j] = half * (S[i, c - k] + S[i, c + k]) - S[i, c]
+    third = 1.0 / 3.0
+    for i in range(T):
+        ia, ib = max(i - 1, 0), min(i + 1, T - 1)
+        for j in range(j0):
+            Rs[i, j] = ninf
+        for j in range(j0, j1):     # OpenCV's box filter: a float64 sum, scaled, to float32
+            Rs[i, j] = np.float32((np.float64(raw[ia, j]) + np.float64(raw[i, j])
+                                   + np.float64(raw[ib, j])) * third)
+        for j in range(j1, nc):
+            Rs[i, j] = ninf
+        bj, bv = 0, Rs[i, 0]
+        for j in range(1, nc):
+            if Rs[i, j] > bv:
+                bj, bv = j, Rs[i, j]
+        best[i], rmax[i] = bj, bv
+
+
+def ridge(S, k: int, c_lo: int, c_hi: int):
+    """:func:`ridge_reference` compiled (numba; equal, tested): its full-strip temporaries
+    and ``cv2.blur`` cost ~0.15 ms a view against ~0.03 ms. Returns (Rs, best, rmax)."""
+    S = np.ascontiguousarray(S, np.float32)
+    T = S.shape[0]
+    Rs = np.empty((T, c_hi - c_lo + 1), np.float32)
+    best = np.empty(T, np.intp)
+    rmax = np.empty(T, np.float32)
+    _ridge_kernel(S, int(k), int(c_lo), int(c_hi), Rs, best, rmax)
+    return Rs, best, rmax
+
+
+def second_ridge_rows_reference(Rs, rows, cols, sep: int, thr: float) -> int:
+    """Step 5's count in numpy (the reference of :func:`second_ridge_rows`): tracked rows
+    whose strongest response more than ``sep`` columns from the tracked one is above
+    both ``thr`` and half the tracked response."""
+    Rrows = Rs[rows]
+    away = np.abs(np.arange(Rs.shape[1])[None, :] - cols[:, None]) > sep
+    second = np.where(away, Rrows, -np.inf).max(axis=1)
+    return int(np.count_nonzero(second > np.maximum(thr, 0.5 * Rrows[np.arange(len(rows)), cols])))
+
+
+@njit(cache=True)
+def _second_kernel(Rs, rows, cols, sep, thr):                          # pragma: no cover
+    n = 0
+    nc = Rs.shape[1]
+    for r in range(len(rows)):
+        i, c = rows[r], cols[r]
+        lim = max(thr, np.float32(0.5) * Rs[i, c])
+        for j in range(nc):
+            if abs(j - c) > sep and Rs[i, j] > lim:
+                n += 1
+                break
+    return n
+
+
+def second_ridge_rows(Rs, rows, cols, sep: int, thr: float) -> int:
+    """:func:`second_ridge_rows_reference` compiled (numba; equal, tested)."""
+    return int(_second_kernel(Rs, np.ascontiguousarray(rows, np.intp),
+                              np.ascontiguousarray(cols, np.intp), int(sep), np.float32(thr)))
 
 
 def follow_ridge_reference(R, start: int, col: int, step: int, thr: float, max_gap: int):
@@ -314,14 +445,20 @@ def follow_ridge(R, start: int, col: int, step: int, thr: float, max_gap: int):
 
 
 def warm() -> float:
-    """Compile (or load from the cache) the line-following kernel: seconds it took."""
+    """Compile (or load from the cache) the detection kernels: seconds it took."""
     import time
     t0 = time.perf_counter()
     R = np.zeros((8, 5), np.float32)
     R[:, 2] = 1.0
     follow_ridge(R, 0, 2, 1, 0.5, 1)
-    follow_ridge(R[:, 1:4], 7, 1, -1, 0.5, 1)      # the strided view detect passes
+    follow_ridge(R[:, 1:4], 7, 1, -1, 0.5, 1)      # a strided view
     follow_ridge(R.astype(float), 0, 2, 1, 0.5, 1)
+    S = np.full((9, 12), 100.0, np.float32)
+    S[:, 6] = 10.0
+    Rs, best, _ = ridge(S, 2, 2, 9)
+    follow_ridge(Rs, 0, 4, 1, 0.5, 1)
+    second_ridge_rows(Rs, np.arange(3), best[:3], 3, 1.0)
+    _window_sums(S, np.arange(3), np.full(3, 6), 2, 2)
     return time.perf_counter() - t0
 
 
@@ -337,18 +474,12 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     if bg_level < 2.0 * st.min_contrast:
         return _fail('not_found', f'image too dark around the needle (median grey {bg_level:.0f})')
 
-    # 1. ridge response, smoothed over 3 rows
-    R = np.full_like(S, -np.inf)
-    R[:, k:N - k] = 0.5 * (S[:, :N - 2 * k] + S[:, 2 * k:]) - S[:, k:N - k]
-    core = R[:, k:N - k]
-    core[:] = cv2.blur(np.ascontiguousarray(core), (1, 3), borderType=cv2.BORDER_REPLICATE)
+    # 1. ridge response, smoothed over 3 rows, and each row's strongest
     c_lo, c_hi = geom.half - geom.search, geom.half + geom.search
-    Rs = R[:, c_lo:c_hi + 1]
+    Rs, best, rmax = ridge(S, k, c_lo, c_hi)
     sub = Rs[::2, ::3]
     med = median(sub)
     noise = 1.4826 * median(np.abs(sub - med)) + 1e-6
-    best = Rs.argmax(axis=1)
-    rmax = Rs[np.arange(T), best]
     thr = max(st.min_snr * noise + med, st.min_contrast)
     det = rmax > thr
     if det.sum() >= 5:
@@ -370,7 +501,6 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     if start is None:
         return _fail('not_found', 'no dark line at the insertion point (needle not inserted, '
                      'or not where the insertion point says)', noise=noise)
-    ncols = Rs.shape[1]
     up_r, up_c = follow_ridge(Rs, start, int(best[start]), -1, thr, st.max_gap)
     dn_r, dn_c = follow_ridge(Rs, start, int(best[start]), +1, thr, st.max_gap)
     rows = np.concatenate([up_r[::-1], [start], dn_r]).astype(np.intp)
@@ -384,11 +514,7 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
                      noise=noise)
 
     # 5. ambiguity: a second ridge beside the tracked one, or a line past the tip
-    Rrows = Rs[rows]
-    colidx = np.arange(ncols)[None, :]
-    away = np.abs(colidx - cols[:, None]) > k + h
-    second = np.where(away, Rrows, -np.inf).max(axis=1)
-    n_second = int(np.count_nonzero(second > np.maximum(thr, 0.5 * Rrows[np.arange(len(rows)), cols - 0])))
+    n_second = second_ridge_rows(Rs, rows, cols, k + h, thr)
     if n_second > max(8, st.ambiguous_fraction * len(rows)):
         return _fail('ambiguous', f'two dark curves: a second ridge beside the needle in '
                      f'{n_second} of {len(rows)} rows', noise=noise, second_ridge_rows=n_second)

@@ -57,6 +57,8 @@ def median(a) -> float:
     element, or the mean of the two middle ones): np.median's checks and dispatch cost
     ~50 us a call, ten calls a stereo pair, against ~5 us for the partition."""
     a = np.ravel(a)
+    if a.dtype.kind in 'biu':
+        a = a.astype(np.float64)         # as np.median: no integer overflow in the mean
     n = a.size
     if n == 0:
         return float('nan')
@@ -64,7 +66,7 @@ def median(a) -> float:
     if n % 2:
         return float(np.partition(a, k)[k])
     part = np.partition(a, (k - 1, k))
-    return float(part[k - 1:k + 1].mean())
+    return float((part[k - 1] + part[k]) / 2)      # np.mean of the two, in their dtype
 
 
 def kron_eye3(M: np.ndarray) -> np.ndarray:
@@ -214,12 +216,80 @@ def _closest_params(curve_pts, s_cum, X):
     return closest_params_reference(curve_pts, s_cum, X)
 
 
-def _solve(u, X, w, degree):
+def solve_reference(u, X, w, degree):
+    """Control points (4, 3) of the weighted least-squares polynomial of ``degree`` in
+    u through points X (n, 3), by ``np.linalg.lstsq`` (SVD): the reference of
+    :func:`_solve`."""
     V = np.vander(u, degree + 1, increasing=True)
     sw = np.sqrt(w)[:, None]
     coef, *_ = np.linalg.lstsq(V * sw, X * sw, rcond=None)
     C = np.vander(NODES, degree + 1, increasing=True) @ coef
     return C
+
+
+@njit(cache=True)
+def _wls_kernel(u, X, w, degree, C):                                   # pragma: no cover
+    """Normal equations in powers of (u - 1/2) (condition number below 300 for a cubic
+    on [0, 1], against 1.5e4 for powers of u), Cholesky; False if not positive definite
+    (fewer distinct parameters than coefficients)."""
+    m = degree + 1
+    M = np.zeros((m, m))
+    b = np.zeros((m, 3))
+    v = np.empty(m)
+    for i in range(len(u)):
+        x = u[i] - 0.5
+        v[0] = 1.0
+        for k in range(1, m):
+            v[k] = v[k - 1] * x
+        for r in range(m):
+            wr = w[i] * v[r]
+            for c in range(r + 1):
+                M[r, c] += wr * v[c]
+            for d in range(3):
+                b[r, d] += wr * X[i, d]
+    L = np.zeros((m, m))
+    for r in range(m):
+        for c in range(r + 1):
+            acc = M[r, c]
+            for k in range(c):
+                acc -= L[r, k] * L[c, k]
+            if r == c:
+                if not acc > 1e-12 * M[0, 0]:
+                    return False
+                L[r, r] = math.sqrt(acc)
+            else:
+                L[r, c] = acc / L[c, c]
+    for d in range(3):                 # L L^T coef = b
+        y = np.empty(m)
+        for r in range(m):
+            acc = b[r, d]
+            for k in range(r):
+                acc -= L[r, k] * y[k]
+            y[r] = acc / L[r, r]
+        for r in range(m - 1, -1, -1):
+            acc = y[r]
+            for k in range(r + 1, m):
+                acc -= L[k, r] * y[k]
+            y[r] = acc / L[r, r]
+        for j in range(4):             # the polynomial at the nodes 0, 1/3, 2/3, 1
+            x = j / 3.0 - 0.5
+            acc, p = 0.0, 1.0
+            for k in range(m):
+                acc += y[k] * p
+                p *= x
+            C[j, d] = acc
+    return True
+
+
+def _solve(u, X, w, degree):
+    """:func:`solve_reference` compiled (numba; equal to 1e-10 m, tested): four calls
+    a pair cost ~0.2 ms through ``lstsq``. A rank-deficient system (fewer distinct
+    parameters than coefficients) goes to the reference's minimum-norm solution."""
+    C = np.empty((4, 3))
+    if _wls_kernel(np.ascontiguousarray(u, np.float64), np.ascontiguousarray(X, np.float64),
+                   np.ascontiguousarray(w, np.float64), int(degree), C):
+        return C
+    return solve_reference(u, X, w, degree)
 
 
 def fit_curve(points: np.ndarray, weights: np.ndarray | None = None, direction=None,

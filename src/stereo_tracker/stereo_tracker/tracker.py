@@ -183,6 +183,17 @@ class TrackResult:
         return self.status == 'ok'
 
 
+def _cross(a, b) -> np.ndarray:
+    """``np.cross`` of 3-vectors (rows, broadcast), written out: the same products and
+    differences, so the same bits (tested), without np.cross's ~30 us of set-up a call,
+    four calls before each tip publication."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack(np.broadcast_arrays(a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0),
+                    axis=-1)
+
+
 def _minimal_rotations(a, B) -> np.ndarray:
     """Quaternions (n, 4, x y z w) of the smallest rotations taking unit vector ``a``
     onto each unit row of ``B`` (n, 3): q = (a x b, 1 + a.b) normalised; for b = -a, a
@@ -190,13 +201,13 @@ def _minimal_rotations(a, B) -> np.ndarray:
     a = np.asarray(a, float)
     B = np.asarray(B, float).reshape(-1, 3)
     q = np.empty((len(B), 4))
-    q[:, :3] = np.cross(a, B)
+    q[:, :3] = _cross(a, B)
     q[:, 3] = 1.0 + B @ a
     flip = q[:, 3] < 1e-12
     if np.any(flip):
-        axis = np.cross(a, [1.0, 0.0, 0.0])
+        axis = _cross(a, [1.0, 0.0, 0.0])
         if np.linalg.norm(axis) < 1e-6:
-            axis = np.cross(a, [0.0, 1.0, 0.0])
+            axis = _cross(a, [0.0, 1.0, 0.0])
         q[flip, :3] = axis / np.linalg.norm(axis)
         q[flip, 3] = 0.0
     return q / np.linalg.norm(q, axis=1, keepdims=True)
@@ -207,7 +218,7 @@ def _quat_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     pv, pw = p[:, :3], p[:, 3:]
     qv, qw = q[:3], q[3]
     out = np.empty_like(p)
-    out[:, :3] = pw * qv + qw * pv + np.cross(pv, qv)
+    out[:, :3] = pw * qv + qw * pv + _cross(pv, qv)
     out[:, 3] = pw[:, 0] * qw - pv @ qv
     return out
 
@@ -410,19 +421,18 @@ class StereoTracker:
         if len(il) < 4:
             return TrackResult('not_found', f'only {len(il)} stereo correspondences along the '
                                'needle (epipolar lines along the needle, or views disagree)', stamp)
-        X = triangulate(cl.P, cr.P, xl[il], xr_m)
-        err = reprojection_errors(cl.P, cr.P, X, xl[il], xr_m)
-        good = err <= cfg.max_reprojection_error
-        X = X[good]
-        tl = cl.ideal_from_raw(dl.tip_uv[None])
-        tr = cr.ideal_from_raw(dr.tip_uv[None])
-        Xtip = triangulate(cl.P, cr.P, tl, tr)
-        etip = float(reprojection_errors(cl.P, cr.P, Xtip, tl, tr)[0])
+        # the two tips triangulated in the same batch, last (each point its own solve)
+        pl = np.vstack([xl[il], cl.ideal_from_raw(dl.tip_uv[None])])
+        pr = np.vstack([xr_m, cr.ideal_from_raw(dr.tip_uv[None])])
+        X = triangulate(cl.P, cr.P, pl, pr)
+        err = reprojection_errors(cl.P, cr.P, X, pl, pr)
+        etip = float(err[-1])
         if not etip <= cfg.max_tip_reprojection_error:
             return TrackResult('not_found', f'the tips seen in the two views do not correspond '
                                f'(reprojection error {etip:.2f} px > '
                                f'{cfg.max_tip_reprojection_error:g})', stamp)
-        Xtip = Xtip[0]
+        Xtip = X[-1]
+        X = X[:-1][err[:-1] <= cfg.max_reprojection_error]
         p = np.asarray(cfg.insertion_point)
         d = np.asarray(cfg.insertion_direction)
         h = (X - p) @ d
