@@ -310,7 +310,8 @@ def bench_once(scene: str, speed: float, rate: float, executor: str,
         'tracker_queue_max': tracker_last.get('queue_max'),
         # where the time goes (last 300 frames each, ms): the phantom's physics, render and
         # publication after the stamp; the tracker's image arrival (stamp -> callback),
-        # the pair's second image, the wait for the drain, the processing
+        # the pair's second image, the wait for the drain, the processing; the tracked
+        # tip's arrival at the controller (stamp -> its callback)
         'stages_ms': {'phantom_physics': phantom_last.get('physics_ms'),
                       'phantom_render': phantom_last.get('render_ms'),
                       'phantom_publish': phantom_last.get('publish_ms'),
@@ -321,7 +322,9 @@ def bench_once(scene: str, speed: float, rate: float, executor: str,
                       'tracker_processing': tracker_last.get('processing_ms'),
                       'tracker_processed': tracker_last.get('processed_ms'),
                       'tracker_tip': tracker_last.get('tip_ms'),
-                      'tracker_latency': tracker_last.get('latency_ms')},
+                      'tracker_tip_publish': tracker_last.get('tip_publish_ms'),
+                      'tracker_latency': tracker_last.get('latency_ms'),
+                      'controller_tip_arrival': ctrl.get('tip_arrival_ms')},
         'controller_step_ms': ctrl.get('step_ms'), 'controller_periods': ctrl.get('periods'),
         'topic_rates': rates, 'nominal_rates': nominal,
         'rate_fraction_min': min(rates[t] / nominal[t] for t in nominal) if rates else None,

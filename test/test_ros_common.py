@@ -79,6 +79,36 @@ def test_the_array_built_pose_array_is_byte_for_byte_what_rclpy_serializes(frame
         assert back.poses[-1].position.y == pts[-1, 1] and back.poses[-1].orientation.w == q[-1, 3]
 
 
+@pytest.mark.parametrize('frame_id', ['world', 'w', '', 'abcd', 'camera_left_optical', 'abcdefg'])
+def test_the_array_built_pose_stamped_is_byte_for_byte_what_rclpy_serializes(frame_id):
+    """pose_stamped_cdr against rclpy's serializer, for frame names of every length
+    modulo 8: the same length, the same bytes outside the alignment padding before the
+    first double (zero in ours), and the same numbers back."""
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.serialization import deserialize_message, serialize_message
+
+    from needle_model.edge import pose_stamped_cdr
+    stamp = Time(sec=1797070427, nanosec=935123456)
+    p, q = [0.1, -0.2, 0.3], [0.5, -0.5, 0.5, 0.5]
+    ref = PoseStamped()
+    ref.header.stamp, ref.header.frame_id = stamp, frame_id
+    ref.pose.position.x, ref.pose.position.y, ref.pose.position.z = p
+    o = ref.pose.orientation
+    o.x, o.y, o.z, o.w = q
+    raw, want = pose_stamped_cdr(stamp, frame_id, p, q), serialize_message(ref)
+    assert len(raw) == len(want)
+    end_name = 4 + 12 + len(frame_id) + 1
+    pad = set(range(end_name, len(raw) - 56))
+    differ = [k for k in range(len(raw)) if raw[k] != want[k]]
+    assert set(differ) <= pad and all(raw[k] == 0 for k in pad), (differ, sorted(pad))
+    back = deserialize_message(raw, PoseStamped)
+    assert back.header.frame_id == frame_id and back.header.stamp == stamp
+    assert [back.pose.position.x, back.pose.position.y, back.pose.position.z] == p
+    assert [back.pose.orientation.x, back.pose.orientation.y, back.pose.orientation.z,
+            back.pose.orientation.w] == q
+
+
 def test_the_last_pose_is_read_straight_from_the_serialized_bytes():
     """last_pose_of_pose_array_cdr against rclpy's deserializer; an empty array and
     bytes that are not CDR are refused."""

@@ -179,6 +179,7 @@ class ControllerNode(Node):
         self._error = ''                 # the last callback exception, for the next period
         self.last_period = -math.inf     # monotonic time of the last period
         self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
+        self.tip_arrivals = deque(maxlen=300)   # image stamp -> tracked tip callback (s)
         self.latency_run = DurationHistogram()   # the same over the whole run
         # (wall time, latency) of every tip-triggered period, written at shutdown to the
         # file named by $NEEDLE_LATENCY_LOG (bench_graph: the latency against the stalls)
@@ -190,6 +191,7 @@ class ControllerNode(Node):
         self.stats.extra = lambda: {'trigger': self.trigger, 'periods': dict(self.periods),
                                     'latency_ms': ms_summary(self.latencies),
                                     'latency_ms_run': self.latency_run.summary(),
+                                    'tip_arrival_ms': ms_summary(self.tip_arrivals),
                                     'step_ms': round(self.step_ms, 3)}
         self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
@@ -283,8 +285,11 @@ class ControllerNode(Node):
         self.k_t = k
 
     def _on_tip(self, msg: PoseStamped):
+        now = self._now()
         if not self._frame_ok('tracked tip', msg.header.frame_id):
             return
+        if now > 0:
+            self.tip_arrivals.append(now - stamp_to_sec(msg.header.stamp))
         p = msg.pose.position
         tip = np.array([p.x, p.y, p.z])
         try:

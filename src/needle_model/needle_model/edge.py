@@ -201,6 +201,17 @@ def pose_array_cdr(stamp, frame_id: str, positions, quaternions) -> bytes:
     return head + data.tobytes()
 
 
+def pose_stamped_cdr(stamp, frame_id: str, position, quaternion) -> bytes:
+    """A geometry_msgs/PoseStamped serialized (little-endian CDR, as
+    :func:`pose_array_cdr`): the header, then the 7 doubles at the next 8-aligned offset.
+    A PoseStamped object costs ~0.1 ms to build and convert on publish here, on the way
+    from the tracker's fit to the controller. Equality with serialize_message is tested."""
+    fid = frame_id.encode() + b'\0'
+    head = struct.pack('<4siII', b'\x00\x01\x00\x00', int(stamp.sec), int(stamp.nanosec), len(fid)) + fid
+    head += b'\0' * (-(len(head) - 4) % 8)
+    return head + struct.pack('<7d', *(float(v) for v in position), *(float(v) for v in quaternion))
+
+
 def _cdr_string(s: str, offset: int) -> bytes:
     """A CDR string (uint32 length with the NUL, the bytes, NUL) preceded by the padding
     that aligns its length field to 4 when it starts at ``offset`` (after the 4-byte
@@ -225,7 +236,7 @@ def image_cdr(stamp, frame_id: str, image: np.ndarray, encoding: str = 'mono8') 
     head += _cdr_string(encoding, len(head) - 4)
     head += b'\0'                                         # is_bigendian
     head += b'\0' * (-(len(head) - 4) % 4) + struct.pack('<II', step, a.size)
-    return head + a.tobytes()
+    return b''.join((head, a.data))               # the pixels copied once
 
 
 class RawImage:

@@ -313,37 +313,43 @@ def ridge_reference(S, k: int, c_lo: int, c_hi: int):
 
 @njit(cache=True)
 def _ridge_kernel(S, k, c_lo, c_hi, Rs, best, rmax):                   # pragma: no cover
+    # row slices indexed from 0: no negative-index checks in the inner loops (2.5x)
     T, N = S.shape
     nc = c_hi - c_lo + 1
     j0 = min(max(k - c_lo, 0), nc)             # columns with both flanks in the strip
     j1 = max(min(N - k - c_lo, nc), j0)
+    w = j1 - j0
     half = np.float32(0.5)
     ninf = np.float32(-np.inf)
-    raw = np.empty((T, nc), np.float32)
+    raw = np.empty((T, w), np.float32)
     for i in range(T):
-        for j in range(j0, j1):
-            c = c_lo + j
-            raw[i, j] = half * (S[i, c - k] + S[i, c + k]) - S[i, c]
+        a = S[i, c_lo + j0 - k:c_lo + j1 - k]
+        m = S[i, c_lo + j0:c_lo + j1]
+        b = S[i, c_lo + j0 + k:c_lo + j1 + k]
+        r = raw[i]
+        for j in range(w):
+            r[j] = half * (a[j] + b[j]) - m[j]
     third = 1.0 / 3.0
     for i in range(T):
-        ia, ib = max(i - 1, 0), min(i + 1, T - 1)
+        ra, rm, rb = raw[max(i - 1, 0)], raw[i], raw[min(i + 1, T - 1)]
+        out = Rs[i]
         for j in range(j0):
-            Rs[i, j] = ninf
-        for j in range(j0, j1):     # OpenCV's box filter: a float64 sum, scaled, to float32
-            Rs[i, j] = np.float32((np.float64(raw[ia, j]) + np.float64(raw[i, j])
-                                   + np.float64(raw[ib, j])) * third)
+            out[j] = ninf
+        o = out[j0:j1]
+        for j in range(w):          # OpenCV's box filter: a float64 sum, scaled, to float32
+            o[j] = np.float32((np.float64(ra[j]) + np.float64(rm[j]) + np.float64(rb[j])) * third)
         for j in range(j1, nc):
-            Rs[i, j] = ninf
-        bj, bv = 0, Rs[i, 0]
+            out[j] = ninf
+        bj, bv = 0, out[0]
         for j in range(1, nc):
-            if Rs[i, j] > bv:
-                bj, bv = j, Rs[i, j]
+            if out[j] > bv:
+                bj, bv = j, out[j]
         best[i], rmax[i] = bj, bv
 
 
 def ridge(S, k: int, c_lo: int, c_hi: int):
     """:func:`ridge_reference` compiled (numba; equal, tested): its full-strip temporaries
-    and ``cv2.blur`` cost ~0.15 ms a view against ~0.03 ms. Returns (Rs, best, rmax)."""
+    and ``cv2.blur`` take about three times as long. Returns (Rs, best, rmax)."""
     S = np.ascontiguousarray(S, np.float32)
     T = S.shape[0]
     Rs = np.empty((T, c_hi - c_lo + 1), np.float32)

@@ -81,7 +81,8 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
 from needle_model.edge import SetupError as CommonSetupError
-from needle_model.edge import RawImage, checked_file, ms_summary, pose_array_cdr
+from needle_model.edge import (RawImage, checked_file, ms_summary, pose_array_cdr,
+                               pose_stamped_cdr)
 from needle_model.ros_common import (Deferred, NodeStats, declare, guarded,
                                      refuse_unknown_parameters, run_node)
 
@@ -179,6 +180,7 @@ class StereoTrackerNode(Node):
         self.processing = deque(maxlen=LATENCY_WINDOW)  # s, one pair through the core
         self.processed = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> core done
         self.tip_out = deque(maxlen=LATENCY_WINDOW)     # s, image stamp -> tip published
+        self.tip_publish = deque(maxlen=LATENCY_WINDOW)  # s, the tip's publish call
         self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
         self._info_keys = {s: None for s in SIDES}
@@ -310,7 +312,8 @@ class StereoTrackerNode(Node):
                 'predetect_ms': summary(self.predetections),    # first view, before its pair
                 'processing_ms': summary(self.processing),      # the core, per pair
                 'processed_ms': summary(self.processed),        # stamp -> the core done
-                'tip_ms': summary(self.tip_out)}                # stamp -> tip published
+                'tip_ms': summary(self.tip_out),                # stamp -> tip published
+                'tip_publish_ms': summary(self.tip_publish)}    # the tip's publish call
 
     def _skip_image(self, side: str, reason: str) -> None:
         """An image refused at the edge: counted as skipped and refused, and said on
@@ -392,21 +395,19 @@ class StereoTrackerNode(Node):
         if stamp_msg is None:
             from rclpy.time import Time
             stamp_msg = Time(nanoseconds=int(round(stamp * 1e9))).to_msg()
-        quats = orientations(res.tangents, self.tracker.config.insertion_direction)
-        # the tip first: the controller computes on it (latency); then the shape,
-        # serialized from the arrays (Pose objects cost ~3 us a field)
-        q = np.asarray(quats, float).reshape(-1, 4)
-        tip = PoseStamped()
-        tip.header.stamp = stamp_msg
-        tip.header.frame_id = self.frame_id
-        p = tip.pose.position
-        p.x, p.y, p.z = (float(v) for v in res.points[-1])
-        o = tip.pose.orientation
-        o.x, o.y, o.z, o.w = (float(v) for v in q[-1])
-        self.pub_tip.publish(tip)
+        # the tip first, its orientation alone (row by row: the same as the shape's last):
+        # the controller computes on it (latency); then the shape. Both serialized from
+        # the arrays (message objects cost ~3 us a field to build and convert)
+        ref = self.tracker.config.insertion_direction
+        q_tip = orientations(res.tangents[-1:], ref)[0]
+        raw = pose_stamped_cdr(stamp_msg, self.frame_id, res.points[-1], q_tip)
+        t0 = time.perf_counter()
+        self.pub_tip.publish(raw)
+        self.tip_publish.append(time.perf_counter() - t0)
         now = self._now()
         if now > 0:
             self.tip_out.append(now - pair_stamp)
+        q = orientations(res.tangents, ref)
         self.pub_shape.publish(pose_array_cdr(stamp_msg, self.frame_id, res.points, q))
 
     def _publish_diagnostics(self, force: bool = False, error: str = '') -> None:
