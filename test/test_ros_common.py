@@ -109,6 +109,38 @@ def test_the_array_built_pose_stamped_is_byte_for_byte_what_rclpy_serializes(fra
             back.pose.orientation.w] == q
 
 
+def test_a_restamped_serialized_message_is_what_rclpy_serializes_with_that_stamp():
+    """stamped_cdr: a CameraInfo (and a PoseStamped) serialized once, then stamped in
+    place, stamp after stamp (negative seconds too): the stamp's bytes are those
+    serialize_message writes for the message so stamped, the rest is the message as
+    serialized once, and it deserializes to the stamped message. (The whole bytes are
+    not compared: rclpy leaves the alignment padding uninitialised.)"""
+    from builtin_interfaces.msg import Time
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.serialization import deserialize_message, serialize_message
+    from sensor_msgs.msg import CameraInfo
+
+    from needle_model.edge import stamped_cdr
+    info = CameraInfo()
+    info.header.frame_id, info.width, info.height = 'left_camera', 640, 480
+    info.distortion_model, info.d = 'plumb_bob', [0.0] * 5
+    info.k = [500.0, 0.0, 319.5, 0.0, 500.0, 239.5, 0.0, 0.0, 1.0]
+    info.p = [500.0, 0.0, 319.5, 1.0, 0.0, 500.0, 239.5, 2.0, 0.0, 0.0, 1.0, 3.0]
+    pose = PoseStamped()
+    pose.header.frame_id, pose.pose.position.x = 'world', 0.25
+    for msg in (info, pose):
+        once = serialize_message(msg)
+        raw = bytearray(once)
+        for sec, nsec in ((1797070427, 935123456), (0, 1), (-3, 999999999), (12, 0)):
+            stamp = Time(sec=sec, nanosec=nsec)
+            got = stamped_cdr(raw, stamp)
+            msg.header.stamp = stamp
+            want = serialize_message(msg)
+            assert len(got) == len(want) and got[4:12] == want[4:12]
+            assert got[:4] == once[:4] and got[12:] == once[12:]
+            assert deserialize_message(got, type(msg)) == msg
+
+
 def test_the_last_pose_is_read_straight_from_the_serialized_bytes():
     """last_pose_of_pose_array_cdr against rclpy's deserializer; an empty array and
     bytes that are not CDR are refused."""

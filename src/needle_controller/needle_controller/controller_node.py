@@ -180,6 +180,7 @@ class ControllerNode(Node):
         self.last_period = -math.inf     # monotonic time of the last period
         self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
         self.tip_arrivals = deque(maxlen=300)   # image stamp -> tracked tip callback (s)
+        self.steps = deque(maxlen=300)          # the tip-triggered periods' computation (s)
         self.latency_run = DurationHistogram()   # the same over the whole run
         # (wall time, latency) of every tip-triggered period, written at shutdown to the
         # file named by $NEEDLE_LATENCY_LOG (bench_graph: the latency against the stalls)
@@ -192,7 +193,8 @@ class ControllerNode(Node):
                                     'latency_ms': ms_summary(self.latencies),
                                     'latency_ms_run': self.latency_run.summary(),
                                     'tip_arrival_ms': ms_summary(self.tip_arrivals),
-                                    'step_ms': round(self.step_ms, 3)}
+                                    'step_ms': round(self.step_ms, 3),
+                                    'steps_ms': ms_summary(self.steps)}
         self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
         g = self._guard
@@ -395,6 +397,7 @@ class ControllerNode(Node):
         self.step_ms = (time.perf_counter() - t0) * 1e3
         self._publish(now, out, level)
         if source == 'tip' and not why:
+            self.steps.append(self.step_ms * 1e-3)
             lat = self._now() - self.tip[2]
             self.latencies.append(lat)
             self.latency_run.add(lat)

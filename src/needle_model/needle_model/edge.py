@@ -212,6 +212,16 @@ def pose_stamped_cdr(stamp, frame_id: str, position, quaternion) -> bytes:
     return head + struct.pack('<7d', *(float(v) for v in position), *(float(v) for v in quaternion))
 
 
+def stamped_cdr(raw: bytearray, stamp) -> bytes:
+    """A serialized message that starts with a std_msgs/Header (every stamped message:
+    its stamp is the first field after the 4-byte encapsulation header) with the stamp
+    written in: the bytes ``serialize_message`` gives for the message so stamped (tested).
+    ``raw`` is the message serialized once (a bytearray, changed in place). A CameraInfo
+    object costs ~0.1-0.2 ms to convert on publish, two a frame."""
+    struct.pack_into('<iI', raw, 4, int(stamp.sec), int(stamp.nanosec))
+    return bytes(raw)
+
+
 def _cdr_string(s: str, offset: int) -> bytes:
     """A CDR string (uint32 length with the NUL, the bytes, NUL) preceded by the padding
     that aligns its length field to 4 when it starts at ``offset`` (after the 4-byte

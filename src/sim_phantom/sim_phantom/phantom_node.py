@@ -58,6 +58,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import CameraInfo, Image
 
@@ -67,7 +68,7 @@ from std_srvs.srv import Trigger
 from needle_model.cycles import CycleGrid
 from needle_model.edge import (SetupError, checked_file, find_config, image_cdr,
                                matrix_to_quaternion, ms_summary, pose_array_cdr, pose_to_matrix,
-                               stamp_to_sec, tangent_quaternions)
+                               stamp_to_sec, stamped_cdr, tangent_quaternions)
 from needle_model.frames import log_so3
 from needle_model.ros_common import (Deferred, ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
                                      declare, diagnostic, guarded, refuse_unknown_parameters,
@@ -239,6 +240,8 @@ class PhantomNode(Node):
         self.blackout_over = False
         self.outlier_stamp = None        # stamp (s) of the outlier frame once shown
         self.infos = [self._camera_info(c) for c in self.renderer.cameras]
+        # serialized once; each frame only its stamp is written in (stamped_cdr)
+        self._info_cdr = [bytearray(serialize_message(m)) for m in self.infos]
 
     # ------------------------------------------------------------------ helpers
     def _camera_info(self, cam) -> CameraInfo:
@@ -416,19 +419,23 @@ class PhantomNode(Node):
             self.get_logger().warning(f'fault injection: outlier frame, tip {self.outlier_offset * 1e3:g}'
                                       f' mm off, stamp {now:.6f} at depth {self.physics.depth * 1e3:.2f} mm')
         # each camera's image published as soon as it is rendered (the left one travels
-        # and is searched by the tracker while the right one renders), same stamp
+        # and is searched by the tracker while the right one renders), same stamp; the
+        # camera_infos after both images, off the images' way
         render_s = publish_s = 0.0
-        for pub, pinfo, info_msg, cam in zip(self.pub_img, self.pub_info, self.infos,
-                                             (self.renderer.left, self.renderer.right)):
+        for pub, info_msg, cam in zip(self.pub_img, self.infos,
+                                      (self.renderer.left, self.renderer.right)):
             ta = time.perf_counter()
             img = cam.render(points, self.rng)
             tb = time.perf_counter()
             # serialized from the array (an Image message costs ~0.2 ms to convert)
             pub.publish(image_cdr(stamp, info_msg.header.frame_id, img, 'mono8'))
-            info_msg.header.stamp = stamp
-            pinfo.publish(info_msg)
             render_s += tb - ta
             publish_s += time.perf_counter() - tb
+        tb = time.perf_counter()
+        for pinfo, info_msg, raw in zip(self.pub_info, self.infos, self._info_cdr):
+            info_msg.header.stamp = stamp
+            pinfo.publish(stamped_cdr(raw, stamp))
+        publish_s += time.perf_counter() - tb
         self.timing = {'physics_ms': (t1 - t0) * 1e3, 'render_ms': render_s * 1e3}
         self.frame_ms['physics'].append(t1 - t0)
         self.frame_ms['render'].append(render_s)
