@@ -181,6 +181,7 @@ class ControllerNode(Node):
         self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
         self.tip_arrivals = deque(maxlen=300)   # image stamp -> tracked tip callback (s)
         self.steps = deque(maxlen=300)          # the tip-triggered periods' computation (s)
+        self.status_times = deque(maxlen=300)   # their log line and diagnostics, after the twist (s)
         self.latency_run = DurationHistogram()   # the same over the whole run
         # (wall time, latency) of every tip-triggered period, written at shutdown to the
         # file named by $NEEDLE_LATENCY_LOG (bench_graph: the latency against the stalls)
@@ -194,7 +195,8 @@ class ControllerNode(Node):
                                     'latency_ms_run': self.latency_run.summary(),
                                     'tip_arrival_ms': ms_summary(self.tip_arrivals),
                                     'step_ms': round(self.step_ms, 3),
-                                    'steps_ms': ms_summary(self.steps)}
+                                    'steps_ms': ms_summary(self.steps),
+                                    'status_ms': ms_summary(self.status_times)}
         self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
         g = self._guard
@@ -395,14 +397,20 @@ class ControllerNode(Node):
         else:
             out, level = self._control()
         self.step_ms = (time.perf_counter() - t0) * 1e3
-        self._publish(now, out, level)
+        self._publish_twist(now, out)
         if source == 'tip' and not why:
+            # the latency: image stamp -> this twist published (its diagnostics and log
+            # lines come after it, off its way)
             self.steps.append(self.step_ms * 1e-3)
             lat = self._now() - self.tip[2]
             self.latencies.append(lat)
             self.latency_run.add(lat)
             if self.latency_series is not None:
                 self.latency_series.append((time.time(), lat))
+        t1 = time.perf_counter()
+        self._publish_status(now, out, level)
+        if source == 'tip' and not why:
+            self.status_times.append(time.perf_counter() - t1)
 
     def _approaching(self, now: float) -> bool:
         """The tip is not trackable yet and need not be: the model has no spring, and the
@@ -440,6 +448,10 @@ class ControllerNode(Node):
 
     # ------------------------------------------------------------------ output
     def _publish(self, now: float, out: ControlOutput, level: int):
+        self._publish_twist(now, out)
+        self._publish_status(now, out, level)
+
+    def _publish_twist(self, now: float, out: ControlOutput):
         msg = TwistStamped()
         msg.header.stamp = sec_to_stamp(now)
         msg.header.frame_id = self.base_frame
@@ -447,6 +459,9 @@ class ControllerNode(Node):
         msg.twist.linear.x, msg.twist.linear.y, msg.twist.linear.z = v[:3]
         msg.twist.angular.x, msg.twist.angular.y, msg.twist.angular.z = v[3:]
         self.pub_twist.publish(msg)
+
+    def _publish_status(self, now: float, out: ControlOutput, level: int):
+        """The log line and /diagnostics of a period (after its twist)."""
         # a reason's kind: its words, numbers left out ('base pose stale: 0.308 s old'
         # and '... 0.342 s old' are one): a reason with a changing number (an age, an
         # angle) is logged once, not every period, and /diagnostics follow at diag_rate
