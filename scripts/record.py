@@ -184,8 +184,9 @@ def main(argv=None) -> int:
     from rclpy.node import Node
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-    from needle_model.edge import localhost_defaults
+    from needle_model.edge import localhost_defaults, tune_malloc
     localhost_defaults()            # this host only, unless the environment says otherwise
+    tune_malloc()                   # image-sized buffers from the heap, reused
     rclpy.init()
     node = Node('recorder')
     bag = BagRecorder(out, args.storage)

@@ -1,5 +1,7 @@
 """The small shared pieces of the nodes (needle_model.edge, needle_model.ros_common),
 without a graph."""
+import os
+
 import numpy as np
 import pytest
 
@@ -139,6 +141,51 @@ def test_a_restamped_serialized_message_is_what_rclpy_serializes_with_that_stamp
             assert len(got) == len(want) and got[4:12] == want[4:12]
             assert got[:4] == once[:4] and got[12:] == once[12:]
             assert deserialize_message(got, type(msg)) == msg
+
+
+_MALLOC_PROBE = """
+import ctypes, resource, sys
+import numpy as np
+from needle_model.edge import tune_malloc
+if sys.argv[1] == 'static':       # glibc's first threshold (128 kB), held (no adaptation)
+    took = bool(ctypes.CDLL('libc.so.6').mallopt(-3, 128 * 1024))
+else:
+    took = tune_malloc()
+bufs = [np.ones(300_000, np.uint8) for _ in range(3)]     # the heap grown once
+del bufs
+f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+for _ in range(200):              # three image-sized buffers alive at a time, written, freed
+    bufs = [np.ones(300_000, np.uint8) for _ in range(3)]
+    del bufs
+print(took, resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0)
+"""
+
+
+def test_tune_malloc_reuses_the_heap_for_image_sized_blocks():
+    """edge.tune_malloc, in fresh processes: 200 x 3 buffers of 300 kB (an image) written
+    and freed cost a page fault per page each with glibc's mmap threshold at its start
+    value (128 kB: each buffer mapped afresh, about 50 faults here) and next to none once
+    tuned (the heap's blocks reused). A user's MALLOC_MMAP_THRESHOLD_ or
+    NEEDLE_TUNE_MALLOC=0 is left alone (tune_malloc says False).
+    (glibc also raises its threshold by itself after a mapped block is freed, which is
+    why the probe holds it for the comparison; in the cell, the tuning measured 1.6-1.8
+    against 1.0 ms for one image from one process to another.)"""
+    import subprocess
+    import sys
+    env = {k: v for k, v in os.environ.items() if k not in
+           ('MALLOC_MMAP_THRESHOLD_', 'MALLOC_TRIM_THRESHOLD_', 'GLIBC_TUNABLES', 'NEEDLE_TUNE_MALLOC')}
+
+    def probe(mode, extra=None):
+        out = subprocess.run([sys.executable, '-c', _MALLOC_PROBE, mode], env={**env, **(extra or {})},
+                             capture_output=True, text=True, check=True).stdout.split()
+        return out[0], int(out[1])
+    took, tuned = probe('tuned')
+    held, static = probe('static')
+    assert took == 'True' and held == 'True'
+    assert static > 600 * 20, static                  # about 50 faults a buffer here
+    assert tuned < 600, tuned
+    for extra in ({'MALLOC_MMAP_THRESHOLD_': '131072'}, {'NEEDLE_TUNE_MALLOC': '0'}):
+        assert probe('tuned', extra)[0] == 'False'
 
 
 def test_the_last_pose_is_read_straight_from_the_serialized_bytes():

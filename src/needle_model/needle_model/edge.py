@@ -397,6 +397,39 @@ def localhost_defaults(environ=None) -> None:
         env[PROFILE_ENVS[0]] = path
 
 
+#: glibc's malloc in the cell's processes: blocks below MMAP_THRESHOLD from the heap,
+#: reused, and the heap's top given back only past TRIM_THRESHOLD (``tune_malloc``)
+MALLOC_MMAP_THRESHOLD = 4 * 1024 * 1024
+MALLOC_TRIM_THRESHOLD = 32 * 1024 * 1024
+MALLOC_ENVS = ('MALLOC_MMAP_THRESHOLD_', 'MALLOC_TRIM_THRESHOLD_', 'GLIBC_TUNABLES')
+TUNE_MALLOC_ENV = 'NEEDLE_TUNE_MALLOC'
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3          # mallopt's parameter numbers
+
+
+def tune_malloc() -> bool:
+    """Have glibc serve blocks below 4 MB from its heap, reused, instead of fresh pages.
+
+    glibc maps every block of 128 kB or more afresh and unmaps it on free, and a fresh
+    page costs a fault on first touch: each 300 kB image the cell sends passes several
+    such buffers (Fast DDS's, rmw's, Python's bytes) in each process. Measured here, one
+    image from one process to another: 1.6-1.8 ms median by default, 1.0 ms with this.
+    The heap's top is given back past 32 MB free. The user's own setting
+    (``MALLOC_MMAP_THRESHOLD_``, ``MALLOC_TRIM_THRESHOLD_``, ``GLIBC_TUNABLES``) is left
+    alone, and ``NEEDLE_TUNE_MALLOC=0`` keeps glibc's defaults. True if glibc took it
+    (False elsewhere: another C library, or no mallopt)."""
+    if any(os.environ.get(k) for k in MALLOC_ENVS) or os.environ.get(TUNE_MALLOC_ENV) == '0':
+        return False
+    try:
+        import ctypes
+        import ctypes.util
+        libc = ctypes.CDLL(ctypes.util.find_library('c') or 'libc.so.6')
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):
+        return False
+    return bool(mallopt(_M_MMAP_THRESHOLD, MALLOC_MMAP_THRESHOLD)
+                and mallopt(_M_TRIM_THRESHOLD, MALLOC_TRIM_THRESHOLD))
+
+
 def checked_file(name: str, path, suffixes=('.yaml', '.yml'), max_bytes: int = 1_000_000) -> str:
     """A file path from parameter ``name``, validated: a non-empty string naming an
     existing regular file (symbolic links followed) with one of ``suffixes``, at most

@@ -39,7 +39,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.time import Time
 
-from .edge import STATS_PREFIX, SetupError, gc_pauses, localhost_defaults, rss_mb
+from .edge import STATS_PREFIX, SetupError, gc_pauses, localhost_defaults, rss_mb, tune_malloc
 
 SENSOR = qos_profile_sensor_data
 RELIABLE1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
@@ -308,13 +308,15 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     destroy, with the context still valid, so it can still publish: e.g. stop a robot).
     SIGINT and SIGTERM end the spin (a second one interrupts the shutdown itself). A node
     with ``stats`` (NodeStats) prints ``needle_cell_stats {json}`` on its way out.
-    Discovery defaults to this host (``localhost_defaults``). An exception escaping a
+    Discovery defaults to this host (``localhost_defaults``); glibc's malloc reuses its
+    heap for image-sized blocks (``edge.tune_malloc``). An exception escaping a
     callback ends the node with exit code 1 and its traceback. After construction the
     start-up objects are frozen for the garbage collector (``gc.freeze``; set
     ``NEEDLE_GC_FREEZE=0`` to leave it as Python sets it), and ``~/stats`` reports the
     collector's pauses of the run (``edge.GcPauses``).
     """
     localhost_defaults()
+    tune_malloc()
     from rclpy.signals import SignalHandlerOptions
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stop = {'signals': 0}
