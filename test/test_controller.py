@@ -159,6 +159,24 @@ def test_pinv_is_exact_above_the_threshold_and_bounded_below():
     assert not np.any(pinv(np.zeros((1, 6))))           # truncated, not inf
 
 
+def test_a_single_row_in_closed_form_equals_lapacks_svd():
+    """pinv and null_projector of one row (its SVD in closed form) against the same
+    built on LAPACK's SVD of that row, across damped, kept and truncated magnitudes."""
+    rng = np.random.default_rng(5)
+    for scale in (1.0, 0.05, 0.02, 1e-3, 1e-13):
+        for _ in range(10):
+            a = rng.normal(size=(1, 6)) * scale
+            U, sv, Vt = np.linalg.svd(a, full_matrices=False)
+            ref = (a, U, sv, Vt)
+            for args in ((1e-9, 0.03, 0.03), (1e-9, 0.0, 0.0)):
+                np.testing.assert_allclose(pinv(a, *args), pinv(a, *args, svd=ref),
+                                           rtol=1e-13, atol=1e-13 / max(scale, 1e-12))
+                np.testing.assert_allclose(null_projector(a, *args),
+                                           null_projector(a, *args, svd=ref), atol=1e-14)
+    assert not np.any(pinv(np.zeros((1, 6)))) and np.array_equal(null_projector(np.zeros((1, 6))),
+                                                                   np.eye(6))
+
+
 def test_projectors_are_idempotent_symmetric_and_annihilate_their_task():
     rng = np.random.default_rng(2)
     for _ in range(50):

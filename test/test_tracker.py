@@ -22,7 +22,8 @@ from stereo_tracker.shape import (CubicCurve, ShapeFilter, cut_at_plane, fit_cur
                                   lagrange_basis, resample_matrix)
 from stereo_tracker.stereo import epipolar_matches, triangulate
 from stereo_tracker.tracker import (ConfigError, Frame, StereoTracker, TrackerConfig,
-                                    bench_tracker, orientations)
+                                    bench_tracker, orientation_frame, orientations,
+                                    tip_orientation)
 
 ROOT = Path(__file__).resolve().parents[1]
 DEPTHS = (0.010, 0.030, 0.060, 0.080)
@@ -521,6 +522,27 @@ def test_orientations_equal_scipys_composition_of_smallest_rotations(ref):
         expect = (smallest(ref, ti) * base).as_matrix()
         np.testing.assert_allclose(Rotation.from_quat(qi).as_matrix(), expect, atol=1e-9)
         np.testing.assert_allclose(np.linalg.norm(qi), 1.0, atol=1e-12)
+
+
+@pytest.mark.parametrize('ref', [[0, 0, -1.0], [0, 0, 1.0], [0.3, -0.2, -0.9], [1.0, 0, 0]])
+def test_the_tip_orientation_in_floats_equals_the_vectorised_one(ref):
+    """tip_orientation (scalar, the tip's publication) against orientations (tested
+    against scipy above) on tangents of any length: random ones, the reference, its
+    opposite (the half turn) and near both."""
+    rng = np.random.default_rng(11)
+    r = np.asarray(ref, float) / np.linalg.norm(ref)
+    t = np.vstack([r, -r, 3.0 * r, rng.normal(size=(30, 3)), r + 1e-7 * rng.normal(size=(3, 3)),
+                   -r + 1e-3 * rng.normal(size=(3, 3))])
+    frame = orientation_frame(ref)
+    eps = np.finfo(float).eps
+    for ti in t:
+        # both round 1 + r.t (the dot product summed in another order) and divide by the
+        # norm of (r x t, 1 + r.t), sqrt(2 (1 + r.t)): an absolute error of a few eps
+        # grows by its inverse near the half turn (4e-13 at 1e-3 from -r)
+        c = 1.0 + float(r @ ti) / np.linalg.norm(ti)
+        bound = 8 * eps / math.sqrt(2.0 * c) if c > 1e-12 else 8 * eps
+        np.testing.assert_allclose(tip_orientation(ti, frame), orientations(ti[None], ref)[0],
+                                   rtol=0, atol=max(bound, 8 * eps))
 
 
 def test_bench_tracker_runs():

@@ -229,7 +229,15 @@ def duty_cycle(theta_d: float, k_nat: float, l_dc: float) -> tuple[float, float,
 
 
 def _svd(A):
+    """(A, U, s, Vt) of the thin SVD. A single nonzero row a (the d_m gradient, the
+    axial row of the insertion screw) in closed form: s = |a|, U = 1, Vt = a / |a| (what
+    LAPACK gives up to the signs of U and Vt, which the inverses and projectors built
+    from them do not see; tested), without its ~30 us of set-up."""
     A = np.atleast_2d(np.asarray(A, float))
+    if A.shape[0] == 1:
+        n = math.sqrt(float(A[0] @ A[0]))
+        if n > 0.0 and math.isfinite(n):
+            return A, np.ones((1, 1)), np.array([n]), A / n
     U, s, Vt = np.linalg.svd(A, full_matrices=False)
     return A, U, s, Vt
 
@@ -246,30 +254,32 @@ def _filter(s, rank_tol, damp_threshold, damping):
     return keep, f
 
 
-def pinv(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float = 0.0) -> np.ndarray:
+def pinv(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float = 0.0,
+         svd=None) -> np.ndarray:
     """Damped, truncated pseudo-inverse of A (m x n) -> (n x m).
 
     Singular values s <= max(rank_tol s_max, 1e-12) are dropped. Below ``damp_threshold``
     each kept one is inverted as s / (s^2 + mu^2), mu^2 = damping^2 (1 - (s/threshold)^2)
     (Maciejewski-Klein): exact above the threshold and continuous there; with
     damping = threshold the gain s / (s^2 + mu^2) = s / damping^2 grows linearly up to
-    1 / threshold, never more.
+    1 / threshold, never more. ``svd``: ``_svd(A)`` if already at hand.
     """
-    A, U, s, Vt = _svd(A)
+    A, U, s, Vt = svd if svd is not None else _svd(A)
     keep, f = _filter(s, rank_tol, damp_threshold, damping)
     inv = np.where(keep, f / np.where(keep, s, 1.0), 0.0)
     return (Vt.T * inv) @ U.T
 
 
 def null_projector(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0,
-                   damping: float = 0.0) -> np.ndarray:
+                   damping: float = 0.0, svd=None) -> np.ndarray:
     """P = I - A^# A (eqs. 19, 20) with the same damped, truncated A^# as ``pinv``:
     I - sum f_i v_i v_i^T. Wherever no singular value is damped (all above
     ``damp_threshold``, or no damping) it is the exact orthogonal projector onto the null
     space of A: idempotent, symmetric, A P = 0. A direction the damping gives up on
     (f_i < 1) is given up by the projector too, so the lower tasks are not turned into
-    huge base motions compensating a task that cannot be met there."""
-    A, U, s, Vt = _svd(A)
+    huge base motions compensating a task that cannot be met there. ``svd``: ``_svd(A)``
+    if already at hand."""
+    A, U, s, Vt = svd if svd is not None else _svd(A)
     _, f = _filter(s, rank_tol, damp_threshold, damping)
     return np.eye(A.shape[1]) - (Vt.T * f) @ Vt
 
@@ -327,8 +337,15 @@ def task_hierarchy(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarr
     Jv = Jm[:3]
     tol = cfg.rank_tol
     ls = cfg.length_scale
-    t1 = weighted_pinv(Jv, ls, tol, cfg.damp_threshold_v, cfg.damping_v) @ v_d
-    P1 = null_projector(Jv, tol, cfg.damp_threshold_v, cfg.damping_v)
+    if ls == 1.0:
+        # Euclidean (the paper's default): Jv^+ and P1 from one SVD of Jv (the same
+        # numbers as weighted_pinv, whose scaling by ones is exact)
+        sv = _svd(Jv)
+        t1 = pinv(Jv, tol, cfg.damp_threshold_v, cfg.damping_v, svd=sv) @ v_d
+    else:
+        sv = None
+        t1 = weighted_pinv(Jv, ls, tol, cfg.damp_threshold_v, cfg.damping_v) @ v_d
+    P1 = null_projector(Jv, tol, cfg.damp_threshold_v, cfg.damping_v, svd=sv)
     if omega_b is not None:
         Jwz = Jm[5:6]
         t2 = P1 @ (roll_pinv(Jm, tol) @ np.array([omega_b]))

@@ -240,6 +240,46 @@ def orientations(tangents: np.ndarray, reference) -> np.ndarray:
     return _quat_multiply(_minimal_rotations(ref, t), base)
 
 
+def orientation_frame(reference) -> tuple:
+    """What :func:`tip_orientation` needs of ``reference`` (the insertion direction),
+    computed once: the unit reference, the quaternion of the fixed rotation z ->
+    reference and the half-turn axis used when a tangent points against the reference
+    (all as :func:`orientations` takes them), ten floats."""
+    ref = np.asarray(reference, float)
+    ref = ref / np.linalg.norm(ref)
+    base = _minimal_rotations(np.array([0.0, 0.0, 1.0]), ref)[0]
+    axis = _cross(ref, [1.0, 0.0, 0.0])
+    if np.linalg.norm(axis) < 1e-6:
+        axis = _cross(ref, [0.0, 1.0, 0.0])
+    axis = axis / np.linalg.norm(axis)
+    return tuple(float(v) for v in (*ref, *base, *axis))
+
+
+def tip_orientation(tangent, frame: tuple) -> tuple:
+    """The quaternion (x, y, z, w) that :func:`orientations` gives one tangent, in
+    Python floats (equal to rounding, tested): the tracker's tip is published with it
+    before anything else, and the dozen small numpy calls of ``orientations`` cost
+    0.1 ms hot, more in a process whose caches the other nodes have just used.
+    ``frame``: :func:`orientation_frame` of the reference."""
+    rx, ry, rz, bx, by, bz, bw, fx, fy, fz = frame
+    tx, ty, tz = (float(v) for v in tangent)
+    n = math.sqrt(tx * tx + ty * ty + tz * tz)
+    tx, ty, tz = tx / n, ty / n, tz / n
+    # the smallest rotation reference -> tangent: (ref x t, 1 + ref . t) normalised; a
+    # half turn about the fixed axis normal to the reference when t = -ref
+    qx, qy, qz = ry * tz - rz * ty, rz * tx - rx * tz, rx * ty - ry * tx
+    qw = 1.0 + (tx * rx + ty * ry + tz * rz)
+    if qw < 1e-12:
+        qx, qy, qz, qw = fx, fy, fz, 0.0
+    n = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+    qx, qy, qz, qw = qx / n, qy / n, qz / n, qw / n
+    # then the fixed rotation z -> reference (Hamilton product q b)
+    return (qw * bx + bw * qx + (qy * bz - qz * by),
+            qw * by + bw * qy + (qz * bx - qx * bz),
+            qw * bz + bw * qz + (qx * by - qy * bx),
+            qw * bw - (qx * bx + qy * by + qz * bz))
+
+
 class StereoTracker:
     """Camera models, pairing, per-pair measurement and the filter (module docstring)."""
 

@@ -89,7 +89,8 @@ from needle_model.ros_common import (Deferred, NodeStats, declare, guarded,
 from .camera import camera_info_to_dict
 from .pairing import SIDES, Frame
 from .shape import ShapeFilter
-from .tracker import PARAMETERS, ConfigError, StereoTracker, TrackerConfig, orientations
+from .tracker import (PARAMETERS, ConfigError, StereoTracker, TrackerConfig, orientation_frame,
+                      orientations, tip_orientation)
 from .warmup import warm as warm_kernels
 
 NODE_NAME = 'stereo_tracker'
@@ -181,6 +182,7 @@ class StereoTrackerNode(Node):
         self.processed = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> core done
         self.tip_out = deque(maxlen=LATENCY_WINDOW)     # s, image stamp -> tip published
         self.tip_publish = deque(maxlen=LATENCY_WINDOW)  # s, the tip's publish call
+        self._orientation_frame = (None, None)   # (insertion direction, orientation_frame)
         self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
         self._info_keys = {s: None for s in SIDES}
@@ -395,11 +397,14 @@ class StereoTrackerNode(Node):
         if stamp_msg is None:
             from rclpy.time import Time
             stamp_msg = Time(nanoseconds=int(round(stamp * 1e9))).to_msg()
-        # the tip first, its orientation alone (row by row: the same as the shape's last):
+        # the tip first, its orientation alone (in floats: the shape's last to rounding):
         # the controller computes on it (latency); then the shape. Both serialized from
         # the arrays (message objects cost ~3 us a field to build and convert)
         ref = self.tracker.config.insertion_direction
-        q_tip = orientations(res.tangents[-1:], ref)[0]
+        key = tuple(float(v) for v in ref)
+        if self._orientation_frame[0] != key:      # once per insertion direction
+            self._orientation_frame = (key, orientation_frame(ref))
+        q_tip = tip_orientation(res.tangents[-1], self._orientation_frame[1])
         raw = pose_stamped_cdr(stamp_msg, self.frame_id, res.points[-1], q_tip)
         t0 = time.perf_counter()
         self.pub_tip.publish(raw)
