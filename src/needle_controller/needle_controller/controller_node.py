@@ -181,6 +181,8 @@ class ControllerNode(Node):
         self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
         self.tip_arrivals = deque(maxlen=300)   # image stamp -> tracked tip callback (s)
         self.steps = deque(maxlen=300)          # the tip-triggered periods' computation (s)
+        self.steps_cpu = deque(maxlen=300)      # the same in this thread's CPU time (s): less
+        # than the wall time by what the period waited for a core
         self.status_times = deque(maxlen=300)   # their log line and diagnostics, after the twist (s)
         self.latency_run = DurationHistogram()   # the same over the whole run
         # (wall time, latency) of every tip-triggered period, written at shutdown to the
@@ -196,6 +198,7 @@ class ControllerNode(Node):
                                     'tip_arrival_ms': ms_summary(self.tip_arrivals),
                                     'step_ms': round(self.step_ms, 3),
                                     'steps_ms': ms_summary(self.steps),
+                                    'steps_cpu_ms': ms_summary(self.steps_cpu),
                                     'status_ms': ms_summary(self.status_times)}
         self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
@@ -381,7 +384,7 @@ class ControllerNode(Node):
         self.last_period = time.monotonic()
         self.periods[source] += 1
         now = self._now()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         why = self._stale(now)
         level = WARN
         if self._error:
@@ -397,11 +400,13 @@ class ControllerNode(Node):
         else:
             out, level = self._control()
         self.step_ms = (time.perf_counter() - t0) * 1e3
+        step_cpu = time.thread_time() - c0
         self._publish_twist(now, out)
         if source == 'tip' and not why:
             # the latency: image stamp -> this twist published (its diagnostics and log
             # lines come after it, off its way)
             self.steps.append(self.step_ms * 1e-3)
+            self.steps_cpu.append(step_cpu)
             lat = self._now() - self.tip[2]
             self.latencies.append(lat)
             self.latency_run.add(lat)
