@@ -30,10 +30,8 @@ import math
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, TwistStamped
-from rcl_interfaces.msg import (FloatingPointRange, ParameterDescriptor, ParameterType,
-                                SetParametersResult)
-from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
-                              ParameterUninitializedException)
+from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
+from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -43,7 +41,7 @@ from std_srvs.srv import Trigger
 
 from needle_model.edge import SetupError as CommonSetupError
 from needle_model.edge import CONFIG_ENV, checked_file, fill_pose, find_config
-from needle_model.ros_common import NodeStats, guarded, refuse_unknown_parameters, run_node
+from needle_model.ros_common import NodeStats, declare, guarded, refuse_unknown_parameters, run_node
 
 from needle_model.cycles import CycleGrid
 
@@ -56,14 +54,6 @@ CONFIG_FILE = 'viper_s650.yaml'
 LOG_THROTTLE_S = 1.0
 REJECTION_DIAG_PERIOD_S = 0.1      # diagnostics on a flood of rejected commands: at most 10 Hz
 
-PARAMETER_TYPE_NAMES = {
-    ParameterType.PARAMETER_BOOL: 'bool',
-    ParameterType.PARAMETER_DOUBLE: 'double',
-    ParameterType.PARAMETER_STRING: 'string',
-    ParameterType.PARAMETER_DOUBLE_ARRAY: 'double array',
-    ParameterType.PARAMETER_STRING_ARRAY: 'string array',
-}
-
 
 class SetupError(ViperError):
     """The node cannot start: a parameter or the config is bad (message says which)."""
@@ -74,8 +64,10 @@ def default_config_path() -> str:
     return find_config(CONFIG_FILE)
 
 
-def _float_range(lo: float, hi: float) -> list[FloatingPointRange]:
-    return [FloatingPointRange(from_value=lo, to_value=hi, step=0.0)]
+#: the Python type ``ros_common.declare`` declares each parameter type from
+_AS_TYPE = {ParameterType.PARAMETER_BOOL: bool, ParameterType.PARAMETER_DOUBLE: float,
+            ParameterType.PARAMETER_STRING: str,
+            ParameterType.PARAMETER_DOUBLE_ARRAY: lambda v: [float(x) for x in v]}
 
 
 def _stamp_seconds(stamp) -> float:
@@ -124,22 +116,9 @@ class ViperDriverNode(Node):
     # ------------------------------------------------------------------ parameters
 
     def _declare(self, name, default, description, ptype, rng=None, read_only=True):
-        desc = ParameterDescriptor(name=name, type=ptype, description=description,
-                                   read_only=read_only)
-        if rng is not None:
-            desc.floating_point_range = _float_range(*rng)
-            description += f' [{rng[0]:g}, {rng[1]:g}]'
-            desc.description = description
-        try:
-            return self.declare_parameter(name, default, desc).value
-        except (InvalidParameterValueException, InvalidParameterTypeException,
-                ParameterUninitializedException):
-            allowed = f'a {PARAMETER_TYPE_NAMES.get(ptype, "value")}'
-            if rng is not None:
-                allowed += f' in [{rng[0]:g}, {rng[1]:g}]'
-            given = getattr(self, '_parameter_overrides', {}).get(name)
-            value = repr(given.value) if given is not None else '?'
-            raise SetupError(f'parameter {name} = {value} is invalid: allowed {allowed}') from None
+        """``ros_common.declare`` with the type named here, not taken from ``default``:
+        a robot config's ``rate: 100`` would otherwise declare an integer parameter."""
+        return declare(self, name, _AS_TYPE[ptype](default), description, rng, read_only)
 
     def _load_parameters(self) -> tuple[RobotConfig, np.ndarray]:
         path = self._declare('robot_config', default_config_path(),
