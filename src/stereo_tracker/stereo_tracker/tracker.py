@@ -205,12 +205,18 @@ def _minimal_rotations(a, B) -> np.ndarray:
     q[:, 3] = 1.0 + B @ a
     flip = q[:, 3] < 1e-12
     if np.any(flip):
-        axis = _cross(a, [1.0, 0.0, 0.0])
-        if np.linalg.norm(axis) < 1e-6:
-            axis = _cross(a, [0.0, 1.0, 0.0])
-        q[flip, :3] = axis / np.linalg.norm(axis)
+        q[flip, :3] = _half_turn_axis(a)
         q[flip, 3] = 0.0
     return q / np.linalg.norm(q, axis=1, keepdims=True)
+
+
+def _half_turn_axis(a) -> np.ndarray:
+    """The unit axis normal to unit vector ``a`` about which a half turn takes ``a`` to
+    -a: a x x, or a x y where a is nearly x."""
+    axis = _cross(a, [1.0, 0.0, 0.0])
+    if np.linalg.norm(axis) < 1e-6:
+        axis = _cross(a, [0.0, 1.0, 0.0])
+    return axis / np.linalg.norm(axis)
 
 
 def _quat_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -248,11 +254,7 @@ def orientation_frame(reference) -> tuple:
     ref = np.asarray(reference, float)
     ref = ref / np.linalg.norm(ref)
     base = _minimal_rotations(np.array([0.0, 0.0, 1.0]), ref)[0]
-    axis = _cross(ref, [1.0, 0.0, 0.0])
-    if np.linalg.norm(axis) < 1e-6:
-        axis = _cross(ref, [0.0, 1.0, 0.0])
-    axis = axis / np.linalg.norm(axis)
-    return tuple(float(v) for v in (*ref, *base, *axis))
+    return tuple(float(v) for v in (*ref, *base, *_half_turn_axis(ref)))
 
 
 def tip_orientation(tangent, frame: tuple) -> tuple:
