@@ -264,7 +264,7 @@ class Monitor:
         from geometry_msgs.msg import PointStamped, PoseArray
         from needle_model.edge import (last_pose_of_pose_array_cdr, pose_to_matrix,
                                        quaternion_to_matrix)
-        from needle_model.ros_common import LATCHED, SENSOR
+        from needle_model.common_node import LATCHED, SENSOR
         from std_msgs.msg import Float64
         from rclpy.signals import SignalHandlerOptions
         rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # start_cell handles signals

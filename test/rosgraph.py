@@ -430,7 +430,7 @@ class TrackerRig:
     def __init__(self, graph: 'RosGraph', scene: str, rate: float, probe_name: str = 'test_probe'):
         from geometry_msgs.msg import TwistStamped
 
-        from needle_model.ros_common import RELIABLE1
+        from needle_model.common_node import RELIABLE1
         self.phantom = graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
                                           params={'scene': str(scene), 'rate': float(rate)})
         self.driver = graph.start_module('viper_driver', 'viper_driver.driver_node', params={

@@ -222,7 +222,7 @@ def _python_files():
 #: what runs in the cell (nodes, their helpers, the cell's scripts): no unpickling there
 #: either; the experiment tooling's result cache (sim_phantom.sweep, trade_study.py)
 #: unpickles files of its own cache folder, reported, not refused
-CELL_RUNTIME = ('_node.py', 'ros_common.py', 'edge.py', 'start_cell.py', 'record.py', 'soak.py', 'monitor.py',
+CELL_RUNTIME = ('_node.py', 'edge.py', 'start_cell.py', 'record.py', 'soak.py', 'monitor.py',
                 'driver.py', 'tracker.py', 'control.py', 'state.py', 'model_update.py', 'scene.py')
 
 

@@ -20,7 +20,7 @@ from std_msgs.msg import Float64
 from needle_controller.control import ControllerConfig, HybridController
 from needle_controller.state import ModelBuilder, tip_frame
 from needle_model.edge import tangent_quaternion
-from needle_model.ros_common import LATCHED, RELIABLE1
+from needle_model.common_node import LATCHED, RELIABLE1
 from rosgraph import pose_message, ros_graph, springs_message  # noqa: F401  (fixture)
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')

@@ -45,7 +45,7 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
 from needle_model.edge import tangent_quaternion
-from needle_model.ros_common import LATCHED, RELIABLE1
+from needle_model.common_node import LATCHED, RELIABLE1
 from rosgraph import (Probe, TrackerRig, domain_id, pose_message, ros_graph,  # noqa: F401
                       springs_message)
 

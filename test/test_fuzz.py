@@ -35,7 +35,7 @@ from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
 from needle_model.edge import fill_pose
-from needle_model.ros_common import LATCHED, RELIABLE1, SENSOR
+from needle_model.common_node import LATCHED, RELIABLE1, SENSOR
 from rosgraph import ros_graph, springs_message  # noqa: F401  (fixture)
 from sim_phantom.physics import start_base_pose
 from sim_phantom.render import StereoRenderer

@@ -6,7 +6,7 @@ from std_msgs.msg import Float64
 from visualization_msgs.msg import MarkerArray
 
 from needle_model.edge import fill_pose
-from needle_model.ros_common import LATCHED
+from needle_model.common_node import LATCHED
 from rosgraph import ros_graph  # noqa: F401  (fixture)
 from sim_phantom.physics import TruthPhysics, start_base_pose
 from sim_phantom.scene import load_scene

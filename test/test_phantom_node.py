@@ -16,7 +16,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
-from needle_model.ros_common import LATCHED, SENSOR
+from needle_model.common_node import LATCHED, SENSOR
 from rosgraph import ros_graph  # noqa: F401  (fixture)
 from sim_phantom.scene import load_scene
 

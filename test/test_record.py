@@ -11,7 +11,7 @@ from geometry_msgs.msg import PoseArray
 from rosbags.highlevel import AnyReader
 from sensor_msgs.msg import Image
 
-from needle_model.ros_common import SENSOR
+from needle_model.common_node import SENSOR
 from rosgraph import ros_graph  # noqa: F401  (fixture)
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')

@@ -69,7 +69,7 @@ from needle_model.needle import Needle
 from needle_model.warmup import warm as warm_kernels
 from needle_model.edge import (DurationHistogram, SetupError, ms_summary, pose_to_matrix,
                                quaternion_z_axes, stamp_to_sec)
-from needle_model.ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare,
+from needle_model.common_node import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare,
                                      declare_needle, diagnostic, guarded,
                                      refuse_unknown_parameters, run_node, sec_to_stamp)
 

@@ -14,7 +14,7 @@ needing ROS to run (cores, scripts and tests use it without importing rclpy).
 * Statistics: ``ms_summary``, ``DurationHistogram``, ``rss_mb``, ``gc_pauses`` (the
   process's garbage-collector pauses).
 
-``ros_common`` is the rclpy half (parameters, QoS, NodeStats, run_node, ...).
+``common_node`` is the rclpy half (parameters, QoS, NodeStats, run_node, ...).
 """
 from __future__ import annotations
 
@@ -184,7 +184,7 @@ def pose_array_cdr(stamp, frame_id: str, positions, quaternions) -> bytes:
     about 2 us per field in Python (a 127-pose PoseArray: 0.3-0.7 ms to build, 0.2-0.7 ms
     to convert on publish, measured here); this is one numpy copy. ``stamp`` is a
     builtin_interfaces Time; positions (n, 3), quaternions (n, 4) as x, y, z, w.
-    Equality with serialize_message is tested (test_ros_common.py)."""
+    Equality with serialize_message is tested (test_common_node.py)."""
     fid = frame_id.encode() + b'\0'
     head = struct.pack('<4siII', b'\x00\x01\x00\x00', int(stamp.sec), int(stamp.nanosec), len(fid)) + fid
     n = len(positions)

@@ -39,7 +39,7 @@ from .edge import (SetupError, pose_array_cdr, pose_to_matrix, stamp_to_sec, tan
                    vector3)
 from .model_update import ModelUpdater, UpdaterConfig
 from .needle import Needle
-from .ros_common import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare, declare_needle,
+from .common_node import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare, declare_needle,
                          diagnostic, guarded, refuse_unknown_parameters, run_node)
 from .warmup import warm as warm_kernels
 

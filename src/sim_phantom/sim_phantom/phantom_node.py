@@ -70,7 +70,7 @@ from needle_model.edge import (SetupError, checked_file, find_config, image_cdr,
                                matrix_to_quaternion, ms_summary, pose_array_cdr, pose_to_matrix,
                                stamp_to_sec, stamped_cdr, tangent_quaternions)
 from needle_model.frames import log_so3
-from needle_model.ros_common import (Deferred, ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
+from needle_model.common_node import (Deferred, ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
                                      declare, diagnostic, guarded, refuse_unknown_parameters,
                                      run_node, sec_to_stamp)
 from needle_model.warmup import warm as warm_kernels

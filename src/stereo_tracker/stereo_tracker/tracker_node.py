@@ -83,7 +83,7 @@ from std_srvs.srv import Trigger
 from needle_model.edge import SetupError as CommonSetupError
 from needle_model.edge import (RawImage, checked_file, ms_summary, pose_array_cdr,
                                pose_stamped_cdr)
-from needle_model.ros_common import (Deferred, NodeStats, declare, guarded,
+from needle_model.common_node import (Deferred, NodeStats, declare, guarded,
                                      refuse_unknown_parameters, run_node)
 
 from .camera import camera_info_to_dict

@@ -41,7 +41,7 @@ from std_srvs.srv import Trigger
 
 from needle_model.edge import SetupError as CommonSetupError
 from needle_model.edge import CONFIG_ENV, checked_file, fill_pose, find_config
-from needle_model.ros_common import NodeStats, declare, guarded, refuse_unknown_parameters, run_node
+from needle_model.common_node import NodeStats, declare, guarded, refuse_unknown_parameters, run_node
 
 from needle_model.cycles import CycleGrid
 
@@ -64,7 +64,7 @@ def default_config_path() -> str:
     return find_config(CONFIG_FILE)
 
 
-#: the Python type ``ros_common.declare`` declares each parameter type from
+#: the Python type ``common_node.declare`` declares each parameter type from
 _AS_TYPE = {ParameterType.PARAMETER_BOOL: bool, ParameterType.PARAMETER_DOUBLE: float,
             ParameterType.PARAMETER_STRING: str,
             ParameterType.PARAMETER_DOUBLE_ARRAY: lambda v: [float(x) for x in v]}
@@ -116,7 +116,7 @@ class ViperDriverNode(Node):
     # ------------------------------------------------------------------ parameters
 
     def _declare(self, name, default, description, ptype, rng=None, read_only=True):
-        """``ros_common.declare`` with the type named here, not taken from ``default``:
+        """``common_node.declare`` with the type named here, not taken from ``default``:
         a robot config's ``rate: 100`` would otherwise declare an integer parameter."""
         return declare(self, name, _AS_TYPE[ptype](default), description, rng, read_only)
 

@@ -1,5 +1,7 @@
-"""The rclpy half of the nodes' edge, shared by every node of the cell (cores never
-import it; ``edge`` is the rclpy-free half: message bytes, poses, files, statistics).
+"""The rclpy half of the nodes' edge, shared by every node of the cell: a node file
+(``*_node.py``, the packages' one rule for where rclpy may be imported), though it is
+no node itself. Cores never import it; ``edge`` is the rclpy-free half: message
+bytes, poses, files, statistics.
 
 * ``declare``: typed, ranged, described parameters; a bad value stops the start with a
   message naming the parameter and the allowed range (``edge.SetupError``).

@@ -1,4 +1,4 @@
-"""The small shared pieces of the nodes (needle_model.edge, needle_model.ros_common),
+"""The small shared pieces of the nodes (needle_model.edge, needle_model.common_node),
 without a graph."""
 import os
 
@@ -285,16 +285,17 @@ def test_the_vectorised_z_axes_are_quaternion_to_matrix_columns():
 
 
 def test_the_cores_import_without_rclpy():
-    """Every module of the five packages but the nodes (``*_node.py``) and their rclpy
-    helper (``needle_model.ros_common``) imports in a fresh interpreter without bringing
-    in rclpy or a ROS message package: the cores, ``edge`` included, run without ROS."""
+    """Every module of the five packages but the node files (``*_node.py``: the nodes
+    and their shared rclpy half, ``needle_model.common_node``) imports in a fresh
+    interpreter without bringing in rclpy or a ROS message package: the cores, ``edge``
+    included, run without ROS."""
     import pathlib
     import subprocess
     import sys
     root = pathlib.Path(__file__).resolve().parents[1] / 'src'
     mods = sorted(f'{p.parent.name}.{p.stem}' for p in root.glob('*/*/*.py')
                   if p.parent.name == p.parent.parent.name and not p.stem.endswith('_node')
-                  and p.stem not in ('__init__', 'ros_common'))
+                  and p.stem != '__init__')
     assert 'needle_model.edge' in mods and 'needle_model.model' in mods and len(mods) >= 25
     code = ('import importlib, sys\n'
             f'for m in {mods!r}:\n'
