@@ -22,6 +22,7 @@ $(STAMP): requirements.txt $(VENV)/bin/python $(foreach p,$(PKGS),$(p)/setup.py 
 # kernels.py; about 1 s to check), so no node stalls its first frame on the compile
 warm: $(STAMP)
 	$(PY) -m needle_model.warmup
+	$(PY) -m needle_controller.warmup
 	$(PY) -m sim_phantom.warmup
 	$(PY) -m stereo_tracker.warmup
 

@@ -13,7 +13,8 @@ import pytest
 from needle_controller.control import (STRATEGIES, ConfigError, ControllerConfig, HybridController,
                                        bevel_error, desired_velocity, duty_cycle,
                                        insertion_twist, null_projector, pinv, sliding_mode,
-                                       steer_angle, task_hierarchy, wrap_angle)
+                                       steer_angle, task_hierarchy, task_hierarchy_reference,
+                                       wrap_angle)
 from needle_controller.state import ModelBuilder, ModelStateError, tip_frame
 from needle_model.demo import insert_straight
 from needle_model.errors import ConvergenceError
@@ -233,6 +234,74 @@ def test_primary_task_met_exactly_and_untouched_by_the_lower_ones(model30):
     p1, _ = m.tip_pose()
     v_meas = R.T @ (p1 - tip) / 0.01
     np.testing.assert_allclose(v_meas, v_d, atol=0.03 * np.linalg.norm(v_d))
+
+
+def _law_cases(model30):
+    """(J, grad, d_m, v_d) the compiled law is checked on: the model's, random ones, a
+    rank-deficient Jv, a zero column, a Jv damped below the threshold, a zero gradient."""
+    rng = np.random.default_rng(11)
+    J, g = jacobian_fast(model30)
+    tip, R = model30.tip_pose()
+    v_d = desired_velocity(R.T @ (target_for(model30, 0.02, 0.006, 135.0) - tip), 1e-3)
+    yield J, g, model30.mean_displacement(), v_d
+    for k in range(60):
+        J = rng.normal(size=(6, 6)) * rng.choice([1e-3, 0.05, 1.0, 10.0])
+        g = rng.normal(size=6) * rng.choice([1e-14, 1e-3, 1.0])
+        if k % 4 == 1:
+            J[1] = 0.3 * J[0]                      # Jv of rank 2
+        if k % 4 == 2:
+            J[:, 4] = 0.0                          # a base axis with no effect
+        if k % 4 == 3:
+            J[:3] *= 0.02                          # every Jv direction damped (< 0.03)
+        if k % 10 == 0:
+            g = np.zeros(6)                        # no displacement to lower
+        yield J, g, rng.uniform(0.0, 1e-3), rng.normal(size=3) * 1e-3
+
+
+def test_compiled_law_equals_the_numpy_reference(model30):
+    """kernels.task_hierarchy (what task_hierarchy runs for the Euclidean law) against
+    task_hierarchy_reference: every term and both projectors, with and without the roll
+    task, every strategy's mask, damping on and off. 1e-12 of each output's scale: both
+    take LAPACK's SVDs (equal here bit for bit); only the products' summation order
+    differs (BLAS against loops), seen at 5e-14."""
+    from needle_controller.control import STRATEGY_MASK
+    cfgs = (ControllerConfig(), ControllerConfig(damping_v=0.0, damping_dm=0.0),
+            ControllerConfig(rank_tol=1e-3))
+    n = 0
+    for J, g, d_m, v_d in _law_cases(model30):
+        for cfg in cfgs:
+            for mask in (None, STRATEGY_MASK['base'], STRATEGY_MASK['fused']):
+                for w_b in (None, 0.3):
+                    a = task_hierarchy(J, g, d_m, v_d, w_b, 0.5, cfg, mask)
+                    b = task_hierarchy_reference(J, g, d_m, v_d, w_b, 0.5, cfg, mask)
+                    for x, y in ((a.twist, b.twist), (a.P1, b.P1), (a.P12, b.P12),
+                                 *zip(a.terms, b.terms)):
+                        np.testing.assert_allclose(x, y, rtol=0, atol=1e-12 * max(np.abs(y).max(), 1e-300))
+                    n += 1
+    assert n == 61 * 3 * 3 * 2
+
+
+def test_law_goes_to_the_reference_where_it_is_not_compiled(model30):
+    """A weighted law (length_scale != 1), a zero v_d and a non-finite input are the
+    reference's: the same numbers, or the same error."""
+    J, g = jacobian_fast(model30)
+    v_d = np.array([1e-4, 0.0, 1e-3])
+    cfg = ControllerConfig(length_scale=0.05)
+    for args, c in (((J, g, 1e-4, v_d, 0.3, 0.5), cfg),
+                    ((J, g, 1e-4, np.zeros(3), 0.3, 0.5), ControllerConfig())):
+        a, b = task_hierarchy(*args, c), task_hierarchy_reference(*args, c)
+        assert np.array_equal(a.twist, b.twist) and np.array_equal(a.P12, b.P12)
+    bad = J.copy()
+    bad[0, 0] = np.nan
+    errors = []
+    for law in (task_hierarchy, task_hierarchy_reference):
+        try:
+            law(bad, g, 1e-4, v_d, 0.3, 0.5, ControllerConfig())
+        except np.linalg.LinAlgError as e:
+            errors.append(type(e))
+        else:
+            errors.append(None)
+    assert errors[0] is errors[1]
 
 
 def test_zero_desired_velocity_gives_zero_twist(model30):
@@ -503,6 +572,30 @@ def test_model_rebuilt_from_the_published_state_matches_the_model(model30):
     J1, _ = jacobian_fast(r)
     np.testing.assert_allclose(J1, J0, atol=0.01 * np.abs(J0).max())
     assert r.mean_displacement() == pytest.approx(m.mean_displacement(), rel=0.1)
+
+
+def test_rebuild_without_the_straight_solve_is_the_same_model(model30):
+    """The builder's model skips the constructor's straight-needle solve
+    (``straight=False``): its solve starts from the springs, so the model is the one
+    built with that solve, bit for bit (springs placed, and none: the approach)."""
+    m = model30
+    tip, _ = m.tip_pose()
+    b = ModelBuilder(spacing=m.spacing)
+    z = m.R_base[:, 2]
+    for rest, normals, tp in ((m.rest, m.normals, tip),
+                              (np.zeros((0, 3)), np.zeros((0, 3)), m.p_base + m.needle.length * z)):
+        r = b.build(rest, normals, m.k_t, m.p_base, m.R_base, tp)
+        n = rest.shape[0]
+        entry = rest[0] - 0.5 * m.spacing * normals[0] / np.linalg.norm(normals[0]) if n else r.tissue.surface_point
+        ref = VirtualSpringsModel(b.needle, Tissue(m.k_t, entry, normals[0] if n else z), spacing=m.spacing,
+                                  tol=b.tol, max_iter=b.max_iter)
+        ref.set_base_pose(m.p_base, m.R_base)
+        if n:
+            ref.set_springs(rest, (np.arange(n) + 0.5) * m.spacing, r.inserted, entry_point=entry)
+        ref.solve()
+        for k in ('coef', 'R_tip', 'seglen', 'normals', 'rest', 'p_base', 'R_base'):
+            assert np.array_equal(getattr(r, k), getattr(ref, k)), k
+        assert r.inserted == ref.inserted and r.last_info == ref.last_info
 
 
 def test_tip_frame_takes_the_tracked_axis_and_keeps_the_model_bevel_roll(model30):

@@ -42,6 +42,8 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
+from . import kernels as _kernels
+
 STRATEGIES = ('none', 'tip', 'base', 'fused')
 TWO_PI = 2.0 * math.pi
 
@@ -189,10 +191,11 @@ def wrap_angle(a: float) -> float:
 
 def desired_velocity(p_tar: np.ndarray, speed: float) -> np.ndarray:
     """Eq. 25: speed * p_tar / |p_tar| (tip frame). Zero for a target at the tip."""
-    n = float(np.linalg.norm(p_tar))
+    p = np.asarray(p_tar, float)
+    n = math.sqrt(float(p @ p))
     if n <= 1e-12 or speed == 0.0:
         return np.zeros(3)
-    return speed * np.asarray(p_tar, float) / n
+    return speed * p / n
 
 
 def bevel_error(v_d: np.ndarray) -> float:
@@ -308,6 +311,18 @@ def roll_pinv(J: np.ndarray, rank_tol: float = 1e-9) -> np.ndarray:
     return out
 
 
+_ONES6 = np.ones(6)
+_EYE3 = np.eye(3)
+
+
+def _det3(R) -> float:
+    """det of a 3 x 3 matrix by its triple product (only its sign is asked for, of a
+    matrix within 1e-3 of orthonormal: LAPACK's LU is not needed)."""
+    return (R[0, 0] * (R[1, 1] * R[2, 2] - R[1, 2] * R[2, 1])
+            - R[0, 1] * (R[1, 0] * R[2, 2] - R[1, 2] * R[2, 0])
+            + R[0, 2] * (R[1, 0] * R[2, 1] - R[1, 1] * R[2, 0]))
+
+
 @dataclass
 class Hierarchy:
     twist: np.ndarray
@@ -319,6 +334,27 @@ class Hierarchy:
 def task_hierarchy(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarray,
                    omega_b: float | None, lambda_dm: float, cfg: ControllerConfig,
                    mask: np.ndarray | None = None) -> Hierarchy:
+    """Eq. 17 (``task_hierarchy_reference``, see there), compiled for the Euclidean law
+    (``length_scale`` 1: ``kernels.task_hierarchy``, equal to the reference to rounding,
+    tested); a weighted law, other shapes or non-finite input go to the reference."""
+    J = np.asarray(J, float)
+    g = np.asarray(grad_dm, float)
+    v = np.asarray(v_d, float)
+    M = _ONES6 if mask is None else np.asarray(mask, float)
+    if (cfg.length_scale == 1.0 and J.shape == (6, 6) and g.shape == (6,) and v.shape == (3,)
+            and M.shape == (6,)):
+        ok, twist, P1, P12, t1, t2, t3 = _kernels.task_hierarchy(
+            J, g, float(d_m), v, 0.0 if omega_b is None else float(omega_b), omega_b is not None,
+            float(lambda_dm), M, cfg.rank_tol, cfg.damp_threshold_v, cfg.damping_v,
+            cfg.damp_threshold_dm, cfg.damping_dm)
+        if ok:
+            return Hierarchy(twist, P1, P12, (t1, t2, t3))
+    return task_hierarchy_reference(J, grad_dm, d_m, v_d, omega_b, lambda_dm, cfg, mask)
+
+
+def task_hierarchy_reference(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarray,
+                             omega_b: float | None, lambda_dm: float, cfg: ControllerConfig,
+                             mask: np.ndarray | None = None) -> Hierarchy:
     """Eq. 17: V = Jv^+ v_d + P1 Jwz^+ omega_b - lambda P12 Jdm^+ d_m.
 
     Jv^+ (damped) and Jdm^+ (damped) are Euclidean in [m/s, rad/s] (``length_scale`` 1,
@@ -423,7 +459,7 @@ def _finite(name, a, shape):
     a = np.asarray(a, dtype=float)
     if a.shape != shape:
         return None, f'{name} has shape {a.shape}, expected {shape}'
-    if not np.all(np.isfinite(a)):
+    if not np.isfinite(a).all():
         return None, f'non-finite input: {name}'
     return a, ''
 
@@ -489,8 +525,10 @@ class HybridController:
         from needle_model.kinematic import natural_curvature
         off = getattr(model, 'offset', None)
         offset = self.config.cut_offset
-        if off is not None and np.size(off) and float(np.mean(off)) > 0.0:
-            offset = float(np.mean(off))
+        if off is not None and np.size(off):
+            mean = float(np.mean(off))
+            if mean > 0.0:
+                offset = mean
         return float(natural_curvature(model.needle, float(model.k_t), offset))
 
     def _measure_motion(self, model):
@@ -579,7 +617,7 @@ class HybridController:
         R, why = _finite('tip rotation', tip_R, (3, 3))
         if R is None:
             return self._hold(out, why)
-        if float(np.abs(R.T @ R - np.eye(3)).max()) > 1e-3 or np.linalg.det(R) < 0:
+        if float(np.abs(R.T @ R - _EYE3).max()) > 1e-3 or _det3(R) < 0:
             return self._hold(out, 'tip rotation is not a rotation matrix')
         tgt, why = _finite('target', target, (3,))
         if tgt is None:
@@ -597,7 +635,8 @@ class HybridController:
         p_tar = R.T @ (tgt - p)
         v_d = desired_velocity(p_tar, cfg.speed)
         sigma = bevel_error(v_d)
-        theta_d = steer_angle(v_d) if np.any(v_d) else 0.0
+        moving = bool(v_d.any())
+        theta_d = steer_angle(v_d) if moving else 0.0
         out.sigma, out.theta_d, out.d_m, out.depth = sigma, theta_d, d_m, depth
         out.lateral_error = float(math.hypot(p_tar[0], p_tar[1]))
         out.target_tip = p_tar
@@ -619,7 +658,7 @@ class HybridController:
             return self._finish(out, 'target reached: the tip passed the target plane')
         if depth >= cfg.max_depth:
             return self._finish(out, f'maximum depth {cfg.max_depth * 1e3:.1f} mm reached')
-        if not np.any(v_d):
+        if not moving:
             return self._hold(out, 'zero desired velocity')
         # ---- the strategies
         strategy = cfg.strategy
@@ -632,7 +671,7 @@ class HybridController:
                 grad = np.asarray(grad, float)
             except Exception as e:  # noqa: BLE001
                 return self._hold(out, f'model error: {type(e).__name__}: {e}')
-            if not (np.all(np.isfinite(J)) and np.all(np.isfinite(grad))):
+            if not (np.isfinite(J).all() and np.isfinite(grad).all()):
                 return self._hold(out, 'jacobian not finite')
             s = np.linalg.svd(J, compute_uv=False)
             out.cond = float(s[0] / s[-1]) if s[-1] > 0 else math.inf
@@ -660,10 +699,11 @@ class HybridController:
         if self.cycle is not None:
             out.dc = self.cycle.dc
         # ---- safety on the result
-        if not np.all(np.isfinite(out.twist)):
+        if not np.isfinite(out.twist).all():
             return self._hold(out, 'twist not finite')
-        vn = float(np.linalg.norm(out.twist[:3]))
-        wn = float(np.linalg.norm(out.twist[3:]))
+        v, w = out.twist[:3], out.twist[3:]
+        vn = math.sqrt(float(v @ v))      # = np.linalg.norm, without its checks
+        wn = math.sqrt(float(w @ w))
         if vn > cfg.max_linear:
             return self._hold(out, f'twist above limit: |v| = {vn * 1e3:.3g} mm/s > max_linear '
                                    f'{cfg.max_linear * 1e3:g} mm/s')

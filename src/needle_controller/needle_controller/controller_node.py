@@ -76,6 +76,7 @@ from needle_model.common_node import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeS
 from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
                       HybridController, wrist_guard)
 from .state import ModelBuilder, ModelStateError, tip_frame
+from .warmup import warm as warm_law
 
 NODE_NAME = 'needle_controller'
 TRIGGERS = ('tip', 'timer')
@@ -219,7 +220,7 @@ class ControllerNode(Node):
         self._run_period = guarded(self, 'control period', self._period, self._on_period_error)
         self.create_timer(1.0 / self.rate, self._on_timer)
         # the model's compiled kernels loaded now, not on the first tracked frames
-        t_warm = warm_kernels(('solve', 'jacobian'))
+        t_warm = warm_kernels(('solve', 'jacobian')) + warm_law()
         self.get_logger().info(f'controller ready: strategy {cfg.strategy}, {self.rate:g} Hz, '
                                f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm '
                                f'(kernels loaded in {t_warm:.2f} s)')
@@ -440,9 +441,10 @@ class ControllerNode(Node):
         except (ModelStateError, NeedleModelError, ValueError) as e:
             return self.ctrl.hold(f'model error: {type(e).__name__}: {e}'), ERROR
         R_model = model.R_tip
-        if not np.all(np.isfinite(axis)):
+        if not np.isfinite(axis).all():
             return self.ctrl.hold('non-finite input: tracked tip orientation'), ERROR
-        mismatch = math.acos(min(1.0, max(-1.0, float(axis @ R_model[:, 2]) / np.linalg.norm(axis))))
+        mismatch = math.acos(min(1.0, max(-1.0, float(axis @ R_model[:, 2])
+                                          / math.sqrt(float(axis @ axis)))))
         if mismatch > self.max_mismatch:
             return self.ctrl.hold(f'tracked tip axis {math.degrees(mismatch):.1f} deg off the model '
                                   f'(max_axis_mismatch_deg {math.degrees(self.max_mismatch):g})'), ERROR

@@ -82,7 +82,7 @@ class ModelBuilder:
         normals = np.asarray(normals, float).reshape(-1, 3)
         if rest.shape != normals.shape:
             raise ModelStateError(f'{rest.shape[0]} rest points but {normals.shape[0]} normals')
-        if not (np.all(np.isfinite(rest)) and np.all(np.isfinite(normals))):
+        if not (np.isfinite(rest).all() and np.isfinite(normals).all()):
             raise ModelStateError('springs contain NaN or infinite values')
         if rest.shape[0] and np.min(np.linalg.norm(normals, axis=1)) < 1e-9:
             raise ModelStateError('a spring plane normal is zero')
@@ -99,7 +99,8 @@ class ModelBuilder:
         entry = (rest[0] - 0.5 * self.spacing * normals[0] / np.linalg.norm(normals[0])
                  if n else np.asarray(p_base, float) + L * z)
         model = VirtualSpringsModel(self.needle, Tissue(float(k_t), entry, normals[0] if n else z),
-                                    spacing=self.spacing, tol=self.tol, max_iter=self.max_iter)
+                                    spacing=self.spacing, tol=self.tol, max_iter=self.max_iter,
+                                    straight=False)
         model.set_base_pose(p_base, R_base)
         if n:
             depths = (np.arange(n) + 0.5) * self.spacing

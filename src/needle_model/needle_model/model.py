@@ -140,7 +140,12 @@ class VirtualSpringsModel:
     def __init__(self, needle: Needle | None = None, tissue: Tissue | None = None, *,
                  spacing: float = 2.5e-3, tol: float = 1e-6, max_iter: int = 60,
                  cut_rule: str = 'sharp_edge', cut_baseline: float = 2e-3,
-                 bevel_ramp: float = 5e-3, plane_update: str = 'converged'):
+                 bevel_ramp: float = 5e-3, plane_update: str = 'converged',
+                 straight: bool = True):
+        """``straight``: solve the straight needle at once (the model is consistent from
+        its construction). False for a caller that places its springs and calls ``solve``
+        before reading anything (the controller's per-period rebuild, which saves the
+        solve it would throw away: the iteration starts from the springs, not from it)."""
         self.needle = needle or Needle()
         self.tissue = tissue or Tissue()
         if not (isinstance(spacing, (int, float)) and 1e-5 <= spacing <= 0.05):
@@ -189,10 +194,12 @@ class VirtualSpringsModel:
         self.cut_angle = 0.0
         self.bevel_scale = 0.0
         self.R_tip = np.eye(3)
+        self.R_tip_base = np.eye(3)       # the base frame R_tip was carried from
         self.last_info = SolveInfo(0, 0.0, True)
         self.overrun = False
         self._pred = None                 # secant predictor state, see _predict
-        self._solve_straight()
+        if straight:
+            self._solve_straight()
 
     # ------------------------------------------------------------------ set-up
     def copy(self) -> 'VirtualSpringsModel':
@@ -255,9 +262,9 @@ class VirtualSpringsModel:
         dep = np.asarray(depths, dtype=float).reshape(-1)
         if rest.shape[0] != dep.shape[0]:
             raise InvalidInput('rest_points and depths differ in length')
-        if not (np.all(np.isfinite(rest)) and np.all(np.isfinite(dep))):
+        if not (np.isfinite(rest).all() and np.isfinite(dep).all()):
             raise InvalidInput('rest points or depths are not finite')
-        if dep.size and (np.any(np.diff(dep) <= 0) or dep[0] < 0 or dep[-1] > inserted_length):
+        if dep.size and ((np.diff(dep) <= 0).any() or dep[0] < 0 or dep[-1] > inserted_length):
             raise InvalidInput('depths must increase within [0, inserted_length]')
         L = self.needle.length
         if not (0 <= inserted_length < L):
