@@ -250,8 +250,12 @@ def main(argv=None) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception as e:  # noqa: BLE001 - report, then close the bag
-        print(f'record.py: error while recording: {e}', file=sys.stderr)
-        code = 1
+        if rclpy.ok():
+            print(f'record.py: error while recording: {e}', file=sys.stderr)
+            code = 1
+        # else: a SIGINT / SIGTERM shut the context down while a callback was calling into
+        # it (the discovery poll: 'rcl node's context is invalid', once in a CI run): that
+        # is the stop asked for, and the bag is closed as in any stop
     finally:
         bag.close()
         total = sum(bag.counts.values())
