@@ -281,6 +281,23 @@ def test_compiled_law_equals_the_numpy_reference(model30):
     assert n == 61 * 3 * 3 * 2
 
 
+def test_the_compiled_law_has_one_machine_code_whatever_the_callers_types(model30):
+    """Fortran-ordered or float32 arrays, a list, integer settings and masks: the kernel is
+    called with one argument signature (another would be compiled, seconds, mid-run)."""
+    from needle_controller import kernels
+    from needle_controller.control import STRATEGY_MASK
+    J, g = jacobian_fast(model30)
+    v_d = np.array([1e-4, 0.0, 1e-3])
+    ref = task_hierarchy(J, g, 1e-4, v_d, 0.3, 0.5, ControllerConfig())
+    for args in ((np.asfortranarray(J), g, 1e-4, v_d, 0.3, 0.5),
+                 (J.astype(np.float32), list(g), 1, [1e-4, 0, 1e-3], 0, 1)):
+        task_hierarchy(*args, ControllerConfig(damping_v=0, rank_tol=1e-9))
+    task_hierarchy(J, g, 1e-4, v_d, None, 0.5, ControllerConfig(), STRATEGY_MASK['base'])
+    assert len(kernels.task_hierarchy.signatures) == 1, kernels.task_hierarchy.signatures
+    np.testing.assert_allclose(task_hierarchy(np.asfortranarray(J), g, 1e-4, v_d, 0.3, 0.5,
+                                              ControllerConfig()).twist, ref.twist, rtol=0, atol=0)
+
+
 def test_law_goes_to_the_reference_where_it_is_not_compiled(model30):
     """A weighted law (length_scale != 1), a zero v_d and a non-finite input are the
     reference's: the same numbers, or the same error."""

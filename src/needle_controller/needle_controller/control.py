@@ -337,16 +337,18 @@ def task_hierarchy(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarr
     """Eq. 17 (``task_hierarchy_reference``, see there), compiled for the Euclidean law
     (``length_scale`` 1: ``kernels.task_hierarchy``, equal to the reference to rounding,
     tested); a weighted law, other shapes or non-finite input go to the reference."""
-    J = np.asarray(J, float)
-    g = np.asarray(grad_dm, float)
-    v = np.asarray(v_d, float)
-    M = _ONES6 if mask is None else np.asarray(mask, float)
+    # float64 and C order always: another argument type would be a new specialization,
+    # compiled (seconds) in the middle of an insertion
+    J = np.ascontiguousarray(J, float)
+    g = np.ascontiguousarray(grad_dm, float)
+    v = np.ascontiguousarray(v_d, float)
+    M = _ONES6 if mask is None else np.ascontiguousarray(mask, float)
     if (cfg.length_scale == 1.0 and J.shape == (6, 6) and g.shape == (6,) and v.shape == (3,)
             and M.shape == (6,)):
         ok, twist, P1, P12, t1, t2, t3 = _kernels.task_hierarchy(
             J, g, float(d_m), v, 0.0 if omega_b is None else float(omega_b), omega_b is not None,
-            float(lambda_dm), M, cfg.rank_tol, cfg.damp_threshold_v, cfg.damping_v,
-            cfg.damp_threshold_dm, cfg.damping_dm)
+            float(lambda_dm), M, float(cfg.rank_tol), float(cfg.damp_threshold_v),
+            float(cfg.damping_v), float(cfg.damp_threshold_dm), float(cfg.damping_dm))
         if ok:
             return Hierarchy(twist, P1, P12, (t1, t2, t3))
     return task_hierarchy_reference(J, grad_dm, d_m, v_d, omega_b, lambda_dm, cfg, mask)
