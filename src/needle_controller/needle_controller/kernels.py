@@ -10,7 +10,7 @@ camera frames; compiled it is one call. The SVDs are LAPACK's gesdd on both side
 and the inverses and projectors are built from them in the same order of operations.
 
 Compiled once per machine into ``__pycache__`` beside this file (``cache=True``);
-``needle_model.warmup`` runs it with the model's kernels (part ``law``).
+``needle_controller.warmup`` runs it (``make warm``, and the controller node at start).
 """
 from __future__ import annotations
 
@@ -20,8 +20,8 @@ from numba import njit
 
 @njit(cache=True)
 def _filter(s, rank_tol, damp_threshold, damping, f):
-    """``control._filter``: f[i] = s^2 / (s^2 + mu^2) for a kept s[i], else 0; returns
-    the number kept (a prefix: s is in decreasing order)."""
+    """``control._filter`` into ``f``: f[i] = s^2 / (s^2 + mu^2) for a kept s[i]
+    (s[i] > max(rank_tol s[0], 1e-12), so f[i] > 0), else 0."""
     n = s.size
     cut = max(rank_tol * s[0], 1e-12) if n else 0.0
     damped = damp_threshold > 0.0 and damping > 0.0
@@ -70,10 +70,9 @@ def task_hierarchy(J, grad_dm, d_m, v_d, omega_b, has_roll, lambda_dm, M, rank_t
     U, s, Vt = np.linalg.svd(Jm[:3], full_matrices=False)
     f = np.empty(s.size)
     _filter(s, rank_tol, damp_threshold_v, damping_v, f)
-    cut = max(rank_tol * s[0], 1e-12) if s.size else 0.0
     inv = np.zeros(s.size)
     for i in range(s.size):
-        if s[i] > cut:
+        if f[i] > 0.0:                 # kept
             inv[i] = f[i] / s[i]
     Jv_pinv = (Vt.T * inv) @ U.T
     t1 = Jv_pinv @ v_d
@@ -106,7 +105,7 @@ def task_hierarchy(J, grad_dm, d_m, v_d, omega_b, has_roll, lambda_dm, M, rank_t
     if sg[0] > 0.0:
         fg = np.empty(1)
         _filter(sg, rank_tol, damp_threshold_dm, damping_dm, fg)
-        if sg[0] > max(rank_tol * sg[0], 1e-12):
+        if fg[0] > 0.0:                # kept
             g_pinv = (g / sg[0]) * (fg[0] / sg[0])
             t3 = -lambda_dm * (P12 @ (g_pinv * d_m))
     t1 = t1 * M
