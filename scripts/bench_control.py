@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the controller (issue 5): prints a table and writes JSON.
+"""Benchmark of the controller: prints a table and writes JSON.
 
 At N = 32 springs (80 mm inserted straight, 2.5 mm spacing, K_T = 2e4), the median
 microseconds of one controller step (``HybridController.step``, strategy ``fused`` in
@@ -16,7 +16,7 @@ factor, ``process_time``, is given too, with the load average). ``details.loop_m
 splits one camera frame (30 Hz) into render, tracker, model update (springs + K_T fit),
 controller, driver (100 Hz sub-steps) and truth physics, from an instrumented run.
 
-Targets (issue 5): controller_step_us <= 1000; realtime_factor_images >= 3.
+Targets: controller_step_us <= 1000; realtime_factor_images >= 3.
 """
 from __future__ import annotations
 

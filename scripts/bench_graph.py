@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the cell as a ROS 2 graph (issues 6 and 7): prints a table and writes JSON.
+"""Benchmark of the cell as a ROS 2 graph: prints a table and writes JSON.
 
     scripts/bench_graph.py [--scene FILE] [--speed X] [--rate HZ] [--repeat N]
                            [--executor events|single|both] [--variant NODE.PARAM=VALUE ...]
@@ -11,7 +11,7 @@ load to the graph (the probe subscribes to nothing; it calls ``~/stats`` service
   controller times every period a tracked tip triggers (image stamp -> twist
   published, on its clock) and prints them all in its final ``needle_cell_stats`` line;
   median and p95 over the run (ms), and the same for image stamp -> tracked tip (the
-  tracker's last 300, issue 7's 60 Hz target);
+  tracker's last 300, the 60 Hz target);
 - the achieved rate of every contract topic: the publishers' own counts (``~/stats``,
   sampled every 2 s) over the middle half of the run, per second of simulated time with
   --speed (what a subscriber short of CPU receives is its own load, not the topic's);
@@ -27,8 +27,8 @@ pure-Python loop timed just before and just after the run (``host_probe_ms``; on
 21-24 ms in a fast hour and twice that in a slow one): every stage of the cell slows
 with it.
 Targets on this 2-core machine: at 30 Hz latency median <= 15 ms and p95 <= 33 ms, no
-contract topic below 95 % of its nominal rate (issue 6); at 60 Hz the tracker's latency
-p95 < 50 ms (issue 7). JSON keys: latency_ms_median, latency_ms_p95, topic_rates,
+contract topic below 95 % of its nominal rate; at 60 Hz the tracker's latency
+p95 < 50 ms. JSON keys: latency_ms_median, latency_ms_p95, topic_rates,
 cpu_share, tracker_latency_ms.
 """
 from __future__ import annotations

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the needle model (issue 2): prints a table and writes JSON.
+"""Benchmark of the needle model: prints a table and writes JSON.
 
 For N in {10, 32, 100, 400} springs (80 mm inserted, spacing 80 mm / N, K_T = 1e4):
 median microseconds of a full model update (planes converged again after a 0.1 mm
@@ -83,7 +83,7 @@ BURST = 3
 
 
 def targets(res):
-    """The issue's targets, each with its measured value and whether it is met (the
+    """The model's speed targets, each with its measured value and whether it is met (the
     ratios at every N, not only at N = 32)."""
     u = res['update_us']
     r = res['ratios']

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the tracker at a camera rate (issue 7: images at 60 Hz): table and JSON.
+"""Benchmark of the tracker at a camera rate (images at 60 Hz): table and JSON.
 
     scripts/bench_tracker_rate.py [--rate HZ] [--windows N] [--json FILE]
 
@@ -10,7 +10,7 @@ bounded). Per 8 s window, from the nodes' own ``~/stats``: stereo frames publish
 pairs processed and dropped, tracked tips, the tracker's latency image stamp -> tracked
 tip published (p50 / p95 / max over its last 300 tips), the image's way in (stamp -> its
 callback), processing per pair, and the queue's high-water mark. Medians over the
-windows are reported. Target (issue 7) on this 2-core machine: latency p95 < 50 ms, the
+windows are reported. Target on a 2-core machine: latency p95 < 50 ms, the
 queue within its size, frames dropped rather than queued. The whole cell at 60 Hz is
 ``scripts/bench_graph.py --rate 60``. JSON keys: latency_ms_p95, latency_ms_p50,
 windows, queue_max, queue_size, frames_per_s, pairs_per_s.

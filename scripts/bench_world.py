@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the simulated world (issue 3): prints a table and writes JSON.
+"""Benchmark of the simulated world: prints a table and writes JSON.
 
 Median milliseconds of one ground-truth physics step at 80 mm inserted (a camera
 frame of a 1 mm/s insertion, 0.5 mm springs, default scene), of one stereo render at

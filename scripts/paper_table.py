@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The four experiments of the paper's section IV-C and its Table I (issue 5).
+"""The four experiments of the paper's section IV-C and its Table I.
 
     scripts/paper_table.py --out DIR [--truth-tracking] [--workers N] [--seed N]
                            [--tracker KEY=VALUE ...]
@@ -108,7 +108,7 @@ def table_md(results: dict, truth_tracking: bool, wall: float, tracker: dict | N
                          f'{r["sim_time_s"]:.1f} | {r["run_time_s"]:.1f} | {r["k_t_final"]:.0f} | '
                          f'{r["peak_d_m_mm"]:.2f} | {100 * r["tracking_ok_fraction"]:.0f} % |')
     met = check_goals(results)
-    lines += ['', 'Goals (issue 5): ' + '; '.join(f'{k} {"met" if v else "NOT met"}' for k, v in met.items()),
+    lines += ['', 'Goals: ' + '; '.join(f'{k} {"met" if v else "NOT met"}' for k, v in met.items()),
               '', f'Total wall time {wall:.0f} s (2 workers, shared machine). Plots: '
               '`<scene>_<strategy>.png` (Fig. 3 style).'] + ([f'Command: `{command}`'] if command else []) + ['']
     return '\n'.join(lines)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reachable targets of the four steering strategies (issue 5).
+"""Reachable targets of the four steering strategies.
 
     scripts/reachability.py --out DIR [--workers N] [--images] [--depths 60,90]
                             [--offsets 0,3,10,20] [--angles 0,90,180]

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""One closed-loop insertion in one process, without ROS (issue 5).
+"""One closed-loop insertion in one process, without ROS.
 
     scripts/run_experiment.py --scene FILE [--strategy none|tip|base|fused] [--out DIR]
                               [--truth-tracking] [--seed N] [--camera-rate HZ]

@@ -41,7 +41,7 @@ Reported (printed, and with --json; keys):
   in progress abandoned and the next one started. Its published counts are then
   incomplete: its topics get ``lost`` = null.
 * ``runs``: scene, seconds, end reason, final lateral and axial error of the true tip.
-* ``targets``: the issue's targets and whether they are met.
+* ``targets``: the soak's targets and whether they are met.
 
 The bag (``--record DIR``, default a new folder in the log folder) is deleted at the
 end unless ``--keep-bag`` (30 Hz stereo is 18 MB/s). Exit codes: 0 soak done (targets

@@ -13,7 +13,7 @@ Usage (pytest)::
 
 or without pytest: ``with RosGraph(log_dir) as graph: ...``.
 
-What it guarantees (see /work/shared/design/ROS_NOTES.md):
+What it guarantees (docs/ros.md says why):
 
 * one ``ROS_DOMAIN_ID`` per test run (process), derived from the pid in 1..101 and
   held with a lock file so that concurrent runs on the host never share a domain;
@@ -422,7 +422,7 @@ def pose_message(p, R, stamp, frame_id: str = 'world'):
 # --------------------------------------------------------------------------- rigs
 
 class TrackerRig:
-    """The 60 Hz graph of issue 7 (test_faults, scripts/bench_tracker_rate.py): the
+    """The 60 Hz graph (test_faults, scripts/bench_tracker_rate.py): the
     phantom at ``rate`` on ``scene``, the simulated driver enabled at the scene's start,
     the stereo tracker, and a probe that inserts at 2 mm/s (``send``, one twist) and
     reads the nodes' ``~/stats`` (``stats``)."""

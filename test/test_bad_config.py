@@ -1,4 +1,4 @@
-"""Issue 7, bad configuration and security: refused at start with a message that names
+"""Bad configuration and security: refused at start with a message that names
 the problem, nothing overwritten; discovery local by default; no eval/exec.
 
 * scene files (missing key, wrong type, out-of-range value, unknown key, target outside

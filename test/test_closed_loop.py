@@ -91,7 +91,7 @@ def test_images_short_run_reaches_the_target():
 
 
 def test_with_the_cameras_k_t_is_within_10_percent_of_the_phantom_once_20_mm_are_in():
-    """Issue 4's goal in its condition (default scene, default cameras and noise: rendered
+    """The model update's K_T goal in its condition (default scene, default cameras and noise: rendered
     images, the stereo tracker, the model update started from 1e4 N/m^2): against the
     phantom's own K_T, within 10 % once 20 mm are inserted and from there on. Measured:
     +3 to +5 % at 20 mm, within 6 % from 17.5 mm (two seeds). With the truth fed with

@@ -749,7 +749,7 @@ class _SteerOnly:
 @pytest.mark.parametrize('q6_deg, sigma_deg', [(-340.0, 30.0), (345.0, -40.0), (-300.0, 80.0)])
 def test_the_steer_roll_near_a_wrist_limit_turns_the_long_way_round(q6_deg, sigma_deg):
     """The steer phase rolls the short way to sigma = 0; with J6 near a limit that way
-    runs into it (make cell, session 4: the driver held, the insertion stopped). The
+    runs into it (make cell: the driver holds, the insertion stops). The
     guard turns the other way round in place instead: J6 stays inside its range by the
     margin, the bevel comes back to sigma = 0 (the same orientation, 2 pi away), the
     insertion is zero meanwhile, and steering resumes after."""

@@ -1,4 +1,4 @@
-"""Issue 7, faults on the real graph: the cell fails safe.
+"""Faults on the real graph: the cell fails safe.
 
 Every test runs real node processes on this test run's private domain (localhost
 discovery, see rosgraph.py); the cell ones through ``scripts/start_cell.py`` with a probe
@@ -522,11 +522,11 @@ def test_at_60_hz_the_tracker_drops_frames_not_latency(ros_graph):
     pair in progress plus its own processing cost, never a backlog: p50 <= arrival p50 +
     2.5 processing p50 + 5 ms, p95 <= arrival p95 + (queue_size + 1) processing p95 + 10 ms.
 
-    The issue's speed target (p95 < 50 ms) is a benchmark, ``scripts/bench_graph.py
+    The speed target (p95 < 50 ms) is a benchmark, ``scripts/bench_graph.py
     --rate 60`` (bench/graph_60hz.json), not this test: p95 was 26-40 ms here on a quiet
     machine (processing p50 6-9 ms), 60-120 ms when other jobs shared the 2 cores and
-    89-117 ms on the CI machine, where a first form of this test asserted it and failed;
-    the bounds above hold at every load. Up to three 8 s windows are tried."""
+    89-117 ms on the CI machine, where asserting it would fail; the bounds above hold
+    at every load. Up to three 8 s windows are tried."""
     rig = TrackerRig(ros_graph, SHORT, 60.0)
     probe, send, stats = rig.probe, rig.send, rig.stats
     phantom, tracker = rig.phantom, rig.tracker

@@ -1,4 +1,4 @@
-"""Issue 7, bad messages on every input topic of every node (real processes).
+"""Bad messages on every input topic of every node (real processes).
 
 The five nodes run on one private graph, each with its inputs remapped to a topic of
 its own (``/fz/<node>/...``) so that only the probe talks to it, and the controller's

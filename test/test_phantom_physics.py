@@ -1,7 +1,7 @@
 """Ground-truth physics of the simulated phantom (sim_phantom.physics), no ROS.
 
 References: symmetry (a symmetric tip stays straight; a 180 deg roll mirrors the
-path), the measured natural curvature of a 22G bevel needle in gel (issue 3: 5-10 mm
+path), the measured natural curvature of a 22G bevel needle in gel (5-10 mm
 over 80 mm; the paper's uncontrolled run drifted 7.6 mm), the sign of the bevel force
 (eq. 3 with the cut angle bounded to [0, alpha]), and robustness to bad base poses.
 """

@@ -344,7 +344,7 @@ def _set(d, path, value):
     d[parts[-1]] = value
 
 
-# ------------------------------------------------------------------------------ issue 8
+# ----------------------------------------------------------------- scene contents, model tolerance
 # optional `contains` (what the scene holds) and `model` (the accuracy it needs)
 
 def test_contains_and_model_default_and_are_inferred(raw):

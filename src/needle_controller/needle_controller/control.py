@@ -807,8 +807,8 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
 
     ctrl._new_cycle = new_cycle
 
-    # the steer phase's roll (eq. 15, the short way to sigma = 0): found by `make cell`
-    # (paper_shifted through the graph, session 4): with J6 near -360 deg, the short way
+    # the steer phase's roll (eq. 15, the short way to sigma = 0): in `make cell`
+    # (paper_shifted through the graph) with J6 near -360 deg, the short way
     # pushed it onto the limit, the driver held the whole twist and the insertion stopped
     # 5 mm before the target. Within ``margin`` of a limit, a roll towards it is replaced
     # by the long way round: the base turns the other sense about the needle axis, not

@@ -14,7 +14,7 @@ deviation, springs, the reason of any refusal).
 
 The core is ``needle_model.model_update.ModelUpdater``; this file only converts.
 
-Bad input (issue 7): a pose, tip or shape in another frame, with NaN or infinite
+Bad input: a pose, tip or shape in another frame, with NaN or infinite
 values, or a tracked frame stamped more than ``max_frame_age`` s before (or
 ``max_future`` s after) this node's clock is refused: the previous model is kept, the
 refusal is logged (throttled) and sent on ``/diagnostics`` (at once when the reason

@@ -32,7 +32,7 @@ which the next one's sensor noise is drawn, default 0.5), ``publish_clock``, ``s
 kept: a single bad message cannot make the truth jump or stall on sub-steps). A bad
 value, or a parameter this node does not declare, stops the start (exit code 2).
 
-Fault injection (issue 7; all off by default, validated like the others):
+Fault injection (all off by default, validated like the others):
 ``drop_probability`` (each camera frame, both images and their camera_info, is not
 published with this probability; seeded by ``fault_seed``, independent of the image
 noise), ``blackout_depth`` + ``blackout_duration`` (the cameras go dark for that long,
@@ -135,7 +135,7 @@ class PhantomNode(Node):
                                      'from the last accepted one is refused (m)', (1e-4, 10.0))
         self.max_base_turn = declare(self, 'max_base_turn', 0.5, 'a base pose turned more than '
                                      'this from the last accepted one is refused (rad)', (1e-3, 3.2))
-        # fault injection (issue 7), all off by default
+        # fault injection, all off by default
         self.drop_probability = declare(self, 'drop_probability', 0.0, 'fault injection: '
                                         'probability that a camera frame is not published',
                                         (0.0, 1.0))

@@ -8,7 +8,7 @@ and at once on every change of level or status. Services ``~/stop`` and ``~/enab
 (std_srvs/Trigger). The robot starts disabled (unless ``start_enabled``) at the IK
 solution of the start pose, solved from the rest pose.
 
-Operator commands (issue 7): ``~/stop`` always works (any state, any number of times:
+Operator commands: ``~/stop`` always works (any state, any number of times:
 the robot halts and the driver disables). ``~/enable`` is refused, with the missing
 names, while a node of ``required_nodes`` is not on the graph (start_cell passes the
 cell's nodes). ``~/reset`` (simulation only, refused while enabled) puts the arm back at
