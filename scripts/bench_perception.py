@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Benchmark of perception (issue 4): prints a table and writes JSON.
+"""Benchmark of perception: prints a table and writes JSON.
 
 Median milliseconds per stereo pair for the tracker (detection, triangulation, fit,
 filter) on rendered 640x480 images of the default scene, and per model update with
 the K_T fit at 80 mm inserted (the cell's 2.5 mm model, a tracked frame from the
 phantom truth with 0.1 mm noise). Targets: tracker <= 10 ms, model update <= 5 ms.
 JSON keys: tracker_pair_ms, model_update_ms (+ details).
+
+The rendered images come from sim_phantom (renderer and scene), which is why this bench
+lives here and not in stereo_tracker: the perception core never imports the simulator.
 """
 from __future__ import annotations
 
@@ -13,17 +16,53 @@ import argparse
 import json
 import pathlib
 import statistics
+import sys
 import time
 
 import numpy as np
 
 from needle_model.model_update import ModelUpdater
 from sim_phantom.physics import TruthPhysics, start_base_pose
-from sim_phantom.scene import load_scene
-from stereo_tracker.tracker import bench_tracker
+from sim_phantom.render import StereoRenderer
+from sim_phantom.scene import Scene, SceneError, load_scene
+from stereo_tracker.pairing import SIDES
+from stereo_tracker.tracker import Frame, StereoTracker, TrackerConfig
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 TARGETS = {'tracker_pair_ms': 10.0, 'model_update_ms': 5.0}
+
+
+def tracker_pair_ms(scene: Scene, reps: int = 30) -> tuple[float, dict]:
+    """Median wall time (ms) of ``StereoTracker.process`` per stereo pair (detection,
+    triangulation, fit and filter) at the scene's cameras (640x480 in the default
+    scene), for a needle 60 mm in and bent 3 mm, with image noise (4 different noisy
+    pairs cycled; the first call, which builds the tracker's caches, not timed), and the
+    timed pairs' statuses (a bench of frames the tracker failed on would time the wrong
+    path: ``ok`` should equal ``pairs``)."""
+    r = StereoRenderer(scene)
+    ins, L = scene.insertion, scene.needle.length
+    s = np.linspace(0.0, L, 600)
+    pts = ins.point + 0.06 * ins.direction - (L - s)[:, None] * ins.direction
+    pts = pts + np.outer(0.003 * (s / L) ** 2, [1.0, 0.0, 0.0])
+    rng = np.random.default_rng(0)
+    images = [r.render(pts, rng) for _ in range(4)]
+    cfg = TrackerConfig(insertion_point=tuple(ins.point), insertion_direction=tuple(ins.direction),
+                        needle_diameter=scene.needle.d_out)
+    tr = StereoTracker(cfg)
+    for side, cam in zip(SIDES, r.cameras, strict=True):
+        tr.set_camera_info(side, cam.camera_info_dict())
+    times = []
+    statuses: dict[str, int] = {}
+    for i in range(int(reps) + 1):
+        a, b = images[i % len(images)]
+        t = (i + 1) / 30.0
+        t0 = time.perf_counter()
+        res = tr.process(Frame(a, 'mono8', t), Frame(b, 'mono8', t))
+        if i:
+            times.append(time.perf_counter() - t0)
+            statuses[res.status] = statuses.get(res.status, 0) + 1
+    return statistics.median(times) * 1e3, {'pairs': len(times), 'ok': statuses.get('ok', 0),
+                                            'statuses': statuses}
 
 
 def model_update_ms(scene, reps: int) -> tuple[float, dict]:
@@ -63,15 +102,22 @@ def main(argv=None) -> int:
     ap.add_argument('--reps', type=int, default=40)
     ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'default.yaml'))
     args = ap.parse_args(argv)
-    scene = load_scene(args.scene)
-    tracker = bench_tracker(args.reps, scene)
+    if args.reps < 1:
+        ap.error(f'--reps must be >= 1, got {args.reps}')
+    try:
+        scene = load_scene(args.scene)
+    except SceneError as e:
+        print(f'bench_perception.py: --scene: {e}', file=sys.stderr)
+        return 2
+    tracker, tracked = tracker_pair_ms(scene, args.reps)
     update, details = model_update_ms(scene, args.reps)
-    res = {'tracker_pair_ms': tracker, 'model_update_ms': update, 'details': details,
-           'targets_ms': TARGETS}
+    res = {'tracker_pair_ms': tracker, 'model_update_ms': update,
+           'details': {**details, 'tracker_statuses': tracked['statuses']}, 'targets_ms': TARGETS}
     res['met'] = {k: res[k] <= v for k, v in TARGETS.items()}
     print(f'{"item":<18} {"median ms":>10} {"target ms":>10} {"met":>5}')
     for key, target in TARGETS.items():
         print(f'{key:<18} {res[key]:10.2f} {target:10.1f} {"yes" if res["met"][key] else "NO":>5}')
+    print(f'(tracker: {tracked["ok"]} of {tracked["pairs"]} timed pairs tracked ok)')
     print(f'(model update at 80 mm: {details["springs"]} springs, K_T estimate '
           f'{details["k_t_estimate"]:.0f} vs true {details["k_t_true"]:.0f})')
     with open(args.json, 'w') as f:

@@ -18,17 +18,29 @@ from sim_phantom.scene import load_scene, scene_from_dict
 from stereo_tracker import tracker as tracker_mod
 from stereo_tracker.camera import CameraInfoError, CameraModel, fundamental_matrix
 from stereo_tracker.pairing import StereoPairer
-from stereo_tracker.shape import (CubicCurve, ShapeFilter, cut_at_plane, fit_curve,
-                                  lagrange_basis, resample_matrix)
+from stereo_tracker.shape import (
+    CubicCurve,
+    ShapeFilter,
+    cut_at_plane,
+    fit_curve,
+    lagrange_basis,
+    resample_matrix,
+)
 from stereo_tracker.stereo import epipolar_matches, triangulate
-from stereo_tracker.tracker import (ConfigError, Frame, StereoTracker, TrackerConfig,
-                                    bench_tracker, orientation_frame, orientations,
-                                    tip_orientation)
+from stereo_tracker.tracker import (
+    ConfigError,
+    Frame,
+    StereoTracker,
+    TrackerConfig,
+    orientation_frame,
+    orientations,
+    tip_orientation,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 DEPTHS = (0.010, 0.030, 0.060, 0.080)
 FRAMES = 20
-TIP_GOAL, SHAPE_GOAL = 0.25e-3, 0.30e-3        # m RMS (issue 4)
+TIP_GOAL, SHAPE_GOAL = 0.25e-3, 0.30e-3        # m RMS (the tracker's accuracy goals)
 
 
 # --------------------------------------------------------------------------- fixtures
@@ -50,7 +62,7 @@ def model_shapes(scene):
     K_T = 2e4 N/m^2, at each depth of DEPTHS: {depth: (points (n, 3), tip)}."""
     L = scene.needle.length
     out = {}
-    for D, tip, model in insert_straight(2e4, max(DEPTHS), needle=scene.needle_model_needle()):
+    for D, _tip, model in insert_straight(2e4, max(DEPTHS), needle=scene.needle_model_needle()):
         for d in DEPTHS:
             if d not in out and abs(D - d) < 5e-5:
                 out[d] = (model.point_at(np.linspace(0.0, L, 2521)), model.tip_position())
@@ -83,7 +95,7 @@ def make_tracker(scene, cameras, **kw):
     cfg = TrackerConfig(insertion_point=tuple(ins.point), insertion_direction=tuple(ins.direction),
                         needle_diameter=scene.needle.d_out, **kw)
     tr = StereoTracker(cfg)
-    for side, cam in zip(('left', 'right'), cameras):
+    for side, cam in zip(('left', 'right'), cameras, strict=True):
         assert tr.set_camera_info(side, cam.camera_info_dict()) == ''
     return tr
 
@@ -518,7 +530,7 @@ def test_orientations_equal_scipys_composition_of_smallest_rotations(ref):
                 ax = np.cross(a, [0, 1.0, 0])
         return Rotation.from_rotvec(ang * ax / np.linalg.norm(ax))
     base = smallest(np.array([0, 0, 1.0]), ref)
-    for qi, ti in zip(q, t):
+    for qi, ti in zip(q, t, strict=True):
         expect = (smallest(ref, ti) * base).as_matrix()
         np.testing.assert_allclose(Rotation.from_quat(qi).as_matrix(), expect, atol=1e-9)
         np.testing.assert_allclose(np.linalg.norm(qi), 1.0, atol=1e-12)
@@ -545,10 +557,16 @@ def test_the_tip_orientation_in_floats_equals_the_vectorised_one(ref):
                                    rtol=0, atol=max(bound, 8 * eps))
 
 
-def test_bench_tracker_runs():
-    """The benchmark entry point (its 10 ms target is reported, not timed here)."""
-    ms = bench_tracker(3)
+def test_the_perception_bench_times_the_tracker_on_rendered_pairs(scene):
+    """scripts/bench_perception.py's tracker bench (its 10 ms target is reported there,
+    not timed here): a finite, positive median over pairs that all tracked ``ok`` (the
+    bench times the path the cell runs, not a failing one)."""
+    import sys
+    sys.path.insert(0, str(ROOT / 'scripts'))
+    import bench_perception
+    ms, tracked = bench_perception.tracker_pair_ms(scene, 3)
     assert np.isfinite(ms) and ms > 0
+    assert tracked['pairs'] == 3 and tracked['ok'] == 3, tracked
 
 
 def test_a_view_detected_before_its_pair_gives_the_same_result(scene, renderer):
@@ -717,7 +735,7 @@ def test_the_compiled_least_squares_is_lstsq():
     with fewer distinct parameters than coefficients gets lstsq's minimum-norm answer."""
     from stereo_tracker.shape import NODES, _solve, solve_reference
     rng = np.random.default_rng(8)
-    for trial in range(200):
+    for _trial in range(200):
         n = int(rng.integers(4, 60))
         u = np.sort(rng.uniform(0.0, 1.0, n))
         u[0], u[-1] = 0.0, 1.0
@@ -743,6 +761,7 @@ def test_the_hot_path_helpers_equal_numpy_and_filterpy():
     float32, float64 and uint8, infinities, strided views), filterpy's
     Q_discrete_white_noise, np.kron and np.cross (the same bytes)."""
     from filterpy.common import Q_discrete_white_noise
+
     from stereo_tracker.shape import kron_eye3, median, white_noise_q2
     rng = np.random.default_rng(3)
     for n in (1, 2, 3, 4, 7, 10, 201, 1000):

@@ -40,7 +40,7 @@ from .shape import CubicCurve, FilterSettings, ShapeFilter, cut_at_plane, fit_cu
 from .stereo import epipolar_matches, reprojection_errors, triangulate
 
 __all__ = ['ConfigError', 'TrackerConfig', 'PARAMETERS', 'TrackResult', 'StereoTracker',
-           'Frame', 'orientations', 'bench_tracker', 'STATUSES']
+           'Frame', 'orientations', 'STATUSES']
 
 MAX_STEREO_POINTS = 40     # left needle points triangulated per pair (block means)
 ABOVE_SURFACE_FIT = 3e-3   # m of shaft above the surface included in the fit, then cut
@@ -511,41 +511,3 @@ def _block_means(x, t, max_points):
     counts = np.diff(np.append(starts, n))[:, None]
     return np.add.reduceat(x, starts, axis=0) / counts
 
-
-def bench_tracker(n: int = 30, scene=None) -> float:
-    """Median wall time (ms) of :meth:`StereoTracker.process` per stereo pair
-    (detection, triangulation, fit and filter) at the default scene's 640x480, for a
-    needle 60 mm in and bent 3 mm, with image noise (4 different noisy pairs cycled)."""
-    from pathlib import Path
-
-    from sim_phantom.render import StereoRenderer
-    from sim_phantom.scene import load_scene
-    if scene is None:
-        for parent in Path(__file__).resolve().parents:
-            cand = parent / 'config' / 'scenes' / 'default.yaml'
-            if cand.exists():
-                scene = load_scene(cand)
-                break
-        else:
-            raise FileNotFoundError('config/scenes/default.yaml not found above ' + __file__)
-    r = StereoRenderer(scene)
-    ins, L = scene.insertion, scene.needle.length
-    s = np.linspace(0.0, L, 600)
-    pts = ins.point + 0.06 * ins.direction - (L - s)[:, None] * ins.direction
-    pts = pts + np.outer(0.003 * (s / L) ** 2, [1.0, 0.0, 0.0])
-    rng = np.random.default_rng(0)
-    images = [r.render(pts, rng) for _ in range(4)]
-    cfg = TrackerConfig(insertion_point=tuple(ins.point), insertion_direction=tuple(ins.direction),
-                        needle_diameter=scene.needle.d_out)
-    tr = StereoTracker(cfg)
-    for side, cam in zip(SIDES, r.cameras):
-        tr.set_camera_info(side, cam.camera_info_dict())
-    times = []
-    for i in range(int(n) + 1):
-        a, b = images[i % len(images)]
-        t = (i + 1) / 30.0
-        t0 = time.perf_counter()
-        tr.process(Frame(a, 'mono8', t), Frame(b, 'mono8', t))
-        if i:
-            times.append(time.perf_counter() - t0)
-    return float(np.median(times) * 1e3)
