@@ -18,7 +18,7 @@ bevel direction = -y. The target in the tip frame is p_tar = R_tip^T (target - t
 Rotating the tip by +w about its z axis turns the bevel direction towards +x, and
 increases sigma of eq. 14 at the rate w; eq. 15's minus sign then drives sigma to zero.
 
-Choices (the reasons and measurements: src/needle_controller/README.md):
+Choices (the reasons and measurements: docs/steering.md):
 
 * Pseudo-inverses are Euclidean in [m/s, rad/s], as in the paper. Singular values below
   ``rank_tol`` (relative to the largest, and 1e-12 absolute) are truncated; below
@@ -105,7 +105,7 @@ def describe_range(name: str) -> str:
 class ControllerConfig:
     """Settings of ``HybridController`` (SI units). Validated on construction: a bad value
     raises ``ConfigError`` naming the field and its range. Defaults and their reasons are
-    in src/needle_controller/README.md."""
+    in docs/steering.md."""
 
     strategy: str = 'fused'
     #: |v_t^d| of eq. 25: the paper's 1 mm/s
