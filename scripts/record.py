@@ -1,31 +1,58 @@
 #!/usr/bin/env python3
 """Record cell topics to a real rosbag2 bag (rosbags writer, serialized messages).
 
-    scripts/record.py [--topics T ...] [--storage mcap|sqlite3] [--summary FILE] DIR
+    scripts/record.py [--topics T ...] [--storage mcap|sqlite3] [--compression none|zstd|lz4]
+                      [--image-every N] [--summary FILE] BAG
 
 A recorder node subscribes raw (serialized CDR, no deserialisation) to every requested
 topic as soon as it appears on the graph, with a QoS that matches its publishers
 (best effort for sensor streams, transient local for latched state), and writes each
-message with its receive time. ``DIR`` must not exist (nothing is overwritten). The
+message with its receive time. ``BAG`` must not exist (nothing is overwritten). The
 bag is closed in every exit path (end of --duration, SIGINT, SIGTERM, an error), so
 ``metadata.yaml`` is written and ``ros2 bag info`` / rosbags' AnyReader read it. With
 mcap, the pending chunk is also written out every ``--flush`` seconds, so a recorder
 killed with SIGKILL leaves a file readable up to its last chunk (see README).
 
-Default topics: the cell's contract topics (README topic table). Exit codes: 0 done,
-2 bad arguments (e.g. DIR exists), 1 an error while recording.
+QoS: each topic's ``offered_qos_profiles`` are those its publishers offer on the graph
+when the recorder subscribes (``get_publishers_info_by_topic``, one profile per
+publisher), written as rosbag2 Jazzy writes them: a YAML list in ``metadata.yaml``
+(metadata version 9: policy names such as ``reliable``, ``transient_local``) and the
+same list as a YAML string in the mcap channel metadata / the sqlite3 topics table.
+Durations are the graph's (``sec: 9223372036, nsec: 854775807``: infinite). DDS
+discovery does not carry a publisher's history and depth: Fast DDS reports them as
+``history: unknown, depth: 0``, and so they are recorded, as ``ros2 bag record`` does
+(scripts/replay.py chooses the depth for those).
+
+Compression (``--compression``): with mcap, zstd or lz4 compression of each chunk, the
+mcap format's own (what rosbag2's mcap plugin writes with its ``compression`` storage
+option; every mcap reader, ``ros2 bag`` included, decompresses it); the bag stays a
+plain ``.mcap`` file, every flushed chunk readable and ``--recover`` unchanged. With
+sqlite3, zstd compresses each message (rosbag2's ``compression_mode: message``, read by
+``ros2 bag`` with its zstd plugin); lz4 is refused there (rosbag2 has no lz4 compressor).
+
+Decimation (``--image-every N``): of the camera topics (sensor_msgs Image,
+CompressedImage, CameraInfo) only every Nth frame is written, the frame decided by the
+header stamp for all the cameras of a rig at once (the topics under one namespace, e.g.
+``/stereo``: left and right images and their camera_info): a stereo pair is written
+whole or not at all, even when a message of it is lost on the way. The other topics
+are written whole. Messages left out are counted (``~/stats`` ``decimated``).
+
+Default topics: the cell's contract topics (README topic table) and the model update's
+RViz markers. Exit codes: 0 done, 2 bad arguments (e.g. BAG exists), 1 an error while
+recording.
 
 Recovering a bag whose recorder was killed (SIGKILL, power loss)::
 
-    scripts/record.py --recover DIR NEW_DIR
+    scripts/record.py BAG --recover NEW_BAG
 
-A killed recorder leaves ``DIR/DIR.mcap`` without its summary section and no
+A killed recorder leaves ``BAG/BAG.mcap`` without its summary section and no
 ``metadata.yaml``: rosbags' AnyReader and ``ros2 bag`` refuse it. Every chunk written
 before the kill is intact (the recorder writes its pending chunk every ``--flush`` s, 1 s
 by default, so at most the last ``--flush`` s are lost). ``--recover`` reads the file
-with the ``mcap`` package's stream reader up to the torn end (schemas, channels and
-the messages of every complete chunk) and writes them into a new, closed rosbag2 bag
-``NEW_DIR`` (mcap; ``DIR`` is only read), printing the messages recovered per topic.
+with the ``mcap`` package's stream reader up to the torn end (schemas, channels with
+their offered QoS, and the messages of every complete chunk, compressed or not) and
+writes them into a new, closed, uncompressed rosbag2 bag ``NEW_BAG`` (mcap; ``BAG`` is
+only read), printing the messages recovered per topic.
 
 Security: message types come from the graph; only names of the form
 ``package/msg/Type`` are imported (``get_message``), nothing is evaluated.
@@ -37,8 +64,10 @@ import json
 import os
 import pathlib
 import re
+import struct
 import sys
 import time
+from collections import deque
 
 TYPE_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*/msg/[A-Za-z][A-Za-z0-9_]*$')
 
@@ -50,19 +79,50 @@ CONTRACT_TOPICS = (
     '/needle/target', '/viper/cmd_twist', '/viper/needle_base_pose', '/joint_states',
     '/diagnostics', '/phantom/needle_truth',
 )
+#: recorded by default besides the contract topics (RViz markers of the model update, 5 Hz)
+EXTRA_TOPICS = ('/needle/model/markers',)
+DEFAULT_TOPICS = CONTRACT_TOPICS + EXTRA_TOPICS
+COMPRESSIONS = ('none', 'zstd', 'lz4')
+#: the camera topics --image-every decimates (a frame = the messages of one header stamp)
+CAMERA_TYPES = ('sensor_msgs/msg/Image', 'sensor_msgs/msg/CompressedImage', 'sensor_msgs/msg/CameraInfo')
+#: messages of the cameras of one rig within this of each other are one frame (s; the
+#: stereo tracker's default pairing tolerance)
+FRAME_TOLERANCE_S = 0.002
 
 
-def parse_args(argv):
+def _image_every(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f'{text!r}: allowed an integer >= 1 (1: every image)')
+    return n
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The command line (the docstring's forms; tested against them)."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('dir', help='output bag folder (must not exist); with --recover the killed bag')
-    ap.add_argument('--recover', metavar='NEW_DIR', default='',
-                    help='recover the killed mcap bag DIR into the new bag NEW_DIR, then exit')
-    ap.add_argument('--topics', nargs='+', default=list(CONTRACT_TOPICS))
+    ap.add_argument('dir', metavar='BAG', help='output bag folder (must not exist); with --recover '
+                    'the killed bag')
+    ap.add_argument('--recover', metavar='NEW_BAG', default='',
+                    help='recover the killed mcap bag BAG into the new bag NEW_BAG, then exit '
+                    '(scripts/record.py BAG --recover NEW_BAG)')
+    ap.add_argument('--topics', nargs='+', default=list(DEFAULT_TOPICS))
     ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
+    ap.add_argument('--compression', choices=COMPRESSIONS, default='none',
+                    help='mcap: chunk compression (zstd or lz4); sqlite3: zstd per message')
+    ap.add_argument('--image-every', type=_image_every, default=1, metavar='N',
+                    help='keep every Nth frame of the camera topics (a stereo pair and its '
+                    'camera_info whole); 1: all')
     ap.add_argument('--duration', type=float, default=0.0, help='stop after S seconds (0: until signalled)')
     ap.add_argument('--flush', type=float, default=1.0, help='mcap: write the pending chunk every S seconds')
     ap.add_argument('--summary', default='', help='write per-topic message counts here (JSON) on close')
-    return ap.parse_args(argv)
+    return ap
+
+
+def parse_args(argv):
+    return build_parser().parse_args(argv)
 
 
 def get_message(ros_type: str):
@@ -78,12 +138,145 @@ def get_message(ros_type: str):
     return cls
 
 
+# --------------------------------------------------------------------------- QoS
+
+def _duration(ns: int):
+    from rosbags.interfaces import QosTime
+    ns = int(ns)
+    return QosTime(ns // 1_000_000_000, ns % 1_000_000_000)
+
+
+def _policy(enum, value):
+    try:
+        return enum(int(value))
+    except (TypeError, ValueError):
+        return enum.UNKNOWN
+
+
+def offered_qos(profile):
+    """An rclpy QoSProfile (a publisher's, from ``get_publishers_info_by_topic``) as
+    rosbags' ``Qos``: every policy as the graph reports it (the enum values of rmw,
+    rclpy and rosbags are the same numbers), durations split into sec / nsec."""
+    from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability
+    return Qos(_policy(QosHistory, profile.history), int(profile.depth),
+               _policy(QosReliability, profile.reliability), _policy(QosDurability, profile.durability),
+               _duration(profile.deadline.nanoseconds), _duration(profile.lifespan.nanoseconds),
+               _policy(QosLiveliness, profile.liveliness),
+               _duration(profile.liveliness_lease_duration.nanoseconds),
+               bool(profile.avoid_ros_namespace_conventions))
+
+
+# --------------------------------------------------------------------------- decimation
+
+def header_stamp_ns(data) -> int | None:
+    """The header stamp (ns) of a serialized message that starts with a std_msgs/Header
+    (Image, CompressedImage, CameraInfo), read from the CDR bytes: the 4-byte
+    encapsulation header (its second byte 1: little endian), then sec (int32), nanosec
+    (uint32). None if the bytes are too short to hold it."""
+    if len(data) < 12:
+        return None
+    sec, nsec = struct.unpack_from('<iI' if data[1] & 1 else '>iI', data, 4)
+    return sec * 1_000_000_000 + nsec
+
+
+class ImageDecimator:
+    """``--image-every N``: which camera messages are written.
+
+    A frame is the set of camera messages of one rig (the topics under one namespace:
+    ``/stereo/left/image_raw`` and ``/stereo/right/camera_info`` are both of rig
+    ``/stereo``) whose header stamps are within ``tolerance_ns`` of each other; the
+    first message of a new frame decides for the whole frame (every Nth frame of the rig
+    is kept, the first one seen included), the others follow that decision. So a pair
+    is kept whole or dropped whole whatever order its messages come in, and a message
+    lost on the way does not shift the others' phase. Other topics are always kept."""
+
+    def __init__(self, every: int, tolerance_ns: int = int(FRAME_TOLERANCE_S * 1e9), memory: int = 64):
+        self.every = int(every)
+        self.tolerance_ns = int(tolerance_ns)
+        self.memory = memory
+        self.rigs: dict[str, str] = {}          # camera topic -> rig
+        self.frames: dict[str, deque] = {}      # rig -> recent (stamp ns, keep)
+        self.count: dict[str, int] = {}         # rig -> frames seen
+        self.dropped: dict[str, int] = {}       # topic -> messages left out
+
+    @staticmethod
+    def rig_of(topic: str) -> str:
+        """'/stereo/left/image_raw' -> '/stereo' (the camera's namespace's parent)."""
+        return topic.rsplit('/', 2)[0] if topic.count('/') >= 2 else ''
+
+    def add(self, topic: str, ros_type: str) -> None:
+        if self.every > 1 and ros_type in CAMERA_TYPES:
+            rig = self.rig_of(topic)
+            self.rigs[topic] = rig
+            self.frames.setdefault(rig, deque(maxlen=self.memory))
+            self.count.setdefault(rig, 0)
+            self.dropped.setdefault(topic, 0)
+
+    def keep(self, topic: str, data) -> bool:
+        rig = self.rigs.get(topic)
+        if rig is None:
+            return True
+        stamp = header_stamp_ns(data)
+        if stamp is None:
+            return True                          # not ours to judge: written
+        frames = self.frames[rig]
+        decision = next((d for t, d in reversed(frames) if abs(t - stamp) <= self.tolerance_ns), None)
+        if decision is None:                     # a new frame of this rig
+            decision = self.count[rig] % self.every == 0
+            self.count[rig] += 1
+            frames.append((stamp, decision))
+        if not decision:
+            self.dropped[topic] += 1
+        return decision
+
+
+# --------------------------------------------------------------------------- writing
+
+def _lz4_mcap_writer():
+    """rosbags' mcap storage writer with lz4 chunk compression (rosbags writes zstd
+    chunks itself; the chunk record names its compression, so any mcap reader reads
+    both). The LZ4 frame format, as the mcap specification asks."""
+    from lz4.frame import compress
+    from rosbags.rosbag2.storage_mcap import McapWriter
+
+    class Lz4McapWriter(McapWriter):
+        def __init__(self, path, compression):
+            super().__init__(path, compression)
+            self.compression, self.compressor = 'lz4', compress
+    return Lz4McapWriter
+
+
+def open_writer(path: pathlib.Path, storage: str, compression: str = 'none'):
+    """An open rosbags Writer (rosbag2 version 9) of ``storage`` with ``compression``
+    (ValueError for a combination rosbag2 cannot read: lz4 with sqlite3)."""
+    from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
+    if compression not in COMPRESSIONS:
+        raise ValueError(f'compression {compression!r}: allowed {", ".join(COMPRESSIONS)}')
+    if storage == 'sqlite3' and compression == 'lz4':
+        raise ValueError('--compression lz4 is an mcap chunk compression; sqlite3 bags take zstd '
+                         '(per message) or none')
+    plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
+    writer = Writer(path, version=9, storage_plugin=plugin)
+    if compression == 'zstd':
+        writer.set_compression(CompressionMode.STORAGE if storage == 'mcap' else CompressionMode.MESSAGE,
+                               CompressionFormat.ZSTD)
+    elif compression == 'lz4':
+        writer.STORAGE_PLUGINS = {**Writer.STORAGE_PLUGINS, StoragePlugin.MCAP: _lz4_mcap_writer()}
+    writer.open()
+    return writer
+
+
+class BadBag(ValueError):
+    """A bag this tool will not take further (the reason in the message)."""
+
+
 def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
     """Messages of the killed mcap bag ``src`` (a folder or its .mcap file) up to the
-    last complete chunk, written into the new rosbag2 bag ``dst``. Returns the counts
-    per topic. Raises FileNotFoundError / FileExistsError / ValueError with the reason."""
+    last complete chunk, written into the new rosbag2 bag ``dst`` with the offered QoS
+    of their channels. Returns the counts per topic. Raises FileNotFoundError /
+    FileExistsError / ValueError with the reason."""
     from mcap.stream_reader import StreamReader
-    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.rosbag2.metadata import parse_qos
     from rosbags.typesys import Stores, get_typestore
     files = sorted(src.glob('*.mcap')) if src.is_dir() else [src]
     if not files or not files[0].is_file():
@@ -92,8 +285,7 @@ def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
         raise FileExistsError(f'{dst} already exists; nothing overwritten (choose a new folder)')
     typestore = get_typestore(Stores.ROS2_JAZZY)
     schemas, channels, counts = {}, {}, {}
-    writer = Writer(dst, version=9, storage_plugin=StoragePlugin.MCAP)
-    writer.open()
+    writer = open_writer(dst, 'mcap')
     conns = {}
     try:
         for f in files:
@@ -104,16 +296,24 @@ def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
                         if kind == 'Schema':
                             schemas[rec.id] = rec.name
                         elif kind == 'Channel':
-                            channels[rec.id] = (rec.topic, schemas.get(rec.schema_id, ''))
+                            channels[rec.id] = (rec.topic, schemas.get(rec.schema_id, ''),
+                                                rec.metadata.get('offered_qos_profiles', ''))
                         elif kind == 'Message' and rec.channel_id in channels:
-                            topic, msgtype = channels[rec.channel_id]
+                            topic, msgtype, qos_text = channels[rec.channel_id]
                             if topic not in conns:
                                 if not TYPE_NAME.match(msgtype):
-                                    raise ValueError(f'{topic}: bad type name {msgtype!r}')
-                                conns[topic] = writer.add_connection(topic, msgtype, typestore=typestore)
+                                    raise BadBag(f'{topic}: bad type name {msgtype!r}')
+                                try:
+                                    qos = parse_qos(qos_text)
+                                except Exception:  # noqa: BLE001 - a torn or foreign QoS string
+                                    qos = []
+                                conns[topic] = writer.add_connection(topic, msgtype, typestore=typestore,
+                                                                     offered_qos_profiles=qos)
                                 counts[topic] = 0
                             writer.write(conns[topic], rec.log_time, rec.data)
                             counts[topic] += 1
+                except BadBag:
+                    raise
                 except Exception:  # noqa: BLE001 - the torn end of a killed recorder's file
                     pass
     finally:
@@ -122,28 +322,35 @@ def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
 
 
 class BagRecorder:
-    """The recording part of the node: connections, writes, flushes, close."""
+    """The recording part of the node: connections, decimation, writes, flushes, close."""
 
-    def __init__(self, path: pathlib.Path, storage: str):
-        from rosbags.rosbag2 import StoragePlugin, Writer
+    def __init__(self, path: pathlib.Path, storage: str, compression: str = 'none', image_every: int = 1):
         from rosbags.typesys import Stores, get_typestore
-        plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
         self.typestore = get_typestore(Stores.ROS2_JAZZY)
-        self.writer = Writer(path, version=9, storage_plugin=plugin)
-        self.writer.open()
+        self.writer = open_writer(path, storage, compression)
         self.storage = storage
+        self.decimator = ImageDecimator(image_every)
         self.connections = {}
         self.counts: dict[str, int] = {}
         self.closed = False
 
-    def add(self, topic: str, ros_type: str):
-        """ros_type like 'sensor_msgs/msg/Image'."""
-        self.connections[topic] = self.writer.add_connection(topic, ros_type, typestore=self.typestore)
+    def add(self, topic: str, ros_type: str, offered_qos_profiles=()):
+        """ros_type like 'sensor_msgs/msg/Image'; offered_qos_profiles: rosbags ``Qos``
+        (``offered_qos``), one per publisher."""
+        self.connections[topic] = self.writer.add_connection(
+            topic, ros_type, typestore=self.typestore, offered_qos_profiles=list(offered_qos_profiles))
         self.counts[topic] = 0
+        self.decimator.add(topic, ros_type)
 
     def write(self, topic: str, t_ns: int, data: bytes):
-        self.writer.write(self.connections[topic], t_ns, data)
-        self.counts[topic] += 1
+        if self.decimator.keep(topic, data):
+            self.writer.write(self.connections[topic], t_ns, data)
+            self.counts[topic] += 1
+
+    @property
+    def decimated(self) -> dict[str, int]:
+        """Messages left out by --image-every, per camera topic."""
+        return dict(self.decimator.dropped)
 
     def flush(self):
         st = getattr(self.writer, 'storage', None)
@@ -178,6 +385,10 @@ def main(argv=None) -> int:
     if not out.parent.is_dir():
         print(f'record.py: parent folder {out.parent} does not exist', file=sys.stderr)
         return 2
+    if args.storage == 'sqlite3' and args.compression == 'lz4':
+        print('record.py: --compression lz4 is an mcap chunk compression; with --storage sqlite3 '
+              'allowed zstd (per message) or none', file=sys.stderr)
+        return 2
 
     import rclpy
     from rclpy.executors import ExternalShutdownException
@@ -189,14 +400,13 @@ def main(argv=None) -> int:
     tune_malloc()                   # image-sized buffers from the heap, reused
     rclpy.init()
     node = Node('recorder')
-    bag = BagRecorder(out, args.storage)
+    bag = BagRecorder(out, args.storage, args.compression, args.image_every)
     wanted = set(args.topics)
     subs = {}
     skipped = set()
     code = 0
 
-    def qos_for(topic, ros_type=''):
-        infos = node.get_publishers_info_by_topic(topic)
+    def qos_for(infos, ros_type=''):
         best_effort = any(i.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT for i in infos)
         latched = infos and all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
         return QoSProfile(
@@ -211,7 +421,8 @@ def main(argv=None) -> int:
     def discover():
         for topic, types in node.get_topic_names_and_types():
             if topic in wanted and topic not in subs and topic not in skipped and types:
-                if not node.get_publishers_info_by_topic(topic):
+                infos = node.get_publishers_info_by_topic(topic)
+                if not infos:
                     continue
                 ros_type = types[0]
                 try:
@@ -220,21 +431,23 @@ def main(argv=None) -> int:
                     skipped.add(topic)
                     node.get_logger().error(f'{topic}: not recorded: {e}')
                     continue
-                bag.add(topic, ros_type)
+                # the publishers' own offers, as ros2 bag record keeps them (replay uses them)
+                bag.add(topic, ros_type, [offered_qos(i.qos_profile) for i in infos])
 
                 def cb(data, topic=topic):
                     bag.write(topic, time.time_ns(), data)
                 subs[topic] = node.create_subscription(msg_class, topic, cb,
-                                                       qos_for(topic, ros_type), raw=True)
+                                                       qos_for(infos, ros_type), raw=True)
                 node.get_logger().info(f'recording {topic} [{ros_type}]')
 
     from std_srvs.srv import Trigger
 
     def on_stats(_req, resp):
-        """~/stats: messages written so far per topic (JSON), for scripts/soak.py."""
+        """~/stats: messages written so far per topic (JSON), for scripts/soak.py; and
+        the camera messages --image-every left out."""
         resp.success = True
         resp.message = json.dumps({'node': 'recorder', 'pid': os.getpid(), 'time': time.time(),
-                                   'recorded': dict(bag.counts)})
+                                   'recorded': dict(bag.counts), 'decimated': bag.decimated})
         return resp
     node.create_service(Trigger, '~/stats', on_stats)
     discover()
@@ -259,7 +472,10 @@ def main(argv=None) -> int:
     finally:
         bag.close()
         total = sum(bag.counts.values())
-        print(f'record.py: bag {out} closed, {total} messages on {len(bag.counts)} topics', flush=True)
+        left_out = sum(bag.decimated.values())
+        print(f'record.py: bag {out} closed, {total} messages on {len(bag.counts)} topics'
+              + (f' ({left_out} camera messages left out by --image-every {args.image_every})'
+                 if args.image_every > 1 else ''), flush=True)
         if args.summary:
             pathlib.Path(args.summary).write_text(json.dumps(bag.counts, indent=2))
         node.destroy_node()
