@@ -147,7 +147,7 @@ def test_every_contract_topic_has_its_type_and_rate(graph_run):
     recorder and this test, made 23.4-26.7 of its 30 Hz in full-suite runs here (its timer
     skips a tick whenever a frame runs late), and the tracker, which drops the frames it
     cannot take, 20 Hz. Whether the cell keeps its rates is a speed property of the
-    machine: scripts/bench_graph.py measures it against the issue's 95 % (bench/graph.json).
+    machine: scripts/bench_graph.py measures it against the 95 % rate target (bench/graph.json).
     Downstream, what holds at any load: the tracker keeps at least every other frame,
     the model update follows every tracked frame, the controller computes a twist for
     every tracked tip."""

@@ -20,14 +20,14 @@ from needle_model.needle import Needle
 def test_second_moment_is_eq_10():
     n = Needle()
     assert n.second_moment == pytest.approx(math.pi / 64 * (0.7e-3 ** 4 - 0.48e-3 ** 4), rel=1e-15)
-    assert n.EI == pytest.approx(1.84e-3, rel=0.01)   # NUMERICS.md
+    assert n.EI == pytest.approx(1.84e-3, rel=0.01)   # docs/model.md
 
 
 def test_bevel_load_closed_forms():
     n = Needle()
     f0, m0 = n.tip_load(2e4, 0.0)
     assert f0 == pytest.approx(-2e4 * 0.7e-3 ** 2 / (4 * math.sin(math.radians(24))), rel=1e-12)
-    assert f0 == pytest.approx(-6.0e-3, rel=0.01)      # about 6 mN (AUTHORS_CODE.md)
+    assert f0 == pytest.approx(-6.0e-3, rel=0.01)      # about 6 mN (docs/model.md)
     assert m0 > 0
     assert math.degrees(n.balance_angle()) == pytest.approx(12.5, abs=0.1)
     assert Needle(beveled=False).tip_load(2e4, 0.0) == (0.0, 0.0)
@@ -271,7 +271,7 @@ def test_natural_curvature_is_physical_stable_and_spacing_independent():
 
 @pytest.mark.parametrize('k_t', [2e4, 4e4])
 def test_natural_curvature_matches_steady_state_formula(k_t):
-    """kappa = M0/EI + F0/(EI beta_w) + sqrt(K_T/EI) l (NUMERICS.md section 6), l the
+    """kappa = M0/EI + F0/(EI beta_w) + sqrt(K_T/EI) l (docs/model.md), l the
     mean rest-point offset the sharp-edge rule produced; curvature read off the model
     tip path over its last 40 mm (steady state)."""
     from needle_model.demo import insert_straight

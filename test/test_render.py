@@ -118,7 +118,7 @@ Z_SEEN = 0.235
 
 @pytest.mark.parametrize('name', ['default', 'short'])
 def test_box_target_and_needle_below_15mm_above_the_surface_are_in_both_images(name):
-    """The placement of the issue: about 0.33 m from the phantom, baseline 0.15 m,
+    """The cameras' placement: about 0.33 m from the phantom, baseline 0.15 m,
     f = 1200 px, 640x480, converging from the -y side, about horizontal (a slight
     downward tilt allowed). In both images with >= 5 px margin: the whole box, the
     target and the needle from z = 0.235 (15 mm above the surface) down to the depth

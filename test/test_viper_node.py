@@ -19,7 +19,7 @@ from std_srvs.srv import Trigger
 from rosgraph import ros_graph  # noqa: F401  (fixture)
 from viper_driver import kinematics as kin
 
-# message support imports lark, which warns about sre_parse / sre_constants (ROS_NOTES)
+# message support imports lark, which warns about sre_parse / sre_constants (docs/ros.md)
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
 MODULE = 'viper_driver.driver_node'

@@ -22,7 +22,7 @@ onto the tracked axis.
 ``build`` = ``set_base_pose`` + ``set_springs`` + ``solve``. What is not transmitted and
 so not rebuilt: the explicit bevel load (``set_springs`` leaves it off; its effect on the
 Jacobian is second order: the cut offset, which is in the rest points, steers the
-needle 20-40 times more, NUMERICS.md section 6) and the planes (the solve finds them).
+needle 20-40 times more, docs/model.md) and the planes (the solve finds them).
 """
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 
 Unknowns: for each of the N+1 segments, the cubic S_i(l) = sum_k a_k l^k (eq. 4) with
 its coefficients stored as c_k = a_k H^k (metres; H is one global length scale, so the
-units stay physical and every segment keeps its local origin, NUMERICS.md section 4).
+units stay physical and every segment keeps its local origin, docs/model.md).
 Per segment the 12 unknowns are ordered [c0(xyz), c1(xyz), c2(xyz), c3(xyz)].
 
 Equations, 12(N+1) of them:

@@ -1,7 +1,7 @@
 """K_T estimator: fit the tissue stiffness so the model shape matches a measured shape.
 
 Gauss-Newton on theta = log K_T, bounded, with residuals scaled by the measurement
-noise (NUMERICS.md section 3: residuals left in metres stop early). Residual of a
+noise (docs/model.md: residuals left in metres stop early). Residual of a
 measured point: its offset from the nearest point of the model needle, with the
 component along the needle removed (a point anywhere along the shaft constrains only
 the lateral shape). The sensitivity of the shape to K_T comes from the same banded

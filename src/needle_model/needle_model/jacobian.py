@@ -13,7 +13,7 @@ rows are the tip screw in the tip frame. Two methods:
   the needle slides through the springs, which the length sensitivity carries (the
   last segment takes up the length the others give).
 * ``fd``: every column by full re-solves of perturbed copies (central differences,
-  insertion forwards, NUMERICS.md section 3). The reference.
+  insertion forwards, docs/model.md). The reference.
 """
 from __future__ import annotations
 

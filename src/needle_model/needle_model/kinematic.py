@@ -17,7 +17,7 @@ from .needle import Needle
 
 
 def natural_curvature(needle: Needle, k_t: float, offset: float | None = None) -> float:
-    """Steady-state curvature of a beveled needle pushed straight (NUMERICS.md section 6).
+    """Steady-state curvature of a beveled needle pushed straight (docs/model.md).
 
     kappa = M0/EI + F0/(EI beta_w) + sqrt(K_T/EI) l, beta_w = (K_T / 4EI)^(1/4), with
     (F0, M0) the tip load at zero cut angle and l the rest-point offset (default d/2).

@@ -14,7 +14,7 @@ secant predictor in the base motion (``_predict``), carried over springs added a
 tip (``_pred_added``), and re-uses the last LU (chord passes) while the planes and
 lengths settle.
 
-Choices (README, section "Model choices"):
+Choices (docs/model.md, "Choices where the paper is vague"):
 
 * Spring weights (eq. 2, K_i = K_T l_i): l_i is the length of the *dual cell* of spring
   i along the cut path: from the midpoint with its proximal neighbour (or the entry
@@ -30,7 +30,7 @@ Choices (README, section "Model choices"):
 * Cut angle of eq. 3: the angle between the tip axis and the chord of the tip-centre
   path over the last ``cut_baseline`` (2 mm) of insertion, bounded to [0, alpha]; it
   never feeds back through the rest points, so it cannot lock into the limit cycle of
-  NUMERICS.md section 6.
+  docs/model.md.
 * The bevel load is ramped in as (depth / bevel_ramp)^2 over the first ``bevel_ramp``
   (5 mm) and is off while the needle is withdrawn.
 """
@@ -550,7 +550,7 @@ class VirtualSpringsModel:
         The tip position is the model's own (``sharp_edge``) or the measured one
         (``given``: the tracked tip). A beveled tip cuts with its sharp edge: the point
         ``bevel_a`` ahead along the tip axis and half a diameter towards the bevel side,
-        which passes depth ``D + bevel_a`` (NUMERICS.md section 6); ``given`` applies the
+        which passes depth ``D + bevel_a`` (docs/model.md); ``given`` applies the
         same geometry to the measured tip (rest points on the tracked tip path itself were
         measured to bias the K_T fit by +20 % against the phantom). A symmetric tip, and
         ``axis``, cut on the axis at D.

@@ -13,7 +13,7 @@ and bevel angle alpha (angle between the bevel face and the needle axis):
 Eq. 3 is evaluated with these lengths and an overall factor ``load_factor`` (default
 1/2). The factor 1/2 is the one of the authors' own implementation (lagadic/ustk,
 ``updateTipForce``); it gives ``F_tip(beta=0) = -K_T d^2 / (4 sin alpha)``, about 6 mN
-for the 22G needle in K_T = 2e4 N/m^2, which is the value NUMERICS.md sections 5-6
+for the 22G needle in K_T = 2e4 N/m^2, which is the value docs/model.md
 were measured with. The sign convention is the paper's: the force vector is
 ``F_tip * y_tip`` and the moment enters eq. 11 as ``-M_tip * y_tip``; F_tip < 0 at small
 cut angles, so the tip is pushed towards ``-y_tip``, the *bevel direction* of eq. 14.

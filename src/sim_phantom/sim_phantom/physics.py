@@ -3,7 +3,7 @@
 The truth is the needle_model virtual-springs model run finer than the cell's (the
 scene's ``physics.spacing``, 0.5 mm by default), with the scene's true stiffness
 (layers included), cutting the tissue as the tip advances: each new spring's rest
-point is where the bevel's sharp edge passed (``cut_rule: sharp_edge``, NUMERICS.md
+point is where the bevel's sharp edge passed (``cut_rule: sharp_edge``, docs/model.md
 section 6), and the bevel load of eq. 3 acts at the tip. It is driven only by the
 needle-base pose the robot driver publishes, and never reads anything the cell
 estimates.

@@ -116,7 +116,7 @@ class CameraModel:
         M = self.P[:, :3]
         if abs(np.linalg.det(M)) < 1e-12 * max(1.0, np.abs(M).max()) ** 3:
             raise CameraInfoError('camera_info.p: the left 3x3 block is singular (need a full '
-                                  'world -> pixel projection, see the stereo_tracker README)')
+                                  'world -> pixel projection, see docs/perception.md)')
         K_p, R_p = _rq3(M)
         if np.linalg.det(R_p) < 0:      # P defined up to scale: take the sign with det R = +1
             self.P = -self.P
