@@ -21,7 +21,8 @@ node dies. A dead node is seen within 20 ms (its process is a child of this scri
 the robot is stopped at once (~/stop over a service client matched at start-up) and
 the node named; the controller stopping and the driver's watchdog (commands older than
 0.1 s) stop it too. A dead recorder does not end the run: it is reported, the bag is
-recoverable up to its last flushed chunk (``scripts/record.py --recover``). Shutdown:
+recoverable up to its last flushed chunk (``scripts/record.py BAG --recover NEW_BAG``,
+printed with the bag's path). Shutdown:
 the robot is stopped first (~/stop, then its process), then the other nodes (SIGINT,
 SIGTERM, SIGKILL after timeouts), the recorder last so the bag holds the end of the run
 and is closed (metadata.yaml written) whatever ended it.
@@ -34,7 +35,13 @@ refuses a parameter it does not declare or a value of the wrong type or out of r
 (exit code 2 with the parameter named), which start_cell reports as a configuration
 error. Nothing is overwritten. The final lateral and axial errors of the true tip against
 the target are printed and written with --json (keys lateral_mm, axial_mm,
-exit_reason, ...).
+exit_reason, ...; valid JSON: a value not known, or not finite, is null).
+
+What the supervisor reads (the true tip, the target, K_T, /diagnostics) it checks as the
+nodes check their inputs: junk (NaN, infinite or absurd numbers, the wrong frame, K_T <=
+0, an unknown diagnostic level) is refused with a log line naming the topic (throttled:
+once a second per input), the last good value kept, and counted in the JSON
+(``refused_inputs``); the live progress and the final errors use the good values only.
 
 Exit codes:
   0  the scene ran to its end (done) or to --duration
@@ -46,11 +53,11 @@ Exit codes:
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import os
 import pathlib
 import re
+import shlex
 import signal
 import subprocess
 import sys
@@ -58,6 +65,8 @@ import tempfile
 import time
 
 import numpy as np
+
+from needle_model import inputs, jsonsafe
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'scripts'))
@@ -246,6 +255,24 @@ class Process:
         return self.popen.returncode
 
 
+def recover_command(bag: str) -> list[str]:
+    """The command that recovers the bag of a killed recorder: record.py's positional
+    argument is the killed bag (its real path), ``--recover`` takes the new one."""
+    return ['scripts/record.py', str(pathlib.Path(bag).resolve()), '--recover', 'NEW_BAG']
+
+
+def cell_frame(params_file: str) -> str:
+    """The frame of the cell's poses: sim_phantom's ``frame_id`` in the parameters file
+    (already checked by ``check_params_file``), else the nodes' default ``world``."""
+    import yaml
+    try:
+        d = yaml.safe_load(pathlib.Path(params_file).read_text()) or {}
+        frame = ((d.get('sim_phantom') or {}).get('ros__parameters') or {}).get('frame_id', 'world')
+    except (OSError, yaml.YAMLError, AttributeError):
+        return 'world'
+    return frame if isinstance(frame, str) and frame else 'world'
+
+
 def lateral_axial(tip, tip_R, target):
     """Errors of the target against the tip axis: (lateral, axial) in m. Axial > 0: the
     target is still ahead of the tip."""
@@ -255,36 +282,63 @@ def lateral_axial(tip, tip_R, target):
     return float(np.linalg.norm(d - ax * t)), ax
 
 
-class Monitor:
-    """The supervisor's rclpy node: watches the graph and the topics that tell progress."""
+#: the supervisor's refusals of junk inputs: one log line per input and call site at most
+#: this often (s), as the nodes log theirs
+LOG_THROTTLE_S = 1.0
+#: diagnostic levels (diagnostic_msgs/DiagnosticStatus: OK, WARN, ERROR, STALE)
+DIAG_LEVELS = (0, 1, 2, 3)
+#: status values the supervisor reads as numbers: (status name, key)
+DIAG_NUMBERS = (('sim_phantom', 'depth_mm'),)
+DIAG_NUMBER_MAX = inputs.MAX_COORDINATE * 1e3      # mm
 
-    def __init__(self, controller_name='needle_controller'):
+
+class Monitor:
+    """The supervisor's rclpy node: watches the graph and the topics that tell progress.
+
+    Every input is checked as the nodes check theirs (``needle_model.inputs``,
+    ``needle_model.edge``): the true tip (``/phantom/needle_truth``: a PoseArray in
+    ``frame``, its last pose finite, within reach and with a unit quaternion), the
+    target (``/needle/target``: in ``frame``, 3 finite coordinates), K_T
+    (``/needle/model/stiffness``: 0 < K_T <= 1e10) and each ``/diagnostics`` status (a
+    diagnostic level; the numbers read off it finite). Junk is refused: counted in
+    ``refused`` (per topic), logged with the topic and the reason (throttled: at most one
+    line per input every ``LOG_THROTTLE_S``), and the last good value kept. A callback
+    that raises anyway is logged and its input dropped (``common_node.guarded``).
+    """
+
+    def __init__(self, controller_name='needle_controller', frame: str = 'world'):
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
         from geometry_msgs.msg import PointStamped, PoseArray
-        from needle_model.edge import (last_pose_of_pose_array_cdr, pose_to_matrix,
-                                       quaternion_to_matrix)
-        from needle_model.common_node import LATCHED, SENSOR
-        from std_msgs.msg import Float64
         from rclpy.signals import SignalHandlerOptions
+        from std_msgs.msg import Float64
+
+        from needle_model.common_node import LATCHED, SENSOR, guarded
+        from needle_model.edge import last_pose_of_pose_array_cdr, quaternion_to_matrix
         rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # start_cell handles signals
         self.rclpy = rclpy
         self.node = rclpy.create_node('cell_supervisor')
-        self.pose_to_matrix = pose_to_matrix
+        self.log = self.node.get_logger()
         self.last_pose = last_pose_of_pose_array_cdr
         self.quaternion_to_matrix = quaternion_to_matrix
+        self.frame = frame
         self.seen: dict[str, int] = {}
+        self.refused: dict[str, int] = {}
         self.truth = None
         self.target = None
         self.k_t = None
+        self.depth_mm = None          # the phantom's insertion depth (mm), from its status
         self.diag: dict[str, dict] = {}
         self.ctrl = controller_name
         n = self.node
+
+        def sub(msg_type, topic, fn, qos, raw=False):
+            n.create_subscription(msg_type, topic, guarded(n, topic, fn), qos, raw=raw)
         # raw: only the last pose (the true tip) is read, straight from the CDR bytes
-        n.create_subscription(PoseArray, '/phantom/needle_truth', self._truth, 10, raw=True)
-        n.create_subscription(PointStamped, '/needle/target', self._target, LATCHED)
-        n.create_subscription(Float64, '/needle/model/stiffness', self._k, LATCHED)
-        n.create_subscription(DiagnosticArray, '/diagnostics', self._diag, 50)
+        sub(PoseArray, '/phantom/needle_truth', self._truth, 10, raw=True)
+        sub(PointStamped, '/needle/target', self._target, LATCHED)
+        sub(Float64, '/needle/model/stiffness', self._k, LATCHED)
+        sub(DiagnosticArray, '/diagnostics', self._diag, 50)
         self._watch = {}
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         self._any_qos = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
@@ -298,24 +352,72 @@ class Monitor:
     def _count(self, topic):
         self.seen[topic] = self.seen.get(topic, 0) + 1
 
+    def _refuse(self, topic: str, why: str) -> str:
+        """Count a refused input; the log line naming it (each caller logs it from its
+        own call site, throttled: one input's junk does not silence another's)."""
+        self.refused[topic] = self.refused.get(topic, 0) + 1
+        return f'input {topic} refused: {why} (last good value kept; {self.refused[topic]} refused)'
+
     def _truth(self, raw):
-        self._count('/phantom/needle_truth')
-        p, q = self.last_pose(raw)
-        self.truth = (p, self.quaternion_to_matrix(q))
+        topic = '/phantom/needle_truth'
+        self._count(topic)
+        try:
+            why = inputs.frame_problem('needle truth', inputs.header_frame_id(raw), self.frame)
+            p, q = self.last_pose(raw)
+            why = why or inputs.point_problem('true tip', p)
+            R = None if why else self.quaternion_to_matrix(q)
+        except ValueError as e:               # not a PoseArray, or not a unit quaternion
+            why = f'true tip: {e}'
+        if why:
+            return self.log.warning(self._refuse(topic, why), throttle_duration_sec=LOG_THROTTLE_S)
+        self.truth = (p, R)
 
     def _target(self, msg):
-        self._count('/needle/target')
-        self.target = np.array([msg.point.x, msg.point.y, msg.point.z])
+        topic = '/needle/target'
+        self._count(topic)
+        t = np.array([msg.point.x, msg.point.y, msg.point.z])
+        why = (inputs.frame_problem('target', msg.header.frame_id, self.frame)
+               or inputs.point_problem('target', t))
+        if why:
+            return self.log.warning(self._refuse(topic, why), throttle_duration_sec=LOG_THROTTLE_S)
+        self.target = t
 
     def _k(self, msg):
-        self._count('/needle/model/stiffness')
-        self.k_t = msg.data
+        topic = '/needle/model/stiffness'
+        self._count(topic)
+        why = inputs.stiffness_problem(msg.data)
+        if why:
+            return self.log.warning(self._refuse(topic, why), throttle_duration_sec=LOG_THROTTLE_S)
+        self.k_t = float(msg.data)
 
     def _diag(self, msg):
-        self._count('/diagnostics')
+        topic = '/diagnostics'
+        self._count(topic)
         for st in msg.status:
-            self.diag[st.name] = {'level': st.level[0] if isinstance(st.level, (bytes, bytearray)) else st.level,
-                                  'message': st.message, **{kv.key: kv.value for kv in st.values}}
+            why, status = self._status(st)
+            if why:
+                self.log.warning(self._refuse(topic, why), throttle_duration_sec=LOG_THROTTLE_S)
+                continue
+            self.diag[st.name] = status
+            if st.name == 'sim_phantom' and 'depth_mm' in status:
+                self.depth_mm = float(status['depth_mm'])
+
+    def _status(self, st) -> tuple[str, dict]:
+        """(why refused or '', the status as a dict) of one DiagnosticStatus."""
+        level = st.level[0] if isinstance(st.level, (bytes, bytearray)) and st.level else st.level
+        if level not in DIAG_LEVELS:
+            return f'status {st.name!r} of level {level!r}: allowed {list(DIAG_LEVELS)}', {}
+        status = {'level': level, 'message': st.message, **{kv.key: kv.value for kv in st.values}}
+        for name, key in DIAG_NUMBERS:
+            if st.name == name and key in status:
+                try:
+                    v = float(status[key])
+                except ValueError:
+                    v = math.nan
+                if not (math.isfinite(v) and abs(v) <= DIAG_NUMBER_MAX):
+                    return (f'status {name!r}: {key} = {status[key][:40]!r}: allowed a finite '
+                            f'number within +-{DIAG_NUMBER_MAX:g}'), {}
+        return '', status
 
     def spin(self, seconds: float):
         end = time.monotonic() + seconds
@@ -434,7 +536,7 @@ def main(argv=None) -> int:
     signal.signal(signal.SIGTERM, on_signal)
     signal.signal(signal.SIGINT, on_signal)
 
-    mon = Monitor()
+    mon = Monitor(frame=cell_frame(args.params))
     code = EXIT_OK
 
     def by_name_alive(name):
@@ -449,7 +551,7 @@ def main(argv=None) -> int:
         for name, module in NODES:
             argv = [sys.executable, '-m', module, *ros_args(args.params, per_node.get(name, {}))]
             procs.append(Process(name, argv, log_dir / f'{name}.log', env))
-        (log_dir / 'processes.json').write_text(json.dumps(
+        (log_dir / 'processes.json').write_text(jsonsafe.dumps(
             {p.name: p.popen.pid for p in procs}, indent=2))
         print(f'start_cell: scene {scene.name!r}, strategy {strategy}, domain {domain}, '
               f'logs {log_dir}', flush=True)
@@ -462,13 +564,12 @@ def main(argv=None) -> int:
             for p in gone:
                 if p.name == RECORDER and not recorder_reported['done']:
                     recorder_reported['done'] = True
-                    summary['recorder_died'] = {
-                        'exit_code': p.popen.returncode, 'bag': args.record,
-                        'recover': f'scripts/record.py --recover {args.record} NEW_FOLDER'}
+                    recover = shlex.join(recover_command(args.record))
+                    summary['recorder_died'] = {'exit_code': p.popen.returncode, 'bag': args.record,
+                                                'recover': recover}
                     print(f'start_cell: WARNING the recorder died (exit {p.popen.returncode}); '
                           f'the cell keeps running. The bag {args.record} is recoverable up to '
-                          f'its last flushed chunk: scripts/record.py --recover {args.record} '
-                          f'NEW_FOLDER', file=sys.stderr, flush=True)
+                          f'its last flushed chunk: {recover}', file=sys.stderr, flush=True)
             return [p for p in gone if p.name != RECORDER]
 
         def startup_death(p) -> int:
@@ -510,7 +611,8 @@ def main(argv=None) -> int:
             if time.monotonic() > deadline:
                 missing_n = sorted(wanted - mon.node_names())
                 missing_t = [t for t in STARTUP_TOPICS if not mon.seen.get(t)]
-                summary['exit_reason'] = f'graph not up in {args.startup_timeout:g} s: nodes missing {missing_n}, topics silent {missing_t}'
+                summary['exit_reason'] = (f'graph not up in {args.startup_timeout:g} s: nodes missing '
+                                          f'{missing_n}, topics silent {missing_t}')
                 code = EXIT_STARTUP
                 break
         if code == EXIT_OK and not dead() and not stop_requested['sig']:
@@ -534,7 +636,8 @@ def main(argv=None) -> int:
                                           + (f': {res.message}' if res is not None else ' (no answer)'))
                 code = EXIT_STARTUP
             else:
-                print(f'start_cell: graph up in {time.monotonic() - t_start:.1f} s, robot enabled', flush=True)
+                print(f'start_cell: graph up in {time.monotonic() - t_start:.1f} s, robot enabled',
+                      flush=True)
         # ------------------------------------------------------------ run
         t_run = time.monotonic()
         next_print = t_run
@@ -591,8 +694,10 @@ def main(argv=None) -> int:
             lat, ax = lateral_axial(*mon.truth, mon.target)
             summary['lateral_mm'] = lat * 1e3
             summary['axial_mm'] = ax * 1e3
-            summary['depth_mm'] = float(mon.diag.get('sim_phantom', {}).get('depth_mm', 'nan'))
+            summary['depth_mm'] = mon.depth_mm
         summary['k_t_estimate'] = mon.k_t
+        if mon.refused:
+            summary['refused_inputs'] = dict(mon.refused)
         summary['run_s'] = time.monotonic() - t_start
         mon.close()
         order = ['viper_driver'] + [n for n, _ in NODES if n != 'viper_driver'] + [RECORDER]
@@ -605,21 +710,23 @@ def main(argv=None) -> int:
         if summary['exit_reason'] is None:
             summary['exit_reason'] = 'stopped'
         summary['exit_code'] = code
+        summary = jsonsafe.finite_or_none(summary)      # no NaN/Infinity, printed or written
         print_summary(summary)
         if args.json:
-            pathlib.Path(args.json).write_text(json.dumps(summary, indent=2))
+            pathlib.Path(args.json).write_text(jsonsafe.dumps(summary, indent=2))
     return code
 
 
 def progress_line(mon: Monitor, t: float) -> str:
-    ph = mon.diag.get('sim_phantom', {})
+    """The live line, from the supervisor's checked values only (junk never reaches it)."""
     ctrl = mon.diag.get('needle_controller', {})
     lat = '   -  '
     if mon.truth is not None and mon.target is not None:
         lat = f'{lateral_axial(*mon.truth, mon.target)[0] * 1e3:6.2f}'
     k = f'{mon.k_t:8.0f}' if mon.k_t is not None else '      - '
-    return (f'[{t:6.1f} s] depth {ph.get("depth_mm", "-"):>6} mm  lateral {lat} mm  '
-            f'K_T {k} N/m^2  phase {ctrl.get("phase", "-")}')
+    depth = f'{mon.depth_mm:6.2f}' if mon.depth_mm is not None else '     -'
+    return (f'[{t:6.1f} s] depth {depth} mm  lateral {lat} mm  '
+            f'K_T {k} N/m^2  phase {ctrl.get("phase", "-")[:20]}')
 
 
 def print_summary(s: dict) -> None:
