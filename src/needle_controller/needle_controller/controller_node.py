@@ -18,7 +18,7 @@ depth 1; a zero twist whenever the controller holds or is done) and ``/diagnosti
 Every period the model is rebuilt from the latest springs, K_T and base pose
 (``needle_controller.state``) and ``HybridController.step`` runs on it. A period runs
 when a tracked tip arrives (the twist follows its image by the tracker's and this node's
-processing only: issue 6's latency), and from a ``rate`` timer whenever no period ran
+processing only), and from a ``rate`` timer whenever no period ran
 for 1.5 periods (before tracking, in the approach, in a camera blackout: the
 watchdog that holds on stale inputs); ``trigger: timer`` runs on the timer only. The
 latency image stamp -> twist published of the tip-triggered periods (the last 300) is
@@ -35,12 +35,16 @@ geometry (as ``model_update``), ``frame_id``, ``base_frame``, ``model_max_iter``
 holds the robot with the reason). A bad value, or a parameter this node does not
 declare, stops the start with a message naming it (exit code 2).
 
-Fail-safe (issue 7): every input callback converts and checks at the edge (frame,
-NaN/inf, K_T out of [0, 1e10] refused with a throttled log and a diagnostic, the last
-good value kept); stale, future-stamped or missing inputs, a model that cannot be
-rebuilt or solved (``ConvergenceError``), a near-singular Jacobian (``cond_max``,
-``min_axial_gain``) or a twist over the limits give a zero twist whose reason is in
-``/diagnostics`` (``reason``, ``phase`` hold). An exception anywhere in a callback is
+Fail-safe: every input callback converts and checks at the edge (frame, NaN/inf,
+coordinates beyond 1 km, K_T outside (0, 1e10]: the checks of ``needle_model.inputs``)
+and refuses junk with a throttled log and a diagnostic whose message names the topic
+(``input /needle/model/stiffness refused: K_T = 0.0: allowed 0 < K_T <= 1e+10 N/m^2
+...``; value ``refused_input``), the last good value kept; stale, future-stamped,
+refused or missing inputs, a model that cannot be rebuilt or solved
+(``ConvergenceError``), a near-singular Jacobian (``cond_max``, ``min_axial_gain``) or
+a twist over the limits give a zero twist whose reason is in ``/diagnostics``
+(``reason``, ``phase`` hold; a hold on an input names its topic: ``tracked tip stale:
+the last on /needle/tracked/tip is 0.412 s old``). An exception anywhere in a callback is
 caught: the period publishes a zero twist with the reason ``internal error``. On the
 way out (SIGINT/SIGTERM) a last zero twist is published. Services ``~/reset`` (also
 forgets the inputs of the previous run) and ``~/stats`` (published counts, JSON).
@@ -69,6 +73,7 @@ from needle_model.needle import Needle
 from needle_model.warmup import warm as warm_kernels
 from needle_model.edge import (DurationHistogram, SetupError, ms_summary, pose_to_matrix,
                                quaternion_z_axes, stamp_to_sec)
+from needle_model.inputs import frame_problem, point_problem, stiffness_problem
 from needle_model.common_node import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare,
                                      declare_needle, diagnostic, guarded,
                                      refuse_unknown_parameters, run_node, sec_to_stamp)
@@ -177,6 +182,10 @@ class ControllerNode(Node):
         self.n_springs = 0
         self.refusals = 0
         self._last_refusal = None        # (reason, time) of the last refusal diagnostic
+        self._refused_topic = ''         # the topic of the last refusal
+        # inputs whose last message was refused but kept, to hold on: {what: reason}
+        # (a tip or springs with NaN is no tip or model: holding beats moving on the old)
+        self._unusable: dict[str, str] = {}
         self._error = ''                 # the last callback exception, for the next period
         self.last_period = -math.inf     # monotonic time of the last period
         self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
@@ -204,17 +213,23 @@ class ControllerNode(Node):
         self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
         g = self._guard
-        self.create_subscription(PoseArray, '/needle/model/springs', g('springs', self._on_springs),
-                                 LATCHED)
-        self.create_subscription(Float64, '/needle/model/stiffness',
-                                 g('stiffness', self._on_stiffness), LATCHED)
-        self.create_subscription(PoseStamped, '/needle/tracked/tip', g('tracked tip', self._on_tip),
-                                 RELIABLE1)
-        self.create_subscription(PointStamped, '/needle/target', g('target', self._on_target), LATCHED)
-        self.create_subscription(PoseStamped, '/viper/needle_base_pose', g('base pose', self._on_base),
-                                 RELIABLE1)
-        self.create_subscription(JointState, '/joint_states', g('joint states', self._on_joints),
-                                 RELIABLE1)   # J6 now: the newest only (a catch-up burst is 25)
+        subs = {
+            'springs': self.create_subscription(PoseArray, '/needle/model/springs',
+                                                g('springs', self._on_springs), LATCHED),
+            'stiffness': self.create_subscription(Float64, '/needle/model/stiffness',
+                                                  g('stiffness', self._on_stiffness), LATCHED),
+            'tracked tip': self.create_subscription(PoseStamped, '/needle/tracked/tip',
+                                                    g('tracked tip', self._on_tip), RELIABLE1),
+            'target': self.create_subscription(PointStamped, '/needle/target',
+                                               g('target', self._on_target), LATCHED),
+            'base pose': self.create_subscription(PoseStamped, '/viper/needle_base_pose',
+                                                  g('base pose', self._on_base), RELIABLE1),
+            # J6 now: the newest only (a catch-up burst is 25)
+            'joint states': self.create_subscription(JointState, '/joint_states',
+                                                     g('joint states', self._on_joints), RELIABLE1),
+        }
+        # each input's topic as resolved (remappings included), for the diagnostics
+        self.topics = {what: sub.topic_name for what, sub in subs.items()}
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self._run_period = guarded(self, 'control period', self._period, self._on_period_error)
@@ -249,15 +264,18 @@ class ControllerNode(Node):
             w, f'{w}: internal error {type(e).__name__}: {e}'))
 
     def _refuse(self, what: str, why: str) -> None:
-        """An input refused at the edge: counted, logged (throttled), on /diagnostics (at
-        once when the reason changes, else at most every 0.1 s); the last good kept."""
+        """An input refused at the edge: counted, logged (throttled) and on /diagnostics
+        (at once when the reason changes, else at most every 0.1 s), both naming its
+        topic; the last good kept."""
         self.refusals += 1
         self.stats.refused(what)
-        self.get_logger().warning(why, throttle_duration_sec=LOG_THROTTLE_S)
+        topic = self.topics.get(what, what)
+        self.get_logger().warning(f'input {topic} refused: {why}', throttle_duration_sec=LOG_THROTTLE_S)
         now = self._now()
         last = self._last_refusal
         if last is None or last[0] != why or now - last[1] >= REFUSAL_DIAG_PERIOD_S:
             self._last_refusal = (why, now)
+            self._refused_topic = topic
             out = self.last_out if self.last_out is not None else self.ctrl.hold(why)
             self._publish_diag(now, out, WARN, refused=why)
 
@@ -267,10 +285,10 @@ class ControllerNode(Node):
         self._publish(self._now(), self.ctrl.hold(self._error), ERROR)
 
     def _frame_ok(self, what: str, frame: str) -> bool:
-        if frame != self.frame_id:
-            self._refuse(what, f'{what} in frame {frame!r}, expected {self.frame_id!r}: ignored')
-            return False
-        return True
+        why = frame_problem(what, frame, self.frame_id)
+        if why:
+            self._refuse(what, f'{why}: ignored')
+        return not why
 
     def _on_springs(self, msg: PoseArray):
         if not self._frame_ok('springs', msg.header.frame_id):
@@ -278,19 +296,20 @@ class ControllerNode(Node):
         rest = np.array([[q.position.x, q.position.y, q.position.z] for q in msg.poses]).reshape(-1, 3)
         normals = quaternion_z_axes([[q.orientation.x, q.orientation.y, q.orientation.z,
                                       q.orientation.w] for q in msg.poses])
+        self._unusable.pop('springs', None)
         if not (np.all(np.isfinite(rest)) and np.all(np.isfinite(normals))):
             # the model is unusable: hold (the build refuses it too), do not keep moving
             # on the previous springs
-            self._refuse('springs', f'springs with NaN, infinite or non-unit poses '
-                         f'({len(msg.poses)} springs): the robot holds')
+            why = f'springs with NaN, infinite or non-unit poses ({len(msg.poses)} springs)'
+            self._unusable['springs'] = why
+            self._refuse('springs', f'{why}: the robot holds')
         self.springs = (rest, normals, stamp_to_sec(msg.header.stamp))
 
     def _on_stiffness(self, msg: Float64):
-        k = float(msg.data)
-        if not (math.isfinite(k) and 0.0 <= k <= 1e10):
-            return self._refuse('stiffness', f'K_T = {k!r} refused: allowed 0 <= K_T <= 1e10 '
-                                f'N/m^2 (previous {self.k_t!r} kept)')
-        self.k_t = k
+        why = stiffness_problem(msg.data)
+        if why:
+            return self._refuse('stiffness', f'{why} (previous {self.k_t!r} kept)')
+        self.k_t = float(msg.data)
 
     def _on_tip(self, msg: PoseStamped):
         now = self._now()
@@ -300,14 +319,18 @@ class ControllerNode(Node):
             self.tip_arrivals.append(now - stamp_to_sec(msg.header.stamp))
         p = msg.pose.position
         tip = np.array([p.x, p.y, p.z])
+        self._unusable.pop('tracked tip', None)
         try:
             axis = pose_to_matrix(msg.pose)[1][:, 2]
         except ValueError as e:
             # a tip without a usable axis is not a tip: hold rather than move on the old one
+            self._unusable['tracked tip'] = f'tracked tip: {e}'
             self._refuse('tracked tip', f'tracked tip: {e}: the robot holds')
             axis = np.full(3, np.nan)
-        if not np.all(np.isfinite(tip)):
-            self._refuse('tracked tip', 'tracked tip position not finite: the robot holds')
+        why = point_problem('tracked tip position', tip)
+        if why:
+            self._unusable['tracked tip'] = why
+            self._refuse('tracked tip', f'{why}: the robot holds')
         self.tip = (tip, axis, stamp_to_sec(msg.header.stamp))
         if self.trigger == 'tip':
             self._run_period('tip')
@@ -336,8 +359,9 @@ class ControllerNode(Node):
         if not self._frame_ok('target', msg.header.frame_id):
             return
         t = np.array([msg.point.x, msg.point.y, msg.point.z])
-        if not np.all(np.isfinite(t)):
-            return self._refuse('target', 'target not finite: ignored (previous kept)')
+        why = point_problem('target', t)
+        if why:
+            return self._refuse('target', f'{why}: ignored (previous kept)')
         ahead = stamp_to_sec(msg.header.stamp) - self._now()
         if self._now() > 0 and ahead > 1.0:
             # a latched target may be old; one from the future says the clocks disagree
@@ -352,6 +376,7 @@ class ControllerNode(Node):
     def _on_reset(self, request, response):
         self.ctrl.reset()
         self.tip = self.springs = self.base = None
+        self._unusable.clear()
         self._error = ''
         response.success, response.message = True, 'controller reset'
         self.get_logger().info('reset')
@@ -359,22 +384,21 @@ class ControllerNode(Node):
 
     # ------------------------------------------------------------------ the period
     def _stale(self, now: float) -> str:
-        if self.tip is None:
-            return 'no tracked tip yet'
-        if self.base is None:
-            return 'no base pose yet'
-        if self.springs is None:
-            return 'no model springs yet'
-        if self.k_t is None:
-            return 'no model stiffness yet'
-        if self.target is None:
-            return 'no target yet'
+        """Why the inputs do not make a period ('' if they do), naming the input's topic."""
+        t = self.topics
+        for what, value in (('tracked tip', self.tip), ('base pose', self.base),
+                            ('springs', self.springs), ('stiffness', self.k_t),
+                            ('target', self.target)):
+            if value is None:
+                return f'no {"model " if what in ("springs", "stiffness") else ""}{what} yet on {t[what]}'
         for what, stamp in (('tracked tip', self.tip[2]), ('base pose', self.base[2]),
-                            ('model springs', self.springs[2])):
+                            ('springs', self.springs[2])):
             age = now - stamp
+            name = 'model springs' if what == 'springs' else what
             if not abs(age) <= self.timeout:
-                return (f'{what} stale: {age:.3f} s old (timeout {self.timeout:g} s)' if age > 0
-                        else f'{what} stamped {-age:.3f} s in the future')
+                return (f'{name} stale: the last on {t[what]} is {age:.3f} s old (timeout '
+                        f'{self.timeout:g} s)' if age > 0
+                        else f'{name} on {t[what]} stamped {-age:.3f} s in the future')
         return ''
 
     def _on_timer(self):
@@ -436,13 +460,17 @@ class ControllerNode(Node):
         else:
             tip_p, axis, _ = self.tip
         self.n_springs = rest.shape[0]
+        for what in ('springs',) if approach else ('springs', 'tracked tip'):
+            if what in self._unusable:
+                return self.ctrl.hold(f'input {self.topics[what]} refused: {self._unusable[what]}'), ERROR
         try:
             model = self.builder.build(rest, normals, self.k_t, p_base, R_base, tip_p)
         except (ModelStateError, NeedleModelError, ValueError) as e:
             return self.ctrl.hold(f'model error: {type(e).__name__}: {e}'), ERROR
         R_model = model.R_tip
         if not np.isfinite(axis).all():
-            return self.ctrl.hold('non-finite input: tracked tip orientation'), ERROR
+            return self.ctrl.hold(f'non-finite input on {self.topics["tracked tip"]}: tracked tip '
+                                  'orientation'), ERROR
         mismatch = math.acos(min(1.0, max(-1.0, float(axis @ R_model[:, 2])
                                           / math.sqrt(float(axis @ axis)))))
         if mismatch > self.max_mismatch:
@@ -499,9 +527,11 @@ class ControllerNode(Node):
             'latency_ms': f(self.latencies[-1] if self.latencies else math.nan, 1e3, '.1f'),
             'inputs_refused': str(self.refusals), 'last_refused': refused or (
                 self._last_refusal[0] if self._last_refusal else ''),
+            'refused_input': self._refused_topic,
             'callback_errors': str(self.stats.callback_errors),
         }
-        message = (f'input refused: {refused}' if refused else '') or out.reason or out.phase
+        message = (f'input {self._refused_topic} refused: {refused}' if refused else '') \
+            or out.reason or out.phase
         self.pub_diag.publish(diagnostic(NODE_NAME, level, message, values, sec_to_stamp(now)))
 
     def on_shutdown(self):

@@ -42,10 +42,13 @@ arrives 2-3 ms apart, faster than a pair is processed, and a reader of 1 overwri
 but the last). ``/diagnostics`` carries the latency (image stamp to the
 publication of the tip: last, p95 over the last 300 frames) and the largest queue depth.
 
-Bad input (issue 7): images of an unknown encoding, of the wrong size, with short data
+Bad input: images of an unknown encoding, of the wrong size, with short data
 or stamped more than ``max_future`` s ahead of this node's clock are skipped with the
 reason (counter ``skipped``; a future stamp would otherwise block every later frame as
 "out of order"); a camera_info that does not make a camera is refused with the reason.
+Every such log line is throttled (``LOG_THROTTLE_S``), the camera_info ones per camera
+(loggers ``stereo_tracker.left_camera`` and ``.right_camera``), its acceptance too: junk
+alternating with good camera_info would otherwise log each good one at the camera rate.
 Every callback is guarded (an exception is logged, counted in ``callback_errors`` and
 the node keeps running). Services ``~/reset`` (restart the filter, keep the cameras)
 and ``~/stats`` (published counts, JSON).
@@ -186,6 +189,9 @@ class StereoTrackerNode(Node):
         self.future_skipped = 0
         self._stamps = {}           # float stamp -> header stamp of recent left frames
         self._info_keys = {s: None for s in SIDES}
+        # one logger per camera: rclpy throttles per logger and call site, and the left
+        # camera's lines must not silence the right one's
+        self._info_log = {s: self.get_logger().get_child(f'{s}_camera') for s in SIDES}
         self.stats = NodeStats(self)
         self.stats.extra = self._stats_extra
         reliable1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
@@ -281,12 +287,13 @@ class StereoTrackerNode(Node):
             return
         self._info_keys[side] = key
         reason = self.tracker.set_camera_info(side, camera_info_to_dict(msg))
+        log = self._info_log[side]
         if reason:
             self.stats.refused(f'{side} camera_info')
-            self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
+            log.warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
             self._publish_diagnostics(error=reason)
         else:
-            self.get_logger().info(f'{side} camera: {msg.width}x{msg.height}')
+            log.info(f'{side} camera: {msg.width}x{msg.height}', throttle_duration_sec=LOG_THROTTLE_S)
 
     def _on_error(self, what, exc) -> None:
         self._publish_diagnostics(force=True, error=f'{what}: {type(exc).__name__}: {exc}')

@@ -14,7 +14,10 @@ names, while a node of ``required_nodes`` is not on the graph (start_cell passes
 cell's nodes). ``~/reset`` (simulation only, refused while enabled) puts the arm back at
 the start pose, so a long run (scripts/soak.py) can insert again. ``~/stats``: published
 counts (JSON). A rejected command holds the robot, logs (throttled) and publishes a
-diagnostic at once when the reason changes, else at most every 0.1 s.
+diagnostic at once when the reason changes, else at most every 0.1 s; a hold on the
+command input (rejected, or none fresh: the watchdog) names its topic in the
+diagnostic's message (``/viper/cmd_twist: command rejected, holding: stale: ...``) and
+in its value ``input``.
 
 Parameters (defaults from ``robot_config``; ranges in their descriptors):
 ``robot_config``, ``rate``, ``command_timeout`` (changeable at run time),
@@ -92,9 +95,10 @@ class ViperDriverNode(Node):
         self.pub_joints = self.stats.publisher(JointState, '/joint_states', 10)
         self.pub_pose = self.stats.publisher(PoseStamped, '/viper/needle_base_pose', reliable1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_subscription(TwistStamped, '/viper/cmd_twist',
-                                 guarded(self, 'cmd_twist', self._on_twist, self._on_error),
-                                 reliable1)
+        sub = self.create_subscription(TwistStamped, '/viper/cmd_twist',
+                                       guarded(self, 'cmd_twist', self._on_twist, self._on_error),
+                                       reliable1)
+        self.cmd_topic = sub.topic_name       # as resolved (remappings included)
         self.create_service(Trigger, '~/stop', self._on_stop)
         self.create_service(Trigger, '~/enable', self._on_enable)
         self.create_service(Trigger, '~/reset', self._on_reset)
@@ -235,7 +239,7 @@ class ViperDriverNode(Node):
                                    throttle_duration_sec=LOG_THROTTLE_S)
         elif reason is not None:
             self.stats.refused('cmd_twist')
-            self.get_logger().warning(f'command rejected, holding: {reason}',
+            self.get_logger().warning(f'{self.cmd_topic}: command rejected, holding: {reason}',
                                       throttle_duration_sec=LOG_THROTTLE_S)
             last = self._last_rejection
             if last is None or last[0] != reason or now - last[1] >= REJECTION_DIAG_PERIOD_S:
@@ -319,12 +323,16 @@ class ViperDriverNode(Node):
         self._last_key = (state.level, state.status)
         self._next_diag = now + 1.0 / self.cfg.driver.diagnostics_rate
         result = self.viper.last_result
+        # a hold on the command input says which input
+        on_input = state.status in ('rejected', 'idle')
+        message = f'{self.cmd_topic}: {state.message}' if on_input else state.message
         status = DiagnosticStatus(level=bytes([int(state.level)]), name=NODE_NAME,
-                                  message=state.message, hardware_id='viper_s650_simulated')
+                                  message=message, hardware_id='viper_s650_simulated')
         age = state.command_age
         status.values = [
             KeyValue(key='enabled', value=str(state.enabled).lower()),
             KeyValue(key='status', value=state.status),
+            KeyValue(key='input', value=self.cmd_topic if on_input else ''),
             KeyValue(key='last_command_age_s', value=f'{age:.3f}' if math.isfinite(age) else 'none'),
             KeyValue(key='condition_number',
                      value=f'{result.condition:.1f}' if result is not None else 'n/a'),
