@@ -30,6 +30,7 @@ import json
 import math
 import os
 import pathlib
+import shlex
 import signal
 import subprocess
 import sys
@@ -286,7 +287,9 @@ def test_the_killed_recorder_leaves_the_cell_running_and_a_recoverable_bag(fault
     s = r['summary']
     assert 'scene done' in s['exit_reason'], s
     assert s['recorder_died']['exit_code'] == -signal.SIGKILL
-    assert 'recorder died' in r['out'] and 'record.py --recover' in r['out']
+    assert 'recorder died' in r['out'] and '--recover NEW_BAG' in r['out']
+    assert s['recorder_died']['recover'] == shlex.join(
+        ['scripts/record.py', str(r['bag'].resolve()), '--recover', 'NEW_BAG'])
     assert not (r['bag'] / 'metadata.yaml').exists()
     recovered = r['tmp'] / 'recovered'
     rec = subprocess.run([sys.executable, str(RECORD), str(r['bag']), '--recover', str(recovered)],
