@@ -93,7 +93,11 @@ def test_phantom_renders_the_needle_the_driver_moves(ros_graph):
     d = probe.wait_for(diags, lambda m: status(m) is not None
                        and float({kv.key: kv.value for kv in status(m).values}['depth_mm']) > 3.0,
                        timeout=5.0)
-    assert int({kv.key: kv.value for kv in status(d).values}['springs']) > 0
+    values = {kv.key: kv.value for kv in status(d).values}
+    assert int(values['springs']) > 0
+    # the true K_T at the tip's depth, as the scene's tissue gives it there
+    depth = float(values['depth_mm']) * 1e-3
+    assert float(values['k_t']) == pytest.approx(SCENE.k_t_at(depth), rel=1e-5)
 
     # --- a bad base pose (wrong frame) is rejected with a diagnostic, the truth holds
     bad = probe.publisher('/viper/needle_base_pose', PoseStamped, 1)

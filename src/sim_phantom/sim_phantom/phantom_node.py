@@ -471,6 +471,8 @@ class PhantomNode(Node):
             'depth_mm': f'{self.physics.depth * 1e3:.2f}',
             'springs': self.physics.model.n_springs,
             'lateral_mm': f'{np.linalg.norm(lat) * 1e3:.3f}',
+            # the true K_T at the tip's depth (evaluation: plot_bag's truth line)
+            'k_t': f'{float(self.physics.model.tissue.stiffness_at(max(self.physics.depth, 0.0))):.6g}',
             'physics_ms': f'{self.timing["physics_ms"]:.2f}',
             'render_ms': f'{self.timing["render_ms"]:.2f}',
             'frames': self.frames,
