@@ -23,12 +23,14 @@ discovery does not carry a publisher's history and depth: Fast DDS reports them 
 ``history: unknown, depth: 0``, and so they are recorded, as ``ros2 bag record`` does
 (scripts/replay.py chooses the depth for those).
 
-Compression (``--compression``): with mcap, zstd or lz4 compression of each chunk, the
-mcap format's own (what rosbag2's mcap plugin writes with its ``compression`` storage
-option; every mcap reader, ``ros2 bag`` included, decompresses it); the bag stays a
-plain ``.mcap`` file, every flushed chunk readable and ``--recover`` unchanged. With
-sqlite3, zstd compresses each message (rosbag2's ``compression_mode: message``, read by
-``ros2 bag`` with its zstd plugin); lz4 is refused there (rosbag2 has no lz4 compressor).
+Compression (``--compression``): with mcap, zstd (level 1: ``ZSTD_LEVEL``) or lz4
+compression of each chunk, the mcap format's own (what rosbag2's mcap plugin writes with
+its ``compression`` storage option; every mcap reader, ``ros2 bag`` included,
+decompresses it); the bag stays a plain ``.mcap`` file, every flushed chunk readable and
+``--recover`` unchanged. With sqlite3, zstd compresses each message (rosbag2's
+``compression_mode: message``, read by ``ros2 bag`` with its zstd plugin); lz4 is
+refused there (rosbag2 has no lz4 compressor). zstd is the one to take: on the cell's
+images it halves the bag for about a tenth of a core (scripts/bench_record.py).
 
 Decimation (``--image-every N``): of the camera topics (sensor_msgs Image,
 CompressedImage, CameraInfo) only every Nth frame is written, the frame decided by the
@@ -232,18 +234,34 @@ class ImageDecimator:
 
 # --------------------------------------------------------------------------- writing
 
-def _lz4_mcap_writer():
-    """rosbags' mcap storage writer with lz4 chunk compression (rosbags writes zstd
-    chunks itself; the chunk record names its compression, so any mcap reader reads
-    both). The LZ4 frame format, as the mcap specification asks."""
-    from lz4.frame import compress
-    from rosbags.rosbag2.storage_mcap import McapWriter
+#: zstd level of the mcap chunks: on the cell's rendered, noisy 640x480 mono8 images, level
+#: 1 compresses a 1 MiB chunk to 0.43 at ~330 MB/s, level 3 (the zstd and rosbags default)
+#: to 0.48 at ~95 MB/s, lz4 to 0.83 at ~300 MB/s (one core of this host; bench/record.json
+#: has the whole runs)
+ZSTD_LEVEL = 1
 
-    class Lz4McapWriter(McapWriter):
+
+def _chunk_writer(codec: str):
+    """rosbags' mcap storage writer whose chunks are compressed with ``codec`` (zstd at
+    ZSTD_LEVEL, or lz4 in the LZ4 frame format the mcap specification asks for); the
+    chunk record names its compression, so any mcap reader decompresses it."""
+    from rosbags.rosbag2.storage_mcap import McapWriter
+    if codec == 'lz4':
+        from lz4.frame import compress
+    else:
+        if sys.version_info >= (3, 14):
+            from compression import zstd
+        else:                                   # rosbags' own dependency before 3.14
+            from backports import zstd
+
+        def compress(data: bytes) -> bytes:
+            return zstd.compress(data, level=ZSTD_LEVEL)
+
+    class ChunkCompressedMcapWriter(McapWriter):
         def __init__(self, path, compression):
             super().__init__(path, compression)
-            self.compression, self.compressor = 'lz4', compress
-    return Lz4McapWriter
+            self.compression, self.compressor = codec, compress
+    return ChunkCompressedMcapWriter
 
 
 def open_writer(path: pathlib.Path, storage: str, compression: str = 'none'):
@@ -257,11 +275,10 @@ def open_writer(path: pathlib.Path, storage: str, compression: str = 'none'):
                          '(per message) or none')
     plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
     writer = Writer(path, version=9, storage_plugin=plugin)
-    if compression == 'zstd':
-        writer.set_compression(CompressionMode.STORAGE if storage == 'mcap' else CompressionMode.MESSAGE,
-                               CompressionFormat.ZSTD)
-    elif compression == 'lz4':
-        writer.STORAGE_PLUGINS = {**Writer.STORAGE_PLUGINS, StoragePlugin.MCAP: _lz4_mcap_writer()}
+    if storage == 'mcap' and compression != 'none':
+        writer.STORAGE_PLUGINS = {**Writer.STORAGE_PLUGINS, StoragePlugin.MCAP: _chunk_writer(compression)}
+    elif compression == 'zstd':                 # sqlite3: rosbags' zstd per message (rosbag2's mode)
+        writer.set_compression(CompressionMode.MESSAGE, CompressionFormat.ZSTD)
     writer.open()
     return writer
 
