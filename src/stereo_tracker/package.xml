@@ -19,6 +19,7 @@
   <exec_depend>python3-numba</exec_depend>
   <exec_depend>python3-filterpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>needle_model</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

@@ -1,7 +1,24 @@
-"""ament_python package viper_driver: installs with colcon and with pip."""
+"""ament_python package viper_driver: installs with colcon and with pip.
+
+Installs its config files (``config/``, the real files; the repository's root
+``config/`` links to them) to ``share/viper_driver/config``.
+"""
+import os
+
 from setuptools import find_packages, setup
 
 PACKAGE = 'viper_driver'
+
+
+def config_files() -> list[tuple[str, list[str]]]:
+    """data_files of ``config/``: each of its folders to ``share/{PACKAGE}/config/...``."""
+    out = []
+    for folder, _, files in sorted(os.walk('config')):
+        if files:
+            out.append((os.path.join('share', PACKAGE, folder),
+                        sorted(os.path.join(folder, f) for f in files)))
+    return out
+
 
 setup(
     name=PACKAGE,
@@ -10,7 +27,7 @@ setup(
     data_files=[
         ('share/ament_index/resource_index/packages', ['resource/' + PACKAGE]),
         ('share/' + PACKAGE, ['package.xml']),
-        ('share/' + PACKAGE + '/config', ['../../config/viper_s650.yaml']),
+        *config_files(),
     ],
     install_requires=['setuptools'],
     zip_safe=True,
@@ -19,6 +36,6 @@ setup(
     description=open('package.xml').read().split('<description>')[1].split('</description>')[0],
     license='Apache-2.0',
     entry_points={'console_scripts': [
-        'viper_driver = viper_driver.driver_node:main',
+        'viper_driver = needle_model.startup:node.viper_driver.driver_node',
     ]},
 )

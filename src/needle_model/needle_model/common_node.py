@@ -9,8 +9,8 @@ bytes, poses, files, statistics.
 * QoS profiles of the topic contract (ARCHITECTURE.md): ``SENSOR``, ``RELIABLE1``,
   ``LATCHED``; diagnostic levels and ``diagnostic``; ``sec_to_stamp``.
 * ``run_node`` (the main() idiom: init, spin, clean shutdown, exit code 2 on a bad
-  start) and ``make_executor``.
-* Reliability (issue 7): ``NodeStats`` (published counts per topic, refused inputs,
+  start, 128 + the signal's number on a start-up a signal ended) and ``make_executor``.
+* Reliability: ``NodeStats`` (published counts per topic, refused inputs,
   callback errors; ``~/stats`` service and the final ``needle_cell_stats`` line at
   shutdown), ``guarded`` (a callback that raises logs, publishes a diagnostic and the
   node keeps running), ``Deferred``.
@@ -35,13 +35,17 @@ import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
-from rclpy.exceptions import (InvalidParameterTypeException, InvalidParameterValueException,
-                              ParameterUninitializedException)
+from rclpy.exceptions import (
+    InvalidParameterTypeException,
+    InvalidParameterValueException,
+    ParameterUninitializedException,
+)
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.time import Time
 
 from .edge import STATS_PREFIX, SetupError, gc_pauses, localhost_defaults, rss_mb, tune_malloc
+from .startup import exit_code, interrupted_message
 
 SENSOR = qos_profile_sensor_data
 RELIABLE1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
@@ -303,13 +307,30 @@ def make_executor(kind: str | None = None):
     return SingleThreadedExecutor()
 
 
+class StartupInterrupted(BaseException):
+    """SIGINT or SIGTERM during a node's start-up (``run_node``), raised by its signal
+    handler where the start-up is (an import, numba compiling a kernel, the node's
+    constructor). A BaseException, as KeyboardInterrupt, so that no ``except
+    Exception`` on the way (numba's compiler, a guarded callback) holds it."""
+
+    def __init__(self, sig: int):
+        super().__init__(sig)
+        self.sig = int(sig)
+
+
 def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     """init, construct (``factory()``), spin, shut down; exit 2 if the start is refused.
 
     ``factory`` returns the node; a node may define ``on_shutdown()`` (called before
     destroy, with the context still valid, so it can still publish: e.g. stop a robot).
-    SIGINT and SIGTERM end the spin (a second one interrupts the shutdown itself). A node
-    with ``stats`` (NodeStats) prints ``needle_cell_stats {json}`` on its way out.
+    Signals: SIGINT or SIGTERM during the start-up (rclpy's init, the node's
+    construction: its kernels loading or compiling, up to ~20 s without numba's cache)
+    ends it at once, with a one-line message, no traceback and exit code 128 + the
+    signal's number (130 for SIGINT, 143 for SIGTERM; ``startup.exit_code``). Once the
+    node is constructed, SIGINT and SIGTERM end the spin (or keep it from starting) and
+    the node shuts down cleanly, exit code 0 (a second one interrupts the shutdown
+    itself). A node with ``stats``
+    (NodeStats) prints ``needle_cell_stats {json}`` on its way out.
     Discovery defaults to this host (``localhost_defaults``); glibc's malloc reuses its
     heap for image-sized blocks (``edge.tune_malloc``). An exception escaping a
     callback ends the node with exit code 1 and its traceback. After construction the
@@ -317,16 +338,30 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     ``NEEDLE_GC_FREEZE=0`` to leave it as Python sets it), and ``~/stats`` reports the
     collector's pauses of the run (``edge.GcPauses``).
     """
-    localhost_defaults()
-    tune_malloc()
-    from rclpy.signals import SignalHandlerOptions
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    stop = {'signals': 0}
+    state = {'phase': 'starting', 'signals': 0, 'interrupted': 0}
 
     def on_signal(sig, _frame):
-        stop['signals'] += 1
-        if stop['signals'] > 1:
+        if state['phase'] == 'starting':
+            state['phase'], state['interrupted'] = 'interrupted', int(sig)
+            raise StartupInterrupted(sig)
+        if state['phase'] == 'interrupted':
+            exit_now(sig)                 # a second signal while the interrupted start cleans up
+        state['signals'] += 1
+        if state['signals'] > 1:
             raise KeyboardInterrupt
+
+    def exit_now(sig: int) -> None:
+        print(interrupted_message(name, sig), file=sys.stderr, flush=True)
+        os._exit(exit_code(sig))
+    unraisable = sys.unraisablehook
+
+    def on_unraisable(u) -> None:
+        # the signal landed where Python ignores exceptions (a gc callback, a __del__):
+        # nothing up the stack sees it, so the start-up ends here, at once
+        if isinstance(u.exc_value, StartupInterrupted):
+            exit_now(u.exc_value.sig)
+        unraisable(u)
+    sys.unraisablehook = on_unraisable
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, on_signal)
     node = None
@@ -338,8 +373,15 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         import cProfile
         profile = cProfile.Profile()
     try:
+        localhost_defaults()
+        tune_malloc()
+        from rclpy.signals import SignalHandlerOptions
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
         executor = make_executor()
         node = factory()
+        if state['interrupted']:      # the signal's exception was held on the way
+            raise StartupInterrupted(state['interrupted'])
+        state['phase'] = 'running'    # constructed: from now on a signal stops it cleanly
         executor.add_node(node)
         if os.environ.get(GC_FREEZE_ENV, '1') != '0':
             # the objects of the start-up (modules, the node, its publishers) live as long
@@ -350,8 +392,11 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         gc_pauses().reset()          # ~/stats: the pauses of the run, not of the start
         if profile is not None:
             profile.enable()
-        while not stop['signals'] and rclpy.ok():
+        while not state['signals'] and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
+    except StartupInterrupted as e:
+        print(interrupted_message(name, e.sig), file=sys.stderr, flush=True)
+        code = exit_code(e.sig)
     except setup_errors as e:
         log.fatal(f'cannot start: {e}')
         code = 2
@@ -361,6 +406,8 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         log.fatal(f'crashed:\n{traceback.format_exc()}')
         code = 1
     finally:
+        if state['phase'] == 'starting':
+            state['phase'] = 'interrupted'     # a refused or crashed start: a signal now exits
         if profile is not None:
             profile.disable()
             out = pathlib.Path(os.environ[PROFILE_ENV])
@@ -379,4 +426,5 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
                 print(STATS_PREFIX + json.dumps(stats.as_dict()), flush=True)
             node.destroy_node()
         rclpy.try_shutdown()
+        sys.unraisablehook = unraisable
     sys.exit(code)

@@ -55,15 +55,20 @@ def find_config(relative: str) -> str:
     """Where a config file is, for a source checkout, a pip install and a colcon install:
 
     ``$NEEDLE_CELL_CONFIG_DIR/<relative>`` if that variable is set; else the first
-    ``config/<relative>`` walking up from this package (checkout, editable install);
-    else ``share/<pkg>/config/<relative>`` under the prefixes of ``AMENT_PREFIX_PATH``
-    (colcon installs the files there). '' if none.
+    ``config/<relative>`` in a folder above this package's own (a checkout's root
+    ``config/``, whose files link to the packages' ``src/<pkg>/config``; the editable
+    install is the checkout); else ``share/<pkg>/config/<relative>`` of any cell package
+    under the prefixes of ``AMENT_PREFIX_PATH`` or above this file (colcon installs each
+    package's ``config/`` there: ``scenes/`` by sim_phantom, ``viper_s650.yaml`` by
+    viper_driver, ``cell.yaml`` and ``fastdds.xml`` by needle_model, ...). '' if none.
     """
     env = os.environ.get(CONFIG_ENV)
     if env:
         return str(pathlib.Path(env) / relative)
     here = pathlib.Path(__file__).resolve()
-    for parent in here.parents:
+    # parents[0] is the module's folder, parents[1] the package's (src/needle_model in a
+    # checkout, whose own config/ holds only its files): the search starts above it
+    for parent in here.parents[2:]:
         candidate = parent / 'config' / relative
         if candidate.is_file():
             return str(candidate)

@@ -1,0 +1,32 @@
+# needle_controller node parameters (ros2 --params-file). Defaults of
+# needle_controller.control.ControllerConfig; reasons in src/needle_controller/README.md.
+# Units: m, rad, s. Ranges are in the parameter descriptors (ros2 param describe).
+needle_controller:
+  ros__parameters:
+    strategy: fused            # none | tip | base | fused; changeable at run time when not inserting
+    rate: 30.0                 # Hz, the watchdog timer and the step dt
+    trigger: tip               # tip: a period per tracked tip (timer as watchdog); timer: timer only
+    timeout: 0.3               # s, tip / base pose / springs older than this: zero twist
+    diagnostics_rate: 5.0      # Hz (and at once on a change of phase or reason)
+    spacing: 0.0025            # m, spring spacing of /needle/model/springs (as model_update)
+    speed: 0.001               # m/s, |v_t^d| of eq. 25
+    insertion_speed: 0.001     # m/s, duty-cycling insertion phase and strategy none
+    rotation_speed: 0.5        # rad/s, duty-cycling rotation phase
+    omega_z_max: 0.5           # rad/s, eq. 15 (the driver saturates at 0.7 rad/s)
+    lambda_dm: 0.5             # 1/s, tissue-deformation task
+    l_dc: 0.01                 # m, duty-cycle insertion length L_DC
+    k_nat: 0.0                 # 1/m, 0 = natural curvature from the model's K_T
+    cut_offset: 0.0003         # m, cut offset used in the K_nat formula
+    dc_exit_factor: 10.0       # abandon a cycle when theta_d > this * theta_DC
+    damp_threshold_v: 0.03     # tip-velocity task: damping below this singular value
+    damping_v: 0.03
+    damp_threshold_dm: 0.03    # d_m task
+    damping_dm: 0.03
+    cond_max: 1.0e+7           # hold above this condition number of tJb
+    min_axial_gain: 0.5        # hold if insertion advances the tip less than this
+    max_linear: 0.05           # m/s, a faster twist is refused (zero twist)
+    max_angular: 1.0           # rad/s
+    max_depth: 0.09            # m, stop at this depth
+    max_axis_mismatch_deg: 30.0
+    frame_id: world
+    base_frame: needle_base
