@@ -549,7 +549,7 @@ def main(argv=None) -> int:
                         '--storage', args.storage, '--summary', str(log_dir / 'record_counts.json')]
             procs.append(Process(RECORDER, rec_argv, log_dir / 'recorder.log', env))
         for name, module in NODES:
-            argv = [sys.executable, '-m', module, *ros_args(args.params, per_node.get(name, {}))]
+            argv = [sys.executable, '-m', 'needle_model.startup', module, *ros_args(args.params, per_node.get(name, {}))]
             procs.append(Process(name, argv, log_dir / f'{name}.log', env))
         (log_dir / 'processes.json').write_text(jsonsafe.dumps(
             {p.name: p.popen.pid for p in procs}, indent=2))

@@ -327,3 +327,31 @@ def test_gc_pauses_counts_each_generation_and_resets():
     assert s['gen0']['n'] >= 1
     g.reset()
     assert g.summary()['gen2'] == {'n': 0, 'total_ms': 0.0, 'max_ms': 0.0}
+
+
+def test_the_stats_service_answers_strict_json_when_a_value_is_not_finite():
+    """A node's ~/stats before its first period holds NaN (the controller's step_ms):
+    the answer is still JSON a strict parser reads, the value null."""
+    import json
+
+    import rclpy
+
+    from needle_model.common_node import NodeStats
+
+    def strict(text):
+        raise ValueError(f'not JSON: {text}')
+
+    rclpy.init(args=[])
+    try:
+        node = rclpy.create_node('stats_strict_json')
+        stats = NodeStats(node)
+        stats.extra = lambda: {'step_ms': float('nan'), 'peak': float('inf'), 'n': 3}
+
+        class Response:
+            success, message = False, ''
+
+        answer = json.loads(stats._on_stats(None, Response()).message, parse_constant=strict)
+        assert answer['step_ms'] is None and answer['peak'] is None and answer['n'] == 3
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown()

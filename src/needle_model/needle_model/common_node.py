@@ -22,7 +22,6 @@ read with ``yaml.safe_load`` (or a SafeLoader subclass).
 from __future__ import annotations
 
 import gc
-import json
 import math
 import os
 import pathlib
@@ -44,6 +43,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from rclpy.time import Time
 
+from . import jsonsafe
 from .edge import STATS_PREFIX, SetupError, gc_pauses, localhost_defaults, rss_mb, tune_malloc
 from .startup import exit_code, interrupted_message
 
@@ -235,7 +235,7 @@ class NodeStats:
                 **(self.extra() if self.extra is not None else {})}
 
     def _on_stats(self, request, response):
-        response.success, response.message = True, json.dumps(self.as_dict())
+        response.success, response.message = True, jsonsafe.dumps(self.as_dict())
         return response
 
 
@@ -423,7 +423,7 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
             stats = getattr(node, 'stats', None)
             if isinstance(stats, NodeStats):
                 stats.flush(0.5)
-                print(STATS_PREFIX + json.dumps(stats.as_dict()), flush=True)
+                print(STATS_PREFIX + jsonsafe.dumps(stats.as_dict()), flush=True)
             node.destroy_node()
         rclpy.try_shutdown()
         sys.unraisablehook = unraisable

@@ -34,13 +34,13 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-import pathlib
 import time
 from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
 
+from needle_model.edge import find_config
 from needle_model.frames import rotate_frame_to
 from needle_model.jacobian import jacobian
 from needle_model.model_update import ModelUpdater, UpdaterConfig
@@ -52,7 +52,6 @@ from .scene import Scene
 
 VISIBLE_ABOVE = 0.04      # m of shaft above the entry passed to the renderer (see _RoiRenderer)
 
-ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 
 @dataclass
@@ -86,7 +85,7 @@ def lateral_axial(tip, tip_R, target):
 def _driver_for(scene: Scene):
     from viper_driver.driver import SimulatedViper
     from viper_driver.kinematics import load_config, start_configuration, validate_start, with_overrides
-    cfg = load_config(ROOT / 'config' / 'viper_s650.yaml')
+    cfg = load_config(find_config('viper_s650.yaml'))
     ins = scene.insertion
     start = validate_start(ins.point, ins.direction, math.radians(ins.roll_deg), ins.standoff,
                            scene.needle.length)

@@ -538,16 +538,13 @@ def bench_render(n: int = 50, scene: Scene | None = None) -> float:
     """Median wall time (ms) of one stereo pair (640x480 in the default scene) with a
     gently bent 253-point needle inserted 60 mm."""
     if scene is None:
-        from pathlib import Path
+        from needle_model.edge import find_config
+
         from .scene import load_scene
-        here = Path(__file__).resolve()
-        for parent in here.parents:
-            cand = parent / 'config' / 'scenes' / 'default.yaml'
-            if cand.exists():
-                scene = load_scene(cand)
-                break
-        else:
-            raise FileNotFoundError('config/scenes/default.yaml not found above ' + str(here))
+        path = find_config('scenes/default.yaml')
+        if not path:
+            raise FileNotFoundError('scenes/default.yaml not found in the cell config')
+        scene = load_scene(path)
     r = StereoRenderer(scene)
     pts = _straight_needle(scene, 0.06)
     s = np.linspace(0.0, 1.0, len(pts))

@@ -65,7 +65,6 @@ parameter this node does not declare stops the start too.
 from __future__ import annotations
 
 import math
-import os
 import pathlib
 import time
 from collections import deque
@@ -84,7 +83,7 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
 from needle_model.edge import SetupError as CommonSetupError
-from needle_model.edge import (RawImage, checked_file, ms_summary, pose_array_cdr,
+from needle_model.edge import (RawImage, checked_file, find_config, ms_summary, pose_array_cdr,
                                pose_stamped_cdr)
 from needle_model.common_node import (Deferred, NodeStats, declare, guarded,
                                      refuse_unknown_parameters, run_node)
@@ -97,7 +96,6 @@ from .tracker import (PARAMETERS, ConfigError, StereoTracker, TrackerConfig, ori
 from .warmup import warm as warm_kernels
 
 NODE_NAME = 'stereo_tracker'
-CONFIG_ENV = 'NEEDLE_CELL_CONFIG_DIR'
 LOG_THROTTLE_S = 2.0
 DRAINS = ('all', 'newest')
 _BYTES = {'mono8': (1, np.uint8), '8UC1': (1, np.uint8), 'mono16': (1, np.uint16),
@@ -113,14 +111,8 @@ LATENCY_WINDOW = 300               # frames in the latency statistics
 
 
 def default_scene_path() -> str:
-    env = os.environ.get(CONFIG_ENV)
-    if env:
-        return str(pathlib.Path(env) / 'scenes' / 'default.yaml')
-    for parent in pathlib.Path(__file__).resolve().parents:
-        cand = parent / 'config' / 'scenes' / 'default.yaml'
-        if cand.is_file():
-            return str(cand)
-    return ''
+    """The default scene, wherever the cell's config is (checkout, pip or colcon install)."""
+    return find_config('scenes/default.yaml')
 
 
 def scene_defaults(path: str) -> dict:
