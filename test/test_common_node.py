@@ -334,24 +334,18 @@ def test_the_stats_service_answers_strict_json_when_a_value_is_not_finite():
     the answer is still JSON a strict parser reads, the value null."""
     import json
 
-    import rclpy
+    from rosgraph import Probe, domain_id
 
     from needle_model.common_node import NodeStats
 
     def strict(text):
         raise ValueError(f'not JSON: {text}')
 
-    rclpy.init(args=[])
-    try:
-        node = rclpy.create_node('stats_strict_json')
-        stats = NodeStats(node)
+    class Response:
+        success, message = False, ''
+
+    with Probe(domain_id(), 'stats_strict_json') as probe:
+        stats = NodeStats(probe.node)
         stats.extra = lambda: {'step_ms': float('nan'), 'peak': float('inf'), 'n': 3}
-
-        class Response:
-            success, message = False, ''
-
         answer = json.loads(stats._on_stats(None, Response()).message, parse_constant=strict)
-        assert answer['step_ms'] is None and answer['peak'] is None and answer['n'] == 3
-        node.destroy_node()
-    finally:
-        rclpy.try_shutdown()
+    assert answer['step_ms'] is None and answer['peak'] is None and answer['n'] == 3
