@@ -635,8 +635,9 @@ def test_model_state_errors():
         b.build(np.zeros((2, 3)), np.ones((1, 3)), 1e4, z, np.eye(3), z)
     with pytest.raises(ModelStateError, match='NaN'):
         b.build(np.full((1, 3), np.nan), np.ones((1, 3)), 1e4, z, np.eye(3), z)
-    with pytest.raises(ModelStateError, match='K_T'):
-        b.build(np.zeros((0, 3)), np.zeros((0, 3)), -1.0, z, np.eye(3), z)
+    for k_t in (-1.0, 0.0, float('nan'), 2e10):
+        with pytest.raises(ModelStateError, match='K_T'):
+            b.build(np.zeros((0, 3)), np.zeros((0, 3)), k_t, z, np.eye(3), z)
     with pytest.raises(ModelStateError, match='do not fit'):
         b.build(np.zeros((60, 3)), np.ones((60, 3)), 1e4, z, np.eye(3), z)
     with pytest.raises(ModelStateError, match='spacing'):

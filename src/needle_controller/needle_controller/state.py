@@ -29,6 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from needle_model.frames import rotate_frame_to
+from needle_model.inputs import stiffness_problem
 from needle_model.model import Tissue, VirtualSpringsModel
 from needle_model.needle import Needle
 
@@ -86,8 +87,9 @@ class ModelBuilder:
             raise ModelStateError('springs contain NaN or infinite values')
         if rest.shape[0] and np.min(np.linalg.norm(normals, axis=1)) < 1e-9:
             raise ModelStateError('a spring plane normal is zero')
-        if not (np.isfinite(k_t) and 0.0 <= k_t <= 1e10):
-            raise ModelStateError(f'K_T = {k_t!r} is invalid: allowed 0 <= K_T <= 1e10 N/m^2')
+        why = stiffness_problem(k_t)          # the node's refusal rule, the same words
+        if why:
+            raise ModelStateError(why)
         L = self.needle.length
         n = rest.shape[0]
         if n * self.spacing >= L:
