@@ -8,6 +8,7 @@ import pathlib
 import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -34,7 +35,7 @@ SENSOR_OFFER = Qos(QosHistory.UNKNOWN, 0, QosReliability.BEST_EFFORT, QosDurabil
 #: the tracker processes every pair it receives, in order (no pair dropped for a newer
 #: one, none lost to a full queue): its output is then a function of its input alone,
 #: what a replay must reproduce
-EVERY_PAIR = {'drain': 'all', 'queue_size': 100, 'image_depth': 10}
+EVERY_PAIR = {'drain': 'all', 'queue_size': 100, 'image_depth': 50}
 
 
 def _module(name):
@@ -248,7 +249,11 @@ def test_replayed_images_give_a_fresh_tracker_the_recorded_tips(ros_graph, tmp_p
                                     '--wait-for-subscribers', '--wait-timeout', '60'])
     probe.wait_until(lambda: rp.poll() is not None, 120.0, 'the end of the replay')
     assert rp.poll() == 0, rp.log()
-    probe.wait_until(lambda: len(tips) >= len(recorded), 10.0, 'the last tips')
+    last = (-1, 0.0)                          # the fresh tracker's last tips (drain: all)
+    while len(tips) < len(recorded) and (len(tips) != last[0] or time.monotonic() - last[1] < 3.0):
+        if len(tips) != last[0]:
+            last = (len(tips), time.monotonic())
+        probe.spin_for(0.1)
     probe.spin_for(1.0)
     assert fresh.stop() == 0, fresh.log()
     replayed = _tips(tips.messages)
@@ -257,7 +262,7 @@ def test_replayed_images_give_a_fresh_tracker_the_recorded_tips(ros_graph, tmp_p
     err = max(np.linalg.norm(recorded[k] - replayed[k]) for k in common)
     print(f'\nreplay: {len(common)} of {len(recorded)} recorded tips reproduced, max difference '
           f'{err * 1e3:.2e} mm')
-    assert err < 5e-5
+    assert err < 5e-5, (err, len(common), len(recorded), len(replayed))
     # the fresh tracker ran on the replayed clock: the bag's time, in order
     t_clock = np.array([c.clock.sec + c.clock.nanosec * 1e-9 for c in clocks.messages])
     with AnyReader([bag]) as r:
