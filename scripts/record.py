@@ -264,15 +264,27 @@ def _chunk_writer(codec: str):
     return ChunkCompressedMcapWriter
 
 
+def options_problem(storage: str, compression: str) -> str:
+    """'' if rosbag2 reads a ``storage`` bag with ``compression``, else why not (lz4 is an
+    mcap chunk compression: sqlite3 bags take zstd per message or none). start_cell
+    asks this before it starts the recorder."""
+    if storage not in ('mcap', 'sqlite3'):
+        return f'--storage {storage!r}: allowed mcap, sqlite3'
+    if compression not in COMPRESSIONS:
+        return f'--compression {compression!r}: allowed {", ".join(COMPRESSIONS)}'
+    if storage == 'sqlite3' and compression == 'lz4':
+        return ('--compression lz4 is an mcap chunk compression; with --storage sqlite3 '
+                'allowed zstd (per message) or none')
+    return ''
+
+
 def open_writer(path: pathlib.Path, storage: str, compression: str = 'none'):
     """An open rosbags Writer (rosbag2 version 9) of ``storage`` with ``compression``
-    (ValueError for a combination rosbag2 cannot read: lz4 with sqlite3)."""
+    (ValueError for a combination rosbag2 cannot read: ``options_problem``)."""
     from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
-    if compression not in COMPRESSIONS:
-        raise ValueError(f'compression {compression!r}: allowed {", ".join(COMPRESSIONS)}')
-    if storage == 'sqlite3' and compression == 'lz4':
-        raise ValueError('--compression lz4 is an mcap chunk compression; sqlite3 bags take zstd '
-                         '(per message) or none')
+    why = options_problem(storage, compression)
+    if why:
+        raise ValueError(why)
     plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
     writer = Writer(path, version=9, storage_plugin=plugin)
     if storage == 'mcap' and compression != 'none':
@@ -402,9 +414,9 @@ def main(argv=None) -> int:
     if not out.parent.is_dir():
         print(f'record.py: parent folder {out.parent} does not exist', file=sys.stderr)
         return 2
-    if args.storage == 'sqlite3' and args.compression == 'lz4':
-        print('record.py: --compression lz4 is an mcap chunk compression; with --storage sqlite3 '
-              'allowed zstd (per message) or none', file=sys.stderr)
+    why = options_problem(args.storage, args.compression)
+    if why:
+        print(f'record.py: {why}', file=sys.stderr)
         return 2
 
     import rclpy

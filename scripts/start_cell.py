@@ -2,6 +2,7 @@
 """Start the whole needle-insertion cell as a ROS 2 graph, run a scene, shut down.
 
     scripts/start_cell.py [--scene FILE] [--strategy S] [--record DIR] [--duration S]
+                          [--record-compression none|zstd|lz4] [--record-image-every N]
                           [--domain-id N] [--speed X] [--json FILE] [--network]
 
 Every node runs as its own process in its own process group (sim_phantom,
@@ -101,6 +102,10 @@ def parse_args(argv):
                     help="controller strategy (default: the scene's, else fused)")
     ap.add_argument('--record', default='', help='record a bag into this new folder')
     ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
+    ap.add_argument('--record-compression', default='none', metavar='none|zstd|lz4',
+                    help="the recorder's --compression (mcap chunks; sqlite3: zstd per message)")
+    ap.add_argument('--record-image-every', type=int, default=1, metavar='N',
+                    help="the recorder's --image-every: keep every Nth stereo frame whole (1: all)")
     ap.add_argument('--duration', type=float, default=0.0, help='stop after S s of wall time (0: scene end)')
     ap.add_argument('--domain-id', type=int, default=None, help='ROS_DOMAIN_ID (default: one from the pid)')
     ap.add_argument('--speed', type=float, default=1.0, help='simulated time per wall second (> 1: /clock)')
@@ -253,6 +258,15 @@ class Process:
             self.popen.wait(5.0)
         self._log.close()
         return self.popen.returncode
+
+
+def recorder():
+    """scripts/record.py as a module (its option rules, checked before it starts)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location('cell_record', ROOT / 'scripts' / 'record.py')
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def recover_command(bag: str) -> list[str]:
@@ -492,6 +506,11 @@ def main(argv=None) -> int:
             raise ConfigProblem(f'--record {args.record}: folder exists; nothing overwritten')
         if args.record and not pathlib.Path(args.record).resolve().parent.is_dir():
             raise ConfigProblem(f'--record {args.record}: its parent folder does not exist')
+        why = recorder().options_problem(args.storage, args.record_compression)
+        if why:
+            raise ConfigProblem(why.replace('--compression', '--record-compression'))
+        if args.record_image_every < 1:
+            raise ConfigProblem(f'--record-image-every {args.record_image_every}: allowed an integer >= 1')
         if args.duration < 0 or not math.isfinite(args.duration):
             raise ConfigProblem(f'--duration {args.duration}: allowed >= 0 s')
         if not (1.0 <= args.startup_timeout <= 600.0):
@@ -546,7 +565,9 @@ def main(argv=None) -> int:
         # ------------------------------------------------------------ start processes
         if args.record:
             rec_argv = [sys.executable, str(ROOT / 'scripts' / 'record.py'), args.record,
-                        '--storage', args.storage, '--summary', str(log_dir / 'record_counts.json')]
+                        '--storage', args.storage, '--compression', args.record_compression,
+                        '--image-every', str(args.record_image_every),
+                        '--summary', str(log_dir / 'record_counts.json')]
             procs.append(Process(RECORDER, rec_argv, log_dir / 'recorder.log', env))
         for name, module in NODES:
             argv = [sys.executable, '-m', 'needle_model.startup', module, *ros_args(args.params, per_node.get(name, {}))]

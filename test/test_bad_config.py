@@ -144,6 +144,10 @@ def test_an_existing_record_folder_is_refused_and_untouched(tmp_path):
     (('--domain-id', '500'), '--domain-id 500: allowed 0..101'),
     (('--duration', '-1'), '--duration -1.0: allowed >= 0 s'),
     (('--params', '/nonexistent/cell.yaml'), 'no such file'),
+    (('--record', 'bag', '--storage', 'sqlite3', '--record-compression', 'lz4'),
+     '--record-compression lz4 is an mcap chunk compression'),
+    (('--record', 'bag', '--record-compression', 'gzip'), "--record-compression 'gzip': allowed none"),
+    (('--record', 'bag', '--record-image-every', '0'), '--record-image-every 0: allowed an integer >= 1'),
 ])
 def test_bad_command_line_values_are_refused(tmp_path, args, expected):
     run = subprocess.run([sys.executable, str(START_CELL), '--scene', str(SHORT), *args],

@@ -64,6 +64,7 @@ def graph_run(tmp_path_factory):
     out = tmp / 'result.json'
     proc = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', str(SHORT),
                              '--domain-id', str(domain), '--record', str(bag), '--json', str(out),
+                             '--record-compression', 'zstd',
                              '--quiet', '--log-dir', str(tmp / 'logs')],
                             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
@@ -201,6 +202,10 @@ def test_the_short_scene_reaches_its_target_like_the_in_process_loop(graph_run):
 def test_the_bag_reads_back_with_what_the_probe_received(graph_run):
     bag = graph_run['bag']
     assert (bag / 'metadata.yaml').is_file(), graph_run['stdout'][-2000:]
+    # start_cell's --record-compression reached the recorder: every chunk is zstd
+    from mcap.reader import make_reader
+    with open(next(bag.glob('*.mcap')), 'rb') as f:
+        assert {c.compression for c in make_reader(f).get_summary().chunk_indexes} == {'zstd'}
     counts = {}
     with AnyReader([bag]) as r:
         for con, _, raw in r.messages():
