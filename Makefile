@@ -1,13 +1,14 @@
 # Two commands for a fresh machine with Python 3.11:
 #   make cell   set up .venv from the pinned requirements, install the five packages, run the cell
-#   make test   same set-up, then the whole test suite
+#   make test   same set-up, then the linter and the whole test suite
+#   make lint   ruff check and ruff format --check over the whole tree (pyproject.toml)
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
 PKGS := src/needle_model src/needle_controller src/stereo_tracker src/viper_driver src/sim_phantom
 STAMP := $(VENV)/.installed
 
-.PHONY: cell demo test setup warm bench clean
+.PHONY: cell demo test lint setup warm bench clean
 
 $(VENV)/bin/python:
 	$(PYTHON) -m venv $(VENV)
@@ -34,7 +35,11 @@ cell: warm
 demo: warm
 	$(VENV)/bin/needle_demo
 
-test: warm
+lint: $(STAMP)
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+
+test: warm lint
 	$(PY) -m pytest -q test
 
 bench: $(STAMP)

@@ -18,6 +18,7 @@ controller, driver (100 Hz sub-steps) and truth physics, from an instrumented ru
 
 Targets: controller_step_us <= 1000; realtime_factor_images >= 3.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -29,8 +30,14 @@ import time
 
 import numpy as np
 
-from needle_controller.control import (ControllerConfig, HybridController, bevel_error,
-                                       desired_velocity, sliding_mode, task_hierarchy)
+from needle_controller.control import (
+    ControllerConfig,
+    HybridController,
+    bevel_error,
+    desired_velocity,
+    sliding_mode,
+    task_hierarchy,
+)
 from needle_controller.state import ModelBuilder
 from needle_model.demo import insert_straight
 from needle_model.jacobian import jacobian_fast
@@ -58,10 +65,12 @@ def _median_us(fn, reps):
 def _loop(truth_tracking, instrument=False):
     from sim_phantom.closed_loop import ROOT, ClosedLoop, LoopSettings
     from sim_phantom.scene import load_scene
+
     scene = load_scene(ROOT / 'config' / 'scenes' / 'short.yaml')
     loop = ClosedLoop(scene, LoopSettings(strategy='fused', truth_tracking=truth_tracking))
     acc = {}
     if instrument:
+
         def wrap(name, obj, attr):
             fn = getattr(obj, attr)
 
@@ -71,7 +80,9 @@ def _loop(truth_tracking, instrument=False):
                     return fn(*a, **k)
                 finally:
                     acc[name] = acc.get(name, 0.0) + time.perf_counter() - t
+
             setattr(obj, attr, timed)
+
         if not truth_tracking:
             wrap('render', loop.roi if loop.roi is not None else loop.renderer, 'render')
             wrap('tracker', loop.tracker, 'process')
@@ -83,9 +94,17 @@ def _loop(truth_tracking, instrument=False):
     res = loop.run()
     wall, cpu = time.perf_counter() - w0, time.process_time() - c0
     frames = max(len(loop.log['t']), 1)
-    out = {'sim_s': res['sim_time_s'], 'wall_s': wall, 'cpu_s': cpu, 'frames': frames,
-           'realtime_factor': res['sim_time_s'] / wall, 'realtime_factor_cpu': res['sim_time_s'] / cpu,
-           'lateral_mm': res['lateral_mm'], 'axial_mm': res['axial_mm'], 'exit_reason': res['exit_reason']}
+    out = {
+        'sim_s': res['sim_time_s'],
+        'wall_s': wall,
+        'cpu_s': cpu,
+        'frames': frames,
+        'realtime_factor': res['sim_time_s'] / wall,
+        'realtime_factor_cpu': res['sim_time_s'] / cpu,
+        'lateral_mm': res['lateral_mm'],
+        'axial_mm': res['axial_mm'],
+        'exit_reason': res['exit_reason'],
+    }
     if instrument:
         ms = {k: v / frames * 1e3 for k, v in acc.items()}
         ms['other'] = wall / frames * 1e3 - sum(ms.values())
@@ -97,6 +116,7 @@ def _loop(truth_tracking, instrument=False):
 def loop_bench(reps=2):
     """Best-of-``reps`` real-time factors of the closed loop, and the per-frame split."""
     import os
+
     res = {}
     for mode, truth in (('images', False), ('truth', True)):
         runs = [_loop(truth) for _ in range(reps)]
@@ -135,7 +155,7 @@ def run(reps=300, rounds=5, loop_reps=2):
         'law_us': lambda: task_hierarchy(J, g, d_m, v_d, w_b, cfg.lambda_dm, cfg),
         'rebuild_us': lambda: builder.build(rest, normals, m.k_t, m.p_base, m.R_base, tip),
     }
-    for fn in parts.values():        # warm-up (numba kernels compile or load from cache)
+    for fn in parts.values():  # warm-up (numba kernels compile or load from cache)
         fn()
     samples = {k: [] for k in parts}
     for _ in range(rounds):
@@ -150,15 +170,24 @@ def run(reps=300, rounds=5, loop_reps=2):
         'realtime_factor_truth': lb['truth']['realtime_factor'] if lb else None,
         'closed_loop': lb,
         'details': {
-            'n_springs': m.n_springs, 'spacing_mm': 2.5, 'k_t': m.k_t, 'strategy': 'fused',
-            'phase': out.phase, 'jacobian_us': res['jacobian_us'], 'law_us': res['law_us'],
-            'rebuild_us': res['rebuild_us'], 'reps': reps, 'rounds': rounds,
+            'n_springs': m.n_springs,
+            'spacing_mm': 2.5,
+            'k_t': m.k_t,
+            'strategy': 'fused',
+            'phase': out.phase,
+            'jacobian_us': res['jacobian_us'],
+            'law_us': res['law_us'],
+            'rebuild_us': res['rebuild_us'],
+            'reps': reps,
+            'rounds': rounds,
             'node_cycle_us': res['rebuild_us'] + res['controller_step_us'],
         },
         'targets_us': {'controller_step_us': TARGET_STEP_US},
         'targets': {'realtime_factor_images': TARGET_RT_IMAGES},
-        'met': {'controller_step_us': res['controller_step_us'] <= TARGET_STEP_US,
-                'realtime_factor_images': (lb['images']['realtime_factor'] >= TARGET_RT_IMAGES) if lb else None},
+        'met': {
+            'controller_step_us': res['controller_step_us'] <= TARGET_STEP_US,
+            'realtime_factor_images': (lb['images']['realtime_factor'] >= TARGET_RT_IMAGES) if lb else None,
+        },
     }
 
 
@@ -170,28 +199,41 @@ def main(argv=None):
     args = ap.parse_args(argv)
     r = run(args.reps, loop_reps=args.loop_reps)
     d = r['details']
-    print(f'controller at N = {d["n_springs"]} springs ({d["spacing_mm"]} mm, K_T {d["k_t"]:g}), '
-          f'strategy {d["strategy"]}, phase {d["phase"]}')
+    print(
+        f'controller at N = {d["n_springs"]} springs ({d["spacing_mm"]} mm, K_T {d["k_t"]:g}), '
+        f'strategy {d["strategy"]}, phase {d["phase"]}'
+    )
     print(f'{"item":<38} {"median us":>10}')
-    rows = [('controller step (Jacobian + law)', r['controller_step_us']),
-            ('  fast Jacobian', d['jacobian_us']), ('  control law (eq. 17)', d['law_us']),
-            ('model rebuild from springs (node)', d['rebuild_us']),
-            ('node cycle (rebuild + step)', d['node_cycle_us'])]
+    rows = [
+        ('controller step (Jacobian + law)', r['controller_step_us']),
+        ('  fast Jacobian', d['jacobian_us']),
+        ('  control law (eq. 17)', d['law_us']),
+        ('model rebuild from springs (node)', d['rebuild_us']),
+        ('node cycle (rebuild + step)', d['node_cycle_us']),
+    ]
     for name, v in rows:
         print(f'{name:<38} {v:>10.0f}')
-    print(f'target controller step <= {TARGET_STEP_US:g} us: '
-          f'{"met" if r["met"]["controller_step_us"] else "NOT met"}')
+    print(
+        f'target controller step <= {TARGET_STEP_US:g} us: '
+        f'{"met" if r["met"]["controller_step_us"] else "NOT met"}'
+    )
     lb = r['closed_loop']
     if lb:
         print(f'closed loop, short scene, fused (load average {lb["load_average"][0]:.1f}):')
         for mode in ('images', 'truth'):
             x = lb[mode]
-            print(f'  {mode:<7} {x["sim_s"]:.1f} s simulated: {x["realtime_factor"]:.2f}x real time '
-                  f'(wall; CPU time {x["realtime_factor_cpu"]:.2f}x), lateral {x["lateral_mm"]:.2f} mm')
-            print('          ms per 33 ms frame: ' + ', '.join(
-                f'{k} {v:.2f}' for k, v in x['ms_per_frame'].items()))
-        print(f'target realtime_factor_images >= {TARGET_RT_IMAGES:g}: '
-              f'{"met" if r["met"]["realtime_factor_images"] else "NOT met"}')
+            print(
+                f'  {mode:<7} {x["sim_s"]:.1f} s simulated: {x["realtime_factor"]:.2f}x real time '
+                f'(wall; CPU time {x["realtime_factor_cpu"]:.2f}x), lateral {x["lateral_mm"]:.2f} mm'
+            )
+            print(
+                '          ms per 33 ms frame: '
+                + ', '.join(f'{k} {v:.2f}' for k, v in x['ms_per_frame'].items())
+            )
+        print(
+            f'target realtime_factor_images >= {TARGET_RT_IMAGES:g}: '
+            f'{"met" if r["met"]["realtime_factor_images"] else "NOT met"}'
+        )
     if args.json:
         with open(args.json, 'w') as f:
             json.dump(r, f, indent=2)

@@ -31,6 +31,7 @@ contract topic below 95 % of its nominal rate; at 60 Hz the tracker's latency
 p95 < 50 ms. JSON keys: latency_ms_median, latency_ms_p95, topic_rates,
 cpu_share, tracker_latency_ms.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -47,15 +48,28 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'test'))
-NOMINAL = {'/stereo/left/image_raw': 30.0, '/stereo/right/image_raw': 30.0,
-           '/stereo/left/camera_info': 30.0, '/stereo/right/camera_info': 30.0,
-           '/needle/tracked/shape': 30.0, '/needle/tracked/tip': 30.0,
-           '/needle/model/springs': 30.0, '/needle/model/stiffness': 30.0,
-           '/needle/model/shape': 30.0, '/viper/cmd_twist': 30.0,
-           '/viper/needle_base_pose': 100.0, '/joint_states': 100.0,
-           '/phantom/needle_truth': 30.0}
-MODULES = ('sim_phantom.phantom_node', 'viper_driver.driver_node', 'stereo_tracker.tracker_node',
-           'needle_model.model_update_node', 'needle_controller.controller_node')
+NOMINAL = {
+    '/stereo/left/image_raw': 30.0,
+    '/stereo/right/image_raw': 30.0,
+    '/stereo/left/camera_info': 30.0,
+    '/stereo/right/camera_info': 30.0,
+    '/needle/tracked/shape': 30.0,
+    '/needle/tracked/tip': 30.0,
+    '/needle/model/springs': 30.0,
+    '/needle/model/stiffness': 30.0,
+    '/needle/model/shape': 30.0,
+    '/viper/cmd_twist': 30.0,
+    '/viper/needle_base_pose': 100.0,
+    '/joint_states': 100.0,
+    '/phantom/needle_truth': 30.0,
+}
+MODULES = (
+    'sim_phantom.phantom_node',
+    'viper_driver.driver_node',
+    'stereo_tracker.tracker_node',
+    'needle_model.model_update_node',
+    'needle_controller.controller_node',
+)
 
 
 def proc_cpu(pid: int) -> float:
@@ -94,6 +108,7 @@ NODE_NAMES = ('sim_phantom', 'viper_driver', 'stereo_tracker', 'model_update', '
 def final_stats(log: pathlib.Path) -> dict:
     """The node's last ``needle_cell_stats {json}`` line (printed on its way out)."""
     from needle_model.edge import STATS_PREFIX
+
     found = {}
     if log.is_file():
         for line in log.read_text(errors='replace').splitlines():
@@ -114,7 +129,7 @@ class StallMeter:
 
     def __init__(self, period: float):
         self.period, self.gaps, self.t0, self.t1 = period, [], None, None
-        self.intervals = []          # (start, end) of each stall, wall-clock seconds
+        self.intervals = []  # (start, end) of each stall, wall-clock seconds
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, daemon=True)
 
@@ -142,10 +157,12 @@ class StallMeter:
         span = (self.t1 or time.monotonic()) - (self.t0 or time.monotonic())
         if not span > 0:
             return {}
-        return {'over_period_per_s': round(len(self.gaps) / span, 3),
-                'time_fraction': round(sum(self.gaps) / span, 4),
-                'max_ms': round(max(self.gaps, default=0.0) * 1e3, 1),
-                'period_ms': round(self.period * 1e3, 2)}
+        return {
+            'over_period_per_s': round(len(self.gaps) / span, 3),
+            'time_fraction': round(sum(self.gaps) / span, 4),
+            'max_ms': round(max(self.gaps, default=0.0) * 1e3, 1),
+            'period_ms': round(self.period * 1e3, 2),
+        }
 
 
 #: a period counts as met by a stall when a stall overlaps the way from its image's
@@ -167,11 +184,19 @@ def latency_against_stalls(series, intervals, bound_ms: float) -> dict:
 
     def part(mask):
         a = lat[mask]
-        return {'n': int(a.size), 'p50': round(float(np.percentile(a, 50)), 2) if a.size else None,
-                'p95': round(float(np.percentile(a, 95)), 2) if a.size else None,
-                'over_bound': int((a > bound_ms).sum())}
-    return {'met_by_stalls': part(met), 'clear_of_stalls': part(~met), 'shadow_s': STALL_SHADOW_S,
-            'bound_ms': round(bound_ms, 2)}
+        return {
+            'n': int(a.size),
+            'p50': round(float(np.percentile(a, 50)), 2) if a.size else None,
+            'p95': round(float(np.percentile(a, 95)), 2) if a.size else None,
+            'over_bound': int((a > bound_ms).sum()),
+        }
+
+    return {
+        'met_by_stalls': part(met),
+        'clear_of_stalls': part(~met),
+        'shadow_s': STALL_SHADOW_S,
+        'bound_ms': round(bound_ms, 2),
+    }
 
 
 def host_probe_ms(repeat: int = 5, n: int = 250_000) -> float:
@@ -191,13 +216,15 @@ def parse_variant(items) -> dict:
     """``['node.param=value', ...]`` -> ``{node: {param: value}}`` (values read as YAML:
     numbers, booleans, strings). A malformed item raises ValueError saying which."""
     import yaml
+
     out: dict = {}
     for item in items or ():
         key, sep, value = item.partition('=')
         node, dot, param = key.partition('.')
         if not sep or not dot or not node or not param or not value:
-            raise ValueError(f'--variant {item!r}: expected NODE.PARAM=VALUE, e.g. '
-                             'sim_phantom.noise_delay=0.0')
+            raise ValueError(
+                f'--variant {item!r}: expected NODE.PARAM=VALUE, e.g. sim_phantom.noise_delay=0.0'
+            )
         out.setdefault(node, {})[param] = yaml.safe_load(value)
     return out
 
@@ -206,6 +233,7 @@ def params_file(rate: float | None, out: pathlib.Path, overrides: dict | None = 
     """config/cell.yaml, with the camera rate (and the controller's watchdog) at ``rate``
     and ``overrides`` ({node: {param: value}}) applied."""
     import yaml
+
     d = yaml.safe_load((ROOT / 'config' / 'cell.yaml').read_text())
     if rate:
         for node in ('sim_phantom', 'needle_controller'):
@@ -216,30 +244,55 @@ def params_file(rate: float | None, out: pathlib.Path, overrides: dict | None = 
     return out
 
 
-def bench_once(scene: str, speed: float, rate: float, executor: str,
-               overrides: dict | None = None) -> dict:
+def bench_once(scene: str, speed: float, rate: float, executor: str, overrides: dict | None = None) -> dict:
     """One run of the cell on ``scene`` with every node on ``executor`` (and the
     parameter ``overrides``): the result dict."""
-    from std_srvs.srv import Trigger
-    from rosgraph import Probe, domain_id, graph_env
     import tempfile
+
+    from rosgraph import Probe, domain_id, graph_env
+    from std_srvs.srv import Trigger
+
     domain = domain_id()
     work = pathlib.Path(tempfile.mkdtemp(prefix='bench_graph_'))
-    env = graph_env(domain, {'CELL_BENCH_TAG': str(os.getpid()), 'NEEDLE_EXECUTOR': executor,
-                             'NEEDLE_LATENCY_LOG': str(work / 'latency.json')})
+    env = graph_env(
+        domain,
+        {
+            'CELL_BENCH_TAG': str(os.getpid()),
+            'NEEDLE_EXECUTOR': executor,
+            'NEEDLE_LATENCY_LOG': str(work / 'latency.json'),
+        },
+    )
     out_json = work / 'result.json'
     nominal = dict(NOMINAL)
-    if rate:        # every 30 Hz topic follows the cameras
+    if rate:  # every 30 Hz topic follows the cameras
         nominal.update({t: float(rate) for t, r in NOMINAL.items() if r == 30.0})
     probe_before = host_probe_ms()
-    cell = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', scene,
-                             '--domain-id', str(domain), '--speed', str(speed), '--json', str(out_json),
-                             '--params', str(params_file(rate, work / 'params.yaml', overrides)),
-                             '--log-dir', str(work / 'logs'), '--quiet'],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            text=True, start_new_session=True)
+    cell = subprocess.Popen(
+        [
+            sys.executable,
+            str(ROOT / 'scripts' / 'start_cell.py'),
+            '--scene',
+            scene,
+            '--domain-id',
+            str(domain),
+            '--speed',
+            str(speed),
+            '--json',
+            str(out_json),
+            '--params',
+            str(params_file(rate, work / 'params.yaml', overrides)),
+            '--log-dir',
+            str(work / 'logs'),
+            '--quiet',
+        ],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
     probe = Probe(domain, 'bench_probe')
-    samples: list[tuple[dict, dict]] = []     # ({node: stats}, ...) every 2 s once tracking
+    samples: list[tuple[dict, dict]] = []  # ({node: stats}, ...) every 2 s once tracking
     tracker_last, phantom_last = {}, {}
     pids, cpu0, cpu_last, t_cpu0, t_cpu1 = {}, {}, {}, None, None
     wall0 = time.monotonic()
@@ -256,7 +309,7 @@ def bench_once(scene: str, speed: float, rate: float, executor: str,
             if len(stats) < len(NODE_NAMES):
                 continue
             if stats['stereo_tracker']['published'].get('/needle/tracked/tip', 0) == 0:
-                continue                   # measure from the first tracked tip on
+                continue  # measure from the first tracked tip on
             samples.append(stats)
             tracker_last = stats['stereo_tracker']
             phantom_last = stats['sim_phantom']
@@ -303,7 +356,9 @@ def bench_once(scene: str, speed: float, rate: float, executor: str,
     span = (t_cpu1 - t_cpu0) if t_cpu0 and t_cpu1 and t_cpu1 > t_cpu0 else float('nan')
     cpu = {n: (cpu_last[n] - cpu0[n]) / span for n in pids} if pids else {}
     res = {
-        'latency_ms_median': lat['p50'], 'latency_ms_p95': lat['p95'], 'latency_ms_max': lat['max'],
+        'latency_ms_median': lat['p50'],
+        'latency_ms_p95': lat['p95'],
+        'latency_ms_max': lat['max'],
         'latency_samples': lat['n'],
         'tracker_latency_ms': tracker_last.get('latency_ms'),
         'tracker_processing_ms': tracker_last.get('processing_ms'),
@@ -312,26 +367,33 @@ def bench_once(scene: str, speed: float, rate: float, executor: str,
         # publication after the stamp; the tracker's image arrival (stamp -> callback),
         # the pair's second image, the wait for the drain, the processing; the tracked
         # tip's arrival at the controller (stamp -> its callback)
-        'stages_ms': {'phantom_physics': phantom_last.get('physics_ms'),
-                      'phantom_render': phantom_last.get('render_ms'),
-                      'phantom_publish': phantom_last.get('publish_ms'),
-                      'tracker_arrival': tracker_last.get('arrival_ms'),
-                      'tracker_pair_arrival': tracker_last.get('pair_arrival_ms'),
-                      'tracker_predetect': tracker_last.get('predetect_ms'),
-                      'tracker_wait': tracker_last.get('wait_ms'),
-                      'tracker_processing': tracker_last.get('processing_ms'),
-                      'tracker_processed': tracker_last.get('processed_ms'),
-                      'tracker_tip': tracker_last.get('tip_ms'),
-                      'tracker_tip_publish': tracker_last.get('tip_publish_ms'),
-                      'tracker_latency': tracker_last.get('latency_ms'),
-                      'controller_tip_arrival': ctrl.get('tip_arrival_ms'),
-                      'controller_step': ctrl.get('steps_ms'),
-                      'controller_step_cpu': ctrl.get('steps_cpu_ms'),
-                      'controller_status': ctrl.get('status_ms')},
-        'controller_step_ms': ctrl.get('step_ms'), 'controller_periods': ctrl.get('periods'),
-        'topic_rates': rates, 'nominal_rates': nominal,
+        'stages_ms': {
+            'phantom_physics': phantom_last.get('physics_ms'),
+            'phantom_render': phantom_last.get('render_ms'),
+            'phantom_publish': phantom_last.get('publish_ms'),
+            'tracker_arrival': tracker_last.get('arrival_ms'),
+            'tracker_pair_arrival': tracker_last.get('pair_arrival_ms'),
+            'tracker_predetect': tracker_last.get('predetect_ms'),
+            'tracker_wait': tracker_last.get('wait_ms'),
+            'tracker_processing': tracker_last.get('processing_ms'),
+            'tracker_processed': tracker_last.get('processed_ms'),
+            'tracker_tip': tracker_last.get('tip_ms'),
+            'tracker_tip_publish': tracker_last.get('tip_publish_ms'),
+            'tracker_latency': tracker_last.get('latency_ms'),
+            'controller_tip_arrival': ctrl.get('tip_arrival_ms'),
+            'controller_step': ctrl.get('steps_ms'),
+            'controller_step_cpu': ctrl.get('steps_cpu_ms'),
+            'controller_status': ctrl.get('status_ms'),
+        },
+        'controller_step_ms': ctrl.get('step_ms'),
+        'controller_periods': ctrl.get('periods'),
+        'topic_rates': rates,
+        'nominal_rates': nominal,
         'rate_fraction_min': min(rates[t] / nominal[t] for t in nominal) if rates else None,
-        'cpu_share': cpu, 'speed': speed, 'camera_rate': rate or 30.0, 'executor': executor,
+        'cpu_share': cpu,
+        'speed': speed,
+        'camera_rate': rate or 30.0,
+        'executor': executor,
         # camera frames come at the scene's rate of simulated time: their wall rate over
         # that rate is the real-time factor reached
         'realtime_factor': rates.get('/stereo/left/camera_info', 0.0) * speed / (rate or 30.0),
@@ -346,16 +408,26 @@ def bench_once(scene: str, speed: float, rate: float, executor: str,
 
 
 def report(res: dict) -> None:
-    lat = {'p50': res['latency_ms_median'], 'p95': res['latency_ms_p95'],
-           'max': res['latency_ms_max'], 'n': res['latency_samples']}
+    lat = {
+        'p50': res['latency_ms_median'],
+        'p95': res['latency_ms_p95'],
+        'max': res['latency_ms_max'],
+        'n': res['latency_samples'],
+    }
     print(f'executor {res["executor"]}, camera rate {res["camera_rate"]:g} Hz, speed {res["speed"]:g}')
-    print(f'latency image stamp -> twist (controller, whole run): median {lat["p50"]} ms, '
-          f'p95 {lat["p95"]} ms, max {lat["max"]} ms ({lat["n"]} periods; targets at 30 Hz: 15 / 33)')
+    print(
+        f'latency image stamp -> twist (controller, whole run): median {lat["p50"]} ms, '
+        f'p95 {lat["p95"]} ms, max {lat["max"]} ms ({lat["n"]} periods; targets at 30 Hz: 15 / 33)'
+    )
     tl = res['tracker_latency_ms'] or {}
-    print(f'latency image stamp -> tracked tip (tracker, last 300): median {tl.get("p50")} ms, '
-          f'p95 {tl.get("p95")} ms (target at 60 Hz: p95 < 50); queue max {res["tracker_queue_max"]}')
-    print('stages (median / p95 ms): ' + ', '.join(
-        f'{k} {v.get("p50")}/{v.get("p95")}' for k, v in res['stages_ms'].items() if v))
+    print(
+        f'latency image stamp -> tracked tip (tracker, last 300): median {tl.get("p50")} ms, '
+        f'p95 {tl.get("p95")} ms (target at 60 Hz: p95 < 50); queue max {res["tracker_queue_max"]}'
+    )
+    print(
+        'stages (median / p95 ms): '
+        + ', '.join(f'{k} {v.get("p50")}/{v.get("p95")}' for k, v in res['stages_ms'].items() if v)
+    )
     rates, nominal = res['topic_rates'], res['nominal_rates']
     print(f'{"topic":<32} {"Hz":>7} {"nominal":>8} {"ratio":>6}')
     for t in nominal:
@@ -363,9 +435,11 @@ def report(res: dict) -> None:
     print('CPU share per node:', {n: round(v, 3) for n, v in res['cpu_share'].items()})
     st = res.get('machine_stalls') or {}
     if st:
-        print(f'machine stalls (a sleeping thread of the bench woken later than a camera period):'
-              f' {st["over_period_per_s"]}/s, {st["time_fraction"] * 100:.1f} % of the run, '
-              f'longest {st["max_ms"]} ms')
+        print(
+            f'machine stalls (a sleeping thread of the bench woken later than a camera period):'
+            f' {st["over_period_per_s"]}/s, {st["time_fraction"] * 100:.1f} % of the run, '
+            f'longest {st["max_ms"]} ms'
+        )
     hp = res.get('host_probe_ms') or {}
     if hp:
         print(f'host probe (fixed Python loop, ms): {hp["before"]} before, {hp["after"]} after')
@@ -373,33 +447,42 @@ def report(res: dict) -> None:
     for k in ('met_by_stalls', 'clear_of_stalls'):
         if vs.get(k):
             d = vs[k]
-            print(f'  periods {k.replace("_", " ")}: {d["n"]}, median {d["p50"]} ms, p95 {d["p95"]} ms, '
-                  f'over a camera period {d["over_bound"]}')
+            print(
+                f'  periods {k.replace("_", " ")}: {d["n"]}, median {d["p50"]} ms, p95 {d["p95"]} ms, '
+                f'over a camera period {d["over_bound"]}'
+            )
     print(f'cell: {res["cell"].get("exit_reason")}, lateral {res["cell"].get("lateral_mm")} mm')
 
 
 def _median(values):
     import statistics
+
     v = [x for x in values if x is not None]
     return statistics.median(v) if v else None
 
 
 def paired_ratios(base: list, variant: list, key: str) -> list:
     """variant / base of ``key`` for each pair of runs made one after the other."""
-    return [round(v[key] / b[key], 3) for b, v in zip(base, variant)
-            if b.get(key) and v.get(key) is not None]
+    return [round(v[key] / b[key], 3) for b, v in zip(base, variant) if b.get(key) and v.get(key) is not None]
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'short.yaml'))
     ap.add_argument('--speed', type=float, default=1.0)
-    ap.add_argument('--rate', type=float, default=0.0, help='camera rate (Hz; 0: the scene\'s)')
-    ap.add_argument('--executor', choices=('events', 'single', 'both'), default='events',
-                    help='executor of every node (NEEDLE_EXECUTOR); both: alternate runs of each')
-    ap.add_argument('--variant', action='append', metavar='NODE.PARAM=VALUE',
-                    help='alternate runs of config/cell.yaml (base) with runs of it changed '
-                         'so (variant); repeatable')
+    ap.add_argument('--rate', type=float, default=0.0, help="camera rate (Hz; 0: the scene's)")
+    ap.add_argument(
+        '--executor',
+        choices=('events', 'single', 'both'),
+        default='events',
+        help='executor of every node (NEEDLE_EXECUTOR); both: alternate runs of each',
+    )
+    ap.add_argument(
+        '--variant',
+        action='append',
+        metavar='NODE.PARAM=VALUE',
+        help='alternate runs of config/cell.yaml (base) with runs of it changed so (variant); repeatable',
+    )
     ap.add_argument('--repeat', type=int, default=1, help='runs per configuration (alternated)')
     ap.add_argument('--json', default='bench_graph.json')
     args = ap.parse_args(argv)
@@ -432,43 +515,72 @@ def main(argv=None) -> int:
     if len(configs) > 1 or args.repeat > 1:
         summary = {}
         for k, rs in runs.items():
-            summary[k] = {key: _median([r[key] for r in rs]) for key in
-                          ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min')}
+            summary[k] = {
+                key: _median([r[key] for r in rs])
+                for key in ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min')
+            }
             summary[k]['cpu_total'] = _median([sum(r['cpu_share'].values()) for r in rs])
-            summary[k]['host_probe_ms'] = _median([r['host_probe_ms']['before'] for r in rs]
-                                                  + [r['host_probe_ms']['after'] for r in rs])
+            summary[k]['host_probe_ms'] = _median(
+                [r['host_probe_ms']['before'] for r in rs] + [r['host_probe_ms']['after'] for r in rs]
+            )
             summary[k]['runs'] = len(rs)
         out['by_executor' if args.executor == 'both' else 'by_config'] = summary
         # the headline keys: medians over the runs of the first configuration
         for key in ('latency_ms_median', 'latency_ms_p95', 'rate_fraction_min'):
             out[key] = summary[first][key]
-        out['runs'] = {k: [{key: r[key] for key in ('latency_ms_median', 'latency_ms_p95',
-                                                     'rate_fraction_min', 'cpu_share',
-                                                     'machine_stalls', 'host_probe_ms',
-                                                     'latency_vs_stalls')}
-                           for r in rs]
-                       for k, rs in runs.items()}
-        print(f'{"config":<10} {"runs":>4} {"median ms":>10} {"p95 ms":>8} {"min rate":>9} '
-              f'{"CPU":>6} {"probe ms":>9}')
+        out['runs'] = {
+            k: [
+                {
+                    key: r[key]
+                    for key in (
+                        'latency_ms_median',
+                        'latency_ms_p95',
+                        'rate_fraction_min',
+                        'cpu_share',
+                        'machine_stalls',
+                        'host_probe_ms',
+                        'latency_vs_stalls',
+                    )
+                }
+                for r in rs
+            ]
+            for k, rs in runs.items()
+        }
+        print(
+            f'{"config":<10} {"runs":>4} {"median ms":>10} {"p95 ms":>8} {"min rate":>9} '
+            f'{"CPU":>6} {"probe ms":>9}'
+        )
+
+        def f(x, d=1):
+            return '-' if x is None else f'{x:.{d}f}'
+
         for k, v in summary.items():
-            f = lambda x, d=1: '-' if x is None else f'{x:.{d}f}'
-            print(f'{k:<10} {v["runs"]:4d} {f(v["latency_ms_median"]):>10} {f(v["latency_ms_p95"]):>8} '
-                  f'{f(v["rate_fraction_min"], 2):>9} {f(v["cpu_total"], 2):>6} '
-                  f'{f(v["host_probe_ms"]):>9}')
+            print(
+                f'{k:<10} {v["runs"]:4d} {f(v["latency_ms_median"]):>10} {f(v["latency_ms_p95"]):>8} '
+                f'{f(v["rate_fraction_min"], 2):>9} {f(v["cpu_total"], 2):>6} '
+                f'{f(v["host_probe_ms"]):>9}'
+            )
         if len(configs) > 1:
             (a, _, _), (b, _, overrides) = configs
-            pairs = {key: paired_ratios(runs[a], runs[b], key)
-                     for key in ('latency_ms_median', 'latency_ms_p95')}
+            pairs = {
+                key: paired_ratios(runs[a], runs[b], key) for key in ('latency_ms_median', 'latency_ms_p95')
+            }
             out['paired_ratios'] = {'of': f'{b} / {a}', **pairs}
             if overrides:
                 out['variant'] = overrides
-            print(f'{b} / {a}, pair by pair: median ' + ' '.join(f'{x:.2f}' for x in pairs['latency_ms_median'])
-                  + ', p95 ' + ' '.join(f'{x:.2f}' for x in pairs['latency_ms_p95']))
+            print(
+                f'{b} / {a}, pair by pair: median '
+                + ' '.join(f'{x:.2f}' for x in pairs['latency_ms_median'])
+                + ', p95 '
+                + ' '.join(f'{x:.2f}' for x in pairs['latency_ms_p95'])
+            )
             if args.executor == 'both' and all(summary[k]['latency_ms_median'] for k in ('events', 'single')):
-                out['single_over_events_median'] = summary['single']['latency_ms_median'] / \
-                    summary['events']['latency_ms_median']
-                out['single_over_events_p95'] = summary['single']['latency_ms_p95'] / \
-                    summary['events']['latency_ms_p95']
+                out['single_over_events_median'] = (
+                    summary['single']['latency_ms_median'] / summary['events']['latency_ms_median']
+                )
+                out['single_over_events_p95'] = (
+                    summary['single']['latency_ms_p95'] / summary['events']['latency_ms_p95']
+                )
     with open(args.json, 'w') as f:
         json.dump(out, f, indent=2)
     return 0

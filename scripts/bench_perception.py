@@ -10,6 +10,7 @@ JSON keys: tracker_pair_ms, model_update_ms (+ details).
 The rendered images come from sim_phantom (renderer and scene), which is why this bench
 lives here and not in stereo_tracker: the perception core never imports the simulator.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -46,8 +47,11 @@ def tracker_pair_ms(scene: Scene, reps: int = 30) -> tuple[float, dict]:
     pts = pts + np.outer(0.003 * (s / L) ** 2, [1.0, 0.0, 0.0])
     rng = np.random.default_rng(0)
     images = [r.render(pts, rng) for _ in range(4)]
-    cfg = TrackerConfig(insertion_point=tuple(ins.point), insertion_direction=tuple(ins.direction),
-                        needle_diameter=scene.needle.d_out)
+    cfg = TrackerConfig(
+        insertion_point=tuple(ins.point),
+        insertion_direction=tuple(ins.direction),
+        needle_diameter=scene.needle.d_out,
+    )
     tr = StereoTracker(cfg)
     for side, cam in zip(SIDES, r.cameras, strict=True):
         tr.set_camera_info(side, cam.camera_info_dict())
@@ -61,8 +65,11 @@ def tracker_pair_ms(scene: Scene, reps: int = 30) -> tuple[float, dict]:
         if i:
             times.append(time.perf_counter() - t0)
             statuses[res.status] = statuses.get(res.status, 0) + 1
-    return statistics.median(times) * 1e3, {'pairs': len(times), 'ok': statuses.get('ok', 0),
-                                            'statuses': statuses}
+    return statistics.median(times) * 1e3, {
+        'pairs': len(times),
+        'ok': statuses.get('ok', 0),
+        'statuses': statuses,
+    }
 
 
 def model_update_ms(scene, reps: int) -> tuple[float, dict]:
@@ -77,6 +84,7 @@ def model_update_ms(scene, reps: int) -> tuple[float, dict]:
         tip = ph.model.tip_position() + rng.normal(0.0, 1e-4, 3)
         pts = ph.inserted_points(2e-3)
         return tip, pts + rng.normal(0.0, 1e-4, pts.shape)
+
     while ph.depth < 0.08:
         k += 1
         ph.step(p + R[:, 2] * step * k, R)
@@ -92,8 +100,12 @@ def model_update_ms(scene, reps: int) -> tuple[float, dict]:
         res = up.update(ph.model.p_base, ph.model.R_base, tip, pts)
         times.append(time.perf_counter() - t)
         fits += res.fit is not None
-    return statistics.median(times) * 1e3, {'springs': up.model.n_springs, 'fits_in_timed_updates': fits,
-                                            'k_t_estimate': up.k_t, 'k_t_true': scene.phantom.layers[0].k_t}
+    return statistics.median(times) * 1e3, {
+        'springs': up.model.n_springs,
+        'fits_in_timed_updates': fits,
+        'k_t_estimate': up.k_t,
+        'k_t_true': scene.phantom.layers[0].k_t,
+    }
 
 
 def main(argv=None) -> int:
@@ -111,15 +123,21 @@ def main(argv=None) -> int:
         return 2
     tracker, tracked = tracker_pair_ms(scene, args.reps)
     update, details = model_update_ms(scene, args.reps)
-    res = {'tracker_pair_ms': tracker, 'model_update_ms': update,
-           'details': {**details, 'tracker_statuses': tracked['statuses']}, 'targets_ms': TARGETS}
+    res = {
+        'tracker_pair_ms': tracker,
+        'model_update_ms': update,
+        'details': {**details, 'tracker_statuses': tracked['statuses']},
+        'targets_ms': TARGETS,
+    }
     res['met'] = {k: res[k] <= v for k, v in TARGETS.items()}
     print(f'{"item":<18} {"median ms":>10} {"target ms":>10} {"met":>5}')
     for key, target in TARGETS.items():
         print(f'{key:<18} {res[key]:10.2f} {target:10.1f} {"yes" if res["met"][key] else "NO":>5}')
     print(f'(tracker: {tracked["ok"]} of {tracked["pairs"]} timed pairs tracked ok)')
-    print(f'(model update at 80 mm: {details["springs"]} springs, K_T estimate '
-          f'{details["k_t_estimate"]:.0f} vs true {details["k_t_true"]:.0f})')
+    print(
+        f'(model update at 80 mm: {details["springs"]} springs, K_T estimate '
+        f'{details["k_t_estimate"]:.0f} vs true {details["k_t_true"]:.0f})'
+    )
     with open(args.json, 'w') as f:
         json.dump(res, f, indent=2)
     return 0

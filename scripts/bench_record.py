@@ -26,6 +26,7 @@ JSON (default bench/record.json): ``live`` and ``offline``, per configuration, w
 (live), ``cpu_share``; the host's
 load average around the runs.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -62,6 +63,7 @@ def bag_bytes(path: pathlib.Path) -> int:
 def bag_facts(path: pathlib.Path) -> dict:
     """Bytes, duration (first to last message, s), messages per topic, from the bag."""
     from rosbags.rosbag2 import Reader
+
     with Reader(path) as r:
         counts = {c.topic: c.msgcount for c in r.connections}
         duration = r.duration * 1e-9
@@ -76,6 +78,7 @@ def children_cpu() -> float:
 def published_images(probe) -> tuple[float, int] | None:
     """(time, images the phantom has published on both cameras), from its ~/stats."""
     from std_srvs.srv import Trigger
+
     try:
         st = json.loads(probe.call(Trigger, '/sim_phantom/stats', timeout=10.0).message)
     except Exception:  # noqa: BLE001 - no answer: the column stays empty
@@ -83,31 +86,66 @@ def published_images(probe) -> tuple[float, int] | None:
     return time.monotonic(), sum(st['published'].get(t, 0) for t in CAMERA_TOPICS)
 
 
-def live_run(work: pathlib.Path, name: str, compression: str, every: int, duration: float,
-             domain: int, env: dict, probe) -> dict:
+def live_run(
+    work: pathlib.Path,
+    name: str,
+    compression: str,
+    every: int,
+    duration: float,
+    domain: int,
+    env: dict,
+    probe,
+) -> dict:
     """The default cell, and the recorder with this configuration once the robot is
     enabled; the recorder's bag facts and CPU time, and the images the phantom
     published per second meanwhile."""
     tag = name.replace('/', '_every')
     log = work / f'cell_{tag}.log'
-    cell = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--domain-id',
-                             str(domain), '--quiet', '--log-dir', str(work / f'logs_{tag}')],
-                            env=env, stdout=open(log, 'w'), stderr=subprocess.STDOUT, start_new_session=True)
+    cell = subprocess.Popen(
+        [
+            sys.executable,
+            str(ROOT / 'scripts' / 'start_cell.py'),
+            '--domain-id',
+            str(domain),
+            '--quiet',
+            '--log-dir',
+            str(work / f'logs_{tag}'),
+        ],
+        env=env,
+        stdout=open(log, 'w'),
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+    )
     bag = work / f'bag_{tag}'
     try:
         end = time.monotonic() + 180.0
         while 'robot enabled' not in log.read_text(errors='replace'):
             if cell.poll() is not None or time.monotonic() > end:
-                raise SystemExit(f'bench_record: the cell did not come up ({name}):\n'
-                                 + '\n'.join(log.read_text(errors='replace').splitlines()[-10:]))
+                raise SystemExit(
+                    f'bench_record: the cell did not come up ({name}):\n'
+                    + '\n'.join(log.read_text(errors='replace').splitlines()[-10:])
+                )
             time.sleep(0.2)
         pub0 = published_images(probe)
         cpu0 = children_cpu()
-        rec = subprocess.run([sys.executable, str(ROOT / 'scripts' / 'record.py'), str(bag),
-                              '--compression', compression, '--image-every', str(every),
-                              '--duration', str(duration)],
-                             env=env, capture_output=True, text=True, timeout=duration + 120)
-        cpu = children_cpu() - cpu0          # the recorder only: the cell is not reaped yet
+        rec = subprocess.run(
+            [
+                sys.executable,
+                str(ROOT / 'scripts' / 'record.py'),
+                str(bag),
+                '--compression',
+                compression,
+                '--image-every',
+                str(every),
+                '--duration',
+                str(duration),
+            ],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=duration + 120,
+        )
+        cpu = children_cpu() - cpu0  # the recorder only: the cell is not reaped yet
         pub1 = published_images(probe)
         if rec.returncode != 0:
             raise SystemExit(f'bench_record: record.py exited with {rec.returncode}:\n{rec.stderr}')
@@ -121,12 +159,18 @@ def live_run(work: pathlib.Path, name: str, compression: str, every: int, durati
                 cell.wait(10)
     facts = bag_facts(bag)
     d = max(facts['duration_s'], 1e-9)
-    return {'bag': bag, 'bytes': facts['bytes'], 'duration_s': round(d, 3),
-            'bytes_per_s': facts['bytes'] / d,
-            'images_per_s': sum(facts['counts'].get(t, 0) for t in CAMERA_TOPICS) / d,
-            'cpu_share': cpu / duration, 'messages': sum(facts['counts'].values()),
-            'published_images_per_s': ((pub1[1] - pub0[1]) / (pub1[0] - pub0[0])
-                                       if pub0 and pub1 and pub1[0] > pub0[0] else None)}
+    return {
+        'bag': bag,
+        'bytes': facts['bytes'],
+        'duration_s': round(d, 3),
+        'bytes_per_s': facts['bytes'] / d,
+        'images_per_s': sum(facts['counts'].get(t, 0) for t in CAMERA_TOPICS) / d,
+        'cpu_share': cpu / duration,
+        'messages': sum(facts['counts'].values()),
+        'published_images_per_s': (
+            (pub1[1] - pub0[1]) / (pub1[0] - pub0[0]) if pub0 and pub1 and pub1[0] > pub0[0] else None
+        ),
+    }
 
 
 def rewrite(src: pathlib.Path, dst: pathlib.Path, storage: str, compression: str, every: int) -> dict:
@@ -134,6 +178,7 @@ def rewrite(src: pathlib.Path, dst: pathlib.Path, storage: str, compression: str
     CPU time of the writing (the reading not counted), per second of bag."""
     from record import BagRecorder
     from rosbags.rosbag2 import Reader
+
     clock = time.process_time
     with Reader(src) as r:
         duration = r.duration * 1e-9
@@ -152,8 +197,12 @@ def rewrite(src: pathlib.Path, dst: pathlib.Path, storage: str, compression: str
     n_img = sum(bag.counts.get(t, 0) for t in CAMERA_TOPICS)
     size = bag_bytes(dst)
     shutil.rmtree(dst)
-    return {'bytes': size, 'bytes_per_s': size / duration, 'images_per_s': n_img / duration,
-            'cpu_share': cpu / duration}
+    return {
+        'bytes': size,
+        'bytes_per_s': size / duration,
+        'images_per_s': n_img / duration,
+        'cpu_share': cpu / duration,
+    }
 
 
 def _fmt(d: dict | None, key: str, scale: float = 1.0, spec: str = '.2f', unit: str = '') -> str:
@@ -184,6 +233,7 @@ def main(argv=None) -> int:
         table = [t for t in table if t[0] in args.configs]
 
     from rosgraph import Probe, domain_id, graph_env
+
     domain = domain_id()
     env = graph_env(domain)
     probe = Probe(domain, 'bench_record_probe')
@@ -194,12 +244,23 @@ def main(argv=None) -> int:
     try:
         for k in range(args.repeat):
             for name, compression, every in table:
-                r = live_run(work, f'{name}#{k}' if args.repeat > 1 else name, compression, every,
-                             args.duration, domain, env, probe)
+                r = live_run(
+                    work,
+                    f'{name}#{k}' if args.repeat > 1 else name,
+                    compression,
+                    every,
+                    args.duration,
+                    domain,
+                    env,
+                    probe,
+                )
                 pub = _fmt(r, 'published_images_per_s', spec='.1f')
-                print(f'bench_record: {name:>8} run {k + 1}: {r["bytes_per_s"] / 1e6:7.2f} MB/s, '
-                      f'{r["images_per_s"]:5.1f} images/s written of {pub} published, '
-                      f'recorder {100 * r["cpu_share"]:5.1f} % of a core', flush=True)
+                print(
+                    f'bench_record: {name:>8} run {k + 1}: {r["bytes_per_s"] / 1e6:7.2f} MB/s, '
+                    f'{r["images_per_s"]:5.1f} images/s written of {pub} published, '
+                    f'recorder {100 * r["cpu_share"]:5.1f} % of a core',
+                    flush=True,
+                )
                 bag = r.pop('bag')
                 if name == 'none' and reference is None:
                     reference = bag
@@ -208,8 +269,10 @@ def main(argv=None) -> int:
                 runs[name].append(r)
         offline = {}
         if reference is not None:
-            for name, compression, every in configs(args.every) + [('sqlite3', 'none', 1),
-                                                                   ('sqlite3+zstd', 'zstd', 1)]:
+            for name, compression, every in configs(args.every) + [
+                ('sqlite3', 'none', 1),
+                ('sqlite3+zstd', 'zstd', 1),
+            ]:
                 storage = 'sqlite3' if name.startswith('sqlite3') else 'mcap'
                 offline[name] = rewrite(reference, work / 'rewrite', storage, compression, every)
             base = offline['none']['bytes']
@@ -223,8 +286,10 @@ def main(argv=None) -> int:
     live = {}
     for name, rs in runs.items():
         if rs:
-            live[name] = {key: statistics.median(r[key] for r in rs)
-                          for key in ('bytes_per_s', 'images_per_s', 'cpu_share')}
+            live[name] = {
+                key: statistics.median(r[key] for r in rs)
+                for key in ('bytes_per_s', 'images_per_s', 'cpu_share')
+            }
             pub = [r['published_images_per_s'] for r in rs if r['published_images_per_s'] is not None]
             live[name]['published_images_per_s'] = statistics.median(pub) if pub else None
             live[name]['runs'] = rs
@@ -232,21 +297,33 @@ def main(argv=None) -> int:
         for v in live.values():
             v['ratio'] = round(v['bytes_per_s'] / live['none']['bytes_per_s'], 4)
 
-    print(f'\n{"config":>13} | {"live MB/s":>9} | {"ratio":>6} | {"images/s":>8} | {"of pub.":>7} | '
-          f'{"rec. CPU":>8} | {"offline MB/s":>12} | {"ratio":>6} | {"write CPU":>9}')
+    print(
+        f'\n{"config":>13} | {"live MB/s":>9} | {"ratio":>6} | {"images/s":>8} | {"of pub.":>7} | '
+        f'{"rec. CPU":>8} | {"offline MB/s":>12} | {"ratio":>6} | {"write CPU":>9}'
+    )
     print('-' * 108)
     for name in list(live) + [n for n in offline if n not in live]:
         a, b = live.get(name), offline.get(name)
-        print(f'{name:>13} | {_fmt(a, "bytes_per_s", 1e-6):>9} | {_fmt(a, "ratio", spec=".3f"):>6} | '
-              f'{_fmt(a, "images_per_s", spec=".1f"):>8} | '
-              f'{_fmt(a, "published_images_per_s", spec=".1f"):>7} | '
-              f'{_fmt(a, "cpu_share", 100, ".1f", " %"):>8} | '
-              f'{_fmt(b, "bytes_per_s", 1e-6):>12} | {_fmt(b, "ratio", spec=".3f"):>6} | '
-              f'{_fmt(b, "cpu_share", 100, ".1f", " %"):>9}')
-    out = {'duration_s': args.duration, 'repeat': args.repeat, 'every': args.every,
-           'host': {'cpus': os.cpu_count(), 'loadavg_before': [round(x, 2) for x in load0],
-                    'loadavg_after': [round(x, 2) for x in load1]},
-           'live': live, 'offline': offline}
+        print(
+            f'{name:>13} | {_fmt(a, "bytes_per_s", 1e-6):>9} | {_fmt(a, "ratio", spec=".3f"):>6} | '
+            f'{_fmt(a, "images_per_s", spec=".1f"):>8} | '
+            f'{_fmt(a, "published_images_per_s", spec=".1f"):>7} | '
+            f'{_fmt(a, "cpu_share", 100, ".1f", " %"):>8} | '
+            f'{_fmt(b, "bytes_per_s", 1e-6):>12} | {_fmt(b, "ratio", spec=".3f"):>6} | '
+            f'{_fmt(b, "cpu_share", 100, ".1f", " %"):>9}'
+        )
+    out = {
+        'duration_s': args.duration,
+        'repeat': args.repeat,
+        'every': args.every,
+        'host': {
+            'cpus': os.cpu_count(),
+            'loadavg_before': [round(x, 2) for x in load0],
+            'loadavg_after': [round(x, 2) for x in load1],
+        },
+        'live': live,
+        'offline': offline,
+    }
     path = pathlib.Path(args.json)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(out, indent=2) + '\n')

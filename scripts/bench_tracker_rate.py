@@ -15,6 +15,7 @@ queue within its size, frames dropped rather than queued. The whole cell at 60 H
 ``scripts/bench_graph.py --rate 60``. JSON keys: latency_ms_p95, latency_ms_p50,
 windows, queue_max, queue_size, frames_per_s, pairs_per_s.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,38 +45,59 @@ def main(argv=None) -> int:
     with RosGraph(tempfile.mkdtemp(prefix='bench_tracker_rate_')) as g:
         rig = TrackerRig(g, SHORT, args.rate, 'bench_probe')
         probe, send, stats = rig.probe, rig.send, rig.stats
-        probe.spin_for(4.0, send, 0.02)          # 6 mm in before measuring
+        probe.spin_for(4.0, send, 0.02)  # 6 mm in before measuring
         for _ in range(args.windows):
             ph0, tr0 = stats('sim_phantom'), stats('stereo_tracker')
             probe.spin_for(WINDOW_S, send, 0.02)
             ph1, tr1 = stats('sim_phantom'), stats('stereo_tracker')
-            frames = (ph1['published']['/stereo/left/image_raw']
-                      - ph0['published']['/stereo/left/image_raw'])
+            frames = ph1['published']['/stereo/left/image_raw'] - ph0['published']['/stereo/left/image_raw']
             c0, c1 = tr0['counters'], tr1['counters']
-            rows.append({'frames': frames, 'pairs': c1['pairs'] - c0['pairs'], 'ok': c1['ok'] - c0['ok'],
-                         'dropped': c1['dropped'] - c0['dropped'], 'latency_ms': tr1['latency_ms'],
-                         'arrival_ms': tr1['arrival_ms'], 'processing_ms': tr1['processing_ms'],
-                         'queue_max': tr1['queue_max'], 'queue_size': tr1['queue_size']})
+            rows.append(
+                {
+                    'frames': frames,
+                    'pairs': c1['pairs'] - c0['pairs'],
+                    'ok': c1['ok'] - c0['ok'],
+                    'dropped': c1['dropped'] - c0['dropped'],
+                    'latency_ms': tr1['latency_ms'],
+                    'arrival_ms': tr1['arrival_ms'],
+                    'processing_ms': tr1['processing_ms'],
+                    'queue_max': tr1['queue_max'],
+                    'queue_size': tr1['queue_size'],
+                }
+            )
 
     def med(key, sub):
         return float(np.median([r[key][sub] for r in rows]))
-    res = {'rate_hz': args.rate, 'window_s': WINDOW_S, 'windows': rows,
-           'latency_ms_p50': med('latency_ms', 'p50'), 'latency_ms_p95': med('latency_ms', 'p95'),
-           'queue_max': max(r['queue_max'] for r in rows), 'queue_size': rows[0]['queue_size'],
-           'frames_per_s': float(np.median([r['frames'] for r in rows])) / WINDOW_S,
-           'pairs_per_s': float(np.median([r['pairs'] for r in rows])) / WINDOW_S}
+
+    res = {
+        'rate_hz': args.rate,
+        'window_s': WINDOW_S,
+        'windows': rows,
+        'latency_ms_p50': med('latency_ms', 'p50'),
+        'latency_ms_p95': med('latency_ms', 'p95'),
+        'queue_max': max(r['queue_max'] for r in rows),
+        'queue_size': rows[0]['queue_size'],
+        'frames_per_s': float(np.median([r['frames'] for r in rows])) / WINDOW_S,
+        'pairs_per_s': float(np.median([r['pairs'] for r in rows])) / WINDOW_S,
+    }
     res['met'] = res['latency_ms_p95'] < 50.0 and res['queue_max'] <= res['queue_size']
     print(f'tracker at {args.rate:g} Hz ({len(rows)} windows of {WINDOW_S:g} s)')
-    print(f'{"window":>6} {"frames":>7} {"pairs":>6} {"dropped":>8} {"tips":>5} {"lat p50":>8} '
-          f'{"lat p95":>8} {"arrival p50":>12} {"proc p50":>9} {"queue":>6}')
+    print(
+        f'{"window":>6} {"frames":>7} {"pairs":>6} {"dropped":>8} {"tips":>5} {"lat p50":>8} '
+        f'{"lat p95":>8} {"arrival p50":>12} {"proc p50":>9} {"queue":>6}'
+    )
     for k, r in enumerate(rows):
-        print(f'{k:6d} {r["frames"]:7d} {r["pairs"]:6d} {r["dropped"]:8d} {r["ok"]:5d} '
-              f'{r["latency_ms"]["p50"]:8.1f} {r["latency_ms"]["p95"]:8.1f} '
-              f'{r["arrival_ms"]["p50"]:12.1f} {r["processing_ms"]["p50"]:9.1f} '
-              f'{r["queue_max"]:3d}/{r["queue_size"]}')
-    print(f'median latency p50 {res["latency_ms_p50"]:.1f} ms, p95 {res["latency_ms_p95"]:.1f} ms '
-          f'(target p95 < 50): {"met" if res["met"] else "NOT met"}; frames {res["frames_per_s"]:.1f}/s, '
-          f'pairs processed {res["pairs_per_s"]:.1f}/s')
+        print(
+            f'{k:6d} {r["frames"]:7d} {r["pairs"]:6d} {r["dropped"]:8d} {r["ok"]:5d} '
+            f'{r["latency_ms"]["p50"]:8.1f} {r["latency_ms"]["p95"]:8.1f} '
+            f'{r["arrival_ms"]["p50"]:12.1f} {r["processing_ms"]["p50"]:9.1f} '
+            f'{r["queue_max"]:3d}/{r["queue_size"]}'
+        )
+    print(
+        f'median latency p50 {res["latency_ms_p50"]:.1f} ms, p95 {res["latency_ms_p95"]:.1f} ms '
+        f'(target p95 < 50): {"met" if res["met"] else "NOT met"}; frames {res["frames_per_s"]:.1f}/s, '
+        f'pairs processed {res["pairs_per_s"]:.1f}/s'
+    )
     with open(args.json, 'w') as f:
         json.dump(res, f, indent=2)
     return 0

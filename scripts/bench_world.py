@@ -11,6 +11,7 @@ ratios are measured side by side on this shared machine.
 Targets: render <= 10 ms per stereo pair, physics step <= 5 ms, driver cycle <= 1 ms.
 JSON keys: physics_step_ms, render_pair_ms, driver_cycle_ms (+ details).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -59,7 +60,7 @@ def main(argv=None) -> int:
 
     physics, render, driver = [], [], []
     now = 0.0
-    for i in range(args.reps):
+    for _i in range(args.reps):
         trial = ph.model.copy()
         c = time.perf_counter()
         trial.update(p0 + R0[:, 2] * step * (k + 1), R0)
@@ -95,8 +96,10 @@ def main(argv=None) -> int:
     print(f'{"item":<18} {"median ms":>10} {"target ms":>10} {"met":>5}')
     for key, target in TARGETS.items():
         print(f'{key:<18} {res[key]:10.3f} {target:10.1f} {"yes" if res["met"][key] else "NO":>5}')
-    print(f'(80 mm inserted: {ph.model.n_springs} springs at {scene.physics.spacing * 1e3:g} mm, '
-          f'drift {res["details"]["lateral_drift_mm"]:.2f} mm towards the bevel)')
+    print(
+        f'(80 mm inserted: {ph.model.n_springs} springs at {scene.physics.spacing * 1e3:g} mm, '
+        f'drift {res["details"]["lateral_drift_mm"]:.2f} mm towards the bevel)'
+    )
     with open(args.json, 'w') as f:
         json.dump(res, f, indent=2)
     return 0

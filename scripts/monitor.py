@@ -10,6 +10,7 @@ best-effort subscriptions (no deserialisation, compatible with every publisher Q
 ``--once S`` watches for S seconds, prints one report and exits (with ``--json``, the
 report as JSON: ``topics`` {rate_hz, age_s, count}, ``nodes``, ``errors``).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,11 +21,23 @@ import sys
 import time
 from collections import deque
 
-CONTRACT = ('/stereo/left/image_raw', '/stereo/right/image_raw', '/stereo/left/camera_info',
-            '/stereo/right/camera_info', '/needle/tracked/shape', '/needle/tracked/tip',
-            '/needle/model/springs', '/needle/model/stiffness', '/needle/model/shape',
-            '/needle/target', '/viper/cmd_twist', '/viper/needle_base_pose', '/joint_states',
-            '/diagnostics', '/phantom/needle_truth')
+CONTRACT = (
+    '/stereo/left/image_raw',
+    '/stereo/right/image_raw',
+    '/stereo/left/camera_info',
+    '/stereo/right/camera_info',
+    '/needle/tracked/shape',
+    '/needle/tracked/tip',
+    '/needle/model/springs',
+    '/needle/model/stiffness',
+    '/needle/model/shape',
+    '/needle/target',
+    '/viper/cmd_twist',
+    '/viper/needle_base_pose',
+    '/joint_states',
+    '/diagnostics',
+    '/phantom/needle_truth',
+)
 LEVELS = {0: 'OK', 1: 'WARN', 2: 'ERROR', 3: 'STALE'}
 
 
@@ -37,6 +50,7 @@ class Watch:
     def __init__(self, node, topics):
         from diagnostic_msgs.msg import DiagnosticArray
         from rclpy.qos import QoSProfile, ReliabilityPolicy
+
         self.node = node
         self.topics = list(topics)
         self.qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT)
@@ -51,15 +65,22 @@ class Watch:
         for t in self.topics:
             if t not in self.subs and t in types:
                 self.subs[t] = self.node.create_subscription(
-                    msg_class(types[t][0]), t, lambda _m, t=t: self.stamps[t].append(time.monotonic()),
-                    self.qos, raw=True)
+                    msg_class(types[t][0]),
+                    t,
+                    lambda _m, t=t: self.stamps[t].append(time.monotonic()),
+                    self.qos,
+                    raw=True,
+                )
 
     def _diag(self, msg):
         for st in msg.status:
             level = st.level[0] if isinstance(st.level, (bytes, bytearray)) else int(st.level)
-            self.nodes[st.name] = {'level': LEVELS.get(level, str(level)), 'message': st.message,
-                                   'values': {kv.key: kv.value for kv in st.values},
-                                   'time': time.monotonic()}
+            self.nodes[st.name] = {
+                'level': LEVELS.get(level, str(level)),
+                'message': st.message,
+                'values': {kv.key: kv.value for kv in st.values},
+                'time': time.monotonic(),
+            }
             if level >= 1:
                 entry = f'{time.strftime("%H:%M:%S")} {st.name}: {LEVELS.get(level)} {st.message}'
                 if not self.errors or self.errors[-1] != entry:
@@ -71,10 +92,15 @@ class Watch:
         for t in self.topics:
             s = self.stamps[t]
             recent = [x for x in s if now - x <= window]
-            topics[t] = {'rate_hz': len(recent) / window if window > 0 else 0.0,
-                         'age_s': (now - s[-1]) if s else None, 'count': len(s)}
-        nodes = {n: {k: v for k, v in d.items() if k != 'time'} | {'age_s': now - d['time']}
-                 for n, d in sorted(self.nodes.items())}
+            topics[t] = {
+                'rate_hz': len(recent) / window if window > 0 else 0.0,
+                'age_s': (now - s[-1]) if s else None,
+                'count': len(s),
+            }
+        nodes = {
+            n: {k: v for k, v in d.items() if k != 'time'} | {'age_s': now - d['time']}
+            for n, d in sorted(self.nodes.items())
+        }
         return {'topics': topics, 'nodes': nodes, 'errors': list(self.errors)}
 
 
@@ -108,6 +134,7 @@ def main(argv=None) -> int:
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import rclpy
     from rclpy.executors import ExternalShutdownException
+
     rclpy.init()
     node = rclpy.create_node('cell_monitor')
     w = Watch(node, args.topics)

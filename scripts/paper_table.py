@@ -29,6 +29,7 @@ target when the run stopped (the tip passed the target plane, or the depth cap):
 lateral = distance from the target to the tip axis, axial = along the tip axis
 (> 0: target still ahead).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -45,14 +46,19 @@ STRATEGIES = ('none', 'fused')
 #: insertion.roll_deg of the uncontrolled runs (the scene files hold the controlled one's)
 NONE_ROLL_DEG = {'paper_aligned': -90.0, 'paper_shifted': -90.0}
 #: the paper's Table I (final lateral error, mm); axial "under 0.2 mm for each experiment"
-PAPER_LATERAL_MM = {('paper_aligned', 'none'): 7.6, ('paper_aligned', 'fused'): 0.6,
-                    ('paper_shifted', 'none'): 4.9, ('paper_shifted', 'fused'): 0.1}
+PAPER_LATERAL_MM = {
+    ('paper_aligned', 'none'): 7.6,
+    ('paper_aligned', 'fused'): 0.6,
+    ('paper_shifted', 'none'): 4.9,
+    ('paper_shifted', 'fused'): 0.1,
+}
 PAPER_AXIAL_MM = 0.2
 GOALS = {'fused_lateral_mm': 0.5, 'fused_axial_mm': 0.2, 'none_lateral_min_mm': 2.0}
 
 
 def scene_for(name: str, strategy: str):
     from sim_phantom.scene import load_scene, scene_from_dict
+
     scene = load_scene(ROOT / 'config' / 'scenes' / f'{name}.yaml')
     if strategy == 'none' and name in NONE_ROLL_DEG:
         d = scene.raw
@@ -61,14 +67,30 @@ def scene_for(name: str, strategy: str):
     return scene
 
 
-def run_one(name: str, strategy: str, truth_tracking: bool, seed, max_time: float, out: str,
-            tracker: dict | None = None) -> dict:
+def run_one(
+    name: str,
+    strategy: str,
+    truth_tracking: bool,
+    seed,
+    max_time: float,
+    out: str,
+    tracker: dict | None = None,
+) -> dict:
     """One experiment (in a worker process): result dict, plus its PNG and JSON in out."""
     os.environ.setdefault('OMP_NUM_THREADS', '1')
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings, plot_result
+
     scene = scene_for(name, strategy)
-    loop = ClosedLoop(scene, LoopSettings(strategy=strategy, truth_tracking=truth_tracking,
-                                          seed=seed, max_time=max_time, tracker=dict(tracker or {})))
+    loop = ClosedLoop(
+        scene,
+        LoopSettings(
+            strategy=strategy,
+            truth_tracking=truth_tracking,
+            seed=seed,
+            max_time=max_time,
+            tracker=dict(tracker or {}),
+        ),
+    )
     res = loop.run()
     res['roll_deg'] = scene.insertion.roll_deg
     res['target'] = [float(x) for x in scene.target]
@@ -81,17 +103,26 @@ def run_one(name: str, strategy: str, truth_tracking: bool, seed, max_time: floa
     return res
 
 
-def table_md(results: dict, truth_tracking: bool, wall: float, tracker: dict | None = None,
-             command: str = '') -> str:
-    mode = ('truth tracking (true tip and shape + 0.1 mm noise)' if truth_tracking
-            else 'rendered stereo images + stereo tracker')
+def table_md(
+    results: dict, truth_tracking: bool, wall: float, tracker: dict | None = None, command: str = ''
+) -> str:
+    mode = (
+        'truth tracking (true tip and shape + 0.1 mm noise)'
+        if truth_tracking
+        else 'rendered stereo images + stereo tracker'
+    )
     if tracker and not truth_tracking:
         mode += ', tracker overrides ' + ', '.join(f'{k} = {v:g}' for k, v in tracker.items())
-    lines = ['# Table I (paper section IV-C), simulated', '',
-             f'Closed loop in one process ({mode}); K_T estimated online from 1e4 N/m^2 '
-             '(true 2e4); 1 mm/s (eq. 25). Final errors of the true tip when the run stopped.',
-             '', '| target | no control: lateral mm (paper) | axial mm | active control (fused): '
-             'lateral mm (paper) | axial mm |', '| --- | --- | --- | --- | --- |']
+    lines = [
+        '# Table I (paper section IV-C), simulated',
+        '',
+        f'Closed loop in one process ({mode}); K_T estimated online from 1e4 N/m^2 '
+        '(true 2e4); 1 mm/s (eq. 25). Final errors of the true tip when the run stopped.',
+        '',
+        '| target | no control: lateral mm (paper) | axial mm | active control (fused): '
+        'lateral mm (paper) | axial mm |',
+        '| --- | --- | --- | --- | --- |',
+    ]
     for name, label in (('paper_aligned', 'aligned target'), ('paper_shifted', 'shifted target (1 cm)')):
         r = results[name]
         cells = []
@@ -99,29 +130,45 @@ def table_md(results: dict, truth_tracking: bool, wall: float, tracker: dict | N
             cells.append(f'{r[st]["lateral_mm"]:.2f} ({PAPER_LATERAL_MM[(name, st)]:g})')
             cells.append(f'{r[st]["axial_mm"]:.2f} (< {PAPER_AXIAL_MM:g})')
         lines.append(f'| {label} | ' + ' | '.join(cells) + ' |')
-    lines += ['', '| run | roll deg | exit | depth mm | sim s | wall s | K_T final | peak d_m mm | tracking ok |',
-              '| --- | --- | --- | --- | --- | --- | --- | --- | --- |']
+    lines += [
+        '',
+        '| run | roll deg | exit | depth mm | sim s | wall s | K_T final | peak d_m mm | tracking ok |',
+        '| --- | --- | --- | --- | --- | --- | --- | --- | --- |',
+    ]
     for name in SCENES:
         for st in STRATEGIES:
             r = results[name][st]
-            lines.append(f'| {name} / {st} | {r["roll_deg"]:g} | {r["exit_reason"]} | {r["depth_mm"]:.1f} | '
-                         f'{r["sim_time_s"]:.1f} | {r["run_time_s"]:.1f} | {r["k_t_final"]:.0f} | '
-                         f'{r["peak_d_m_mm"]:.2f} | {100 * r["tracking_ok_fraction"]:.0f} % |')
+            lines.append(
+                f'| {name} / {st} | {r["roll_deg"]:g} | {r["exit_reason"]} | {r["depth_mm"]:.1f} | '
+                f'{r["sim_time_s"]:.1f} | {r["run_time_s"]:.1f} | {r["k_t_final"]:.0f} | '
+                f'{r["peak_d_m_mm"]:.2f} | {100 * r["tracking_ok_fraction"]:.0f} % |'
+            )
     met = check_goals(results)
-    lines += ['', 'Goals: ' + '; '.join(f'{k} {"met" if v else "NOT met"}' for k, v in met.items()),
-              '', f'Total wall time {wall:.0f} s (2 workers, shared machine). Plots: '
-              '`<scene>_<strategy>.png` (Fig. 3 style).'] + ([f'Command: `{command}`'] if command else []) + ['']
+    lines += (
+        [
+            '',
+            'Goals: ' + '; '.join(f'{k} {"met" if v else "NOT met"}' for k, v in met.items()),
+            '',
+            f'Total wall time {wall:.0f} s (2 workers, shared machine). Plots: '
+            '`<scene>_<strategy>.png` (Fig. 3 style).',
+        ]
+        + ([f'Command: `{command}`'] if command else [])
+        + ['']
+    )
     return '\n'.join(lines)
 
 
 def check_goals(results: dict) -> dict:
     return {
         f'fused lateral <= {GOALS["fused_lateral_mm"]:g} mm': all(
-            results[n]['fused']['lateral_mm'] <= GOALS['fused_lateral_mm'] for n in SCENES),
+            results[n]['fused']['lateral_mm'] <= GOALS['fused_lateral_mm'] for n in SCENES
+        ),
         f'fused |axial| <= {GOALS["fused_axial_mm"]:g} mm': all(
-            abs(results[n]['fused']['axial_mm']) <= GOALS['fused_axial_mm'] for n in SCENES),
+            abs(results[n]['fused']['axial_mm']) <= GOALS['fused_axial_mm'] for n in SCENES
+        ),
         f'none lateral > {GOALS["none_lateral_min_mm"]:g} mm': all(
-            results[n]['none']['lateral_mm'] > GOALS['none_lateral_min_mm'] for n in SCENES),
+            results[n]['none']['lateral_mm'] > GOALS['none_lateral_min_mm'] for n in SCENES
+        ),
     }
 
 
@@ -132,8 +179,13 @@ def main(argv=None) -> int:
     ap.add_argument('--workers', type=int, default=2)
     ap.add_argument('--seed', type=int, default=None, help="default: the scenes' seed")
     ap.add_argument('--max-time', type=float, default=300.0)
-    ap.add_argument('--tracker', action='append', default=[], metavar='KEY=VALUE',
-                    help='TrackerConfig override (repeatable), e.g. entry_tolerance=0.006')
+    ap.add_argument(
+        '--tracker',
+        action='append',
+        default=[],
+        metavar='KEY=VALUE',
+        help='TrackerConfig override (repeatable), e.g. entry_tolerance=0.006',
+    )
     args = ap.parse_args(argv)
     tracker = {}
     for kv in args.tracker:
@@ -148,22 +200,51 @@ def main(argv=None) -> int:
     results: dict = {n: {} for n in SCENES}
     t0 = time.perf_counter()
     with cf.ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
-        futs = {ex.submit(run_one, n, s, args.truth_tracking, args.seed, args.max_time, str(out), tracker): (n, s)
-                for n, s in jobs}
+        futs = {
+            ex.submit(run_one, n, s, args.truth_tracking, args.seed, args.max_time, str(out), tracker): (n, s)
+            for n, s in jobs
+        }
         for f in cf.as_completed(futs):
             n, s = futs[f]
             r = f.result()
             results[n][s] = r
-            print(f'{n} / {s}: lateral {r["lateral_mm"]:.2f} mm (paper {PAPER_LATERAL_MM[(n, s)]:g}), '
-                  f'axial {r["axial_mm"]:.2f} mm, {r["exit_reason"]}, {r["sim_time_s"]:.0f} s simulated '
-                  f'in {r["run_time_s"]:.0f} s', flush=True)
+            print(
+                f'{n} / {s}: lateral {r["lateral_mm"]:.2f} mm (paper {PAPER_LATERAL_MM[(n, s)]:g}), '
+                f'axial {r["axial_mm"]:.2f} mm, {r["exit_reason"]}, {r["sim_time_s"]:.0f} s simulated '
+                f'in {r["run_time_s"]:.0f} s',
+                flush=True,
+            )
     wall = time.perf_counter() - t0
-    summary = {n: {s: {k: results[n][s][k] for k in (
-        'lateral_mm', 'axial_mm', 'exit_reason', 'depth_mm', 'k_t_final', 'peak_d_m_mm', 'roll_deg',
-        'sim_time_s', 'run_time_s', 'realtime_factor', 'tracking_ok_fraction')}
-        | {'paper_lateral_mm': PAPER_LATERAL_MM[(n, s)]} for s in STRATEGIES} for n in SCENES}
-    summary['settings'] = {'truth_tracking': args.truth_tracking, 'seed': args.seed, 'tracker': tracker,
-                           'workers': args.workers, 'wall_s': wall}
+    summary = {
+        n: {
+            s: {
+                k: results[n][s][k]
+                for k in (
+                    'lateral_mm',
+                    'axial_mm',
+                    'exit_reason',
+                    'depth_mm',
+                    'k_t_final',
+                    'peak_d_m_mm',
+                    'roll_deg',
+                    'sim_time_s',
+                    'run_time_s',
+                    'realtime_factor',
+                    'tracking_ok_fraction',
+                )
+            }
+            | {'paper_lateral_mm': PAPER_LATERAL_MM[(n, s)]}
+            for s in STRATEGIES
+        }
+        for n in SCENES
+    }
+    summary['settings'] = {
+        'truth_tracking': args.truth_tracking,
+        'seed': args.seed,
+        'tracker': tracker,
+        'workers': args.workers,
+        'wall_s': wall,
+    }
     (out / 'results.json').write_text(json.dumps(summary, indent=1) + '\n')
     cmd = 'scripts/paper_table.py ' + ' '.join(sys.argv[1:] if argv is None else argv)
     md = table_md(results, args.truth_tracking, wall, tracker, cmd)

@@ -59,6 +59,7 @@ Time axes: seconds since the recording started (the recorder's receive times).
 Exit codes: 0 plots written, 2 bad input (BAG not a closed bag, unreadable, bad --scene or
 --window).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -71,10 +72,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-PHANTOM = 'sim_phantom'          # the phantom's diagnostic status name
-TOPICS = ('/phantom/needle_truth', '/viper/needle_base_pose', '/needle/tracked/tip', '/needle/model/shape',
-          '/needle/model/stiffness', '/viper/cmd_twist', '/needle/target', '/diagnostics')
-SCENE_TARGET_TOLERANCE = 1e-3    # m: a scene whose target is further from the bag's is not this run's
+PHANTOM = 'sim_phantom'  # the phantom's diagnostic status name
+TOPICS = (
+    '/phantom/needle_truth',
+    '/viper/needle_base_pose',
+    '/needle/tracked/tip',
+    '/needle/model/shape',
+    '/needle/model/stiffness',
+    '/viper/cmd_twist',
+    '/needle/target',
+    '/diagnostics',
+)
+SCENE_TARGET_TOLERANCE = 1e-3  # m: a scene whose target is further from the bag's is not this run's
 WORLD_AXES = ('x', 'y', 'z')
 #: smallest top of the safety axes (stretch mm, speed mm/s, tilt deg, displacement mm)
 SAFETY_FLOORS = (0.1, 0.1, 0.1, 0.1)
@@ -82,15 +91,20 @@ SAFETY_FLOORS = (0.1, 0.1, 0.1, 0.1)
 
 # --------------------------------------------------------------------------- geometry, metrics
 
+
 def quat_matrices(q) -> np.ndarray:
     """Rotation matrices (n, 3, 3) of quaternions (n, 4) given as x, y, z, w (normalised first)."""
     q = np.asarray(q, dtype=float).reshape(-1, 4)
     q = q / np.linalg.norm(q, axis=1, keepdims=True)
     x, y, z, w = q.T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
-        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
-        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)
+    return np.stack(
+        [
+            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+            np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+            np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
+        ],
+        -2,
+    )
 
 
 def angle_between(a, b) -> np.ndarray:
@@ -121,7 +135,7 @@ def surface_crossing(points, entry, normal) -> np.ndarray | None:
     inside = np.flatnonzero(h <= 0.0)
     if inside.size == 0:
         return None
-    k = int(inside[-1])                      # last point outside: the crossing is on [k, k + 1]
+    k = int(inside[-1])  # last point outside: the crossing is on [k, k + 1]
     w = h[k] / (h[k] - h[k + 1])
     return p[k] + w * (p[k + 1] - p[k])
 
@@ -177,8 +191,9 @@ def cut_points(tips, tip_quats, bevel_a: float, d_out: float, sharp_edge: bool) 
     return tips + bevel_a * R[:, :, 2] - 0.5 * d_out * R[:, :, 1]
 
 
-def cut_path(tips, tip_quats, entry, normal, bevel_a: float, d_out: float,
-             sharp_edge: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def cut_path(
+    tips, tip_quats, entry, normal, bevel_a: float, d_out: float, sharp_edge: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The cut path over a run: for tips (n, 3) and their frames, in time order, the cut
     points of the messages whose tip is in the tissue and whose cut point goes deeper than
     every earlier one (as the model records it: withdrawing cuts nothing new). Returns
@@ -211,17 +226,26 @@ def hermite_resample(points, tangents, step: float) -> tuple[np.ndarray, np.ndar
     u = (np.arange(n) / n)[None, :, None]
     L = chord[:, None, None]
     p0, p1, t0, t1 = p[:-1, None], p[1:, None], t[:-1, None] * L, t[1:, None] * L
-    pts = ((2 * u ** 3 - 3 * u ** 2 + 1) * p0 + (u ** 3 - 2 * u ** 2 + u) * t0
-           + (-2 * u ** 3 + 3 * u ** 2) * p1 + (u ** 3 - u ** 2) * t1)
-    der = ((6 * u ** 2 - 6 * u) * p0 + (3 * u ** 2 - 4 * u + 1) * t0
-           + (-6 * u ** 2 + 6 * u) * p1 + (3 * u ** 2 - 2 * u) * t1)
+    pts = (
+        (2 * u**3 - 3 * u**2 + 1) * p0
+        + (u**3 - 2 * u**2 + u) * t0
+        + (-2 * u**3 + 3 * u**2) * p1
+        + (u**3 - u**2) * t1
+    )
+    der = (
+        (6 * u**2 - 6 * u) * p0
+        + (3 * u**2 - 4 * u + 1) * t0
+        + (-6 * u**2 + 6 * u) * p1
+        + (3 * u**2 - 2 * u) * t1
+    )
     pts = np.vstack([pts.reshape(-1, 3), p[-1:]])
     der = np.vstack([der.reshape(-1, 3), t[-1:]])
     return pts, der / np.linalg.norm(der, axis=1, keepdims=True)
 
 
-def tissue_displacement(points, quats, entry, normal, path_depth, path_points,
-                        step: float = 5e-5) -> tuple[np.ndarray, np.ndarray]:
+def tissue_displacement(
+    points, quats, entry, normal, path_depth, path_points, step: float = 5e-5
+) -> tuple[np.ndarray, np.ndarray]:
     """Displacement vectors of the tissue along the inserted needle from where it was cut.
 
     The needle (truth ``points`` (n, 3), base to tip, tangents the z axes of ``quats``
@@ -237,7 +261,7 @@ def tissue_displacement(points, quats, entry, normal, path_depth, path_points,
     inside = np.flatnonzero(h > 0.0)
     if len(path_depth) == 0 or inside.size == 0:
         return np.zeros(0), np.zeros((0, 3))
-    first = max(int(inside[0]) - 1, 0)           # from the segment that crosses the surface
+    first = max(int(inside[0]) - 1, 0)  # from the segment that crosses the surface
     tang = quat_matrices(np.asarray(quats, float)[first:])[:, :, 2]
     x, t = hermite_resample(p[first:], tang, step)
     hx = (x - entry) @ normal
@@ -253,8 +277,12 @@ def entry_face_normal(box_min, box_max, point, direction, tol: float = 1e-6) -> 
     (within ``tol``); on an edge or corner, the face most facing ``direction``."""
     lo, hi, p = (np.asarray(v, float) for v in (box_min, box_max, point))
     d = np.asarray(direction, float)
-    faces = [np.eye(3)[i] * s for i in range(3) for s, on in ((1.0, abs(p[i] - lo[i]) <= tol),
-                                                              (-1.0, abs(p[i] - hi[i]) <= tol)) if on]
+    faces = [
+        np.eye(3)[i] * s
+        for i in range(3)
+        for s, on in ((1.0, abs(p[i] - lo[i]) <= tol), (-1.0, abs(p[i] - hi[i]) <= tol))
+        if on
+    ]
     if not faces:
         return d / np.linalg.norm(d)
     return max(faces, key=lambda n: float(n @ d))
@@ -283,17 +311,19 @@ def lateral_axes(direction) -> list[tuple[str, np.ndarray, bool]]:
 
 # --------------------------------------------------------------------------- reading
 
+
 @dataclass
 class Geometry:
     """The run's insertion geometry and what is known of the tissue and the needle."""
+
     entry: np.ndarray
     direction: np.ndarray
     normal: np.ndarray
     source: str
-    k_t_at: Callable | None = None           # depth (m, along direction) -> true K_T
-    k_t_series: np.ndarray | None = None     # (n, 2) times (s), true K_T: the phantom's diagnostics
+    k_t_at: Callable | None = None  # depth (m, along direction) -> true K_T
+    k_t_series: np.ndarray | None = None  # (n, 2) times (s), true K_T: the phantom's diagnostics
     k_t_note: str = ''
-    bevel: tuple | None = None               # (bevel_a, d_out, sharp_edge) for the cut path
+    bevel: tuple | None = None  # (bevel_a, d_out, sharp_edge) for the cut path
     notes: list = field(default_factory=list)
 
 
@@ -305,6 +335,7 @@ def read(bag: pathlib.Path) -> dict:
     """The plotted series of ``bag`` (numpy arrays, times in s since the recording started)
     and the message counts of every topic (from the bag's index)."""
     from rosbags.highlevel import AnyReader
+
     truth_t, truth_stamp, truth_p, truth_q = [], [], [], []
     base, tracked, model, k, twist, diag = [], [], [], [], [], []
     target = None
@@ -321,8 +352,12 @@ def read(bag: pathlib.Path) -> dict:
                     truth_t.append(t)
                     truth_stamp.append(_stamp(m.header))
                     truth_p.append([(a.position.x, a.position.y, a.position.z) for a in m.poses])
-                    truth_q.append([(a.orientation.x, a.orientation.y, a.orientation.z, a.orientation.w)
-                                    for a in m.poses])
+                    truth_q.append(
+                        [
+                            (a.orientation.x, a.orientation.y, a.orientation.z, a.orientation.w)
+                            for a in m.poses
+                        ]
+                    )
             elif con.topic == '/viper/needle_base_pose':
                 a, o = m.pose.position, m.pose.orientation
                 base.append((t, _stamp(m.header), a.x, a.y, a.z, o.x, o.y, o.z, o.w))
@@ -356,25 +391,36 @@ def read(bag: pathlib.Path) -> dict:
         'truth_stamp': np.array([truth_stamp[i] for i in keep], float),
         'truth_p': np.array([truth_p[i] for i in keep], float).reshape(-1, n, 3),
         'truth_q': np.array([truth_q[i] for i in keep], float).reshape(-1, n, 4),
-        'base': arr(base, 9), 'tracked': arr(tracked, 8), 'model': arr(model, 4), 'k': arr(k, 2),
-        'twist': arr(twist, 7), 'twist_frame': twist_frame, 'target': target, 'diag': diag,
+        'base': arr(base, 9),
+        'tracked': arr(tracked, 8),
+        'model': arr(model, 4),
+        'k': arr(k, 2),
+        'twist': arr(twist, 7),
+        'twist_frame': twist_frame,
+        'target': target,
+        'diag': diag,
     }
 
 
 def geometry_from_scene(scene, source: str) -> Geometry:
     ins = scene.insertion
     needle = scene.needle_model_needle()
-    g = Geometry(entry=np.asarray(ins.point, float), direction=np.asarray(ins.direction, float),
-                 normal=entry_face_normal(scene.phantom.box_min, scene.phantom.box_max, ins.point,
-                                          ins.direction),
-                 source=f'scene {source}', k_t_at=scene.k_t_at,
-                 k_t_note=f'true, at the tip\'s depth (scene {pathlib.Path(source).name})')
+    g = Geometry(
+        entry=np.asarray(ins.point, float),
+        direction=np.asarray(ins.direction, float),
+        normal=entry_face_normal(scene.phantom.box_min, scene.phantom.box_max, ins.point, ins.direction),
+        source=f'scene {source}',
+        k_t_at=scene.k_t_at,
+        k_t_note=f"true, at the tip's depth (scene {pathlib.Path(source).name})",
+    )
     rule = scene.physics.cut_rule
     if rule in ('sharp_edge', 'axis'):
         g.bevel = (needle.bevel_a, needle.d_out, rule == 'sharp_edge' and needle.beveled)
     else:
-        g.notes.append(f'tissue displacement left out: the scene cut rule {rule!r} cuts where a '
-                       'measured tip was, which the bag does not hold')
+        g.notes.append(
+            f'tissue displacement left out: the scene cut rule {rule!r} cuts where a '
+            'measured tip was, which the bag does not hold'
+        )
     return g
 
 
@@ -393,10 +439,15 @@ def geometry_from_bag(d: dict) -> Geometry | None:
         return None
     R0 = quat_matrices(d['truth_q'][0, -1])[0]
     direction, tip0 = R0[:, 2], d['truth_p'][0, -1]
-    notes = ['no --scene: insertion direction = the first true tip axis (the recording must start '
-             'before the needle moves); entry face taken normal to it']
-    depths = [(dep, stamp) for _, stamp, v in d['diag']
-              if (dep := _diag_float(v, 'depth_mm')) is not None and dep > 0.0]
+    notes = [
+        'no --scene: insertion direction = the first true tip axis (the recording must start '
+        'before the needle moves); entry face taken normal to it'
+    ]
+    depths = [
+        (dep, stamp)
+        for _, stamp, v in d['diag']
+        if (dep := _diag_float(v, 'depth_mm')) is not None and dep > 0.0
+    ]
     if depths:
         dep, stamp = min(depths)
         i = int(np.argmin(np.abs(d['truth_stamp'] - stamp)))
@@ -405,12 +456,16 @@ def geometry_from_bag(d: dict) -> Geometry | None:
         # on the start axis (the entry point is where it meets the surface), as deep as the
         # tip moved back along its axis by the phantom's reported depth
         entry = tip0 + float((tip - dep * 1e-3 * axis - tip0) @ direction) * direction
-        notes.append(f'entry point = on the first true tip axis, at the depth of the true tip moved back by '
-                     f'the phantom\'s reported depth ({dep:.2f} mm)')
+        notes.append(
+            f'entry point = on the first true tip axis, at the depth of the true tip moved back by '
+            f"the phantom's reported depth ({dep:.2f} mm)"
+        )
     else:
         entry = tip0.copy()
-        notes.append('the needle never entered (no positive phantom depth): depths are from the '
-                     'first true tip position, not from the entry point')
+        notes.append(
+            'the needle never entered (no positive phantom depth): depths are from the '
+            'first true tip position, not from the entry point'
+        )
     g = Geometry(entry=entry, direction=direction, normal=direction, source='bag', notes=notes)
     k_t = [(t, v) for t, _, vals in d['diag'] if (v := _diag_float(vals, 'k_t')) is not None]
     if k_t:
@@ -421,6 +476,7 @@ def geometry_from_bag(d: dict) -> Geometry | None:
 
 
 # --------------------------------------------------------------------------- the metrics of a run
+
 
 def safety_series(d: dict, g: Geometry, window: float) -> dict:
     """The tissue-safety metrics over time (SI units) from the truth and the base poses."""
@@ -434,7 +490,7 @@ def safety_series(d: dict, g: Geometry, window: float) -> dict:
         b = b[order]
         stamps, recv = b[:, 1], b[:, 0]
         mid, v = lateral_speeds(stamps, b[:, 2:5], g.direction)
-        out['speed_t'] = np.interp(mid, stamps, recv)       # plotted against the receive times
+        out['speed_t'] = np.interp(mid, stamps, recv)  # plotted against the receive times
         out['speed'] = v
         out['speed_running_t'] = recv
         out['speed_running'] = running_lateral_speed(stamps, b[:, 2:5], g.direction, window)
@@ -445,9 +501,8 @@ def safety_series(d: dict, g: Geometry, window: float) -> dict:
         idx, hs, cs = cut_path(d['truth_p'][:, -1], d['truth_q'][:, -1], g.entry, g.normal, a, d_out, sharp)
         mx, mean, profiles = [], [], []
         for i in range(len(d['truth_t'])):
-            m = int(np.searchsorted(idx, i, side='right'))           # cut points up to message i
-            h, v = tissue_displacement(d['truth_p'][i], d['truth_q'][i], g.entry, g.normal,
-                                       hs[:m], cs[:m])
+            m = int(np.searchsorted(idx, i, side='right'))  # cut points up to message i
+            h, v = tissue_displacement(d['truth_p'][i], d['truth_q'][i], g.entry, g.normal, hs[:m], cs[:m])
             mag = np.linalg.norm(v, axis=1)
             mx.append(mag.max() if mag.size else math.nan)
             mean.append(mag.mean() if mag.size else math.nan)
@@ -467,9 +522,11 @@ def _finite_max(x) -> float | None:
 
 # --------------------------------------------------------------------------- figures
 
+
 def _save(fig, out: pathlib.Path, name: str, summary: dict) -> None:
     fig.savefig(out / name, dpi=120)
     import matplotlib.pyplot as plt
+
     plt.close(fig)
     summary['plots'].append(name)
 
@@ -492,8 +549,9 @@ def plot_errors(plt, d, out, summary) -> None:
     tr = d['tracked']
     if len(tr):
         tl, _ = target_errors(tr[:, 1:4], quat_matrices(tr[:, 4:8])[:, :, 2], target)
-        a1.plot(tr[:, 0], tl * 1e3, '.', ms=2, color='C1', alpha=0.6,
-                label='tracked tip (what the cell sees)')
+        a1.plot(
+            tr[:, 0], tl * 1e3, '.', ms=2, color='C1', alpha=0.6, label='tracked tip (what the cell sees)'
+        )
     a1.set_title('Lateral error: distance from the target to the tip axis')
     a1.set_ylabel('lateral error (mm)')
     a1.set_ylim(bottom=0.0)
@@ -518,9 +576,11 @@ def plot_paths(plt, d, g, out, summary) -> None:
     axes = lateral_axes(g.direction)
     fig, axs = plt.subplots(1, 2, figsize=(10, 5.5))
     fig.suptitle('Tip paths from the entry point (lateral scales exaggerated)', fontweight='bold')
-    series = (('true', d['truth_p'][:, -1], '-', 'C0'),
-              ('tracked', d['tracked'][:, 1:4], '.', 'C1'),
-              ('model', d['model'][:, 1:4], '--', 'C2'))
+    series = (
+        ('true', d['truth_p'][:, -1], '-', 'C0'),
+        ('tracked', d['tracked'][:, 1:4], '.', 'C1'),
+        ('model', d['model'][:, 1:4], '--', 'C2'),
+    )
     for name, pts, style, color in series:
         if not len(pts):
             continue
@@ -535,8 +595,9 @@ def plot_paths(plt, d, g, out, summary) -> None:
             ax.plot(tgt @ e * 1e3, tgt @ g.direction * 1e3, '*', color='r', ms=12, label='target')
             where = f'; target at {tgt @ e * 1e3:+.2f} mm'
         ax.axhline(0.0, color='0.4', lw=0.8, ls=':')
-        ax.text(0.02, 0.0, ' entry face', transform=ax.get_yaxis_transform(), va='bottom',
-                fontsize=8, color='0.3')
+        ax.text(
+            0.02, 0.0, ' entry face', transform=ax.get_yaxis_transform(), va='bottom', fontsize=8, color='0.3'
+        )
         proj = '' if exact else ' (projected normal to the insertion)'
         ax.set_xlabel(f'world {name}{proj} from the entry point (mm, lateral{where})')
         ax.set_title(f'world {name} against depth')
@@ -565,16 +626,20 @@ def plot_stiffness(plt, d, g, out, summary) -> None:
         summary['skipped'].append('stiffness.png (no /needle/model/stiffness)')
         return
     true = _true_k_t(d, g) if g is not None else None
-    fig, axs = plt.subplots(2 if true else 1, 1, figsize=(8, 6.5 if true else 3.8), sharex=True,
-                            squeeze=False)
+    fig, axs = plt.subplots(
+        2 if true else 1, 1, figsize=(8, 6.5 if true else 3.8), sharex=True, squeeze=False
+    )
     a1 = axs[0, 0]
     a1.step(k[:, 0], k[:, 1], where='post', color='C0', label=f'estimate (final {k[-1, 1]:.0f})')
     if true:
         a1.step(true[0], true[1], where='post', color='k', ls='--', label=g.k_t_note)
-        summary['k_t_true_final'] = float(true[1][np.isfinite(true[1])][-1]) if np.isfinite(true[1]).any() \
-            else None
-    a1.set_title('Tissue stiffness $K_T$: the model update\'s estimate' + (' and the true value' if true else
-                                                                         ' (true value unknown: --scene)'))
+        summary['k_t_true_final'] = (
+            float(true[1][np.isfinite(true[1])][-1]) if np.isfinite(true[1]).any() else None
+        )
+    a1.set_title(
+        "Tissue stiffness $K_T$: the model update's estimate"
+        + (' and the true value' if true else ' (true value unknown: --scene)')
+    )
     a1.set_ylabel('$K_T$ (N/m$^2$)')
     a1.grid(True, alpha=0.3)
     a1.legend(fontsize=8, loc='best')
@@ -648,7 +713,7 @@ def plot_safety(plt, s, g, window, out, summary) -> None:
         summary['peak_lateral_base_speed_mm_s'] = pk
         summary['peak_running_lateral_base_speed_mm_s'] = pkr
         summary['running_window_s'] = window
-        a.set_ylim(0.0, max(1.45 * (pk or 0.0), SAFETY_FLOORS[1]))   # the legend above the peak
+        a.set_ylim(0.0, max(1.45 * (pk or 0.0), SAFETY_FLOORS[1]))  # the legend above the peak
         a.legend(fontsize=7, loc='upper left', ncol=2)
         a3 = axs[2]
         a3.plot(s['tilt_t'], np.degrees(s['tilt']), color='C2')
@@ -669,14 +734,20 @@ def plot_safety(plt, s, g, window, out, summary) -> None:
         pk = _finite_max(s['disp_max'])
         summary['max_tissue_displacement_mm'] = None if pk is None else pk * 1e3
     else:
-        a.text(0.5, 0.5, 'not derived: needs the needle\'s bevel (--scene)', transform=a.transAxes,
-               ha='center', va='center')
+        a.text(
+            0.5,
+            0.5,
+            "not derived: needs the needle's bevel (--scene)",
+            transform=a.transAxes,
+            ha='center',
+            va='center',
+        )
     a.set_title('Tissue displacement along the inserted needle, from where it was cut')
     a.set_ylabel('displacement (mm)')
     _time_axis(axs[-1])
     for ax, floor in zip(axs, SAFETY_FLOORS, strict=True):
         ax.grid(True, alpha=0.3)
-        ax.set_ylim(0.0, max(ax.get_ylim()[1], floor))    # rounding noise is not drawn as a signal
+        ax.set_ylim(0.0, max(ax.get_ylim()[1], floor))  # rounding noise is not drawn as a signal
     fig.tight_layout()
     _save(fig, out, 'tissue_safety.png', summary)
 
@@ -704,19 +775,28 @@ def plot_displacement_profile(plt, s, out, summary) -> None:
 
 # --------------------------------------------------------------------------- main
 
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('bag', help='a closed rosbag2 bag folder (with metadata.yaml)')
     ap.add_argument('--out', required=True, help='folder for the PNGs and summary.json (created)')
-    ap.add_argument('--scene', default='',
-                    help="the run's scene file: entry point, entry face, true K_T, bevel")
-    ap.add_argument('--window', type=float, default=0.5,
-                    help='running mean window of the lateral base speed (s, > 0; default 0.5)')
+    ap.add_argument(
+        '--scene', default='', help="the run's scene file: entry point, entry face, true K_T, bevel"
+    )
+    ap.add_argument(
+        '--window',
+        type=float,
+        default=0.5,
+        help='running mean window of the lateral base speed (s, > 0; default 0.5)',
+    )
     args = ap.parse_args(argv)
     bag = pathlib.Path(args.bag)
     if not (bag / 'metadata.yaml').is_file():
-        print(f'plot_bag.py: {bag} is not a closed rosbag2 bag (no metadata.yaml; a killed recording '
-              'is recovered with scripts/record.py --recover)', file=sys.stderr)
+        print(
+            f'plot_bag.py: {bag} is not a closed rosbag2 bag (no metadata.yaml; a killed recording '
+            'is recovered with scripts/record.py --recover)',
+            file=sys.stderr,
+        )
         return 2
     if not (math.isfinite(args.window) and args.window > 0):
         print(f'plot_bag.py: --window must be a number of seconds > 0, got {args.window}', file=sys.stderr)
@@ -724,6 +804,7 @@ def main(argv=None) -> int:
     scene = None
     if args.scene:
         from sim_phantom.scene import SceneError, load_scene
+
         try:
             scene = load_scene(args.scene)
         except SceneError as e:
@@ -741,6 +822,7 @@ def main(argv=None) -> int:
         print(f'plot_bag.py: --out {out}: {e}', file=sys.stderr)
         return 2
     import matplotlib
+
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
 
@@ -749,12 +831,17 @@ def main(argv=None) -> int:
     if scene is not None and d['target'] is not None:
         off = float(np.linalg.norm(np.asarray(scene.target) - d['target']))
         if off > SCENE_TARGET_TOLERANCE:
-            summary['notes'].append(f'the scene\'s target is {off * 1e3:.1f} mm from the bag\'s '
-                                    '/needle/target: is --scene the scene of this run?')
+            summary['notes'].append(
+                f"the scene's target is {off * 1e3:.1f} mm from the bag's "
+                '/needle/target: is --scene the scene of this run?'
+            )
     if g is not None:
-        summary['geometry'] = {'source': g.source, 'entry_point_m': g.entry.tolist(),
-                               'insertion_direction': g.direction.tolist(),
-                               'entry_face_normal': g.normal.tolist()}
+        summary['geometry'] = {
+            'source': g.source,
+            'entry_point_m': g.entry.tolist(),
+            'insertion_direction': g.direction.tolist(),
+            'entry_face_normal': g.normal.tolist(),
+        }
         summary['notes'] += g.notes
     plot_errors(plt, d, out, summary)
     if g is not None:
@@ -767,8 +854,10 @@ def main(argv=None) -> int:
     plot_safety(plt, s, g, args.window, out, summary)
     plot_displacement_profile(plt, s, out, summary)
     (out / 'summary.json').write_text(json.dumps(summary, indent=2))
-    print(f'plot_bag.py: {len(summary["plots"])} plots in {out}'
-          + (f'; skipped: {"; ".join(summary["skipped"])}' if summary['skipped'] else ''))
+    print(
+        f'plot_bag.py: {len(summary["plots"])} plots in {out}'
+        + (f'; skipped: {"; ".join(summary["skipped"])}' if summary['skipped'] else '')
+    )
     for n in summary['notes']:
         print(f'plot_bag.py: note: {n}')
     return 0

@@ -28,6 +28,7 @@ per strategy and depth, the targets in the plane normal to the needle with the b
 direction up, filled = reached, labelled with the true peak d_m) and
 DIR/results.json.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -51,20 +52,21 @@ def targets(depths_mm, offsets_mm, angles_deg):
     out = []
     for D in depths_mm:
         for r in offsets_mm:
-            for a in (angles_deg if r > 0 else [0.0]):
+            for a in angles_deg if r > 0 else [0.0]:
                 out.append((float(D), float(r), float(a)))
     return out
 
 
 def scene_for(depth_mm, offset_mm, angle_deg):
     from sim_phantom.scene import load_scene, scene_from_dict
+
     base = load_scene(ROOT / 'config' / 'scenes' / 'default.yaml')
     d = base.raw
     ins = base.insertion
     if abs(ins.roll_deg) > 1e-9 or abs(ins.direction[2] + 1.0) > 1e-9:
         raise SystemExit('reachability: default.yaml must insert vertically at roll 0')
-    bevel = np.array([0.0, -1.0, 0.0])          # roll 0: bevel direction along world -y
-    side = np.array([1.0, 0.0, 0.0])            # 90 deg from it
+    bevel = np.array([0.0, -1.0, 0.0])  # roll 0: bevel direction along world -y
+    side = np.array([1.0, 0.0, 0.0])  # 90 deg from it
     a = math.radians(angle_deg)
     lat = math.cos(a) * bevel + math.sin(a) * side
     tgt = np.asarray(ins.point) + depth_mm * 1e-3 * np.asarray(ins.direction) + offset_mm * 1e-3 * lat
@@ -78,9 +80,11 @@ def run_one(job) -> dict:
     (D, r, a), strategy, truth_tracking, max_time = job
     os.environ.setdefault('OMP_NUM_THREADS', '1')
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings, lateral_axial
+
     scene = scene_for(D, r, a)
-    loop = ClosedLoop(scene, LoopSettings(strategy=strategy, truth_tracking=truth_tracking,
-                                          max_time=max_time))
+    loop = ClosedLoop(
+        scene, LoopSettings(strategy=strategy, truth_tracking=truth_tracking, max_time=max_time)
+    )
     wall = time.perf_counter()
     peak_truth = 0.0
     reason = f'max time {max_time:g} s'
@@ -88,7 +92,7 @@ def run_one(job) -> dict:
     while loop.t < max_time:
         try:
             loop.step_frame()
-        except RuntimeError as e:      # the truth solver refused the base motion asked
+        except RuntimeError as e:  # the truth solver refused the base motion asked
             error = reason = f'error: {e}'
             break
         peak_truth = max(peak_truth, float(loop.truth.model.mean_displacement()))
@@ -98,15 +102,23 @@ def run_one(job) -> dict:
             break
     tip, R = loop.truth.tip_pose()
     lat, ax = lateral_axial(tip, R, scene.target)
-    return {'depth_mm': D, 'offset_mm': r, 'angle_deg': a, 'strategy': strategy,
-            'lateral_mm': lat * 1e3, 'axial_mm': ax * 1e3,
-            'reached': bool(not error and lat * 1e3 <= REACH_MM and abs(ax) * 1e3 <= REACH_MM),
-            'exit_reason': reason, 'final_depth_mm': loop.truth.depth * 1e3,
-            'peak_d_m_mm': peak_truth * 1e3,
-            'peak_d_m_model_mm': max(loop.log['d_m']) * 1e3 if loop.log['d_m'] else 0.0,
-            'k_t_final': loop.updater.k_t, 'sim_time_s': loop.t,
-            'wall_s': time.perf_counter() - wall,
-            'wrist_flips': getattr(loop.controller, 'wrist_flips', 0)}
+    return {
+        'depth_mm': D,
+        'offset_mm': r,
+        'angle_deg': a,
+        'strategy': strategy,
+        'lateral_mm': lat * 1e3,
+        'axial_mm': ax * 1e3,
+        'reached': bool(not error and lat * 1e3 <= REACH_MM and abs(ax) * 1e3 <= REACH_MM),
+        'exit_reason': reason,
+        'final_depth_mm': loop.truth.depth * 1e3,
+        'peak_d_m_mm': peak_truth * 1e3,
+        'peak_d_m_model_mm': max(loop.log['d_m']) * 1e3 if loop.log['d_m'] else 0.0,
+        'k_t_final': loop.updater.k_t,
+        'sim_time_s': loop.t,
+        'wall_s': time.perf_counter() - wall,
+        'wrist_flips': getattr(loop.controller, 'wrist_flips', 0),
+    }
 
 
 def key(res):
@@ -115,14 +127,20 @@ def key(res):
 
 def write_md(path, rows, tg, truth_tracking, wall):
     by = {(key(r), r['strategy']): r for r in rows}
-    L = ['# Reachability of the four strategies (simulated)', '',
-         f'Closed loop in process ({"truth tracking, 0.1 mm noise" if truth_tracking else "rendered images + tracker"}), '
-         'default.yaml phantom (K_T 2e4), 1 mm/s, K_T estimated online from 1e4. Target: depth below the entry, '
-         'lateral offset from the initial needle axis, angle of the offset from the initial bevel direction. '
-         f'Cell: final lateral / axial error (mm), **bold** = reached (both <= {REACH_MM:g} mm), '
-         'then the true peak d_m (mm).', '',
-         '| depth mm | offset mm | angle deg | ' + ' | '.join(STRATEGIES) + ' |',
-         '| --- | --- | --- | ' + ' | '.join('---' for _ in STRATEGIES) + ' |']
+    tracking = 'truth tracking, 0.1 mm noise' if truth_tracking else 'rendered images + tracker'
+    L = [
+        '# Reachability of the four strategies (simulated)',
+        '',
+        f'Closed loop in process ({tracking}), '
+        'default.yaml phantom (K_T 2e4), 1 mm/s, K_T estimated online from 1e4. '
+        'Target: depth below the entry, '
+        'lateral offset from the initial needle axis, angle of the offset from the initial bevel direction. '
+        f'Cell: final lateral / axial error (mm), **bold** = reached (both <= {REACH_MM:g} mm), '
+        'then the true peak d_m (mm).',
+        '',
+        '| depth mm | offset mm | angle deg | ' + ' | '.join(STRATEGIES) + ' |',
+        '| --- | --- | --- | ' + ' | '.join('---' for _ in STRATEGIES) + ' |',
+    ]
     for t in tg:
         cells = []
         for s in STRATEGIES:
@@ -139,20 +157,35 @@ def write_md(path, rows, tg, truth_tracking, wall):
         ok = [r for r in rs if r['reached']]
         md = np.mean([r['peak_d_m_mm'] for r in ok]) if ok else float('nan')
         L.append(f'| {s} | {len(ok)} / {len(rs)} | {md:.2f} |')
-    only = [t for t in tg if by.get((t, 'fused'), {}).get('reached') and not by.get((t, 'tip'), {}).get('reached')]
-    L += ['', f'Targets fused reaches and tip-based control (duty cycling alone) cannot: {len(only)} of {len(tg)}:',
-          ', '.join(f'{t[0]:g} mm deep / {t[1]:g} mm at {t[2]:g} deg' for t in only) or 'none', '',
-          f'Wall time {wall:.0f} s.', '']
+    only = [
+        t for t in tg if by.get((t, 'fused'), {}).get('reached') and not by.get((t, 'tip'), {}).get('reached')
+    ]
+    L += [
+        '',
+        f'Targets fused reaches and tip-based control (duty cycling alone) cannot: {len(only)} of {len(tg)}:',
+        ', '.join(f'{t[0]:g} mm deep / {t[1]:g} mm at {t[2]:g} deg' for t in only) or 'none',
+        '',
+        f'Wall time {wall:.0f} s.',
+        '',
+    ]
     pathlib.Path(path).write_text('\n'.join(L))
     return '\n'.join(L)
 
 
 def plot_map(path, rows, depths):
     import matplotlib
+
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    fig, axs = plt.subplots(len(STRATEGIES), len(depths), figsize=(3.2 * len(depths), 3.0 * len(STRATEGIES)),
-                            squeeze=False, sharex=True, sharey=True)
+
+    fig, axs = plt.subplots(
+        len(STRATEGIES),
+        len(depths),
+        figsize=(3.2 * len(depths), 3.0 * len(STRATEGIES)),
+        squeeze=False,
+        sharex=True,
+        sharey=True,
+    )
     lim = max([r['offset_mm'] for r in rows] + [5.0]) * 1.25
     for i, s in enumerate(STRATEGIES):
         for j, D in enumerate(depths):
@@ -166,7 +199,9 @@ def plot_map(path, rows, depths):
                     ax.plot(x, y, 'o', color='tab:green', ms=9)
                 else:
                     ax.plot(x, y, 'x', color='tab:red', ms=9, mew=2)
-                ax.annotate(f'{r["peak_d_m_mm"]:.1f}', (x, y), textcoords='offset points', xytext=(6, 4), fontsize=7)
+                ax.annotate(
+                    f'{r["peak_d_m_mm"]:.1f}', (x, y), textcoords='offset points', xytext=(6, 4), fontsize=7
+                )
             ax.annotate('', xy=(0, 0.3 * lim), xytext=(0, 0), arrowprops=dict(arrowstyle='->', color='0.5'))
             ax.set_xlim(-lim, lim)
             ax.set_ylim(-lim, lim)
@@ -178,7 +213,9 @@ def plot_map(path, rows, depths):
                 ax.set_ylabel(f'{s}\nbevel dir. (mm)')
             if i == len(STRATEGIES) - 1:
                 ax.set_xlabel('90 deg from bevel (mm)')
-    fig.suptitle(f'targets reached within {REACH_MM:g} mm (green) / missed (red x); label: peak d_m (mm)', fontsize=9)
+    fig.suptitle(
+        f'targets reached within {REACH_MM:g} mm (green) / missed (red x); label: peak d_m (mm)', fontsize=9
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -193,8 +230,13 @@ def main(argv=None) -> int:
     ap.add_argument('--out', required=True)
     ap.add_argument('--workers', type=int, default=2)
     g = ap.add_mutually_exclusive_group()
-    g.add_argument('--truth-tracking', dest='truth', action='store_true', default=True,
-                   help='true tip and shape + noise (default)')
+    g.add_argument(
+        '--truth-tracking',
+        dest='truth',
+        action='store_true',
+        default=True,
+        help='true tip and shape + noise (default)',
+    )
     g.add_argument('--images', dest='truth', action='store_false', help='rendered images + tracker')
     ap.add_argument('--depths', default='60,90', help='mm below the entry point')
     ap.add_argument('--offsets', default='0,3,10,20', help='lateral offsets, mm')
@@ -215,17 +257,34 @@ def main(argv=None) -> int:
     with cf.ProcessPoolExecutor(max_workers=max(1, args.workers)) as ex:
         for k, r in enumerate(ex.map(run_one, jobs), 1):
             rows.append(r)
-            print(f'[{k}/{len(jobs)}] {r["depth_mm"]:g} mm / {r["offset_mm"]:g} mm / {r["angle_deg"]:g} deg '
-                  f'{r["strategy"]}: lateral {r["lateral_mm"]:.2f}, axial {r["axial_mm"]:.2f} mm, '
-                  f'{"reached" if r["reached"] else "missed"} ({r["exit_reason"][:40]}), {r["wall_s"]:.0f} s',
-                  file=sys.stderr, flush=True)
+            print(
+                f'[{k}/{len(jobs)}] {r["depth_mm"]:g} mm / {r["offset_mm"]:g} mm / {r["angle_deg"]:g} deg '
+                f'{r["strategy"]}: lateral {r["lateral_mm"]:.2f}, axial {r["axial_mm"]:.2f} mm, '
+                f'{"reached" if r["reached"] else "missed"} ({r["exit_reason"][:40]}), {r["wall_s"]:.0f} s',
+                file=sys.stderr,
+                flush=True,
+            )
     wall = time.perf_counter() - t0
     rows.sort(key=lambda r: (key(r), STRATEGIES.index(r['strategy'])))
-    (out / 'results.json').write_text(json.dumps(
-        {'settings': {'truth_tracking': args.truth, 'depths_mm': depths, 'offsets_mm': floats(args.offsets),
-                      'angles_deg': floats(args.angles), 'reach_mm': REACH_MM, 'max_depth_m': MAX_DEPTH,
-                      'workers': args.workers, 'wall_s': wall},
-         'runs': rows}, indent=1) + '\n')
+    (out / 'results.json').write_text(
+        json.dumps(
+            {
+                'settings': {
+                    'truth_tracking': args.truth,
+                    'depths_mm': depths,
+                    'offsets_mm': floats(args.offsets),
+                    'angles_deg': floats(args.angles),
+                    'reach_mm': REACH_MM,
+                    'max_depth_m': MAX_DEPTH,
+                    'workers': args.workers,
+                    'wall_s': wall,
+                },
+                'runs': rows,
+            },
+            indent=1,
+        )
+        + '\n'
+    )
     print(write_md(out / 'reachability.md', rows, tg, args.truth, wall))
     plot_map(out / 'reachability.png', rows, depths)
     return 0

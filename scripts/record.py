@@ -59,6 +59,7 @@ only read), printing the messages recovered per topic.
 Security: message types come from the graph; only names of the form
 ``package/msg/Type`` are imported (``get_message``), nothing is evaluated.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -74,12 +75,21 @@ from collections import deque
 TYPE_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*/msg/[A-Za-z][A-Za-z0-9_]*$')
 
 CONTRACT_TOPICS = (
-    '/stereo/left/image_raw', '/stereo/right/image_raw',
-    '/stereo/left/camera_info', '/stereo/right/camera_info',
-    '/needle/tracked/shape', '/needle/tracked/tip',
-    '/needle/model/springs', '/needle/model/stiffness', '/needle/model/shape',
-    '/needle/target', '/viper/cmd_twist', '/viper/needle_base_pose', '/joint_states',
-    '/diagnostics', '/phantom/needle_truth',
+    '/stereo/left/image_raw',
+    '/stereo/right/image_raw',
+    '/stereo/left/camera_info',
+    '/stereo/right/camera_info',
+    '/needle/tracked/shape',
+    '/needle/tracked/tip',
+    '/needle/model/springs',
+    '/needle/model/stiffness',
+    '/needle/model/shape',
+    '/needle/target',
+    '/viper/cmd_twist',
+    '/viper/needle_base_pose',
+    '/joint_states',
+    '/diagnostics',
+    '/phantom/needle_truth',
 )
 #: recorded by default besides the contract topics (RViz markers of the model update, 5 Hz)
 EXTRA_TOPICS = ('/needle/model/markers',)
@@ -105,18 +115,31 @@ def _image_every(text: str) -> int:
 def build_parser() -> argparse.ArgumentParser:
     """The command line (the docstring's forms; tested against them)."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument('dir', metavar='BAG', help='output bag folder (must not exist); with --recover '
-                    'the killed bag')
-    ap.add_argument('--recover', metavar='NEW_BAG', default='',
-                    help='recover the killed mcap bag BAG into the new bag NEW_BAG, then exit '
-                    '(scripts/record.py BAG --recover NEW_BAG)')
+    ap.add_argument(
+        'dir', metavar='BAG', help='output bag folder (must not exist); with --recover the killed bag'
+    )
+    ap.add_argument(
+        '--recover',
+        metavar='NEW_BAG',
+        default='',
+        help='recover the killed mcap bag BAG into the new bag NEW_BAG, then exit '
+        '(scripts/record.py BAG --recover NEW_BAG)',
+    )
     ap.add_argument('--topics', nargs='+', default=list(DEFAULT_TOPICS))
     ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
-    ap.add_argument('--compression', choices=COMPRESSIONS, default='none',
-                    help='mcap: chunk compression (zstd or lz4); sqlite3: zstd per message')
-    ap.add_argument('--image-every', type=_image_every, default=1, metavar='N',
-                    help='keep every Nth frame of the camera topics (a stereo pair and its '
-                    'camera_info whole); 1: all')
+    ap.add_argument(
+        '--compression',
+        choices=COMPRESSIONS,
+        default='none',
+        help='mcap: chunk compression (zstd or lz4); sqlite3: zstd per message',
+    )
+    ap.add_argument(
+        '--image-every',
+        type=_image_every,
+        default=1,
+        metavar='N',
+        help='keep every Nth frame of the camera topics (a stereo pair and its camera_info whole); 1: all',
+    )
     ap.add_argument('--duration', type=float, default=0.0, help='stop after S seconds (0: until signalled)')
     ap.add_argument('--flush', type=float, default=1.0, help='mcap: write the pending chunk every S seconds')
     ap.add_argument('--summary', default='', help='write per-topic message counts here (JSON) on close')
@@ -131,6 +154,7 @@ def get_message(ros_type: str):
     """'sensor_msgs/msg/Image' -> the rclpy message class (ValueError for anything not
     of the form package/msg/Type: the name comes from the graph)."""
     import importlib
+
     if not TYPE_NAME.match(ros_type):
         raise ValueError(f'not a message type name: {ros_type!r}')
     pkg, kind, name = ros_type.split('/')
@@ -142,8 +166,10 @@ def get_message(ros_type: str):
 
 # --------------------------------------------------------------------------- QoS
 
+
 def _duration(ns: int):
     from rosbags.interfaces import QosTime
+
     ns = int(ns)
     return QosTime(ns // 1_000_000_000, ns % 1_000_000_000)
 
@@ -160,15 +186,22 @@ def offered_qos(profile):
     rosbags' ``Qos``: every policy as the graph reports it (the enum values of rmw,
     rclpy and rosbags are the same numbers), durations split into sec / nsec."""
     from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability
-    return Qos(_policy(QosHistory, profile.history), int(profile.depth),
-               _policy(QosReliability, profile.reliability), _policy(QosDurability, profile.durability),
-               _duration(profile.deadline.nanoseconds), _duration(profile.lifespan.nanoseconds),
-               _policy(QosLiveliness, profile.liveliness),
-               _duration(profile.liveliness_lease_duration.nanoseconds),
-               bool(profile.avoid_ros_namespace_conventions))
+
+    return Qos(
+        _policy(QosHistory, profile.history),
+        int(profile.depth),
+        _policy(QosReliability, profile.reliability),
+        _policy(QosDurability, profile.durability),
+        _duration(profile.deadline.nanoseconds),
+        _duration(profile.lifespan.nanoseconds),
+        _policy(QosLiveliness, profile.liveliness),
+        _duration(profile.liveliness_lease_duration.nanoseconds),
+        bool(profile.avoid_ros_namespace_conventions),
+    )
 
 
 # --------------------------------------------------------------------------- decimation
+
 
 def header_stamp_ns(data) -> int | None:
     """The header stamp (ns) of a serialized message that starts with a std_msgs/Header
@@ -196,10 +229,10 @@ class ImageDecimator:
         self.every = int(every)
         self.tolerance_ns = int(tolerance_ns)
         self.memory = memory
-        self.rigs: dict[str, str] = {}          # camera topic -> rig
-        self.frames: dict[str, deque] = {}      # rig -> recent (stamp ns, keep)
-        self.count: dict[str, int] = {}         # rig -> frames seen
-        self.dropped: dict[str, int] = {}       # topic -> messages left out
+        self.rigs: dict[str, str] = {}  # camera topic -> rig
+        self.frames: dict[str, deque] = {}  # rig -> recent (stamp ns, keep)
+        self.count: dict[str, int] = {}  # rig -> frames seen
+        self.dropped: dict[str, int] = {}  # topic -> messages left out
 
     @staticmethod
     def rig_of(topic: str) -> str:
@@ -220,10 +253,10 @@ class ImageDecimator:
             return True
         stamp = header_stamp_ns(data)
         if stamp is None:
-            return True                          # not ours to judge: written
+            return True  # not ours to judge: written
         frames = self.frames[rig]
         decision = next((d for t, d in reversed(frames) if abs(t - stamp) <= self.tolerance_ns), None)
-        if decision is None:                     # a new frame of this rig
+        if decision is None:  # a new frame of this rig
             decision = self.count[rig] % self.every == 0
             self.count[rig] += 1
             frames.append((stamp, decision))
@@ -246,12 +279,13 @@ def _chunk_writer(codec: str):
     ZSTD_LEVEL, or lz4 in the LZ4 frame format the mcap specification asks for); the
     chunk record names its compression, so any mcap reader decompresses it."""
     from rosbags.rosbag2.storage_mcap import McapWriter
+
     if codec == 'lz4':
         from lz4.frame import compress
     else:
         if sys.version_info >= (3, 14):
             from compression import zstd
-        else:                                   # rosbags' own dependency before 3.14
+        else:  # rosbags' own dependency before 3.14
             from backports import zstd
 
         def compress(data: bytes) -> bytes:
@@ -261,6 +295,7 @@ def _chunk_writer(codec: str):
         def __init__(self, path, compression):
             super().__init__(path, compression)
             self.compression, self.compressor = codec, compress
+
     return ChunkCompressedMcapWriter
 
 
@@ -273,8 +308,10 @@ def options_problem(storage: str, compression: str) -> str:
     if compression not in COMPRESSIONS:
         return f'--compression {compression!r}: allowed {", ".join(COMPRESSIONS)}'
     if storage == 'sqlite3' and compression == 'lz4':
-        return ('--compression lz4 is an mcap chunk compression; with --storage sqlite3 '
-                'allowed zstd (per message) or none')
+        return (
+            '--compression lz4 is an mcap chunk compression; with --storage sqlite3 '
+            'allowed zstd (per message) or none'
+        )
     return ''
 
 
@@ -282,6 +319,7 @@ def open_writer(path: pathlib.Path, storage: str, compression: str = 'none'):
     """An open rosbags Writer (rosbag2 version 9) of ``storage`` with ``compression``
     (ValueError for a combination rosbag2 cannot read: ``options_problem``)."""
     from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
+
     why = options_problem(storage, compression)
     if why:
         raise ValueError(why)
@@ -289,7 +327,7 @@ def open_writer(path: pathlib.Path, storage: str, compression: str = 'none'):
     writer = Writer(path, version=9, storage_plugin=plugin)
     if storage == 'mcap' and compression != 'none':
         writer.STORAGE_PLUGINS = {**Writer.STORAGE_PLUGINS, StoragePlugin.MCAP: _chunk_writer(compression)}
-    elif compression == 'zstd':                 # sqlite3: rosbags' zstd per message (rosbag2's mode)
+    elif compression == 'zstd':  # sqlite3: rosbags' zstd per message (rosbag2's mode)
         writer.set_compression(CompressionMode.MESSAGE, CompressionFormat.ZSTD)
     writer.open()
     return writer
@@ -307,6 +345,7 @@ def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
     from mcap.stream_reader import StreamReader
     from rosbags.rosbag2.metadata import parse_qos
     from rosbags.typesys import Stores, get_typestore
+
     files = sorted(src.glob('*.mcap')) if src.is_dir() else [src]
     if not files or not files[0].is_file():
         raise FileNotFoundError(f'{src}: no .mcap file')
@@ -325,8 +364,11 @@ def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
                         if kind == 'Schema':
                             schemas[rec.id] = rec.name
                         elif kind == 'Channel':
-                            channels[rec.id] = (rec.topic, schemas.get(rec.schema_id, ''),
-                                                rec.metadata.get('offered_qos_profiles', ''))
+                            channels[rec.id] = (
+                                rec.topic,
+                                schemas.get(rec.schema_id, ''),
+                                rec.metadata.get('offered_qos_profiles', ''),
+                            )
                         elif kind == 'Message' and rec.channel_id in channels:
                             topic, msgtype, qos_text = channels[rec.channel_id]
                             if topic not in conns:
@@ -336,8 +378,9 @@ def recover(src: pathlib.Path, dst: pathlib.Path) -> dict[str, int]:
                                     qos = parse_qos(qos_text)
                                 except Exception:  # noqa: BLE001 - a torn or foreign QoS string
                                     qos = []
-                                conns[topic] = writer.add_connection(topic, msgtype, typestore=typestore,
-                                                                     offered_qos_profiles=qos)
+                                conns[topic] = writer.add_connection(
+                                    topic, msgtype, typestore=typestore, offered_qos_profiles=qos
+                                )
                                 counts[topic] = 0
                             writer.write(conns[topic], rec.log_time, rec.data)
                             counts[topic] += 1
@@ -355,6 +398,7 @@ class BagRecorder:
 
     def __init__(self, path: pathlib.Path, storage: str, compression: str = 'none', image_every: int = 1):
         from rosbags.typesys import Stores, get_typestore
+
         self.typestore = get_typestore(Stores.ROS2_JAZZY)
         self.writer = open_writer(path, storage, compression)
         self.storage = storage
@@ -367,7 +411,8 @@ class BagRecorder:
         """ros_type like 'sensor_msgs/msg/Image'; offered_qos_profiles: rosbags ``Qos``
         (``offered_qos``), one per publisher."""
         self.connections[topic] = self.writer.add_connection(
-            topic, ros_type, typestore=self.typestore, offered_qos_profiles=list(offered_qos_profiles))
+            topic, ros_type, typestore=self.typestore, offered_qos_profiles=list(offered_qos_profiles)
+        )
         self.counts[topic] = 0
         self.decimator.add(topic, ros_type)
 
@@ -385,7 +430,7 @@ class BagRecorder:
         st = getattr(self.writer, 'storage', None)
         if self.storage != 'mcap' or st is None:
             return
-        if st.chunk.msgs:                       # rosbags' McapWriter: write the pending chunk
+        if st.chunk.msgs:  # rosbags' McapWriter: write the pending chunk
             st.close_chunk()
         st.bio.flush()
 
@@ -404,12 +449,17 @@ def main(argv=None) -> int:
         except (OSError, ValueError) as e:
             print(f'record.py: cannot recover {out}: {e}', file=sys.stderr)
             return 2
-        print(f'record.py: recovered {sum(counts.values())} messages on {len(counts)} topics '
-              f'into {args.recover}: {json.dumps(counts)}', flush=True)
+        print(
+            f'record.py: recovered {sum(counts.values())} messages on {len(counts)} topics '
+            f'into {args.recover}: {json.dumps(counts)}',
+            flush=True,
+        )
         return 0
     if out.exists():
-        print(f'record.py: output folder {out} already exists; nothing overwritten '
-              f'(choose a new folder)', file=sys.stderr)
+        print(
+            f'record.py: output folder {out} already exists; nothing overwritten (choose a new folder)',
+            file=sys.stderr,
+        )
         return 2
     if not out.parent.is_dir():
         print(f'record.py: parent folder {out.parent} does not exist', file=sys.stderr)
@@ -425,8 +475,9 @@ def main(argv=None) -> int:
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
     from needle_model.edge import localhost_defaults, tune_malloc
-    localhost_defaults()            # this host only, unless the environment says otherwise
-    tune_malloc()                   # image-sized buffers from the heap, reused
+
+    localhost_defaults()  # this host only, unless the environment says otherwise
+    tune_malloc()  # image-sized buffers from the heap, reused
     rclpy.init()
     node = Node('recorder')
     bag = BagRecorder(out, args.storage, args.compression, args.image_every)
@@ -445,7 +496,8 @@ def main(argv=None) -> int:
             # than 1 s behind for a while, and none of the 30 Hz ones)
             depth=100 if ros_type.endswith('/Image') else 1000,
             reliability=ReliabilityPolicy.BEST_EFFORT if best_effort else ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+        )
 
     def discover():
         for topic, types in node.get_topic_names_and_types():
@@ -465,8 +517,10 @@ def main(argv=None) -> int:
 
                 def cb(data, topic=topic):
                     bag.write(topic, time.time_ns(), data)
-                subs[topic] = node.create_subscription(msg_class, topic, cb,
-                                                       qos_for(infos, ros_type), raw=True)
+
+                subs[topic] = node.create_subscription(
+                    msg_class, topic, cb, qos_for(infos, ros_type), raw=True
+                )
                 node.get_logger().info(f'recording {topic} [{ros_type}]')
 
     from std_srvs.srv import Trigger
@@ -475,9 +529,17 @@ def main(argv=None) -> int:
         """~/stats: messages written so far per topic (JSON), for scripts/soak.py; and
         the camera messages --image-every left out."""
         resp.success = True
-        resp.message = json.dumps({'node': 'recorder', 'pid': os.getpid(), 'time': time.time(),
-                                   'recorded': dict(bag.counts), 'decimated': bag.decimated})
+        resp.message = json.dumps(
+            {
+                'node': 'recorder',
+                'pid': os.getpid(),
+                'time': time.time(),
+                'recorded': dict(bag.counts),
+                'decimated': bag.decimated,
+            }
+        )
         return resp
+
     node.create_service(Trigger, '~/stats', on_stats)
     discover()
     node.create_timer(0.25, discover)
@@ -502,9 +564,15 @@ def main(argv=None) -> int:
         bag.close()
         total = sum(bag.counts.values())
         left_out = sum(bag.decimated.values())
-        print(f'record.py: bag {out} closed, {total} messages on {len(bag.counts)} topics'
-              + (f' ({left_out} camera messages left out by --image-every {args.image_every})'
-                 if args.image_every > 1 else ''), flush=True)
+        print(
+            f'record.py: bag {out} closed, {total} messages on {len(bag.counts)} topics'
+            + (
+                f' ({left_out} camera messages left out by --image-every {args.image_every})'
+                if args.image_every > 1
+                else ''
+            ),
+            flush=True,
+        )
         if args.summary:
             pathlib.Path(args.summary).write_text(json.dumps(bag.counts, indent=2))
         node.destroy_node()

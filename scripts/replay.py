@@ -40,6 +40,7 @@ Exit codes: 0 the bag replayed to its end; 1 no subscriber within --wait-timeout
 2 bad arguments, a missing or unreadable bag, an unknown topic, a message type not
 installed here; 130 Ctrl+C (SIGINT); 143 SIGTERM.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -54,14 +55,20 @@ sys.path.insert(0, str(ROOT / 'scripts'))
 
 EXIT_OK, EXIT_NO_SUBSCRIBER, EXIT_BAD, EXIT_SIGINT, EXIT_SIGTERM = 0, 1, 2, 130, 143
 #: types offered the sensor-data QoS when a bag records none
-SENSOR_TYPES = ('sensor_msgs/msg/Image', 'sensor_msgs/msg/CompressedImage', 'sensor_msgs/msg/CameraInfo',
-                'sensor_msgs/msg/PointCloud2', 'sensor_msgs/msg/LaserScan', 'sensor_msgs/msg/Imu')
+SENSOR_TYPES = (
+    'sensor_msgs/msg/Image',
+    'sensor_msgs/msg/CompressedImage',
+    'sensor_msgs/msg/CameraInfo',
+    'sensor_msgs/msg/PointCloud2',
+    'sensor_msgs/msg/LaserScan',
+    'sensor_msgs/msg/Imu',
+)
 CLOCK_TOPIC = '/clock'
 #: rosbag2's default depth, for a topic whose history the bag does not know
 DEFAULT_DEPTH = 10
 #: the end of the run: how long reliable publishers may take to have everything acknowledged (s)
 FLUSH_S = 2.0
-INFINITE_NS = 9223372036854775807          # RMW_DURATION_INFINITE: sec 9223372036, nsec 854775807
+INFINITE_NS = 9223372036854775807  # RMW_DURATION_INFINITE: sec 9223372036, nsec 854775807
 
 
 class BagProblem(Exception):
@@ -85,6 +92,7 @@ def _positive(kind: str, lo: float, hi: float):
         if not (lo < v <= hi):
             raise argparse.ArgumentTypeError(f'{text!r}: allowed {kind} in ({lo:g}, {hi:g}]')
         return v
+
     return check
 
 
@@ -99,36 +107,57 @@ def _non_negative(text: str) -> float:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__[__doc__.index('Exit codes'):])
+    ap = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=__doc__[__doc__.index('Exit codes') :],
+    )
     ap.add_argument('bag', metavar='BAG', help='rosbag2 bag folder (or a .mcap file)')
-    ap.add_argument('--rate', type=_positive('a rate', 0.0, 100.0), default=1.0,
-                    help='bag seconds per wall second (default 1)')
+    ap.add_argument(
+        '--rate',
+        type=_positive('a rate', 0.0, 100.0),
+        default=1.0,
+        help='bag seconds per wall second (default 1)',
+    )
     ap.add_argument('--topics', nargs='+', default=None, metavar='T', help='only these topics')
-    ap.add_argument('--start', type=_non_negative, default=0.0, metavar='S',
-                    help='start S seconds into the bag')
+    ap.add_argument(
+        '--start', type=_non_negative, default=0.0, metavar='S', help='start S seconds into the bag'
+    )
     ap.add_argument('--clock', action='store_true', help='publish /clock with the bag time')
-    ap.add_argument('--clock-rate', type=_positive('a rate', 0.0, 10000.0), default=100.0, metavar='HZ',
-                    help='/clock messages per wall second (default 100)')
+    ap.add_argument(
+        '--clock-rate',
+        type=_positive('a rate', 0.0, 10000.0),
+        default=100.0,
+        metavar='HZ',
+        help='/clock messages per wall second (default 100)',
+    )
     ap.add_argument('--loop', action='store_true', help='start again after the end, until Ctrl+C')
-    ap.add_argument('--wait-for-subscribers', nargs='*', default=None, metavar='T',
-                    help='wait for a subscriber on these topics (none listed: every replayed one)')
+    ap.add_argument(
+        '--wait-for-subscribers',
+        nargs='*',
+        default=None,
+        metavar='T',
+        help='wait for a subscriber on these topics (none listed: every replayed one)',
+    )
     ap.add_argument('--wait-timeout', type=_positive('seconds', 0.0, 3600.0), default=30.0, metavar='S')
     return ap
 
 
 # --------------------------------------------------------------------------- the bag
 
+
 def open_bag(path: pathlib.Path):
     """An open rosbags Reader of ``path``; BagProblem with the reason (and what to do)."""
     from rosbags.rosbag2 import Reader
+
     if not path.exists():
         raise BagProblem(f'{path}: no such bag folder')
     if path.is_dir() and not (path / 'metadata.yaml').is_file():
         if any(path.glob('*.mcap')):
-            raise BagProblem(f'{path}: no metadata.yaml (the bag of a killed recorder?); recover it '
-                             f'with: scripts/record.py {path} --recover NEW_BAG')
+            raise BagProblem(
+                f'{path}: no metadata.yaml (the bag of a killed recorder?); recover it '
+                f'with: scripts/record.py {path} --recover NEW_BAG'
+            )
         raise BagProblem(f'{path}: not a rosbag2 bag (no metadata.yaml)')
     try:
         reader = Reader(path)
@@ -150,7 +179,7 @@ def select(reader, topics: list[str] | None, clock: bool) -> tuple[list, list[st
     notes = []
     if clock and any(c.topic == CLOCK_TOPIC for c in conns):
         conns = [c for c in conns if c.topic != CLOCK_TOPIC]
-        notes.append(f'the bag\'s own {CLOCK_TOPIC} is not replayed (--clock publishes it)')
+        notes.append(f"the bag's own {CLOCK_TOPIC} is not replayed (--clock publishes it)")
     if not conns:
         raise BagProblem('nothing to replay: no topic left')
     return conns, notes
@@ -173,16 +202,20 @@ def replay_qos(profiles, msgtype: str):
         qos_profile_sensor_data,
     )
     from rosbags.interfaces import QosDurability, QosHistory, QosReliability
+
     if not profiles:
         if msgtype in SENSOR_TYPES:
             return qos_profile_sensor_data
-        return QoSProfile(depth=DEFAULT_DEPTH, reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.VOLATILE)
+        return QoSProfile(
+            depth=DEFAULT_DEPTH, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE
+        )
     reliable = any(p.reliability == QosReliability.RELIABLE for p in profiles)
     latched = any(p.durability == QosDurability.TRANSIENT_LOCAL for p in profiles)
-    qos = QoSProfile(depth=1 if latched else DEFAULT_DEPTH,
-                     reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+    qos = QoSProfile(
+        depth=1 if latched else DEFAULT_DEPTH,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+    )
     if any(p.history == QosHistory.KEEP_ALL for p in profiles):
         qos.history = HistoryPolicy.KEEP_ALL
     elif all(p.history == QosHistory.KEEP_LAST and p.depth > 0 for p in profiles):
@@ -191,6 +224,7 @@ def replay_qos(profiles, msgtype: str):
     def duration(t):
         ns = t.sec * 1_000_000_000 + t.nsec
         return None if ns <= 0 or ns >= INFINITE_NS else Duration(nanoseconds=ns)
+
     for name in ('deadline', 'lifespan', 'liveliness_lease_duration'):
         values = [getattr(p, name) for p in profiles]
         if _same(values) and duration(values[0]) is not None:
@@ -203,22 +237,32 @@ def replay_qos(profiles, msgtype: str):
 
 # --------------------------------------------------------------------------- timing
 
+
 class Player:
     """The recorded timing: bag time ``start_ns`` is the moment ``play`` begins, then
     ``rate`` bag seconds per second of ``now``; ``/clock`` every ``clock_period`` s of
     ``now`` (the bag time then, never past the next message), and the last message's
     time at the end. ``now`` and ``sleep`` are injectable (tests)."""
 
-    def __init__(self, rate: float = 1.0, clock_period: float | None = None,
-                 now: Callable[[], float] = time.monotonic, sleep: Callable[[float], None] = time.sleep):
+    def __init__(
+        self,
+        rate: float = 1.0,
+        clock_period: float | None = None,
+        now: Callable[[], float] = time.monotonic,
+        sleep: Callable[[float], None] = time.sleep,
+    ):
         self.rate = float(rate)
         self.clock_period = clock_period
         self.now = now
         self.sleep = sleep
 
-    def play(self, messages: Iterable[tuple[str, int, bytes]], start_ns: int,
-             publish: Callable[[str, bytes], None],
-             publish_clock: Callable[[int], None] | None = None) -> int:
+    def play(
+        self,
+        messages: Iterable[tuple[str, int, bytes]],
+        start_ns: int,
+        publish: Callable[[str, bytes], None],
+        publish_clock: Callable[[int], None] | None = None,
+    ) -> int:
         """Publish ``(topic, bag time ns, data)`` in order, each when due; the count."""
         t0 = self.now()
         clock = publish_clock if self.clock_period else None
@@ -232,7 +276,7 @@ class Player:
                 if clock is not None and t >= next_tick:
                     clock(min(start_ns + int((t - t0) * self.rate * 1e9), t_ns))
                     next_tick += self.clock_period
-                    if next_tick <= t:              # late: no burst of missed ticks
+                    if next_tick <= t:  # late: no burst of missed ticks
                         next_tick = t + self.clock_period
                 if t >= due:
                     break
@@ -246,6 +290,7 @@ class Player:
 
 
 # --------------------------------------------------------------------------- main
+
 
 def _on_sigterm(_sig, _frame):
     raise Stop(EXIT_SIGTERM)
@@ -270,33 +315,38 @@ def main(argv=None) -> int:
 
 def _replay(args, path: pathlib.Path, reader) -> int:
     from record import get_message
+
     conns, notes = select(reader, args.topics, args.clock)
     duration_s = reader.duration / 1e9
     if args.start > duration_s:
-        raise BagProblem(f'--start {args.start:g}: allowed 0..{duration_s:.3f} s (the bag\'s duration)')
+        raise BagProblem(f"--start {args.start:g}: allowed 0..{duration_s:.3f} s (the bag's duration)")
     classes = {}
     for c in conns:
         try:
             classes[c.topic] = get_message(c.msgtype)
         except (ImportError, ValueError) as e:
-            raise BagProblem(f'{c.topic}: type {c.msgtype} is not installed here ({e}); leave the '
-                             f'topic out with --topics') from None
+            raise BagProblem(
+                f'{c.topic}: type {c.msgtype} is not installed here ({e}); leave the topic out with --topics'
+            ) from None
     waits = None
     if args.wait_for_subscribers is not None:
         waits = args.wait_for_subscribers or sorted({c.topic for c in conns})
         unknown = [t for t in waits if t not in classes]
         if unknown:
-            raise BagProblem(f'--wait-for-subscribers: {", ".join(unknown)} not replayed; allowed: '
-                             f'{", ".join(sorted(classes))}')
+            raise BagProblem(
+                f'--wait-for-subscribers: {", ".join(unknown)} not replayed; allowed: '
+                f'{", ".join(sorted(classes))}'
+            )
 
     import rclpy
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from rclpy.signals import SignalHandlerOptions
 
     from needle_model.edge import localhost_defaults
-    localhost_defaults()            # this host only, unless the environment says otherwise
+
+    localhost_defaults()  # this host only, unless the environment says otherwise
     signal.signal(signal.SIGTERM, _on_sigterm)
-    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)     # Ctrl+C: KeyboardInterrupt
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)  # Ctrl+C: KeyboardInterrupt
     node = rclpy.create_node('bag_replay')
     pubs = {}
     try:
@@ -307,8 +357,10 @@ def _replay(args, path: pathlib.Path, reader) -> int:
         clock_pub = None
         if args.clock:
             from rosgraph_msgs.msg import Clock
-            clock_pub = node.create_publisher(Clock, CLOCK_TOPIC,
-                                              QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+
+            clock_pub = node.create_publisher(
+                Clock, CLOCK_TOPIC, QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
+            )
         for note in notes:
             print(f'replay.py: {note}', flush=True)
         if waits:
@@ -318,8 +370,10 @@ def _replay(args, path: pathlib.Path, reader) -> int:
                 if not missing:
                     break
                 if time.monotonic() > end:
-                    print(f'replay.py: no subscriber on {", ".join(missing)} after {args.wait_timeout:g} s',
-                          file=sys.stderr)
+                    print(
+                        f'replay.py: no subscriber on {", ".join(missing)} after {args.wait_timeout:g} s',
+                        file=sys.stderr,
+                    )
                     return EXIT_NO_SUBSCRIBER
                 time.sleep(0.05)
 
@@ -334,9 +388,13 @@ def _replay(args, path: pathlib.Path, reader) -> int:
         player = Player(args.rate, 1.0 / args.clock_rate if args.clock else None)
         start_ns = reader.start_time + int(round(args.start * 1e9))
         n_msgs = sum(c.msgcount for c in conns)
-        print(f'replay.py: {path}: {len(pubs)} topics, {n_msgs} messages, {duration_s:.2f} s; from '
-              f'{args.start:g} s at rate {args.rate:g}' + (', /clock' if args.clock else '')
-              + (', looping' if args.loop else ''), flush=True)
+        print(
+            f'replay.py: {path}: {len(pubs)} topics, {n_msgs} messages, {duration_s:.2f} s; from '
+            f'{args.start:g} s at rate {args.rate:g}'
+            + (', /clock' if args.clock else '')
+            + (', looping' if args.loop else ''),
+            flush=True,
+        )
         by_id = {c.id: c.topic for c in conns}
         while True:
             t0 = time.monotonic()
@@ -351,6 +409,7 @@ def _replay(args, path: pathlib.Path, reader) -> int:
             if not args.loop:
                 break
         from rclpy.duration import Duration
+
         end = time.monotonic() + FLUSH_S
         for pub in pubs.values():
             left = end - time.monotonic()

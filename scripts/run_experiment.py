@@ -14,6 +14,7 @@ feeds the true tip and shape with Gaussian noise instead of images (fast sweeps)
 ``--pre-insert`` (m, default 0.005): straight insertion before the controller starts,
 the paper's protocol (section IV-C).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -41,23 +42,32 @@ def main(argv=None) -> int:
 
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings, plot_result
     from sim_phantom.scene import SceneError, load_scene
+
     try:
         scene = load_scene(args.scene)
     except (SceneError, OSError) as e:
         print(f'run_experiment: {e}', file=sys.stderr)
         return 2
     strategy = args.strategy or scene.controller.get('strategy', 'fused')
-    settings = LoopSettings(strategy=strategy, truth_tracking=args.truth_tracking,
-                            tracking_noise=args.tracking_noise, control_rate=args.control_rate,
-                            camera_rate=args.camera_rate, max_time=args.max_time, seed=args.seed,
-                            pre_insert=args.pre_insert)
+    settings = LoopSettings(
+        strategy=strategy,
+        truth_tracking=args.truth_tracking,
+        tracking_noise=args.tracking_noise,
+        control_rate=args.control_rate,
+        camera_rate=args.camera_rate,
+        max_time=args.max_time,
+        seed=args.seed,
+        pre_insert=args.pre_insert,
+    )
     loop = ClosedLoop(scene, settings)
     res = loop.run()
     if not args.quiet:
-        print(f'{scene.name} / {strategy}{" (truth tracking)" if args.truth_tracking else ""}: '
-              f'lateral {res["lateral_mm"]:.2f} mm, axial {res["axial_mm"]:.2f} mm, '
-              f'depth {res["depth_mm"]:.1f} mm, K_T {res["k_t_final"]:.0f} (true {res["k_t_true"]:.0f}), '
-              f'{res["exit_reason"]}; {res["sim_time_s"]:.1f} s simulated in {res["run_time_s"]:.1f} s')
+        print(
+            f'{scene.name} / {strategy}{" (truth tracking)" if args.truth_tracking else ""}: '
+            f'lateral {res["lateral_mm"]:.2f} mm, axial {res["axial_mm"]:.2f} mm, '
+            f'depth {res["depth_mm"]:.1f} mm, K_T {res["k_t_final"]:.0f} (true {res["k_t_true"]:.0f}), '
+            f'{res["exit_reason"]}; {res["sim_time_s"]:.1f} s simulated in {res["run_time_s"]:.1f} s'
+        )
     if args.out:
         out = pathlib.Path(args.out)
         out.mkdir(parents=True, exist_ok=True)

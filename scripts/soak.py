@@ -48,6 +48,7 @@ end unless ``--keep-bag`` (30 Hz stereo is 18 MB/s). Exit codes: 0 soak done (ta
 met or not: see ``targets``; ``--check`` makes a missed target exit 1), 2 bad arguments
 or configuration, 3 the graph did not come up.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -68,25 +69,38 @@ sys.path.insert(0, str(ROOT / 'scripts'))
 import start_cell as cell  # noqa: E402  (the cell's launch helpers)
 
 EXIT_OK, EXIT_CONFIG, EXIT_STARTUP, EXIT_TARGETS = 0, 2, 3, 1
-DEFAULT_SCENES = (str(ROOT / 'config' / 'scenes' / 'short.yaml'),
-                  str(ROOT / 'config' / 'scenes' / 'default.yaml'))
+DEFAULT_SCENES = (
+    str(ROOT / 'config' / 'scenes' / 'short.yaml'),
+    str(ROOT / 'config' / 'scenes' / 'default.yaml'),
+)
 RSS_TARGET_MB = 20.0
-STALL_S = 40.0              # a run whose true depth does not grow for this long has stalled
+STALL_S = 40.0  # a run whose true depth does not grow for this long has stalled
 #: how long the shutdown waits for the recorder to catch up with a node before stopping it
 RECORDER_CATCH_UP_S = 10.0
 
 #: topics published all the time once the graph is up (the window opens once each has
 #: reached the recorder); the others (tracked shape/tip) only flow while inserting
-CONTINUOUS = ('/stereo/left/image_raw', '/stereo/right/image_raw', '/stereo/left/camera_info',
-              '/stereo/right/camera_info', '/viper/needle_base_pose', '/joint_states',
-              '/diagnostics', '/phantom/needle_truth', '/needle/model/springs',
-              '/needle/model/stiffness', '/needle/model/shape', '/viper/cmd_twist')
+CONTINUOUS = (
+    '/stereo/left/image_raw',
+    '/stereo/right/image_raw',
+    '/stereo/left/camera_info',
+    '/stereo/right/camera_info',
+    '/viper/needle_base_pose',
+    '/joint_states',
+    '/diagnostics',
+    '/phantom/needle_truth',
+    '/needle/model/springs',
+    '/needle/model/stiffness',
+    '/needle/model/shape',
+    '/viper/cmd_twist',
+)
 RESET_ORDER = ('viper_driver', 'sim_phantom', 'stereo_tracker', 'model_update', 'needle_controller')
 
 
 def parse_args(argv):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0], formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument('--minutes', type=float, required=True, help='soak length (wall minutes)')
     ap.add_argument('--json', default='', help='write the report here')
     ap.add_argument('--scenes', nargs='+', default=list(DEFAULT_SCENES), help='scenes, in a loop')
@@ -95,8 +109,12 @@ def parse_args(argv):
     ap.add_argument('--log-dir', default='', help='node logs (default: a new temporary folder)')
     ap.add_argument('--domain-id', type=int, default=None)
     ap.add_argument('--params', default=str(ROOT / 'config' / 'cell.yaml'))
-    ap.add_argument('--run-timeout', type=float, default=0.0,
-                    help='cap of one run (s; default 4 x depth / insertion speed + 30)')
+    ap.add_argument(
+        '--run-timeout',
+        type=float,
+        default=0.0,
+        help='cap of one run (s; default 4 x depth / insertion speed + 30)',
+    )
     ap.add_argument('--check', action='store_true', help='exit 1 if a target is missed')
     ap.add_argument('--quiet', action='store_true')
     return ap.parse_args(argv)
@@ -105,12 +123,15 @@ def parse_args(argv):
 def same_cell(a, b) -> str:
     """'' if scenes a and b can share one configured cell, else the difference."""
     ia, ib = a.insertion, b.insertion
-    for what, x, y in (('insertion.point', list(ia.point), list(ib.point)),
-                       ('insertion.direction', list(ia.direction), list(ib.direction)),
-                       ('insertion.roll_deg', ia.roll_deg, ib.roll_deg),
-                       ('insertion.standoff', ia.standoff, ib.standoff),
-                       ('needle', a.needle, b.needle), ('controller', a.controller, b.controller),
-                       ('physics.max_depth', a.physics.max_depth, b.physics.max_depth)):
+    for what, x, y in (
+        ('insertion.point', list(ia.point), list(ib.point)),
+        ('insertion.direction', list(ia.direction), list(ib.direction)),
+        ('insertion.roll_deg', ia.roll_deg, ib.roll_deg),
+        ('insertion.standoff', ia.standoff, ib.standoff),
+        ('needle', a.needle, b.needle),
+        ('controller', a.controller, b.controller),
+        ('physics.max_depth', a.physics.max_depth, b.physics.max_depth),
+    ):
         if x != y:
             return what
     return ''
@@ -119,6 +140,7 @@ def same_cell(a, b) -> str:
 def final_stats(log_path: pathlib.Path) -> dict | None:
     """The last ``needle_cell_stats {json}`` line a node printed on its way out."""
     from needle_model.edge import STATS_PREFIX
+
     try:
         lines = log_path.read_text(errors='replace').splitlines()
     except OSError:
@@ -126,7 +148,7 @@ def final_stats(log_path: pathlib.Path) -> dict | None:
     for line in reversed(lines):
         if line.startswith(STATS_PREFIX):
             try:
-                return json.loads(line[len(STATS_PREFIX):])
+                return json.loads(line[len(STATS_PREFIX) :])
             except ValueError:
                 return None
     return None
@@ -134,17 +156,24 @@ def final_stats(log_path: pathlib.Path) -> dict | None:
 
 def bag_metadata_counts(bag: pathlib.Path) -> dict[str, int]:
     import yaml
+
     meta = yaml.safe_load((bag / 'metadata.yaml').read_text())
     info = meta['rosbag2_bagfile_information']
-    return {t['topic_metadata']['name']: int(t['message_count'])
-            for t in info['topics_with_message_count']}
+    return {t['topic_metadata']['name']: int(t['message_count']) for t in info['topics_with_message_count']}
 
 
 class Soak:
     def __init__(self, args):
         self.args = args
-        self.report: dict = {'minutes': args.minutes, 'scenes': [], 'runs': [], 'restarts': [],
-                             'topics': {}, 'lost_messages': {}, 'rss_mb': {}}
+        self.report: dict = {
+            'minutes': args.minutes,
+            'scenes': [],
+            'runs': [],
+            'restarts': [],
+            'topics': {},
+            'lost_messages': {},
+            'rss_mb': {},
+        }
         self.procs: dict[str, cell.Process] = {}
         self.argv: dict[str, list[str]] = {}
         self.mon = None
@@ -152,6 +181,7 @@ class Soak:
     # ------------------------------------------------------------------ set-up
     def configure(self):
         from sim_phantom.scene import SceneError, load_scene
+
         a = self.args
         if not (0.1 <= a.minutes <= 24 * 60):
             raise cell.ConfigProblem(f'--minutes {a.minutes}: allowed 0.1 .. 1440')
@@ -164,8 +194,10 @@ class Soak:
         for path, sc in self.scenes[1:]:
             why = same_cell(self.scenes[0][1], sc)
             if why:
-                raise cell.ConfigProblem(f'scene {path}: {why} differs from {self.scenes[0][0]}; '
-                                         'the scenes of one soak share one configured cell')
+                raise cell.ConfigProblem(
+                    f'scene {path}: {why} differs from {self.scenes[0][0]}; '
+                    'the scenes of one soak share one configured cell'
+                )
         if not pathlib.Path(a.params).is_file():
             raise cell.ConfigProblem(f'--params {a.params}: no such file')
         cell.check_params_file(a.params)
@@ -182,34 +214,43 @@ class Soak:
 
     def start(self):
         from needle_model.edge import PROFILE_ENVS
+
         a = self.args
         first_path, first = self.scenes[0]
         strategy = first.controller.get('strategy', 'fused')
         self.domain = a.domain_id if a.domain_id is not None else 1 + os.getpid() % 100
         env = cell.cell_env(os.environ, self.domain)
-        os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')
-                           + PROFILE_ENVS if k in env})
+        os.environ.update(
+            {k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE') + PROFILE_ENVS if k in env}
+        )
         self.env = env
         per_node = cell.scene_parameters(first, first_path, strategy)
         per_node['viper_driver']['required_nodes'] = [n for n, _ in cell.NODES if n != 'viper_driver']
-        self.argv[cell.RECORDER] = [sys.executable, str(ROOT / 'scripts' / 'record.py'), str(self.bag),
-                                    '--summary', str(self.log_dir / 'record_counts.json')]
+        self.argv[cell.RECORDER] = [
+            sys.executable,
+            str(ROOT / 'scripts' / 'record.py'),
+            str(self.bag),
+            '--summary',
+            str(self.log_dir / 'record_counts.json'),
+        ]
         for name, module in cell.NODES:
-            self.argv[name] = [sys.executable, '-m', module,
-                               *cell.ros_args(a.params, per_node.get(name, {}))]
+            self.argv[name] = [sys.executable, '-m', module, *cell.ros_args(a.params, per_node.get(name, {}))]
         self.mon = cell.Monitor()
         from std_srvs.srv import Trigger
+
         self.Trigger = Trigger
         for name in (cell.RECORDER,) + tuple(n for n, _ in cell.NODES):
             self._spawn(name)
-        print(f'soak: {a.minutes:g} min of {", ".join(self.report["scenes"])} in a loop, domain '
-              f'{self.domain}, logs {self.log_dir}', flush=True)
+        print(
+            f'soak: {a.minutes:g} min of {", ".join(self.report["scenes"])} in a loop, domain '
+            f'{self.domain}, logs {self.log_dir}',
+            flush=True,
+        )
         self.current_scene = first_path
 
     def _spawn(self, name, incarnation=0):
         suffix = f'.{incarnation}' if incarnation else ''
-        self.procs[name] = cell.Process(name, self.argv[name], self.log_dir / f'{name}{suffix}.log',
-                                        self.env)
+        self.procs[name] = cell.Process(name, self.argv[name], self.log_dir / f'{name}{suffix}.log', self.env)
 
     def dead(self):
         return [n for n, p in self.procs.items() if not p.alive()]
@@ -255,19 +296,25 @@ class Soak:
         futs = {n: c.call_async(self.Trigger.Request()) for n, c in clients.items()}
         while not all(f.done() for f in futs.values()) and time.monotonic() < end:
             self.mon.rclpy.spin_once(self.mon.node, timeout_sec=0.005)
-        return {n: (json.loads(f.result().message) if f.done() and f.result().success else None)
-                for n, f in futs.items()}
+        return {
+            n: (json.loads(f.result().message) if f.done() and f.result().success else None)
+            for n, f in futs.items()
+        }
 
     def set_scene(self, path) -> bool:
         from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
         from rcl_interfaces.srv import SetParameters
+
         cli = self.mon.node.create_client(SetParameters, '/sim_phantom/set_parameters')
         try:
             if not cli.wait_for_service(timeout_sec=5.0):
                 return False
             req = SetParameters.Request()
-            req.parameters = [Parameter(name='scene', value=ParameterValue(
-                type=ParameterType.PARAMETER_STRING, string_value=path))]
+            req.parameters = [
+                Parameter(
+                    name='scene', value=ParameterValue(type=ParameterType.PARAMETER_STRING, string_value=path)
+                )
+            ]
             fut = cli.call_async(req)
             end = time.monotonic() + 5.0
             while not fut.done() and time.monotonic() < end:
@@ -278,6 +325,7 @@ class Soak:
 
     def rss(self) -> dict[str, float]:
         from needle_model.edge import rss_mb
+
         return {n: round(rss_mb(p.popen.pid), 2) for n, p in self.procs.items() if p.alive()}
 
     def rss_detail(self) -> dict[str, dict]:
@@ -289,9 +337,11 @@ class Soak:
                 text = pathlib.Path(f'/proc/{p.popen.pid}/status').read_text()
             except OSError:
                 continue
-            out[n] = {k[3:].lower(): round(int(v.split()[0]) / 1024, 2) for k, v in
-                      (line.split(':', 1) for line in text.splitlines())
-                      if k in ('RssAnon', 'RssFile', 'RssShmem')}
+            out[n] = {
+                k[3:].lower(): round(int(v.split()[0]) / 1024, 2)
+                for k, v in (line.split(':', 1) for line in text.splitlines())
+                if k in ('RssAnon', 'RssFile', 'RssShmem')
+            }
         return out
 
     # ------------------------------------------------------------------ the window
@@ -299,6 +349,7 @@ class Soak:
         """Wait until the recorder records every contract topic and every continuous
         stream has reached it; then snapshot the recorder, then the nodes."""
         from record import CONTRACT_TOPICS
+
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             self.mon.spin(0.3)
@@ -310,7 +361,7 @@ class Soak:
                 break
         else:
             return False
-        self.stats_many([n for n, _ in cell.NODES])        # every client ready and warm
+        self.stats_many([n for n, _ in cell.NODES])  # every client ready and warm
         t0 = time.monotonic()
         rec = self.stats(cell.RECORDER)
         nodes = self.stats_many([n for n, _ in cell.NODES])
@@ -335,13 +386,12 @@ class Soak:
                 return f'{name} ~/reset: {res.message if res is not None else "no answer"}'
         self.mon.diag.pop('needle_controller', None)
         self.mon.truth = None
-        self.mon.spin(1.5)          # the reset model, truth and target reach everyone
+        self.mon.spin(1.5)  # the reset model, truth and target reach everyone
         return ''
 
     def run_once(self, scene_path, scene, deadline) -> dict:
         t0 = time.monotonic()
-        out = {'scene': scene.name, 'seconds': None, 'end': None, 'lateral_mm': None,
-               'axial_mm': None}
+        out = {'scene': scene.name, 'seconds': None, 'end': None, 'lateral_mm': None, 'axial_mm': None}
         why = self.reset_all(scene_path)
         if why:
             out['end'] = f'reset failed: {why}'
@@ -358,11 +408,12 @@ class Soak:
         depth = float(scene.physics.max_depth)
         ins = scene.insertion
         import numpy as np
+
         depth = min(depth, float(np.linalg.norm(np.asarray(scene.target) - np.asarray(ins.point))) + 0.01)
         cap = self.args.run_timeout or 4.0 * depth / 1e-3 + 30.0
         t_run = time.monotonic()
         next_print = t_run + 10.0
-        progress = (t_run, -1.0)        # (when, true depth mm) of the last progress
+        progress = (t_run, -1.0)  # (when, true depth mm) of the last progress
         while True:
             self.mon.spin(0.05)
             gone = self.dead()
@@ -382,9 +433,11 @@ class Soak:
                 progress = (now, depth)
             elif now - progress[0] > STALL_S:
                 drv = self.mon.diag.get('viper_driver', {})
-                out['end'] = (f'stalled: no progress for {STALL_S:g} s at {progress[1]:.2f} mm '
-                              f'(controller {ctrl.get("phase", "?")}: {ctrl.get("reason", "")}; '
-                              f'driver: {drv.get("message", "?")})')
+                out['end'] = (
+                    f'stalled: no progress for {STALL_S:g} s at {progress[1]:.2f} mm '
+                    f'(controller {ctrl.get("phase", "?")}: {ctrl.get("reason", "")}; '
+                    f'driver: {drv.get("message", "?")})'
+                )
                 break
             if now >= deadline:
                 out['end'] = 'soak time over'
@@ -405,10 +458,16 @@ class Soak:
     def restart_dead(self):
         for name in self.dead():
             p = self.procs[name]
-            self.report['restarts'].append({'node': name, 'exit_code': p.popen.returncode,
-                                            'time_s': round(time.monotonic() - self.t_start, 1)})
-            print(f'soak: {name} died (exit {p.popen.returncode}); restarting it', file=sys.stderr,
-                  flush=True)
+            self.report['restarts'].append(
+                {
+                    'node': name,
+                    'exit_code': p.popen.returncode,
+                    'time_s': round(time.monotonic() - self.t_start, 1),
+                }
+            )
+            print(
+                f'soak: {name} died (exit {p.popen.returncode}); restarting it', file=sys.stderr, flush=True
+            )
             p.stop()
             self._spawn(name, incarnation=len(self.report['restarts']))
         self.mon.spin(5.0)
@@ -436,8 +495,11 @@ class Soak:
             r = self.run_once(path, scene, deadline)
             self.report['runs'].append(r)
             if not a.quiet:
-                print(f'soak: run {k + 1} {r["scene"]}: {r["end"]} in {r["seconds"]} s, lateral '
-                      f'{r["lateral_mm"]} mm', flush=True)
+                print(
+                    f'soak: run {k + 1} {r["scene"]}: {r["end"]} in {r["seconds"]} s, lateral '
+                    f'{r["lateral_mm"]} mm',
+                    flush=True,
+                )
             if k == 0:
                 for n, v in self.rss().items():
                     self.report['rss_mb'].setdefault(n, {})['warm'] = v
@@ -463,10 +525,17 @@ class Soak:
             st, rec = self.stats(name, timeout=2.0), self.stats(cell.RECORDER, timeout=2.0)
             if st is None or rec is None:
                 return None
-            own = [t for t in st['published'] if t in self.p0.get(name, {})
-                   and not any(t in self.p0.get(n, {}) for n, _ in cell.NODES if n != name)]
-            behind = [t for t in own if rec['recorded'].get(t, 0) - self.r0.get(t, 0)
-                      < st['published'][t] - self.p0[name][t]]
+            own = [
+                t
+                for t in st['published']
+                if t in self.p0.get(name, {})
+                and not any(t in self.p0.get(n, {}) for n, _ in cell.NODES if n != name)
+            ]
+            behind = [
+                t
+                for t in own
+                if rec['recorded'].get(t, 0) - self.r0.get(t, 0) < st['published'][t] - self.p0[name][t]
+            ]
             if not behind:
                 return time.monotonic() - t0
             self.mon.spin(0.05)
@@ -483,8 +552,12 @@ class Soak:
                 pass
         waits = {}
         for name in order + [cell.RECORDER]:
-            if (self.mon is not None and name != cell.RECORDER and name in self.procs
-                    and not self.report.get('interrupted')):        # Ctrl+C: no waiting
+            if (
+                self.mon is not None
+                and name != cell.RECORDER
+                and name in self.procs
+                and not self.report.get('interrupted')
+            ):  # Ctrl+C: no waiting
                 try:
                     w = self.recorder_caught_up(name)
                     waits[name] = None if w is None else round(w, 3)
@@ -516,6 +589,7 @@ class Soak:
             meta = None
             rep['bag_error'] = f'metadata.yaml unreadable: {e}'
         from record import CONTRACT_TOPICS
+
         lost_all = {}
         for topic in CONTRACT_TOPICS:
             pub_total = pub_before = 0
@@ -532,17 +606,26 @@ class Soak:
             published = pub_total - pub_before
             recorded = rec_total - rec_before
             raw = published - recorded
-            entry = {'published': published, 'recorded': recorded,
-                     'published_before_window': pub_before, 'recorded_before_window': rec_before,
-                     'bag_message_count': (meta or {}).get(topic),
-                     'lost': max(0, raw) if known and r1 is not None else None, 'lost_raw': raw}
+            entry = {
+                'published': published,
+                'recorded': recorded,
+                'published_before_window': pub_before,
+                'recorded_before_window': rec_before,
+                'bag_message_count': (meta or {}).get(topic),
+                'lost': max(0, raw) if known and r1 is not None else None,
+                'lost_raw': raw,
+            }
             rep['topics'][topic] = entry
             lost_all[topic] = entry['lost']
         rep['lost_messages'] = lost_all
-        rep['lost_total'] = (sum(v for v in lost_all.values() if v is not None)
-                             if all(v is not None for v in lost_all.values()) else None)
-        rep['bag_matches_recorder'] = (meta is not None and r1 is not None
-                                       and all(meta.get(t, 0) == r1.get(t, 0) for t in r1))
+        rep['lost_total'] = (
+            sum(v for v in lost_all.values() if v is not None)
+            if all(v is not None for v in lost_all.values())
+            else None
+        )
+        rep['bag_matches_recorder'] = (
+            meta is not None and r1 is not None and all(meta.get(t, 0) == r1.get(t, 0) for t in r1)
+        )
         growth, growth0 = {}, {}
         for n, v in rep['rss_mb'].items():
             if 'end' in v and 'warm' in v:
@@ -573,6 +656,7 @@ def main(argv=None) -> int:
     def on_signal(sig, _frame):
         stop['sig'] = sig
         raise KeyboardInterrupt
+
     signal.signal(signal.SIGTERM, on_signal)
     code = EXIT_OK
     t0 = time.monotonic()
@@ -594,21 +678,28 @@ def main(argv=None) -> int:
         print_report(soak.report)
         if args.json:
             pathlib.Path(args.json).write_text(json.dumps(soak.report, indent=2))
-    if code == EXIT_OK and args.check and not all(
-            v is True for k, v in soak.report.get('targets', {}).items() if k != 'runs_done'):
+    if (
+        code == EXIT_OK
+        and args.check
+        and not all(v is True for k, v in soak.report.get('targets', {}).items() if k != 'runs_done')
+    ):
         return EXIT_TARGETS
     return code
 
 
 def print_report(rep: dict) -> None:
-    print(f'soak: {len(rep.get("runs", []))} runs in {rep.get("wall_s")} s; restarts '
-          f'{len(rep.get("restarts", []))}')
+    print(
+        f'soak: {len(rep.get("runs", []))} runs in {rep.get("wall_s")} s; restarts '
+        f'{len(rep.get("restarts", []))}'
+    )
     topics = rep.get('topics', {})
     if topics:
         print(f'  {"topic":<28} {"published":>9} {"recorded":>9} {"lost":>5}  (before window)')
         for t, e in topics.items():
-            print(f'  {t:<28} {e["published"]:>9} {e["recorded"]:>9} {str(e["lost"]):>5}  '
-                  f'({e["published_before_window"]})')
+            print(
+                f'  {t:<28} {e["published"]:>9} {e["recorded"]:>9} {str(e["lost"]):>5}  '
+                f'({e["published_before_window"]})'
+            )
     for n, v in rep.get('rss_mb', {}).items():
         print(f'  RSS {n:<18} start {v.get("start")} warm {v.get("warm")} end {v.get("end")} MB')
     print(f'  targets: {rep.get("targets")}', flush=True)

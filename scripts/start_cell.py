@@ -51,6 +51,7 @@ Exit codes:
   4  a node died during the run (its name and last log lines are printed)
   130 interrupted (Ctrl+C / SIGTERM)
 """
+
 from __future__ import annotations
 
 import argparse
@@ -87,25 +88,49 @@ NODES = (
 RECORDER = 'recorder'
 TYPE_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*/msg/[A-Za-z][A-Za-z0-9_]*$')
 PARAMS_WILDCARDS = ('/**',)
-STOP_POLL_S = 0.02          # how often the run loop looks at its children
-STARTUP_TOPICS = ('/stereo/left/image_raw', '/stereo/right/image_raw', '/stereo/left/camera_info',
-                  '/stereo/right/camera_info', '/viper/needle_base_pose', '/joint_states',
-                  '/needle/target', '/phantom/needle_truth', '/needle/model/stiffness', '/diagnostics')
+STOP_POLL_S = 0.02  # how often the run loop looks at its children
+STARTUP_TOPICS = (
+    '/stereo/left/image_raw',
+    '/stereo/right/image_raw',
+    '/stereo/left/camera_info',
+    '/stereo/right/camera_info',
+    '/viper/needle_base_pose',
+    '/joint_states',
+    '/needle/target',
+    '/phantom/needle_truth',
+    '/needle/model/stiffness',
+    '/diagnostics',
+)
 
 
 def parse_args(argv):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
-                                 formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__[__doc__.index('Exit codes'):])
+    ap = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=__doc__[__doc__.index('Exit codes') :],
+    )
     ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'default.yaml'))
-    ap.add_argument('--strategy', choices=STRATEGIES, default=None,
-                    help="controller strategy (default: the scene's, else fused)")
+    ap.add_argument(
+        '--strategy',
+        choices=STRATEGIES,
+        default=None,
+        help="controller strategy (default: the scene's, else fused)",
+    )
     ap.add_argument('--record', default='', help='record a bag into this new folder')
     ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
-    ap.add_argument('--record-compression', default='none', metavar='none|zstd|lz4',
-                    help="the recorder's --compression (mcap chunks; sqlite3: zstd per message)")
-    ap.add_argument('--record-image-every', type=int, default=1, metavar='N',
-                    help="the recorder's --image-every: keep every Nth stereo frame whole (1: all)")
+    ap.add_argument(
+        '--record-compression',
+        default='none',
+        metavar='none|zstd|lz4',
+        help="the recorder's --compression (mcap chunks; sqlite3: zstd per message)",
+    )
+    ap.add_argument(
+        '--record-image-every',
+        type=int,
+        default=1,
+        metavar='N',
+        help="the recorder's --image-every: keep every Nth stereo frame whole (1: all)",
+    )
     ap.add_argument('--duration', type=float, default=0.0, help='stop after S s of wall time (0: scene end)')
     ap.add_argument('--domain-id', type=int, default=None, help='ROS_DOMAIN_ID (default: one from the pid)')
     ap.add_argument('--speed', type=float, default=1.0, help='simulated time per wall second (> 1: /clock)')
@@ -126,6 +151,7 @@ def check_params_file(path: str) -> None:
     """The parameters file: YAML (safe_load), a mapping from the cell's node names (or
     ``/**``) to ``{ros__parameters: {name: value}}``. ConfigProblem naming the key."""
     import yaml
+
     try:
         text = pathlib.Path(path).read_text()
     except OSError as e:
@@ -151,8 +177,10 @@ def check_params_file(path: str) -> None:
             raise ConfigProblem(f'--params {path}: {node}.ros__parameters: need a mapping')
         for k, v in params.items():
             if not isinstance(k, str) or isinstance(v, (dict, type(None))):
-                raise ConfigProblem(f'--params {path}: {node}.ros__parameters.{k}: need a '
-                                    f'value (number, string, bool or list), got {v!r}')
+                raise ConfigProblem(
+                    f'--params {path}: {node}.ros__parameters.{k}: need a '
+                    f'value (number, string, bool or list), got {v!r}'
+                )
 
 
 def scene_parameters(scene, scene_path, strategy: str, plan=None) -> dict:
@@ -162,16 +190,28 @@ def scene_parameters(scene, scene_path, strategy: str, plan=None) -> dict:
     it goes to the model update and the controller."""
     ins, nd = scene.insertion, scene.needle
     point, direction = [float(v) for v in ins.point], [float(v) for v in ins.direction]
-    needle = {'needle_length': nd.length, 'needle_d_out': nd.d_out, 'needle_d_in': nd.d_in,
-              'needle_young': nd.young, 'needle_bevel_deg': nd.bevel_angle_deg,
-              'needle_beveled': nd.beveled}
+    needle = {
+        'needle_length': nd.length,
+        'needle_d_out': nd.d_out,
+        'needle_d_in': nd.d_in,
+        'needle_young': nd.young,
+        'needle_bevel_deg': nd.bevel_angle_deg,
+        'needle_beveled': nd.beveled,
+    }
     out = {
         'sim_phantom': {'scene': str(pathlib.Path(scene_path).resolve())},
-        'viper_driver': {'start_insertion_point': point, 'start_direction': direction,
-                         'start_roll': math.radians(ins.roll_deg), 'start_standoff': ins.standoff,
-                         'needle_length': nd.length},
-        'stereo_tracker': {'insertion_point': point, 'insertion_direction': direction,
-                           'needle_diameter': nd.d_out},
+        'viper_driver': {
+            'start_insertion_point': point,
+            'start_direction': direction,
+            'start_roll': math.radians(ins.roll_deg),
+            'start_standoff': ins.standoff,
+            'needle_length': nd.length,
+        },
+        'stereo_tracker': {
+            'insertion_point': point,
+            'insertion_direction': direction,
+            'needle_diameter': nd.d_out,
+        },
         'model_update': {'insertion_point': point, 'insertion_direction': direction, **needle},
         'needle_controller': {'strategy': strategy, 'max_depth': scene.physics.max_depth, **needle},
     }
@@ -187,10 +227,11 @@ def cell_env(base, domain: int, network: bool = False) -> dict:
     ``needle_model.edge.localhost_defaults``) unless ``network`` (``SUBNET``, Fast
     DDS's own transports), unbuffered output, no RMW override."""
     from needle_model.edge import PROFILE_ENVS, fastdds_profile_file, localhost_defaults
+
     env = dict(base)
     env['ROS_DOMAIN_ID'] = str(domain)
     env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'SUBNET' if network else 'LOCALHOST'
-    if network:                     # our localhost-only profile, inherited, would close it again
+    if network:  # our localhost-only profile, inherited, would close it again
         for k in PROFILE_ENVS:
             if env.get(k) and env[k] == fastdds_profile_file():
                 env.pop(k)
@@ -224,8 +265,9 @@ class Process:
         self.name = name
         self.log_path = log_path
         self._log = open(log_path, 'wb')
-        self.popen = subprocess.Popen(argv, stdout=self._log, stderr=subprocess.STDOUT, env=env,
-                                      cwd=str(ROOT), start_new_session=True)
+        self.popen = subprocess.Popen(
+            argv, stdout=self._log, stderr=subprocess.STDOUT, env=env, cwd=str(ROOT), start_new_session=True
+        )
 
     def alive(self) -> bool:
         return self.popen.poll() is None
@@ -245,8 +287,11 @@ class Process:
                 pass
 
     def stop(self, sigint_timeout: float = 5.0, sigterm_timeout: float = 3.0) -> int:
-        for sig, timeout in ((signal.SIGINT, sigint_timeout), (signal.SIGTERM, sigterm_timeout),
-                             (signal.SIGKILL, 5.0)):
+        for sig, timeout in (
+            (signal.SIGINT, sigint_timeout),
+            (signal.SIGTERM, sigterm_timeout),
+            (signal.SIGKILL, 5.0),
+        ):
             if not self.alive():
                 break
             self.signal(sig)
@@ -263,6 +308,7 @@ class Process:
 def recorder():
     """scripts/record.py as a module (its option rules, checked before it starts)."""
     import importlib.util
+
     spec = importlib.util.spec_from_file_location('cell_record', ROOT / 'scripts' / 'record.py')
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
@@ -279,6 +325,7 @@ def cell_frame(params_file: str) -> str:
     """The frame of the cell's poses: sim_phantom's ``frame_id`` in the parameters file
     (already checked by ``check_params_file``), else the nodes' default ``world``."""
     import yaml
+
     try:
         d = yaml.safe_load(pathlib.Path(params_file).read_text()) or {}
         frame = ((d.get('sim_phantom') or {}).get('ros__parameters') or {}).get('frame_id', 'world')
@@ -303,7 +350,7 @@ LOG_THROTTLE_S = 1.0
 DIAG_LEVELS = (0, 1, 2, 3)
 #: status values the supervisor reads as numbers: (status name, key)
 DIAG_NUMBERS = (('sim_phantom', 'depth_mm'),)
-DIAG_NUMBER_MAX = inputs.MAX_COORDINATE * 1e3      # mm
+DIAG_NUMBER_MAX = inputs.MAX_COORDINATE * 1e3  # mm
 
 
 class Monitor:
@@ -329,7 +376,8 @@ class Monitor:
 
         from needle_model.common_node import LATCHED, SENSOR, guarded
         from needle_model.edge import last_pose_of_pose_array_cdr, quaternion_to_matrix
-        rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # start_cell handles signals
+
+        rclpy.init(signal_handler_options=SignalHandlerOptions.NO)  # start_cell handles signals
         self.rclpy = rclpy
         self.node = rclpy.create_node('cell_supervisor')
         self.log = self.node.get_logger()
@@ -341,13 +389,14 @@ class Monitor:
         self.truth = None
         self.target = None
         self.k_t = None
-        self.depth_mm = None          # the phantom's insertion depth (mm), from its status
+        self.depth_mm = None  # the phantom's insertion depth (mm), from its status
         self.diag: dict[str, dict] = {}
         self.ctrl = controller_name
         n = self.node
 
         def sub(msg_type, topic, fn, qos, raw=False):
             n.create_subscription(msg_type, topic, guarded(n, topic, fn), qos, raw=raw)
+
         # raw: only the last pose (the true tip) is read, straight from the CDR bytes
         sub(PoseArray, '/phantom/needle_truth', self._truth, 10, raw=True)
         sub(PointStamped, '/needle/target', self._target, LATCHED)
@@ -355,13 +404,16 @@ class Monitor:
         sub(DiagnosticArray, '/diagnostics', self._diag, 50)
         self._watch = {}
         from rclpy.qos import QoSProfile, ReliabilityPolicy
+
         self._any_qos = QoSProfile(depth=5, reliability=ReliabilityPolicy.BEST_EFFORT)
         self.SENSOR = SENSOR
         # clients made once, so that ~/stop needs no discovery when it matters
         from std_srvs.srv import Trigger
+
         self._Trigger = Trigger
-        self._clients = {name: n.create_client(Trigger, name)
-                         for name in ('/viper_driver/enable', '/viper_driver/stop')}
+        self._clients = {
+            name: n.create_client(Trigger, name) for name in ('/viper_driver/enable', '/viper_driver/stop')
+        }
 
     def _count(self, topic):
         self.seen[topic] = self.seen.get(topic, 0) + 1
@@ -380,7 +432,7 @@ class Monitor:
             p, q = self.last_pose(raw)
             why = why or inputs.point_problem('true tip', p)
             R = None if why else self.quaternion_to_matrix(q)
-        except ValueError as e:               # not a PoseArray, or not a unit quaternion
+        except ValueError as e:  # not a PoseArray, or not a unit quaternion
             why = f'true tip: {e}'
         if why:
             return self.log.warning(self._refuse(topic, why), throttle_duration_sec=LOG_THROTTLE_S)
@@ -390,8 +442,9 @@ class Monitor:
         topic = '/needle/target'
         self._count(topic)
         t = np.array([msg.point.x, msg.point.y, msg.point.z])
-        why = (inputs.frame_problem('target', msg.header.frame_id, self.frame)
-               or inputs.point_problem('target', t))
+        why = inputs.frame_problem('target', msg.header.frame_id, self.frame) or inputs.point_problem(
+            'target', t
+        )
         if why:
             return self.log.warning(self._refuse(topic, why), throttle_duration_sec=LOG_THROTTLE_S)
         self.target = t
@@ -429,8 +482,10 @@ class Monitor:
                 except ValueError:
                     v = math.nan
                 if not (math.isfinite(v) and abs(v) <= DIAG_NUMBER_MAX):
-                    return (f'status {name!r}: {key} = {status[key][:40]!r}: allowed a finite '
-                            f'number within +-{DIAG_NUMBER_MAX:g}'), {}
+                    return (
+                        f'status {name!r}: {key} = {status[key][:40]!r}: allowed a finite '
+                        f'number within +-{DIAG_NUMBER_MAX:g}'
+                    ), {}
         return '', status
 
     def spin(self, seconds: float):
@@ -447,7 +502,7 @@ class Monitor:
     def call_trigger(self, service: str, timeout: float = 5.0):
         """Call a std_srvs/Trigger service; the response, or None after ``timeout``."""
         cli = self._clients.get(service)
-        if cli is None:                    # kept: the next call needs no discovery
+        if cli is None:  # kept: the next call needs no discovery
             cli = self._clients[service] = self.node.create_client(self._Trigger, service)
         end = time.monotonic() + timeout
         while not cli.service_is_ready():
@@ -470,19 +525,21 @@ class Monitor:
 def watch_topics(mon: Monitor, topics):
     """Raw best-effort subscriptions that only count arrivals (any type, any QoS)."""
     import importlib
+
     subs = []
     types = dict(mon.node.get_topic_names_and_types())
     for t in topics:
         if t in mon._watch or t not in types:
             continue
-        if not TYPE_NAME.match(types[t][0]):      # the name comes from the graph
+        if not TYPE_NAME.match(types[t][0]):  # the name comes from the graph
             continue
         pkg, kind, name = types[t][0].split('/')
         cls = getattr(importlib.import_module(f'{pkg}.{kind}'), name, None)
         if cls is None:
             continue
-        mon._watch[t] = mon.node.create_subscription(cls, t, lambda _m, t=t: mon._count(t),
-                                                     mon._any_qos, raw=True)
+        mon._watch[t] = mon.node.create_subscription(
+            cls, t, lambda _m, t=t: mon._count(t), mon._any_qos, raw=True
+        )
         subs.append(t)
     return subs
 
@@ -492,6 +549,7 @@ def main(argv=None) -> int:
     # ---------------------------------------------------------------- configuration
     try:
         from sim_phantom.scene import SceneError, load_scene
+
         try:
             scene = load_scene(args.scene)
         except (SceneError, OSError) as e:
@@ -520,6 +578,7 @@ def main(argv=None) -> int:
         if args.domain_id is not None and not (0 <= args.domain_id <= 101):
             raise ConfigProblem(f'--domain-id {args.domain_id}: allowed 0..101')
         from needle_model.selection import SelectionError, build_cell_model
+
         try:
             plan = build_cell_model(scene)
         except SelectionError as e:
@@ -531,8 +590,10 @@ def main(argv=None) -> int:
     domain = args.domain_id if args.domain_id is not None else 1 + os.getpid() % 100
     env = cell_env(os.environ, domain, args.network)
     from needle_model.edge import PROFILE_ENVS
-    os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')
-                       + PROFILE_ENVS if k in env})
+
+    os.environ.update(
+        {k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE') + PROFILE_ENVS if k in env}
+    )
     log_dir = pathlib.Path(args.log_dir or tempfile.mkdtemp(prefix='needle_cell_'))
     log_dir.mkdir(parents=True, exist_ok=True)
 
@@ -546,12 +607,20 @@ def main(argv=None) -> int:
                 per_node[name]['use_sim_time'] = True
 
     procs: list[Process] = []
-    summary = {'scene': scene.name, 'strategy': strategy, 'domain_id': domain, 'log_dir': str(log_dir),
-               'lateral_mm': None, 'axial_mm': None, 'exit_reason': None}
+    summary = {
+        'scene': scene.name,
+        'strategy': strategy,
+        'domain_id': domain,
+        'log_dir': str(log_dir),
+        'lateral_mm': None,
+        'axial_mm': None,
+        'exit_reason': None,
+    }
     stop_requested = {'sig': None}
 
     def on_signal(sig, _frame):
         stop_requested['sig'] = sig
+
     signal.signal(signal.SIGTERM, on_signal)
     signal.signal(signal.SIGINT, on_signal)
 
@@ -560,22 +629,41 @@ def main(argv=None) -> int:
 
     def by_name_alive(name):
         return any(p.name == name and p.alive() for p in procs)
+
     t_start = time.monotonic()
     try:
         # ------------------------------------------------------------ start processes
         if args.record:
-            rec_argv = [sys.executable, str(ROOT / 'scripts' / 'record.py'), args.record,
-                        '--storage', args.storage, '--compression', args.record_compression,
-                        '--image-every', str(args.record_image_every),
-                        '--summary', str(log_dir / 'record_counts.json')]
+            rec_argv = [
+                sys.executable,
+                str(ROOT / 'scripts' / 'record.py'),
+                args.record,
+                '--storage',
+                args.storage,
+                '--compression',
+                args.record_compression,
+                '--image-every',
+                str(args.record_image_every),
+                '--summary',
+                str(log_dir / 'record_counts.json'),
+            ]
             procs.append(Process(RECORDER, rec_argv, log_dir / 'recorder.log', env))
         for name, module in NODES:
-            argv = [sys.executable, '-m', 'needle_model.startup', module, *ros_args(args.params, per_node.get(name, {}))]
+            argv = [
+                sys.executable,
+                '-m',
+                'needle_model.startup',
+                module,
+                *ros_args(args.params, per_node.get(name, {})),
+            ]
             procs.append(Process(name, argv, log_dir / f'{name}.log', env))
-        (log_dir / 'processes.json').write_text(jsonsafe.dumps(
-            {p.name: p.popen.pid for p in procs}, indent=2))
-        print(f'start_cell: scene {scene.name!r}, strategy {strategy}, domain {domain}, '
-              f'logs {log_dir}', flush=True)
+        (log_dir / 'processes.json').write_text(
+            jsonsafe.dumps({p.name: p.popen.pid for p in procs}, indent=2)
+        )
+        print(
+            f'start_cell: scene {scene.name!r}, strategy {strategy}, domain {domain}, logs {log_dir}',
+            flush=True,
+        )
         print(f'start_cell: {plan.report}', flush=True)
         recorder_reported = {'done': False}
 
@@ -586,11 +674,18 @@ def main(argv=None) -> int:
                 if p.name == RECORDER and not recorder_reported['done']:
                     recorder_reported['done'] = True
                     recover = shlex.join(recover_command(args.record))
-                    summary['recorder_died'] = {'exit_code': p.popen.returncode, 'bag': args.record,
-                                                'recover': recover}
-                    print(f'start_cell: WARNING the recorder died (exit {p.popen.returncode}); '
-                          f'the cell keeps running. The bag {args.record} is recoverable up to '
-                          f'its last flushed chunk: {recover}', file=sys.stderr, flush=True)
+                    summary['recorder_died'] = {
+                        'exit_code': p.popen.returncode,
+                        'bag': args.record,
+                        'recover': recover,
+                    }
+                    print(
+                        f'start_cell: WARNING the recorder died (exit {p.popen.returncode}); '
+                        f'the cell keeps running. The bag {args.record} is recoverable up to '
+                        f'its last flushed chunk: {recover}',
+                        file=sys.stderr,
+                        flush=True,
+                    )
             return [p for p in gone if p.name != RECORDER]
 
         def startup_death(p) -> int:
@@ -599,9 +694,11 @@ def main(argv=None) -> int:
             refused = p.popen.returncode == 2
             lines = [ln for ln in p.tail(40).splitlines() if 'cannot start' in ln]
             why = lines[-1].split('cannot start:', 1)[-1].strip() if lines else p.tail(5)
-            summary['exit_reason'] = (f'node {p.name} refused its configuration: {why}' if refused
-                                      else f'node {p.name} exited during start-up '
-                                           f'(exit code {p.popen.returncode})')
+            summary['exit_reason'] = (
+                f'node {p.name} refused its configuration: {why}'
+                if refused
+                else f'node {p.name} exited during start-up (exit code {p.popen.returncode})'
+            )
             summary['dead_node'] = p.name
             print(f'start_cell: {summary["exit_reason"]}', file=sys.stderr, flush=True)
             if not refused:
@@ -614,7 +711,7 @@ def main(argv=None) -> int:
         while True:
             mon.spin(0.2)
             watch_topics(mon, STARTUP_TOPICS)
-            gone = [p for p in procs if not p.alive()]      # the recorder included
+            gone = [p for p in procs if not p.alive()]  # the recorder included
             if gone:
                 code = startup_death(gone[0])
                 break
@@ -632,8 +729,10 @@ def main(argv=None) -> int:
             if time.monotonic() > deadline:
                 missing_n = sorted(wanted - mon.node_names())
                 missing_t = [t for t in STARTUP_TOPICS if not mon.seen.get(t)]
-                summary['exit_reason'] = (f'graph not up in {args.startup_timeout:g} s: nodes missing '
-                                          f'{missing_n}, topics silent {missing_t}')
+                summary['exit_reason'] = (
+                    f'graph not up in {args.startup_timeout:g} s: nodes missing '
+                    f'{missing_n}, topics silent {missing_t}'
+                )
                 code = EXIT_STARTUP
                 break
         if code == EXIT_OK and not dead() and not stop_requested['sig']:
@@ -653,12 +752,14 @@ def main(argv=None) -> int:
                 # driver's refusal that followed from it
                 code = startup_death(gone[0])
             elif res is None or not res.success:
-                summary['exit_reason'] = ('the driver refused ~/enable'
-                                          + (f': {res.message}' if res is not None else ' (no answer)'))
+                summary['exit_reason'] = 'the driver refused ~/enable' + (
+                    f': {res.message}' if res is not None else ' (no answer)'
+                )
                 code = EXIT_STARTUP
             else:
-                print(f'start_cell: graph up in {time.monotonic() - t_start:.1f} s, robot enabled',
-                      flush=True)
+                print(
+                    f'start_cell: graph up in {time.monotonic() - t_start:.1f} s, robot enabled', flush=True
+                )
         # ------------------------------------------------------------ run
         t_run = time.monotonic()
         next_print = t_run
@@ -674,19 +775,23 @@ def main(argv=None) -> int:
                     stopped = mon.call_trigger('/viper_driver/stop', timeout=1.0)
                 summary['exit_reason'] = f'node {p.name} died (exit code {p.popen.returncode})'
                 summary['dead_node'] = p.name
-                summary['robot_stop'] = ('the driver is the dead node: nothing moves the robot'
-                                         if p.name == 'viper_driver' else
-                                         'stopped (~/stop answered in '
-                                         f'{(time.monotonic() - t_seen) * 1e3:.0f} ms)'
-                                         if stopped is not None and stopped.success else
-                                         'stop not confirmed (the driver watchdog stops it)')
+                summary['robot_stop'] = (
+                    'the driver is the dead node: nothing moves the robot'
+                    if p.name == 'viper_driver'
+                    else f'stopped (~/stop answered in {(time.monotonic() - t_seen) * 1e3:.0f} ms)'
+                    if stopped is not None and stopped.success
+                    else 'stop not confirmed (the driver watchdog stops it)'
+                )
                 if p.popen.returncode == 2 and 'cannot start' in p.tail(40):
                     # it refused its configuration, only later than the graph check saw it
                     code = startup_death(p)
                     break
-                print(f'start_cell: node {p.name} died (exit {p.popen.returncode}); robot: '
-                      f'{summary["robot_stop"]}; last log lines:\n{p.tail()}',
-                      file=sys.stderr, flush=True)
+                print(
+                    f'start_cell: node {p.name} died (exit {p.popen.returncode}); robot: '
+                    f'{summary["robot_stop"]}; last log lines:\n{p.tail()}',
+                    file=sys.stderr,
+                    flush=True,
+                )
                 code = EXIT_NODE_DIED
                 break
             if stop_requested['sig']:
@@ -731,7 +836,7 @@ def main(argv=None) -> int:
         if summary['exit_reason'] is None:
             summary['exit_reason'] = 'stopped'
         summary['exit_code'] = code
-        summary = jsonsafe.finite_or_none(summary)      # no NaN/Infinity, printed or written
+        summary = jsonsafe.finite_or_none(summary)  # no NaN/Infinity, printed or written
         print_summary(summary)
         if args.json:
             pathlib.Path(args.json).write_text(jsonsafe.dumps(summary, indent=2))
@@ -746,16 +851,19 @@ def progress_line(mon: Monitor, t: float) -> str:
         lat = f'{lateral_axial(*mon.truth, mon.target)[0] * 1e3:6.2f}'
     k = f'{mon.k_t:8.0f}' if mon.k_t is not None else '      - '
     depth = f'{mon.depth_mm:6.2f}' if mon.depth_mm is not None else '     -'
-    return (f'[{t:6.1f} s] depth {depth} mm  lateral {lat} mm  '
-            f'K_T {k} N/m^2  phase {ctrl.get("phase", "-")[:20]}')
+    return (
+        f'[{t:6.1f} s] depth {depth} mm  lateral {lat} mm  K_T {k} N/m^2  phase {ctrl.get("phase", "-")[:20]}'
+    )
 
 
 def print_summary(s: dict) -> None:
     lat = f'{s["lateral_mm"]:.2f} mm' if s.get('lateral_mm') is not None else 'n/a'
     ax = f'{s["axial_mm"]:.2f} mm' if s.get('axial_mm') is not None else 'n/a'
-    print(f'start_cell: {s["exit_reason"]}; final lateral error {lat}, axial {ax} '
-          f'(true tip vs target), K_T estimate {s.get("k_t_estimate")}, exit code {s.get("exit_code")}',
-          flush=True)
+    print(
+        f'start_cell: {s["exit_reason"]}; final lateral error {lat}, axial {ax} '
+        f'(true tip vs target), K_T estimate {s.get("k_t_estimate")}, exit code {s.get("exit_code")}',
+        flush=True,
+    )
 
 
 if __name__ == '__main__':

@@ -46,6 +46,7 @@ the whole run's wall time per simulated second.
 Extremes: each case runs the model or the controller at a limit and reports what it gives
 (finite output, the error raised, the controller's phase/reason).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -60,21 +61,29 @@ import time
 import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-for _p in ('src/needle_model', 'src/sim_phantom', 'src/needle_controller', 'src/stereo_tracker',
-           'src/viper_driver'):
+for _p in (
+    'src/needle_model',
+    'src/sim_phantom',
+    'src/needle_controller',
+    'src/stereo_tracker',
+    'src/viper_driver',
+):
     if str(ROOT / _p) not in sys.path:
         sys.path.insert(0, str(ROOT / _p))
 
-SCENES = {'paper_aligned': 'config/scenes/paper_aligned.yaml',
-          'paper_shifted': 'config/scenes/paper_shifted.yaml',
-          'short': 'config/scenes/short.yaml'}
-STEP = 0.25e-3          # base step of the history and of the prediction (m)
-HORIZON = 5e-3          # prediction horizon (m of insertion)
-TIGHT_MM, LOOSE_MM = 0.005, 0.5   # the tolerances of the selection check
+SCENES = {
+    'paper_aligned': 'config/scenes/paper_aligned.yaml',
+    'paper_shifted': 'config/scenes/paper_shifted.yaml',
+    'short': 'config/scenes/short.yaml',
+}
+STEP = 0.25e-3  # base step of the history and of the prediction (m)
+HORIZON = 5e-3  # prediction horizon (m of insertion)
+TIGHT_MM, LOOSE_MM = 0.005, 0.5  # the tolerances of the selection check
 
 
 def _scene(name):
     from sim_phantom.scene import load_scene
+
     return load_scene(ROOT / SCENES.get(name, name))
 
 
@@ -82,6 +91,7 @@ def _scene(name):
 def _motion_poses(p, R, motion, n):
     """Base poses of the n prediction steps from (p, R)."""
     from needle_model.frames import exp_so3
+
     out = []
     for k in range(1, n + 1):
         f = k / n
@@ -97,6 +107,7 @@ def _motion_poses(p, R, motion, n):
 def truth_run(scene, depth_mm, motion):
     """The truth's base history to tip depth D, its tips, and its tip after the motion."""
     from sim_phantom.physics import TruthPhysics, start_base_pose
+
     sc = _scene(scene)
     p0, R0 = start_base_pose(sc)
     tr = TruthPhysics(sc, p0, R0)
@@ -115,8 +126,14 @@ def truth_run(scene, depth_mm, motion):
         info = tr.step(p, R)
         if not info.ok:
             raise RuntimeError(info.reason)
-    return {'hist': hist, 'pred': pred, 'tip_D': tip_D, 'tip_end': tr.model.tip_position(),
-            'k_t': sc.k_t_at(D), 'depth': tr.depth}
+    return {
+        'hist': hist,
+        'pred': pred,
+        'tip_D': tip_D,
+        'tip_end': tr.model.tip_position(),
+        'k_t': sc.k_t_at(D),
+        'depth': tr.depth,
+    }
 
 
 def _uniform_class():
@@ -130,17 +147,23 @@ def _uniform_class():
             if k.size == 0:
                 return k
             return k * self.spacing / np.maximum(self.weights(), 1e-12)
+
     return UniformWeightsModel
 
 
 def build_model(sc, cfg, k_t):
     """The cell's model for a configuration dict (kind, spacing_mm, rule, plane)."""
     from needle_model.model import Tissue, VirtualSpringsModel
+
     needle = sc.needle_model_needle()
     cls = _uniform_class() if cfg.get('rule', 'dual') == 'uniform' else VirtualSpringsModel
-    return cls(needle, Tissue(k_t, sc.insertion.point, sc.insertion.direction),
-               spacing=cfg['spacing_mm'] * 1e-3, plane_update=cfg.get('plane', 'converged'),
-               cut_rule='given')
+    return cls(
+        needle,
+        Tissue(k_t, sc.insertion.point, sc.insertion.direction),
+        spacing=cfg['spacing_mm'] * 1e-3,
+        plane_update=cfg.get('plane', 'converged'),
+        cut_rule='given',
+    )
 
 
 def _median_time(f, n=3):
@@ -155,12 +178,15 @@ def _median_time(f, n=3):
 def model_case(scene, depth_mm, motion, cfg, cache_dir=None):
     """Prediction error (mm) and cost (ms per control step) of one configuration."""
     import pickle
+
     from needle_model.jacobian import jacobian_fast, jacobian_fd
     from needle_model.kinematic import KinematicModel, natural_curvature
     from sim_phantom.sweep import cache_key, code_version
+
     T = None
     if cache_dir:
-        p = pathlib.Path(cache_dir) / f'truth-{cache_key(truth_run, dict(scene=scene, depth_mm=depth_mm, motion=motion), code_version())}.pkl'
+        key = cache_key(truth_run, dict(scene=scene, depth_mm=depth_mm, motion=motion), code_version())
+        p = pathlib.Path(cache_dir) / f'truth-{key}.pkl'
         if p.exists():
             T = pickle.loads(p.read_bytes())
     if T is None:
@@ -214,13 +240,17 @@ def model_configs(quick):
     cfgs = []
     sp_all = (1.0, 2.5, 5.0, 10.0) if quick else (0.5, 1.0, 1.5, 2.5, 4.0, 5.0, 7.5, 10.0)
     for sp in sp_all:
-        cfgs.append({'kind': 'springs', 'spacing_mm': sp, 'rule': 'dual', 'plane': 'converged', 'jac': 'fast'})
+        cfgs.append(
+            {'kind': 'springs', 'spacing_mm': sp, 'rule': 'dual', 'plane': 'converged', 'jac': 'fast'}
+        )
     alt = (2.5,) if quick else (1.0, 2.5, 5.0)
     for sp in alt:
-        cfgs.append({'kind': 'springs', 'spacing_mm': sp, 'rule': 'uniform', 'plane': 'converged', 'jac': 'fast'})
+        cfgs.append(
+            {'kind': 'springs', 'spacing_mm': sp, 'rule': 'uniform', 'plane': 'converged', 'jac': 'fast'}
+        )
         for pl in ('one_pass', 'frozen'):
             cfgs.append({'kind': 'springs', 'spacing_mm': sp, 'rule': 'dual', 'plane': pl, 'jac': 'fast'})
-    for sp in ((2.5,) if quick else (1.0, 2.5, 5.0)):
+    for sp in (2.5,) if quick else (1.0, 2.5, 5.0):
         cfgs.append({'kind': 'springs', 'spacing_mm': sp, 'rule': 'dual', 'plane': 'converged', 'jac': 'fd'})
     cfgs.append({'kind': 'kinematic', 'spacing_mm': 0.0, 'rule': '-', 'plane': '-', 'jac': 'analytic'})
     return cfgs
@@ -229,7 +259,7 @@ def model_configs(quick):
 def config_label(c):
     if c['kind'] == 'kinematic':
         return 'kinematic'
-    return f"springs {c['spacing_mm']:g} mm {c['rule']} {c['plane']} J:{c['jac']}"
+    return f'springs {c["spacing_mm"]:g} mm {c["rule"]} {c["plane"]} J:{c["jac"]}'
 
 
 def aggregate(rows):
@@ -242,31 +272,51 @@ def aggregate(rows):
     for key, rs in by.items():
         cfg = json.loads(key)
         errs = [r['err_mm'] for r in rs]
-        out.append({'config': cfg, 'label': config_label(cfg),
-                    'cost_ms': statistics.median(r['cost_ms'] for r in rs),
-                    'err_max_mm': max(errs), 'err_mean_mm': statistics.fmean(errs),
-                    'jac_lin_um': max((r['jac_lin_um'] for r in rs), default=float('nan')),
-                    'cases': len(rs),
-                    'per_scene': {s: max(r['err_mm'] for r in rs if r['scene'] == s)
-                                  for s in sorted({r['scene'] for r in rs})}})
+        out.append(
+            {
+                'config': cfg,
+                'label': config_label(cfg),
+                'cost_ms': statistics.median(r['cost_ms'] for r in rs),
+                'err_max_mm': max(errs),
+                'err_mean_mm': statistics.fmean(errs),
+                'jac_lin_um': max((r['jac_lin_um'] for r in rs), default=float('nan')),
+                'cases': len(rs),
+                'per_scene': {
+                    s: max(r['err_mm'] for r in rs if r['scene'] == s)
+                    for s in sorted({r['scene'] for r in rs})
+                },
+            }
+        )
     out.sort(key=lambda r: r['cost_ms'])
-    for r in out:   # Pareto: no other row both cheaper and at least as accurate
-        r['pareto'] = not any(o['cost_ms'] < r['cost_ms'] and o['err_max_mm'] <= r['err_max_mm']
-                              for o in out if o is not r)
+    for r in out:  # Pareto: no other row both cheaper and at least as accurate
+        r['pareto'] = not any(
+            o['cost_ms'] < r['cost_ms'] and o['err_max_mm'] <= r['err_max_mm'] for o in out if o is not r
+        )
     return out
 
 
 # ---------------------------------------------------------------------------- closed loop
-def closed_loop_case(scene, camera_rate, control_rate, spacing_mm, plane, speed_mm_s,
-                     truth_tracking, seed, max_time):
+def closed_loop_case(
+    scene, camera_rate, control_rate, spacing_mm, plane, speed_mm_s, truth_tracking, seed, max_time
+):
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings
+
     sc = _scene(scene)
     v = speed_mm_s * 1e-3
-    loop = ClosedLoop(sc, LoopSettings(
-        strategy='fused', truth_tracking=truth_tracking, camera_rate=camera_rate,
-        control_rate=control_rate, max_time=max_time, seed=seed,
-        controller={'speed': v, 'insertion_speed': v}, updater={'spacing': spacing_mm * 1e-3},
-        model={'spacing': spacing_mm * 1e-3, 'plane_update': plane}))
+    loop = ClosedLoop(
+        sc,
+        LoopSettings(
+            strategy='fused',
+            truth_tracking=truth_tracking,
+            camera_rate=camera_rate,
+            control_rate=control_rate,
+            max_time=max_time,
+            seed=seed,
+            controller={'speed': v, 'insertion_speed': v},
+            updater={'spacing': spacing_mm * 1e-3},
+            model={'spacing': spacing_mm * 1e-3, 'plane_update': plane},
+        ),
+    )
     spent = [0.0]
 
     def timed(f):
@@ -276,30 +326,60 @@ def closed_loop_case(scene, camera_rate, control_rate, spacing_mm, plane, speed_
                 return f(*a, **k)
             finally:
                 spent[0] += time.perf_counter() - t
+
         return g
+
     loop.updater.update = timed(loop.updater.update)
     loop.controller.step = timed(loop.controller.step)
     if not truth_tracking:
         loop.tracker.process = timed(loop.tracker.process)
     r = loop.run()
-    return {'scene': scene, 'camera_rate': camera_rate, 'control_rate': control_rate or camera_rate,
-            'spacing_mm': spacing_mm, 'plane': plane, 'speed_mm_s': speed_mm_s,
-            'tracking': 'truth' if truth_tracking else 'camera', 'seed': seed,
-            'lateral_mm': r['lateral_mm'], 'axial_mm': r['axial_mm'], 'exit': r['exit_reason'],
-            'sim_time_s': r['sim_time_s'], 'run_time_s': r['run_time_s'],
-            'cell_cpu_per_s': spent[0] / max(r['sim_time_s'], 1e-9),
-            'wall_per_s': r['run_time_s'] / max(r['sim_time_s'], 1e-9)}
+    return {
+        'scene': scene,
+        'camera_rate': camera_rate,
+        'control_rate': control_rate or camera_rate,
+        'spacing_mm': spacing_mm,
+        'plane': plane,
+        'speed_mm_s': speed_mm_s,
+        'tracking': 'truth' if truth_tracking else 'camera',
+        'seed': seed,
+        'lateral_mm': r['lateral_mm'],
+        'axial_mm': r['axial_mm'],
+        'exit': r['exit_reason'],
+        'sim_time_s': r['sim_time_s'],
+        'run_time_s': r['run_time_s'],
+        'cell_cpu_per_s': spent[0] / max(r['sim_time_s'], 1e-9),
+        'wall_per_s': r['run_time_s'] / max(r['sim_time_s'], 1e-9),
+    }
 
 
 def closed_loop_cases(quick):
-    base = dict(scene='paper_shifted', camera_rate=30.0, control_rate=None, spacing_mm=2.5,
-                plane='converged', speed_mm_s=1.0, truth_tracking=True, seed=1, max_time=300.0)
+    base = dict(
+        scene='paper_shifted',
+        camera_rate=30.0,
+        control_rate=None,
+        spacing_mm=2.5,
+        plane='converged',
+        speed_mm_s=1.0,
+        truth_tracking=True,
+        seed=1,
+        max_time=300.0,
+    )
     if quick:
         base.update(scene='short', max_time=60.0)
         return [dict(base, camera_rate=10.0), dict(base)]
-    var = [{}, {'camera_rate': 10.0}, {'camera_rate': 60.0}, {'control_rate': 10.0},
-           {'spacing_mm': 1.0}, {'spacing_mm': 5.0}, {'plane': 'one_pass'}, {'speed_mm_s': 2.0},
-           {'truth_tracking': False}, {'truth_tracking': False, 'camera_rate': 10.0}]
+    var = [
+        {},
+        {'camera_rate': 10.0},
+        {'camera_rate': 60.0},
+        {'control_rate': 10.0},
+        {'spacing_mm': 1.0},
+        {'spacing_mm': 5.0},
+        {'plane': 'one_pass'},
+        {'speed_mm_s': 2.0},
+        {'truth_tracking': False},
+        {'truth_tracking': False, 'camera_rate': 10.0},
+    ]
     return [dict(base, **v) for v in var]
 
 
@@ -307,16 +387,18 @@ def closed_loop_cases(quick):
 def _insert_model(k_t=2e4, spacing=2.5e-3, depth=0.03, step=0.5e-3, lateral=0.0, rot_deg=0.0):
     from needle_model.frames import exp_so3
     from needle_model.model import Tissue, VirtualSpringsModel
+
     L = 0.126
     m = VirtualSpringsModel(tissue=Tissue(k_t, [0, 0, L], [0, 0, 1]), spacing=spacing)
     n = int(round(depth / step))
     for k in range(1, n + 1):
         m.update(np.array([0, 0, k * step]), np.eye(3))
     if lateral or rot_deg:
-        R = exp_so3(np.array([0.0, math.radians(rot_deg), 0.0]))
         for k in range(1, 21):
-            m.update(np.array([lateral * k / 20, 0, n * step]),
-                     exp_so3(np.array([0.0, math.radians(rot_deg) * k / 20, 0.0])))
+            m.update(
+                np.array([lateral * k / 20, 0, n * step]),
+                exp_so3(np.array([0.0, math.radians(rot_deg) * k / 20, 0.0])),
+            )
     return m
 
 
@@ -331,8 +413,10 @@ def extreme_case(name):
             tip = m.tip_position()
             ok = bool(np.all(np.isfinite(tip)))
             dev = math.hypot(tip[0], tip[1]) * 1e3
-            return (f'{"finite" if ok else "NOT FINITE"}: {m.n_springs} springs, tip lateral '
-                    f'{dev:.3f} mm, {m.last_info.iterations} passes')
+            return (
+                f'{"finite" if ok else "NOT FINITE"}: {m.n_springs} springs, tip lateral '
+                f'{dev:.3f} mm, {m.last_info.iterations} passes'
+            )
         except (ConvergenceError, InvalidInput, InvalidParameter, np.linalg.LinAlgError) as e:
             return f'{type(e).__name__}: {e}'
 
@@ -344,9 +428,11 @@ def extreme_case(name):
         outs = [c.step(m, tip, R, target, 1 / 30) for _ in range(3)]
         o = outs[-1]
         fin = all(np.all(np.isfinite(x.twist)) for x in outs)
-        return (f'{"finite" if fin else "NOT FINITE"} twist |v| {np.linalg.norm(o.twist[:3]) * 1e3:.3f} mm/s '
-                f'|w| {np.linalg.norm(o.twist[3:]):.3f} rad/s, phase {o.phase}, dc {o.dc:.2f}, '
-                f'sigma {o.sigma:.3f}{", reason: " + o.reason if o.reason else ""}')
+        return (
+            f'{"finite" if fin else "NOT FINITE"} twist |v| {np.linalg.norm(o.twist[:3]) * 1e3:.3f} mm/s '
+            f'|w| {np.linalg.norm(o.twist[3:]):.3f} rad/s, phase {o.phase}, dc {o.dc:.2f}, '
+            f'sigma {o.sigma:.3f}{", reason: " + o.reason if o.reason else ""}'
+        )
 
     cases = {
         'K_T = 1e2 N/m^2 (soft)': lambda: model_res(k_t=1e2),
@@ -361,70 +447,117 @@ def extreme_case(name):
         'bending: 10 deg base tilt at 30 mm': lambda: model_res(rot_deg=10.0),
         'duty cycle DC = 0 (theta_d >= theta_DC)': lambda: (
             f'duty_cycle(pi/2, 4.4, 0.01) = {duty_cycle(math.pi / 2, 4.4, 0.01)[0]:.2f}; '
-            + ctrl_res([0.0, -0.03, 0.001], strategy='tip')),
+            + ctrl_res([0.0, -0.03, 0.001], strategy='tip')
+        ),
         'duty cycle DC = 1 (target on the axis)': lambda: (
             f'duty_cycle(0, 4.4, 0.01) = {duty_cycle(0.0, 4.4, 0.01)[0]:.2f}; '
-            + ctrl_res([0.0, 0.0, 0.03], strategy='tip')),
+            + ctrl_res([0.0, 0.0, 0.03], strategy='tip')
+        ),
         'sigma = +pi (target opposite the bevel, +y)': lambda: (
             f'bevel_error -> {bevel_error(np.array([-1e-12, 1.0, 1.0])):+.6f}; '
-            + ctrl_res([-1e-9, 0.005, 0.03])),
+            + ctrl_res([-1e-9, 0.005, 0.03])
+        ),
         'sigma = -pi (+y, other side)': lambda: (
             f'bevel_error -> {bevel_error(np.array([1e-12, 1.0, 1.0])):+.6f}; '
-            + ctrl_res([1e-9, 0.005, 0.03])),
+            + ctrl_res([1e-9, 0.005, 0.03])
+        ),
         'target behind the tip': lambda: ctrl_res([0.0, -0.002, -0.01]),
         'zero desired velocity (target at the tip)': lambda: ctrl_res([0.0, 0.0, 0.0]),
         'zero desired velocity (speed 0)': lambda: ctrl_res([0.0, -0.002, 0.03], {'speed': 0.0}),
     }
     try:
         res = cases[name]()
-    except Exception as e:   # an extreme that raises outside the documented errors
+    except Exception as e:  # an extreme that raises outside the documented errors
         res = f'UNEXPECTED {type(e).__name__}: {e}'
     return {'case': name, 'result': res}
 
 
-EXTREMES = ['K_T = 1e2 N/m^2 (soft)', 'K_T = 1e7 N/m^2 (stiff)', 'K_T = 0', 'spacing 0.1 mm',
-            'spacing 10 mm', 'spacing 50 mm (> depth)', 'spacing 0.005 mm (below range)',
-            'depth 120 mm of 126', 'bending: 5 mm lateral base shift at 30 mm',
-            'bending: 10 deg base tilt at 30 mm', 'duty cycle DC = 0 (theta_d >= theta_DC)',
-            'duty cycle DC = 1 (target on the axis)', 'sigma = +pi (target opposite the bevel, +y)',
-            'sigma = -pi (+y, other side)', 'target behind the tip',
-            'zero desired velocity (target at the tip)', 'zero desired velocity (speed 0)']
+EXTREMES = [
+    'K_T = 1e2 N/m^2 (soft)',
+    'K_T = 1e7 N/m^2 (stiff)',
+    'K_T = 0',
+    'spacing 0.1 mm',
+    'spacing 10 mm',
+    'spacing 50 mm (> depth)',
+    'spacing 0.005 mm (below range)',
+    'depth 120 mm of 126',
+    'bending: 5 mm lateral base shift at 30 mm',
+    'bending: 10 deg base tilt at 30 mm',
+    'duty cycle DC = 0 (theta_d >= theta_DC)',
+    'duty cycle DC = 1 (target on the axis)',
+    'sigma = +pi (target opposite the bevel, +y)',
+    'sigma = -pi (+y, other side)',
+    'target behind the tip',
+    'zero desired velocity (target at the tip)',
+    'zero desired velocity (speed 0)',
+]
 
 
 # ---------------------------------------------------------------------------- plots, report
 def _plots(out, table, cl):
     import matplotlib
+
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
+
     fig, ax = plt.subplots(figsize=(8, 5.5))
     marks = {'converged': 'o', 'one_pass': 's', 'frozen': '^', '-': '*'}
     for r in table:
         c = r['config']
-        col = ('k' if c['kind'] == 'kinematic' else 'tab:red' if c['jac'] == 'fd'
-               else 'tab:green' if c['rule'] == 'uniform' else 'tab:blue')
-        ax.scatter(r['cost_ms'], r['err_max_mm'], marker=marks.get(c['plane'], 'o'), c=col,
-                   s=60 if r['pareto'] else 25, edgecolors='k' if r['pareto'] else 'none')
-        ax.annotate(r['label'].replace('springs ', '').replace(' converged', '').replace(' dual', '')
-                    .replace(' J:fast', ''), (r['cost_ms'], r['err_max_mm']), fontsize=6,
-                    xytext=(3, 2), textcoords='offset points')
+        col = (
+            'k'
+            if c['kind'] == 'kinematic'
+            else 'tab:red'
+            if c['jac'] == 'fd'
+            else 'tab:green'
+            if c['rule'] == 'uniform'
+            else 'tab:blue'
+        )
+        ax.scatter(
+            r['cost_ms'],
+            r['err_max_mm'],
+            marker=marks.get(c['plane'], 'o'),
+            c=col,
+            s=60 if r['pareto'] else 25,
+            edgecolors='k' if r['pareto'] else 'none',
+        )
+        ax.annotate(
+            r['label']
+            .replace('springs ', '')
+            .replace(' converged', '')
+            .replace(' dual', '')
+            .replace(' J:fast', ''),
+            (r['cost_ms'], r['err_max_mm']),
+            fontsize=6,
+            xytext=(3, 2),
+            textcoords='offset points',
+        )
     p = sorted((r for r in table if r['pareto']), key=lambda r: r['cost_ms'])
     ax.step([r['cost_ms'] for r in p], [r['err_max_mm'] for r in p], where='post', c='grey', lw=0.8)
     ax.set_xscale('log')
     ax.set_yscale('log')
     ax.set_xlabel('time per control step (ms, model update + Jacobian)')
     ax.set_ylabel('tip prediction error over the next 5 mm (mm, max over cases)')
-    ax.set_title('Model level: blue dual rule, green uniform rule, red FD Jacobian, black kinematic;\n'
-                 'o converged, s one pass, ^ frozen planes; outlined: Pareto front', fontsize=8)
+    ax.set_title(
+        'Model level: blue dual rule, green uniform rule, red FD Jacobian, black kinematic;\n'
+        'o converged, s one pass, ^ frozen planes; outlined: Pareto front',
+        fontsize=8,
+    )
     fig.tight_layout()
     fig.savefig(out / 'model_pareto.png', dpi=120)
     plt.close(fig)
     fig, ax = plt.subplots(figsize=(8, 5))
     for r in cl:
-        lbl = (f"{r['tracking']} cam {r['camera_rate']:g} ctl {r['control_rate']:g} "
-               f"sp {r['spacing_mm']:g} {r['plane']} {r['speed_mm_s']:g}mm/s")
-        ax.scatter(r['cell_cpu_per_s'], r['lateral_mm'], c='tab:orange' if r['tracking'] == 'camera' else 'tab:blue')
-        ax.annotate(lbl, (r['cell_cpu_per_s'], r['lateral_mm']), fontsize=6, xytext=(3, 2),
-                    textcoords='offset points')
+        lbl = (
+            f'{r["tracking"]} cam {r["camera_rate"]:g} ctl {r["control_rate"]:g} '
+            f'sp {r["spacing_mm"]:g} {r["plane"]} {r["speed_mm_s"]:g}mm/s'
+        )
+        ax.scatter(
+            r['cell_cpu_per_s'], r['lateral_mm'], c='tab:orange' if r['tracking'] == 'camera' else 'tab:blue'
+        )
+        ax.annotate(
+            lbl, (r['cell_cpu_per_s'], r['lateral_mm']), fontsize=6, xytext=(3, 2), textcoords='offset points'
+        )
     ax.set_xscale('log')
     ax.set_xlabel('cell compute per simulated second (s/s: tracker + model update + controller)')
     ax.set_ylabel('final lateral targeting error (mm)')
@@ -438,68 +571,111 @@ def selection_check(table, tolerances, scene, depth_mm, cache_dir):
     """Pick the cheapest config per tolerance from this table, re-measure it on a
     validation case (another depth) and report whether it meets the tolerance."""
     from needle_model.selection import choose_from_table
+
     out = []
     for tol in tolerances:
         cfg, err, cost = choose_from_table(table, tol)
         errs = [model_case(scene, depth_mm, mo, cfg, cache_dir)['err_mm'] for mo in ('insert', 'lateral')]
-        out.append({'tolerance_mm': tol, 'config': cfg, 'label': config_label(cfg),
-                    'expected_err_mm': err, 'cost_ms': cost, 'validation_scene': scene,
-                    'validation_depth_mm': depth_mm, 'validation_err_mm': max(errs),
-                    'meets': max(errs) <= tol})
+        out.append(
+            {
+                'tolerance_mm': tol,
+                'config': cfg,
+                'label': config_label(cfg),
+                'expected_err_mm': err,
+                'cost_ms': cost,
+                'validation_scene': scene,
+                'validation_depth_mm': depth_mm,
+                'validation_err_mm': max(errs),
+                'meets': max(errs) <= tol,
+            }
+        )
     return out
 
 
 def write_report(out, args, table, rows, cl, ext, sel, elapsed):
-    L = ['# Speed-accuracy trade study', '',
-         f'Generated by `scripts/trade_study.py{" --quick" if args.quick else ""}` in {elapsed:.0f} s '
-         f'({args.workers or os.cpu_count()} workers{", scheduler " + args.scheduler if args.scheduler else ""}). '
-         'Method: the docstring of `scripts/trade_study.py` (summary below).', '',
-         '## Model level: time per control step vs tip-prediction error over the next 5 mm', '',
-         'The truth (TruthPhysics, 0.5 mm springs, true K_T) is inserted to depth D; the model gets '
-         'its base-pose history with the true tip as measured tip (cut rule `given`, K_T true), '
-         'then both move 5 mm further (pure insertion `insert`, and insertion + 1 mm base shift + '
-         '1 deg tilt `lateral`) without any tip fed to the model. Error: tip distance at the end; '
-         '`err max` over scenes x depths x motions. Cost: median model update + one Jacobian. '
-         'Weight rule `uniform` (l_i = spacing) is implemented in the study by a subclass; the model '
-         'itself has only `dual` (dual-cell midpoint). `J lin` = the Jacobian\'s own first-order error '
-         'over one 0.5 mm insertion step.', '',
-         f'Cases: scenes {sorted({r["scene"] for r in rows})}, depths {sorted({r["depth_mm"] for r in rows})} mm, '
-         'motions insert, lateral.', '',
-         '![model Pareto](model_pareto.png)', '',
-         '| configuration | cost (ms/step) | err max (mm) | err mean (mm) | J lin (um) | Pareto |',
-         '| --- | ---: | ---: | ---: | ---: | :---: |']
+    scheduler = ', scheduler ' + args.scheduler if args.scheduler else ''
+    scenes, depths = sorted({r['scene'] for r in rows}), sorted({r['depth_mm'] for r in rows})
+    L = [
+        '# Speed-accuracy trade study',
+        '',
+        f'Generated by `scripts/trade_study.py{" --quick" if args.quick else ""}` in {elapsed:.0f} s '
+        f'({args.workers or os.cpu_count()} workers{scheduler}). '
+        'Method: the docstring of `scripts/trade_study.py` (summary below).',
+        '',
+        '## Model level: time per control step vs tip-prediction error over the next 5 mm',
+        '',
+        'The truth (TruthPhysics, 0.5 mm springs, true K_T) is inserted to depth D; the model gets '
+        'its base-pose history with the true tip as measured tip (cut rule `given`, K_T true), '
+        'then both move 5 mm further (pure insertion `insert`, and insertion + 1 mm base shift + '
+        '1 deg tilt `lateral`) without any tip fed to the model. Error: tip distance at the end; '
+        '`err max` over scenes x depths x motions. Cost: median model update + one Jacobian. '
+        'Weight rule `uniform` (l_i = spacing) is implemented in the study by a subclass; the model '
+        "itself has only `dual` (dual-cell midpoint). `J lin` = the Jacobian's own first-order error "
+        'over one 0.5 mm insertion step.',
+        '',
+        f'Cases: scenes {scenes}, depths {depths} mm, motions insert, lateral.',
+        '',
+        '![model Pareto](model_pareto.png)',
+        '',
+        '| configuration | cost (ms/step) | err max (mm) | err mean (mm) | J lin (um) | Pareto |',
+        '| --- | ---: | ---: | ---: | ---: | :---: |',
+    ]
     for r in table:
-        L.append(f"| {r['label']} | {r['cost_ms']:.3f} | {r['err_max_mm']:.3f} | {r['err_mean_mm']:.3f} | "
-                 f"{r['jac_lin_um']:.2f} | {'yes' if r['pareto'] else ''} |")
-    L += ['', '## Closed loop: rates, model, speed vs final targeting error and compute', '',
-          'Fused strategy; one factor at a time around camera 30 Hz, control = camera rate, '
-          'spacing 2.5 mm, converged planes, 1 mm/s; `truth` = tracking replaced by the true tip '
-          'and shape with 0.1 mm noise, `camera` = rendered images and the stereo tracker. '
-          'Cell CPU/s = tracker + model update + controller time per simulated second; wall/s = '
-          'the whole run (world simulation included). Final error of the true tip.', '',
-          '![closed loop](closed_loop.png)', '',
-          '| scene | tracking | camera Hz | control Hz | spacing mm | planes | speed mm/s | lateral mm | axial mm | cell CPU/s | wall/s | exit |',
-          '| --- | --- | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | --- |']
+        L.append(
+            f'| {r["label"]} | {r["cost_ms"]:.3f} | {r["err_max_mm"]:.3f} | {r["err_mean_mm"]:.3f} | '
+            f'{r["jac_lin_um"]:.2f} | {"yes" if r["pareto"] else ""} |'
+        )
+    L += [
+        '',
+        '## Closed loop: rates, model, speed vs final targeting error and compute',
+        '',
+        'Fused strategy; one factor at a time around camera 30 Hz, control = camera rate, '
+        'spacing 2.5 mm, converged planes, 1 mm/s; `truth` = tracking replaced by the true tip '
+        'and shape with 0.1 mm noise, `camera` = rendered images and the stereo tracker. '
+        'Cell CPU/s = tracker + model update + controller time per simulated second; wall/s = '
+        'the whole run (world simulation included). Final error of the true tip.',
+        '',
+        '![closed loop](closed_loop.png)',
+        '',
+        '| scene | tracking | camera Hz | control Hz | spacing mm | planes | speed mm/s '
+        '| lateral mm | axial mm | cell CPU/s | wall/s | exit |',
+        '| --- | --- | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | --- |',
+    ]
     for r in cl:
-        L.append(f"| {r['scene']} | {r['tracking']} | {r['camera_rate']:g} | {r['control_rate']:g} | "
-                 f"{r['spacing_mm']:g} | {r['plane']} | {r['speed_mm_s']:g} | {r['lateral_mm']:.3f} | "
-                 f"{r['axial_mm']:.3f} | {r['cell_cpu_per_s']:.4f} | {r['wall_per_s']:.3f} | {r['exit']} |")
-    L += ['', '## Numerical stability at the extremes', '',
-          'Model cases: a straight insertion (0.5 mm steps) to 30 mm unless stated; controller cases: '
-          'the fused controller (the duty-cycle cases: the tip strategy) on that model at 30 mm, target '
-          'given in the tip frame, 3 steps.', '',
-          '| extreme | what it gives |', '| --- | --- |']
+        L.append(
+            f'| {r["scene"]} | {r["tracking"]} | {r["camera_rate"]:g} | {r["control_rate"]:g} | '
+            f'{r["spacing_mm"]:g} | {r["plane"]} | {r["speed_mm_s"]:g} | {r["lateral_mm"]:.3f} | '
+            f'{r["axial_mm"]:.3f} | {r["cell_cpu_per_s"]:.4f} | {r["wall_per_s"]:.3f} | {r["exit"]} |'
+        )
+    L += [
+        '',
+        '## Numerical stability at the extremes',
+        '',
+        'Model cases: a straight insertion (0.5 mm steps) to 30 mm unless stated; controller cases: '
+        'the fused controller (the duty-cycle cases: the tip strategy) on that model at 30 mm, target '
+        'given in the tip frame, 3 steps.',
+        '',
+        '| extreme | what it gives |',
+        '| --- | --- |',
+    ]
     for e in ext:
-        L.append(f"| {e['case']} | {e['result'].replace('|', '/')} |")
-    L += ['', '## Model selection from this table (`needle_model.selection`)', '',
-          'Cheapest configuration whose `err max` meets the tolerance, re-measured on a '
-          'validation case (another depth, both motions):', '',
-          '| tolerance mm | chosen | expected err mm | cost ms | validation err mm | meets |',
-          '| ---: | --- | ---: | ---: | ---: | :---: |']
+        L.append(f'| {e["case"]} | {e["result"].replace("|", "/")} |')
+    L += [
+        '',
+        '## Model selection from this table (`needle_model.selection`)',
+        '',
+        'Cheapest configuration whose `err max` meets the tolerance, re-measured on a '
+        'validation case (another depth, both motions):',
+        '',
+        '| tolerance mm | chosen | expected err mm | cost ms | validation err mm | meets |',
+        '| ---: | --- | ---: | ---: | ---: | :---: |',
+    ]
     for s in sel:
-        L.append(f"| {s['tolerance_mm']:g} | {s['label']} | {s['expected_err_mm']:.3f} | {s['cost_ms']:.3f} | "
-                 f"{s['validation_err_mm']:.3f} ({s['validation_scene']}, {s['validation_depth_mm']} mm) | "
-                 f"{'yes' if s['meets'] else 'NO'} |")
+        L.append(
+            f'| {s["tolerance_mm"]:g} | {s["label"]} | {s["expected_err_mm"]:.3f} | {s["cost_ms"]:.3f} | '
+            f'{s["validation_err_mm"]:.3f} ({s["validation_scene"]}, {s["validation_depth_mm"]} mm) | '
+            f'{"yes" if s["meets"] else "NO"} |'
+        )
     L.append('')
     (out / 'trade.md').write_text('\n'.join(L))
 
@@ -515,19 +691,22 @@ def main(argv=None):
     ap.add_argument('--skip-closed-loop', action='store_true')
     args = ap.parse_args(argv)
     from sim_phantom.sweep import run_sweep
+
     out = args.out
     out.mkdir(parents=True, exist_ok=True)
     cache = args.cache or out / 'cache'
-    kw = dict(workers=args.workers, scheduler=args.scheduler, cache_dir=cache,
-              progress=not args.no_progress)
+    kw = dict(workers=args.workers, scheduler=args.scheduler, cache_dir=cache, progress=not args.no_progress)
     t0 = time.perf_counter()
     scenes = ['paper_aligned'] if args.quick else ['paper_aligned', 'paper_shifted']
     depths = [30] if args.quick else [20, 40]
-    truths = [dict(scene=s, depth_mm=d, motion=mo) for s in scenes for d in depths
-              for mo in ('insert', 'lateral')]
+    truths = [
+        dict(scene=s, depth_mm=d, motion=mo) for s in scenes for d in depths for mo in ('insert', 'lateral')
+    ]
     # the truths, cached under the same keys model_case looks for
     import pickle
+
     from sim_phantom.sweep import cache_key, code_version
+
     res = run_sweep(truth_run, truths, label='truth', **kw)
     for t, r in zip(truths, res):
         p = pathlib.Path(cache) / f'truth-{cache_key(truth_run, t, code_version())}.pkl'
@@ -536,20 +715,40 @@ def main(argv=None):
     cases = [dict(t, cfg=c, cache_dir=str(cache)) for t in truths for c in model_configs(args.quick)]
     rows = run_sweep(model_case, cases, label='model', **kw)
     table = aggregate(rows)
-    cl = [] if args.skip_closed_loop else run_sweep(closed_loop_case, closed_loop_cases(args.quick),
-                                                    label='closed loop', **kw)
+    cl = (
+        []
+        if args.skip_closed_loop
+        else run_sweep(closed_loop_case, closed_loop_cases(args.quick), label='closed loop', **kw)
+    )
     ext = run_sweep(extreme_case, [{'name': n} for n in EXTREMES], label='extremes', **kw)
     tols = [TIGHT_MM, LOOSE_MM]
-    json.dump({'generated_by': 'scripts/trade_study.py' + (' --quick' if args.quick else ''),
-               'metric': 'err_max_mm: max tip prediction error over the next 5 mm (mm); cost_ms: '
-                         'median model update + Jacobian per control step (ms)',
-               'rows': table}, open(out / 'model_table.json', 'w'), indent=1)
+    json.dump(
+        {
+            'generated_by': 'scripts/trade_study.py' + (' --quick' if args.quick else ''),
+            'metric': 'err_max_mm: max tip prediction error over the next 5 mm (mm); cost_ms: '
+            'median model update + Jacobian per control step (ms)',
+            'rows': table,
+        },
+        open(out / 'model_table.json', 'w'),
+        indent=1,
+    )
     sel = selection_check(table, tols, scenes[0], 25 if args.quick else 30, str(cache))
     elapsed = time.perf_counter() - t0
     _plots(out, table, cl)
-    json.dump({'model_rows': rows, 'model_table': table, 'closed_loop': cl, 'extremes': ext,
-               'selection': sel, 'elapsed_s': elapsed, 'quick': args.quick},
-              open(out / 'results.json', 'w'), indent=1, default=float)
+    json.dump(
+        {
+            'model_rows': rows,
+            'model_table': table,
+            'closed_loop': cl,
+            'extremes': ext,
+            'selection': sel,
+            'elapsed_s': elapsed,
+            'quick': args.quick,
+        },
+        open(out / 'results.json', 'w'),
+        indent=1,
+        default=float,
+    )
     write_report(out, args, table, rows, cl, ext, sel, elapsed)
     print(f'wrote {out / "trade.md"} in {elapsed:.0f} s')
     return 0

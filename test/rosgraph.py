@@ -1,8 +1,6 @@
 """Helpers for ROS graph tests: real node processes on a private, localhost-only graph.
 
-Usage (pytest)::
-
-    from rosgraph import ros_graph  # noqa: F401  (the fixture)
+Usage (pytest; conftest.py registers the ``ros_graph`` fixture for every test file)::
 
     def test_something(ros_graph):
         node = ros_graph.start_module('viper_driver', 'viper_driver.driver_node',
@@ -24,6 +22,7 @@ What it guarantees (docs/ros.md says why):
   log to a file;
 * every process started is ended on exit: SIGINT, wait, SIGTERM, wait, SIGKILL.
 """
+
 from __future__ import annotations
 
 import contextlib
@@ -36,14 +35,15 @@ import subprocess
 import sys
 import tempfile
 import time
-from typing import Any, Callable, Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
 
 import pytest
 
 DOMAIN_MIN, DOMAIN_MAX = 1, 101
 BOOTSTRAP_FLAG = '_ROS_WHEELS_BOOTSTRAP_COMPLETE'
 _LOCK_DIR = pathlib.Path(tempfile.gettempdir())
-_domain: tuple[int, Any] | None = None     # (domain id, open lock file) of this process
+_domain: tuple[int, Any] | None = None  # (domain id, open lock file) of this process
 
 
 # --------------------------------------------------------------------------- domain, env
@@ -85,28 +85,41 @@ def graph_env(domain: int, extra: Mapping[str, str] | None = None) -> dict[str, 
     env['ROS_DOMAIN_ID'] = str(domain)
     env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
     env['PYTHONUNBUFFERED'] = '1'
-    env.setdefault('FASTRTPS_DEFAULT_PROFILES_FILE', FASTDDS_PROFILE)   # config/fastdds.xml
-    env.pop('RMW_IMPLEMENTATION', None)      # only rmw_fastrtps_cpp exists here
+    env.setdefault('FASTRTPS_DEFAULT_PROFILES_FILE', FASTDDS_PROFILE)  # config/fastdds.xml
+    env.pop('RMW_IMPLEMENTATION', None)  # only rmw_fastrtps_cpp exists here
     if BOOTSTRAP_FLAG in env and not env.get('LD_LIBRARY_PATH'):
-        env.pop(BOOTSTRAP_FLAG)              # let the child bootstrap itself
+        env.pop(BOOTSTRAP_FLAG)  # let the child bootstrap itself
     env.update(extra or {})
     return env
 
 
 # --------------------------------------------------------------------------- processes
 
+
 class NodeProcess:
     """A child process in its own session, its stdout+stderr in ``log_path``."""
 
-    def __init__(self, name: str, argv: list[str], log_path: pathlib.Path, env: Mapping[str, str],
-                 cwd: str | None = None):
+    def __init__(
+        self,
+        name: str,
+        argv: list[str],
+        log_path: pathlib.Path,
+        env: Mapping[str, str],
+        cwd: str | None = None,
+    ):
         self.name = name
         self.argv = list(argv)
         self.log_path = pathlib.Path(log_path)
         self._log = open(self.log_path, 'wb')
-        self.proc = subprocess.Popen(self.argv, stdin=subprocess.DEVNULL, stdout=self._log,
-                                     stderr=subprocess.STDOUT, env=dict(env), cwd=cwd,
-                                     start_new_session=True)
+        self.proc = subprocess.Popen(
+            self.argv,
+            stdin=subprocess.DEVNULL,
+            stdout=self._log,
+            stderr=subprocess.STDOUT,
+            env=dict(env),
+            cwd=cwd,
+            start_new_session=True,
+        )
 
     @property
     def pid(self) -> int:
@@ -132,8 +145,7 @@ class NodeProcess:
         timeouts. Returns the exit code (negative: killed by that signal)."""
         try:
             if self.proc.poll() is None:
-                for sig, timeout in ((signal.SIGINT, sigint_timeout),
-                                     (signal.SIGTERM, sigterm_timeout)):
+                for sig, timeout in ((signal.SIGINT, sigint_timeout), (signal.SIGTERM, sigterm_timeout)):
                     self._signal(sig)
                     try:
                         self.proc.wait(timeout=timeout)
@@ -151,8 +163,11 @@ class NodeProcess:
         return f'NodeProcess({self.name!r}, pid={self.proc.pid}, rc={self.proc.poll()})'
 
 
-def ros_args(params: Mapping[str, Any] | None = None, remaps: Mapping[str, str] | None = None,
-             params_file: str | os.PathLike | None = None) -> list[str]:
+def ros_args(
+    params: Mapping[str, Any] | None = None,
+    remaps: Mapping[str, str] | None = None,
+    params_file: str | os.PathLike | None = None,
+) -> list[str]:
     """``--ros-args`` list from parameters (values in ROS's YAML-like syntax), remaps and
     a parameters file."""
     out: list[str] = ['--ros-args']
@@ -176,6 +191,7 @@ def _param_text(v: Any) -> str:
 
 
 # --------------------------------------------------------------------------- probe node
+
 
 class Inbox:
     """Messages received on one subscription: ``items`` is a list of
@@ -212,8 +228,7 @@ class Probe:
         os.environ.setdefault('FASTRTPS_DEFAULT_PROFILES_FILE', FASTDDS_PROFILE)
         self._rclpy = rclpy
         self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=domain,
-                   signal_handler_options=SignalHandlerOptions.NO)
+        rclpy.init(context=self.context, domain_id=domain, signal_handler_options=SignalHandlerOptions.NO)
         self.node = rclpy.create_node(name, context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
@@ -232,8 +247,7 @@ class Probe:
     def spin_once(self, timeout: float = 0.01) -> None:
         self.executor.spin_once(timeout_sec=timeout)
 
-    def spin_for(self, seconds: float, every: Callable[[], None] | None = None,
-                 period: float = 0.0) -> None:
+    def spin_for(self, seconds: float, every: Callable[[], None] | None = None, period: float = 0.0) -> None:
         """Spin for ``seconds``; call ``every()`` each ``period`` s if given."""
         end = time.monotonic() + seconds
         next_call = time.monotonic()
@@ -263,8 +277,13 @@ class Probe:
         self.node.create_subscription(msg_type, topic, inbox._push, qos)
         return inbox
 
-    def wait_for(self, inbox: Inbox, predicate: Callable[[Any], bool] | None = None,
-                 timeout: float = 5.0, after: int = 0):
+    def wait_for(
+        self,
+        inbox: Inbox,
+        predicate: Callable[[Any], bool] | None = None,
+        timeout: float = 5.0,
+        after: int = 0,
+    ):
         """The first message of ``inbox`` (from index ``after``) satisfying
         ``predicate``, spinning up to ``timeout`` s (AssertionError if none)."""
         found: list = []
@@ -275,22 +294,31 @@ class Probe:
                     found.append(m)
                     return True
             return False
+
         self.wait_until(check, timeout, 'a matching message')
         return found[0]
 
-    def wait_for_message(self, topic: str, msg_type, timeout: float = 5.0,
-                         predicate: Callable[[Any], bool] | None = None, qos=10):
+    def wait_for_message(
+        self,
+        topic: str,
+        msg_type,
+        timeout: float = 5.0,
+        predicate: Callable[[Any], bool] | None = None,
+        qos=10,
+    ):
         """Subscribe to ``topic`` and return the first (matching) message."""
         return self.wait_for(self.subscribe(topic, msg_type, qos), predicate, timeout)
 
-    def publisher(self, topic: str, msg_type, qos=10, wait_for_subscribers: int = 0,
-                  timeout: float = 10.0):
+    def publisher(self, topic: str, msg_type, qos=10, wait_for_subscribers: int = 0, timeout: float = 10.0):
         """A publisher; optionally wait until it is matched with that many subscribers
         (messages sent before the match are lost with volatile durability)."""
         pub = self.node.create_publisher(msg_type, topic, qos)
         if wait_for_subscribers:
-            self.wait_until(lambda: pub.get_subscription_count() >= wait_for_subscribers,
-                            timeout, f'{wait_for_subscribers} subscriber(s) on {topic}')
+            self.wait_until(
+                lambda: pub.get_subscription_count() >= wait_for_subscribers,
+                timeout,
+                f'{wait_for_subscribers} subscriber(s) on {topic}',
+            )
         return pub
 
     # -- services
@@ -316,7 +344,7 @@ class Probe:
         self.node.destroy_node()
         self._rclpy.try_shutdown(context=self.context)
 
-    def __enter__(self) -> 'Probe':
+    def __enter__(self) -> Probe:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -325,11 +353,13 @@ class Probe:
 
 # --------------------------------------------------------------------------- the graph
 
+
 class RosGraph:
     """Processes and probes on one private domain; a context manager that ends them all."""
 
-    def __init__(self, log_dir: str | os.PathLike, domain: int | None = None,
-                 env: Mapping[str, str] | None = None):
+    def __init__(
+        self, log_dir: str | os.PathLike, domain: int | None = None, env: Mapping[str, str] | None = None
+    ):
         self.log_dir = pathlib.Path(log_dir)
         self.log_dir.mkdir(parents=True, exist_ok=True)
         self.domain = domain_id() if domain is None else domain
@@ -343,12 +373,16 @@ class RosGraph:
         self.processes.append(p)
         return p
 
-    def start_module(self, name: str, module: str, params: Mapping[str, Any] | None = None,
-                     remaps: Mapping[str, str] | None = None,
-                     params_file: str | os.PathLike | None = None) -> NodeProcess:
+    def start_module(
+        self,
+        name: str,
+        module: str,
+        params: Mapping[str, Any] | None = None,
+        remaps: Mapping[str, str] | None = None,
+        params_file: str | os.PathLike | None = None,
+    ) -> NodeProcess:
         """``python -m module --ros-args ...`` with this interpreter."""
-        return self.start(name, [sys.executable, '-m', module,
-                                 *ros_args(params, remaps, params_file)])
+        return self.start(name, [sys.executable, '-m', module, *ros_args(params, remaps, params_file)])
 
     def probe(self, name: str = 'test_probe') -> Probe:
         p = Probe(self.domain, name)
@@ -368,13 +402,13 @@ class RosGraph:
         for proc in reversed(self.processes):
             try:
                 proc.stop()
-            except Exception as e:   # keep ending the others
+            except Exception as e:  # keep ending the others
                 errors.append(e)
         self.processes.clear()
         if errors:
             raise errors[0]
 
-    def __enter__(self) -> 'RosGraph':
+    def __enter__(self) -> RosGraph:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -390,6 +424,7 @@ def ros_graph(tmp_path):
 
 # --------------------------------------------------------------------------- messages
 
+
 def springs_message(model, stamp, frame_id: str = 'world'):
     """/needle/model/springs as the model-update node publishes it, for ``model``'s
     springs (rest points, orientation z = plane normal), built from Pose objects (the
@@ -397,13 +432,15 @@ def springs_message(model, stamp, frame_id: str = 'world'):
     from geometry_msgs.msg import Pose, PoseArray
 
     from needle_model.edge import tangent_quaternion
+
     springs = PoseArray()
     springs.header.stamp, springs.header.frame_id = stamp, frame_id
     for r, n in zip(model.rest, model.normals):
         pose = Pose()
         pose.position.x, pose.position.y, pose.position.z = (float(v) for v in r)
-        (pose.orientation.x, pose.orientation.y, pose.orientation.z,
-         pose.orientation.w) = tangent_quaternion(n)
+        (pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w) = tangent_quaternion(
+            n
+        )
         springs.poses.append(pose)
     return springs
 
@@ -413,6 +450,7 @@ def pose_message(p, R, stamp, frame_id: str = 'world'):
     from geometry_msgs.msg import PoseStamped
 
     from needle_model.edge import fill_pose
+
     m = PoseStamped()
     m.header.stamp, m.header.frame_id = stamp, frame_id
     fill_pose(m.pose, p, R)
@@ -421,27 +459,39 @@ def pose_message(p, R, stamp, frame_id: str = 'world'):
 
 # --------------------------------------------------------------------------- rigs
 
+
 class TrackerRig:
     """The 60 Hz graph (test_faults, scripts/bench_tracker_rate.py): the
     phantom at ``rate`` on ``scene``, the simulated driver enabled at the scene's start,
     the stereo tracker, and a probe that inserts at 2 mm/s (``send``, one twist) and
     reads the nodes' ``~/stats`` (``stats``)."""
 
-    def __init__(self, graph: 'RosGraph', scene: str, rate: float, probe_name: str = 'test_probe'):
+    def __init__(self, graph: RosGraph, scene: str, rate: float, probe_name: str = 'test_probe'):
         from geometry_msgs.msg import TwistStamped
 
         from needle_model.common_node import RELIABLE1
-        self.phantom = graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
-                                          params={'scene': str(scene), 'rate': float(rate)})
-        self.driver = graph.start_module('viper_driver', 'viper_driver.driver_node', params={
-            'start_enabled': True, 'start_insertion_point': [0.45, 0.0, 0.22],
-            'start_direction': [0.0, 0.0, -1.0], 'start_standoff': 0.002})
-        self.tracker = graph.start_module('stereo_tracker', 'stereo_tracker.tracker_node',
-                                          params={'scene': str(scene)})
+
+        self.phantom = graph.start_module(
+            'sim_phantom', 'sim_phantom.phantom_node', params={'scene': str(scene), 'rate': float(rate)}
+        )
+        self.driver = graph.start_module(
+            'viper_driver',
+            'viper_driver.driver_node',
+            params={
+                'start_enabled': True,
+                'start_insertion_point': [0.45, 0.0, 0.22],
+                'start_direction': [0.0, 0.0, -1.0],
+                'start_standoff': 0.002,
+            },
+        )
+        self.tracker = graph.start_module(
+            'stereo_tracker', 'stereo_tracker.tracker_node', params={'scene': str(scene)}
+        )
         self.probe = graph.probe(probe_name)
         self._Twist = TwistStamped
-        self._cmd = self.probe.publisher('/viper/cmd_twist', TwistStamped, RELIABLE1,
-                                         wait_for_subscribers=1, timeout=60.0)
+        self._cmd = self.probe.publisher(
+            '/viper/cmd_twist', TwistStamped, RELIABLE1, wait_for_subscribers=1, timeout=60.0
+        )
 
     def send(self) -> None:
         m = self._Twist()
@@ -453,4 +503,5 @@ class TrackerRig:
         import json
 
         from std_srvs.srv import Trigger
+
         return json.loads(self.probe.call(Trigger, f'/{name}/stats', timeout=30.0).message)

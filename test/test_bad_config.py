@@ -11,6 +11,7 @@ the problem, nothing overwritten; discovery local by default; no eval/exec.
 * localhost discovery by default, ``--network`` to open it; no ``eval``/``exec``/unsafe
   YAML/pickle/shell anywhere in the cell's code.
 """
+
 from __future__ import annotations
 
 import ast
@@ -21,8 +22,7 @@ import sys
 
 import pytest
 import yaml
-
-from rosgraph import domain_id, ros_graph  # noqa: F401  (fixture)
+from rosgraph import domain_id
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -34,9 +34,22 @@ sys.path.insert(0, str(ROOT / 'scripts'))
 
 
 def start_cell(tmp_path, *args, timeout=120):
-    return subprocess.run([sys.executable, str(START_CELL), '--domain-id', str(domain_id()),
-                           '--log-dir', str(tmp_path / 'logs'), '--quiet', *args],
-                          capture_output=True, text=True, timeout=timeout, cwd=str(ROOT))
+    return subprocess.run(
+        [
+            sys.executable,
+            str(START_CELL),
+            '--domain-id',
+            str(domain_id()),
+            '--log-dir',
+            str(tmp_path / 'logs'),
+            '--quiet',
+            *args,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        cwd=str(ROOT),
+    )
 
 
 def scene_variant(tmp_path, edit) -> pathlib.Path:
@@ -62,11 +75,13 @@ def _layer(d, value):
 
 SCENES = {
     'missing key': (lambda d: d.pop('target'), "missing required key 'target'"),
-    'wrong type': (lambda d: _layer(d, 'soft'), "phantom.layers[0].k_t: must be a finite number"),
+    'wrong type': (lambda d: _layer(d, 'soft'), 'phantom.layers[0].k_t: must be a finite number'),
     'out of range': (lambda d: _layer(d, -5.0), 'phantom.layers[0].k_t: -5.0 is out of range'),
     'unknown key': (lambda d: d.__setitem__('tagret', [0.45, 0.0, 0.19]), "unknown key 'tagret'"),
-    'target outside the phantom': (lambda d: d.__setitem__('target', [0.45, 0.0, 0.05]),
-                                   'target: [0.45, 0.0, 0.05] is outside the phantom box'),
+    'target outside the phantom': (
+        lambda d: d.__setitem__('target', [0.45, 0.0, 0.05]),
+        'target: [0.45, 0.0, 0.05] is outside the phantom box',
+    ),
 }
 
 
@@ -83,32 +98,59 @@ def test_a_bad_scene_is_refused_before_anything_starts(tmp_path, case):
 def _set(node, key, value):
     def edit(d):
         d.setdefault(node, {'ros__parameters': {}})['ros__parameters'][key] = value
+
     return edit
 
 
 PARAMS = {
     # checked by start_cell before anything starts
-    'unknown node': (lambda d: d.__setitem__('viper_drvier', {'ros__parameters': {'rate': 50.0}}),
-                     "unknown node 'viper_drvier'", False),
+    'unknown node': (
+        lambda d: d.__setitem__('viper_drvier', {'ros__parameters': {'rate': 50.0}}),
+        "unknown node 'viper_drvier'",
+        False,
+    ),
     'not a mapping': (lambda d: '- just\n- a list\n', 'need a mapping of node names', False),
-    'no ros__parameters': (lambda d: d.__setitem__('model_update', {'spacing': 0.001}),
-                           'model_update: need exactly one key ros__parameters', False),
+    'no ros__parameters': (
+        lambda d: d.__setitem__('model_update', {'spacing': 0.001}),
+        'model_update: need exactly one key ros__parameters',
+        False,
+    ),
     # checked by the node that owns the parameter
-    'unknown parameter': (_set('viper_driver', 'command_timeuot', 0.1),
-                          'unknown parameter command_timeuot for node viper_driver', True),
-    'wrong type': (_set('needle_controller', 'rate', 'fast'),
-                   "parameter rate = 'fast' is invalid: allowed a double", True),
-    'out of range': (_set('model_update', 'spacing', 0.5),
-                     'parameter spacing = 0.5 is invalid: allowed a double in [0.0001, 0.05]', True),
-    'not a choice': (_set('needle_controller', 'trigger', 'image'),
-                     "parameter trigger = 'image' is invalid: allowed one of tip, timer", True),
-    'tracker out of range': (_set('stereo_tracker', 'queue_size', 0),
-                             'parameter queue_size = 0 is invalid: allowed an integer in [1, 100]', True),
-    'phantom out of range': (_set('sim_phantom', 'noise_delay', 1.5),
-                             'parameter noise_delay = 1.5 is invalid: allowed a double in [0, 0.9]',
-                             True),
-    'not a drain': (_set('stereo_tracker', 'drain', 'oldest'),
-                    "parameter drain = 'oldest' is invalid: allowed one of all, newest", True),
+    'unknown parameter': (
+        _set('viper_driver', 'command_timeuot', 0.1),
+        'unknown parameter command_timeuot for node viper_driver',
+        True,
+    ),
+    'wrong type': (
+        _set('needle_controller', 'rate', 'fast'),
+        "parameter rate = 'fast' is invalid: allowed a double",
+        True,
+    ),
+    'out of range': (
+        _set('model_update', 'spacing', 0.5),
+        'parameter spacing = 0.5 is invalid: allowed a double in [0.0001, 0.05]',
+        True,
+    ),
+    'not a choice': (
+        _set('needle_controller', 'trigger', 'image'),
+        "parameter trigger = 'image' is invalid: allowed one of tip, timer",
+        True,
+    ),
+    'tracker out of range': (
+        _set('stereo_tracker', 'queue_size', 0),
+        'parameter queue_size = 0 is invalid: allowed an integer in [1, 100]',
+        True,
+    ),
+    'phantom out of range': (
+        _set('sim_phantom', 'noise_delay', 1.5),
+        'parameter noise_delay = 1.5 is invalid: allowed a double in [0, 0.9]',
+        True,
+    ),
+    'not a drain': (
+        _set('stereo_tracker', 'drain', 'oldest'),
+        "parameter drain = 'oldest' is invalid: allowed one of all, newest",
+        True,
+    ),
 }
 
 
@@ -116,8 +158,9 @@ PARAMS = {
 def test_a_bad_parameters_file_is_refused_naming_the_node_and_key(tmp_path, case):
     edit, expected, by_node = PARAMS[case]
     bag = tmp_path / 'bag'
-    run = start_cell(tmp_path, '--scene', str(SHORT), '--params', str(params_variant(tmp_path, edit)),
-                     '--record', str(bag))
+    run = start_cell(
+        tmp_path, '--scene', str(SHORT), '--params', str(params_variant(tmp_path, edit)), '--record', str(bag)
+    )
     assert run.returncode == 2, run.stdout + run.stderr
     assert expected in run.stderr, run.stderr
     if by_node:
@@ -139,19 +182,29 @@ def test_an_existing_record_folder_is_refused_and_untouched(tmp_path):
     assert run.returncode == 2 and 'its parent folder does not exist' in run.stderr
 
 
-@pytest.mark.parametrize('args, expected', [
-    (('--speed', '100'), '--speed 100.0: allowed 0.05..50'),
-    (('--domain-id', '500'), '--domain-id 500: allowed 0..101'),
-    (('--duration', '-1'), '--duration -1.0: allowed >= 0 s'),
-    (('--params', '/nonexistent/cell.yaml'), 'no such file'),
-    (('--record', 'bag', '--storage', 'sqlite3', '--record-compression', 'lz4'),
-     '--record-compression lz4 is an mcap chunk compression'),
-    (('--record', 'bag', '--record-compression', 'gzip'), "--record-compression 'gzip': allowed none"),
-    (('--record', 'bag', '--record-image-every', '0'), '--record-image-every 0: allowed an integer >= 1'),
-])
+@pytest.mark.parametrize(
+    'args, expected',
+    [
+        (('--speed', '100'), '--speed 100.0: allowed 0.05..50'),
+        (('--domain-id', '500'), '--domain-id 500: allowed 0..101'),
+        (('--duration', '-1'), '--duration -1.0: allowed >= 0 s'),
+        (('--params', '/nonexistent/cell.yaml'), 'no such file'),
+        (
+            ('--record', 'bag', '--storage', 'sqlite3', '--record-compression', 'lz4'),
+            '--record-compression lz4 is an mcap chunk compression',
+        ),
+        (('--record', 'bag', '--record-compression', 'gzip'), "--record-compression 'gzip': allowed none"),
+        (('--record', 'bag', '--record-image-every', '0'), '--record-image-every 0: allowed an integer >= 1'),
+    ],
+)
 def test_bad_command_line_values_are_refused(tmp_path, args, expected):
-    run = subprocess.run([sys.executable, str(START_CELL), '--scene', str(SHORT), *args],
-                         capture_output=True, text=True, timeout=60, cwd=str(ROOT))
+    run = subprocess.run(
+        [sys.executable, str(START_CELL), '--scene', str(SHORT), *args],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=str(ROOT),
+    )
     assert run.returncode == 2 and expected in run.stderr, run.stderr
 
 
@@ -159,17 +212,27 @@ def test_file_paths_from_parameters_are_validated(ros_graph, tmp_path):
     folder = tmp_path / 'scene.yaml'
     folder.mkdir()
     cases = {
-        'phantom_not_yaml': ('sim_phantom.phantom_node', {'scene': '/etc/hostname'},
-                             "parameter scene = '/etc/hostname' is not a .yaml/.yml file"),
-        'phantom_folder': ('sim_phantom.phantom_node', {'scene': str(folder)},
-                           'is not a regular file'),
-        'driver_missing': ('viper_driver.driver_node', {'robot_config': str(tmp_path / 'no.yaml')},
-                           'parameter robot_config'),
-        'tracker_not_yaml': ('stereo_tracker.tracker_node', {'scene': '/etc/passwd'},
-                             "parameter scene = '/etc/passwd' is not a .yaml/.yml file"),
+        'phantom_not_yaml': (
+            'sim_phantom.phantom_node',
+            {'scene': '/etc/hostname'},
+            "parameter scene = '/etc/hostname' is not a .yaml/.yml file",
+        ),
+        'phantom_folder': ('sim_phantom.phantom_node', {'scene': str(folder)}, 'is not a regular file'),
+        'driver_missing': (
+            'viper_driver.driver_node',
+            {'robot_config': str(tmp_path / 'no.yaml')},
+            'parameter robot_config',
+        ),
+        'tracker_not_yaml': (
+            'stereo_tracker.tracker_node',
+            {'scene': '/etc/passwd'},
+            "parameter scene = '/etc/passwd' is not a .yaml/.yml file",
+        ),
     }
-    procs = {name: ros_graph.start_module(name, module, params=params)
-             for name, (module, params, _) in cases.items()}
+    procs = {
+        name: ros_graph.start_module(name, module, params=params)
+        for name, (module, params, _) in cases.items()
+    }
     for name, (_, _, expected) in cases.items():
         assert procs[name].wait(60.0) == 2, procs[name].log()
         log = procs[name].log()
@@ -180,9 +243,12 @@ def test_file_paths_from_parameters_are_validated(ros_graph, tmp_path):
 
 # --------------------------------------------------------------------------- security
 
+
 def test_discovery_is_local_by_default_and_opened_by_a_flag(tmp_path):
     import start_cell
+
     from needle_model.edge import FASTDDS_PROFILE, PROFILE_ENVS, localhost_defaults
+
     # the default: localhost discovery and the cell's profile (config/fastdds.xml)
     env = {}
     localhost_defaults(env)
@@ -210,10 +276,14 @@ def test_discovery_is_local_by_default_and_opened_by_a_flag(tmp_path):
     assert opened['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'SUBNET'
     shm_only = start_cell.cell_env({'NEEDLE_CELL_CONFIG_DIR': str(tmp_path)}, 7, network=False)
     assert shm_only[PROFILE_ENVS[0]] == str(profile)
-    opened = start_cell.cell_env(shm_only, 7, network=True)      # the SHM-only one is dropped
+    opened = start_cell.cell_env(shm_only, 7, network=True)  # the SHM-only one is dropped
     assert opened['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'SUBNET' and PROFILE_ENVS[0] not in opened
-    assert '--network' in subprocess.run([sys.executable, str(START_CELL), '--help'],
-                                         capture_output=True, text=True, timeout=60).stdout
+    assert (
+        '--network'
+        in subprocess.run(
+            [sys.executable, str(START_CELL), '--help'], capture_output=True, text=True, timeout=60
+        ).stdout
+    )
 
 
 def _python_files():
@@ -226,8 +296,20 @@ def _python_files():
 #: what runs in the cell (nodes, their helpers, the cell's scripts): no unpickling there
 #: either; the experiment tooling's result cache (sim_phantom.sweep, trade_study.py)
 #: unpickles files of its own cache folder, reported, not refused
-CELL_RUNTIME = ('_node.py', 'edge.py', 'start_cell.py', 'record.py', 'soak.py', 'monitor.py',
-                'driver.py', 'tracker.py', 'control.py', 'state.py', 'model_update.py', 'scene.py')
+CELL_RUNTIME = (
+    '_node.py',
+    'edge.py',
+    'start_cell.py',
+    'record.py',
+    'soak.py',
+    'monitor.py',
+    'driver.py',
+    'tracker.py',
+    'control.py',
+    'state.py',
+    'model_update.py',
+    'scene.py',
+)
 
 
 def test_no_eval_exec_unsafe_yaml_pickle_or_shell_in_the_cell():
@@ -240,8 +322,8 @@ def test_no_eval_exec_unsafe_yaml_pickle_or_shell_in_the_cell():
     for tree in trees.values():
         for node in ast.walk(tree):
             if isinstance(node, ast.ClassDef) and any(
-                    isinstance(b, ast.Attribute) and b.attr in ('SafeLoader', 'CSafeLoader')
-                    for b in node.bases):
+                isinstance(b, ast.Attribute) and b.attr in ('SafeLoader', 'CSafeLoader') for b in node.bases
+            ):
                 safe_loaders.add(node.name)
     for path, tree in trees.items():
         rel = path.relative_to(ROOT)
@@ -254,19 +336,27 @@ def test_no_eval_exec_unsafe_yaml_pickle_or_shell_in_the_cell():
                     bad.append(f'{rel}:{node.lineno} {name}()')
                 if owner in ('pickle', 'marshal') and name.startswith('load'):
                     (bad if path.name.endswith(CELL_RUNTIME) else notes).append(
-                        f'{rel}:{node.lineno} {owner}.{name}()')
+                        f'{rel}:{node.lineno} {owner}.{name}()'
+                    )
                 if owner == 'os' and name in ('system', 'popen'):
                     bad.append(f'{rel}:{node.lineno} os.{name}()')
                 if owner == 'yaml' and name in ('unsafe_load', 'full_load', 'load_all'):
                     bad.append(f'{rel}:{node.lineno} yaml.{name}()')
                 if owner == 'yaml' and name == 'load':
                     loader = {k.arg: k.value for k in node.keywords}.get('Loader')
-                    lname = (loader.id if isinstance(loader, ast.Name) else
-                             loader.attr if isinstance(loader, ast.Attribute) else '')
+                    lname = (
+                        loader.id
+                        if isinstance(loader, ast.Name)
+                        else loader.attr
+                        if isinstance(loader, ast.Attribute)
+                        else ''
+                    )
                     if lname not in safe_loaders | {'SafeLoader', 'CSafeLoader'}:
                         bad.append(f'{rel}:{node.lineno} yaml.load(Loader={lname or "?"})')
                 for k in node.keywords:
-                    if k.arg == 'shell' and not (isinstance(k.value, ast.Constant) and k.value.value is False):
+                    if k.arg == 'shell' and not (
+                        isinstance(k.value, ast.Constant) and k.value.value is False
+                    ):
                         bad.append(f'{rel}:{node.lineno} shell=True')
     assert len(trees) > 40
     assert not bad, bad

@@ -1,4 +1,5 @@
 """The benchmark's own arithmetic (scripts/bench_graph.py), without a graph."""
+
 import importlib.util
 import pathlib
 
@@ -19,11 +20,11 @@ def test_latency_against_stalls_splits_the_periods_a_stall_met():
     stamp to twist it overlaps (or that start within the shadow after it) are late by the
     stall; they, and only they, are counted as met by it."""
     bg = _bench_graph()
-    t_img = 100.0 + np.arange(300) / 30.0                 # image stamps, wall seconds
+    t_img = 100.0 + np.arange(300) / 30.0  # image stamps, wall seconds
     lat = np.full(t_img.size, 0.012)
     s, e = 103.0, 103.1
-    hit = (t_img < e) & (t_img + lat > s)                  # in flight during the stall
-    lat[hit] = e - t_img[hit] + 0.012                      # delivered after it
+    hit = (t_img < e) & (t_img + lat > s)  # in flight during the stall
+    lat[hit] = e - t_img[hit] + 0.012  # delivered after it
     series = [[float(a + b), float(b)] for a, b in zip(t_img, lat)]
     shadow = (t_img >= e) & (t_img < e + bg.STALL_SHADOW_S)
     out = bg.latency_against_stalls(series, [(s, e)], 1e3 / 30.0)
@@ -39,11 +40,12 @@ def test_a_variant_is_parsed_and_applied_to_the_cell_parameters(tmp_path):
     for the variant's runs only; a malformed item is refused naming it."""
     import pytest
     import yaml
+
     bg = _bench_graph()
-    v = bg.parse_variant(['sim_phantom.noise_delay=0.0', 'stereo_tracker.drain=all',
-                          'sim_phantom.catch_up=0.25'])
-    assert v == {'sim_phantom': {'noise_delay': 0.0, 'catch_up': 0.25},
-                 'stereo_tracker': {'drain': 'all'}}
+    v = bg.parse_variant(
+        ['sim_phantom.noise_delay=0.0', 'stereo_tracker.drain=all', 'sim_phantom.catch_up=0.25']
+    )
+    assert v == {'sim_phantom': {'noise_delay': 0.0, 'catch_up': 0.25}, 'stereo_tracker': {'drain': 'all'}}
     base = yaml.safe_load((ROOT / 'config' / 'cell.yaml').read_text())
     d = yaml.safe_load(bg.params_file(60.0, tmp_path / 'p.yaml', v).read_text())
     assert d['sim_phantom']['ros__parameters']['noise_delay'] == 0.0

@@ -4,6 +4,7 @@ Truth tracking (the true tip and shape + 0.1 mm noise) except the last test, whi
 renders and tracks the stereo images. The short scene (30 mm target) and a copy of it
 with the target shifted 10 mm sideways (along world +x, 90 deg from the initial bevel
 direction, world -y)."""
+
 from __future__ import annotations
 
 import pathlib
@@ -39,7 +40,7 @@ def test_fused_reaches_a_shifted_target(fused_shifted):
     assert r['exit_reason'].startswith('target reached'), r['exit_reason']
     assert r['lateral_mm'] <= 1.0 and abs(r['axial_mm']) <= 1.0, (r['lateral_mm'], r['axial_mm'])
     lo, hi = r['j6_range_deg']
-    assert -360.0 < lo and hi < 360.0          # the wrist never reached a limit
+    assert -360.0 < lo and hi < 360.0  # the wrist never reached a limit
 
 
 def test_none_misses_the_shifted_target():
@@ -50,15 +51,21 @@ def test_none_misses_the_shifted_target():
 
 def _series(loop):
     L = loop.log
-    return (np.array(L['t']), np.array(L['tip_truth']), np.array(L['k_t']), np.array(L['twist']),
-            list(L['phase']))
+    return (
+        np.array(L['t']),
+        np.array(L['tip_truth']),
+        np.array(L['k_t']),
+        np.array(L['twist']),
+        list(L['phase']),
+    )
 
 
 def test_deterministic_for_a_seed():
     runs = []
     for _ in range(2):
-        loop = ClosedLoop(short_scene(SHIFT), LoopSettings(strategy='fused', truth_tracking=True,
-                                                           max_time=15.0, seed=7))
+        loop = ClosedLoop(
+            short_scene(SHIFT), LoopSettings(strategy='fused', truth_tracking=True, max_time=15.0, seed=7)
+        )
         loop.run()
         runs.append(_series(loop))
     (t1, p1, k1, w1, ph1), (t2, p2, k2, w2, ph2) = runs
@@ -66,8 +73,9 @@ def test_deterministic_for_a_seed():
     assert np.array_equal(p1, p2) and np.array_equal(k1, k2) and np.array_equal(w1, w2)
     assert ph1 == ph2
     # and another seed gives another noise realisation
-    other = ClosedLoop(short_scene(SHIFT), LoopSettings(strategy='fused', truth_tracking=True,
-                                                        max_time=15.0, seed=8))
+    other = ClosedLoop(
+        short_scene(SHIFT), LoopSettings(strategy='fused', truth_tracking=True, max_time=15.0, seed=8)
+    )
     other.run()
     assert not np.array_equal(np.array(other.log['tip_truth']), p1)
 
@@ -104,4 +112,4 @@ def test_with_the_cameras_k_t_is_within_10_percent_of_the_phantom_once_20_mm_are
     assert d[-1] > 0.024, d[-1]
     after = k[d >= 0.020]
     assert after.size > 30 and np.all(np.abs(after / true - 1.0) <= 0.10), (after.min(), after.max())
-    assert k[0] == pytest.approx(1e4)             # it did start from the initial value
+    assert k[0] == pytest.approx(1e4)  # it did start from the initial value

@@ -5,6 +5,7 @@ there, the numba kernels compiled at build time into the install tree (a new pro
 loads them from the cache, compiles none), and installed nodes that start from the
 install alone and end cleanly on a signal. Plus, without a build: the checkout's root
 config/ is made of relative links to the packages' own config files."""
+
 from __future__ import annotations
 
 import json
@@ -33,11 +34,21 @@ PACKAGES = list(EXECUTABLES)
 #: the packages with numba kernels (``<pkg>.warmup``), compiled at install
 KERNEL_PACKAGES = ('needle_model', 'needle_controller', 'stereo_tracker', 'sim_phantom')
 #: what the nodes look up with ``needle_model.edge.find_config`` and the package owning each
-NODE_CONFIG = {'scenes/default.yaml': 'sim_phantom', 'viper_s650.yaml': 'viper_driver',
-               'fastdds.xml': 'needle_model', 'cell.yaml': 'needle_model'}
+NODE_CONFIG = {
+    'scenes/default.yaml': 'sim_phantom',
+    'viper_s650.yaml': 'viper_driver',
+    'fastdds.xml': 'needle_model',
+    'cell.yaml': 'needle_model',
+}
 #: variables that would point a process at the checkout or at another Fast DDS set-up
-CHECKOUT_ENVS = ('NEEDLE_CELL_CONFIG_DIR', 'FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_DEFAULT_PROFILES_FILE',
-                 'FASTDDS_BUILTIN_TRANSPORTS', 'PYTHONPATH', 'NUMBA_CACHE_DIR')
+CHECKOUT_ENVS = (
+    'NEEDLE_CELL_CONFIG_DIR',
+    'FASTRTPS_DEFAULT_PROFILES_FILE',
+    'FASTDDS_DEFAULT_PROFILES_FILE',
+    'FASTDDS_BUILTIN_TRANSPORTS',
+    'PYTHONPATH',
+    'NUMBA_CACHE_DIR',
+)
 
 
 def package_config_files(pkg: str) -> list[str]:
@@ -76,6 +87,7 @@ def test_find_config_in_the_checkout_gives_the_root_config_path():
     """In the checkout the lookup answers with the root config/ path (the one the docs
     and scripts name), which is the package's file."""
     from needle_model.edge import find_config
+
     env = os.environ.pop('NEEDLE_CELL_CONFIG_DIR', None)
     try:
         for rel, pkg in NODE_CONFIG.items():
@@ -98,8 +110,12 @@ def workspace(tmp_path_factory):
     assert colcon, 'colcon (requirements.txt) is not installed in this environment'
     ws = tmp_path_factory.mktemp('ws')
     for pkg in PACKAGES:
-        shutil.copytree(ROOT / 'src' / pkg, ws / 'src' / pkg, symlinks=False,
-                        ignore=shutil.ignore_patterns('__pycache__', '*.egg-info'))
+        shutil.copytree(
+            ROOT / 'src' / pkg,
+            ws / 'src' / pkg,
+            symlinks=False,
+            ignore=shutil.ignore_patterns('__pycache__', '*.egg-info'),
+        )
     env = {k: v for k, v in os.environ.items() if k not in CHECKOUT_ENVS}
     env['AMENT_PREFIX_PATH'] = str(VENV)
     run = subprocess.run([colcon, 'build'], cwd=ws, env=env, capture_output=True, text=True, timeout=1800)
@@ -115,16 +131,23 @@ def installed_env(install: pathlib.Path) -> dict[str, str]:
     base = {k: v for k, v in os.environ.items() if k not in CHECKOUT_ENVS}
     out = subprocess.run(['sh', '-c', script], env=base, capture_output=True, check=True, timeout=60).stdout
     env = dict(item.split('=', 1) for item in out.decode().split('\0') if '=' in item)
-    env.update(ROS_DOMAIN_ID=str(domain_id()), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-               PYTHONUNBUFFERED='1')
+    env.update(
+        ROS_DOMAIN_ID=str(domain_id()), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST', PYTHONUNBUFFERED='1'
+    )
     assert str(install) in env['PYTHONPATH'].split(os.pathsep)[0], env['PYTHONPATH']
     return env
 
 
 def run_installed(install: pathlib.Path, code: str, cwd: pathlib.Path) -> dict:
     """``code`` (prints one JSON line last) in a new interpreter of the installed env."""
-    run = subprocess.run([sys.executable, '-c', code], cwd=cwd, env=installed_env(install),
-                         capture_output=True, text=True, timeout=300)
+    run = subprocess.run(
+        [sys.executable, '-c', code],
+        cwd=cwd,
+        env=installed_env(install),
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
     return json.loads(run.stdout.strip().splitlines()[-1])
 
@@ -139,8 +162,10 @@ def test_every_executable_is_where_ros2_run_looks(workspace, tmp_path):
         marker = workspace / pkg / 'share' / 'ament_index' / 'resource_index' / 'packages' / pkg
         assert marker.is_file(), marker
         assert (workspace / pkg / 'share' / pkg / 'package.xml').is_file()
-    code = ('import json; from ament_index_python.packages import get_package_prefix\n'
-            f'print(json.dumps({{p: get_package_prefix(p) for p in {PACKAGES!r}}}))')
+    code = (
+        'import json; from ament_index_python.packages import get_package_prefix\n'
+        f'print(json.dumps({{p: get_package_prefix(p) for p in {PACKAGES!r}}}))'
+    )
     prefixes = run_installed(workspace, code, tmp_path)
     assert prefixes == {pkg: str(workspace / pkg) for pkg in PACKAGES}
 
@@ -155,12 +180,14 @@ def test_every_config_file_is_installed_under_share_and_found_there(workspace, t
             installed = workspace / pkg / 'share' / pkg / 'config' / rel
             assert installed.is_file(), installed
             assert installed.read_bytes() == (ROOT / 'src' / pkg / 'config' / rel).read_bytes(), installed
-    code = ('import json; from needle_model import edge\n'
-            f'found = {{r: edge.find_config(r) for r in {list(NODE_CONFIG)!r}}}\n'
-            'env = {"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}\n'
-            'edge.localhost_defaults(env)\n'
-            'print(json.dumps({"found": found, "profile": env.get("FASTRTPS_DEFAULT_PROFILES_FILE"),'
-            ' "edge": edge.__file__}))')
+    code = (
+        'import json; from needle_model import edge\n'
+        f'found = {{r: edge.find_config(r) for r in {list(NODE_CONFIG)!r}}}\n'
+        'env = {"ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST"}\n'
+        'edge.localhost_defaults(env)\n'
+        'print(json.dumps({"found": found, "profile": env.get("FASTRTPS_DEFAULT_PROFILES_FILE"),'
+        ' "edge": edge.__file__}))'
+    )
     got = run_installed(workspace, code, tmp_path)
     assert got['edge'].startswith(str(workspace / 'needle_model')), got['edge']
     for rel, pkg in NODE_CONFIG.items():
@@ -176,23 +203,25 @@ def test_the_kernels_are_compiled_at_build_time_into_the_install(workspace, tmp_
     for pkg in KERNEL_PACKAGES:
         cache = workspace / pkg / 'lib' / 'python3.11' / 'site-packages' / pkg / '__pycache__'
         assert sorted(cache.glob('*.nbi')), f'no numba cache index in {cache}'
-    code = ('import contextlib, importlib, io, json, sys\n'
-            'from numba.core.dispatcher import Dispatcher\n'
-            f'pkgs = {list(KERNEL_PACKAGES)!r}\n'
-            'with contextlib.redirect_stdout(io.StringIO()):\n'
-            '    for p in pkgs:\n'
-            '        importlib.import_module(p + ".warmup").main()\n'
-            'out = {}\n'
-            'for name, mod in list(sys.modules.items()):\n'
-            '    top = name.split(".")[0]\n'
-            '    if top not in pkgs:\n'
-            '        continue\n'
-            '    for attr, f in list(vars(mod).items()):\n'
-            '        if isinstance(f, Dispatcher) and f.signatures:\n'
-            '            s = f.stats\n'
-            '            out[f"{name}.{attr}"] = {"file": mod.__file__, "hits": sum(s.cache_hits.values()),\n'
-            '                                    "misses": sum(s.cache_misses.values())}\n'
-            'print(json.dumps(out))')
+    code = (
+        'import contextlib, importlib, io, json, sys\n'
+        'from numba.core.dispatcher import Dispatcher\n'
+        f'pkgs = {list(KERNEL_PACKAGES)!r}\n'
+        'with contextlib.redirect_stdout(io.StringIO()):\n'
+        '    for p in pkgs:\n'
+        '        importlib.import_module(p + ".warmup").main()\n'
+        'out = {}\n'
+        'for name, mod in list(sys.modules.items()):\n'
+        '    top = name.split(".")[0]\n'
+        '    if top not in pkgs:\n'
+        '        continue\n'
+        '    for attr, f in list(vars(mod).items()):\n'
+        '        if isinstance(f, Dispatcher) and f.signatures:\n'
+        '            s = f.stats\n'
+        '            out[f"{name}.{attr}"] = {"file": mod.__file__, "hits": sum(s.cache_hits.values()),\n'
+        '                                    "misses": sum(s.cache_misses.values())}\n'
+        'print(json.dumps(out))'
+    )
     kernels = run_installed(workspace, code, tmp_path)
     for pkg in KERNEL_PACKAGES:
         assert any(k.startswith(pkg + '.') for k in kernels), f'no kernel of {pkg} ran: {sorted(kernels)}'
@@ -213,9 +242,15 @@ def _signal_caught(pid: int, sig: int) -> bool:
 
 def _start_installed(workspace, tmp_path, pkg: str, exe: str, *args: str):
     log = open(tmp_path / f'{exe}.log', 'wb')
-    proc = subprocess.Popen([str(workspace / pkg / 'lib' / pkg / exe), *args], cwd=tmp_path,
-                            env=installed_env(workspace), stdin=subprocess.DEVNULL, stdout=log,
-                            stderr=subprocess.STDOUT, start_new_session=True)
+    proc = subprocess.Popen(
+        [str(workspace / pkg / 'lib' / pkg / exe), *args],
+        cwd=tmp_path,
+        env=installed_env(workspace),
+        stdin=subprocess.DEVNULL,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+    )
     return proc, log
 
 
@@ -245,14 +280,22 @@ def test_an_installed_node_runs_from_the_install_alone(workspace, tmp_path):
     ends it cleanly (exit 0, its final stats line, no traceback)."""
     share = workspace / 'viper_driver' / 'share' / 'viper_driver' / 'config' / 'viper_s650.yaml'
     exe = workspace / 'viper_driver' / 'lib' / 'viper_driver' / 'viper_driver'
-    run = subprocess.run([str(exe), '--ros-args', '-p', 'rate:=-5.0'], cwd=tmp_path,
-                         env=installed_env(workspace), capture_output=True, text=True, timeout=120)
+    run = subprocess.run(
+        [str(exe), '--ros-args', '-p', 'rate:=-5.0'],
+        cwd=tmp_path,
+        env=installed_env(workspace),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     out = run.stdout + run.stderr
     assert run.returncode == 2, out
     assert 'rate' in out and '[1, 1000]' in out
     assert 'Traceback' not in out, out
-    code = ('import importlib, json\n'
-            f'print(json.dumps({{p: importlib.import_module(p).__file__ for p in {PACKAGES!r}}}))')
+    code = (
+        'import importlib, json\n'
+        f'print(json.dumps({{p: importlib.import_module(p).__file__ for p in {PACKAGES!r}}}))'
+    )
     files = run_installed(workspace, code, tmp_path)
     for pkg, f in files.items():
         assert f.startswith(str(workspace / pkg)), f'{pkg} imported from {f}, not from the install'
@@ -260,7 +303,7 @@ def test_an_installed_node_runs_from_the_install_alone(workspace, tmp_path):
     proc, log = _start_installed(workspace, tmp_path, 'viper_driver', 'viper_driver')
     text = lambda: (tmp_path / 'viper_driver.log').read_text(errors='replace')  # noqa: E731
     try:
-        with Probe(domain_id()) as probe:       # it answers ~/stats: it spins
+        with Probe(domain_id()) as probe:  # it answers ~/stats: it spins
             assert probe.call(Trigger, '/viper_driver/stats', timeout=120.0).success
     finally:
         os.killpg(proc.pid, signal.SIGINT)

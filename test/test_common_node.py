@@ -1,5 +1,6 @@
 """The small shared pieces of the nodes (needle_model.edge, needle_model.common_node),
 without a graph."""
+
 import os
 
 import numpy as np
@@ -19,7 +20,7 @@ def test_the_run_histogram_gives_the_percentiles_of_its_samples_to_half_a_bin():
     h = DurationHistogram(bin_s=5e-4, max_s=0.05)
     for v in x:
         h.add(float(v))
-    h.add(float('nan'))                         # ignored
+    h.add(float('nan'))  # ignored
     s = h.summary()
     assert s['n'] == x.size
     for key, q in (('p50', 50), ('p95', 95)):
@@ -33,12 +34,17 @@ def test_the_recent_summary_is_numpy_percentiles_in_ms():
     x = [0.001, 0.002, 0.003, float('inf'), 0.010]
     s = ms_summary(x)
     finite = np.array([0.001, 0.002, 0.003, 0.010]) * 1e3
-    assert s == {'n': 4, 'p50': round(float(np.percentile(finite, 50)), 2),
-                 'p95': round(float(np.percentile(finite, 95)), 2), 'max': 10.0}
+    assert s == {
+        'n': 4,
+        'p50': round(float(np.percentile(finite, 50)), 2),
+        'p95': round(float(np.percentile(finite, 95)), 2),
+        'max': 10.0,
+    }
 
 
-@pytest.mark.parametrize('frame_id, n', [('world', 127), ('w', 3), ('world', 0), ('abcd', 1),
-                                         ('camera_left_optical', 64)])
+@pytest.mark.parametrize(
+    'frame_id, n', [('world', 127), ('w', 3), ('world', 0), ('abcd', 1), ('camera_left_optical', 64)]
+)
 def test_the_array_built_pose_array_is_byte_for_byte_what_rclpy_serializes(frame_id, n):
     """pose_array_cdr against rclpy's own serializer (the reference), for frame names of
     every length modulo 4 and 8 (the CDR padding) and an empty array: the same length and
@@ -49,10 +55,11 @@ def test_the_array_built_pose_array_is_byte_for_byte_what_rclpy_serializes(frame
     from rclpy.serialization import deserialize_message, serialize_message
 
     from needle_model.edge import pose_array_cdr, tangent_quaternion, tangent_quaternions
+
     rng = np.random.default_rng(n)
     pts = rng.normal(size=(n, 3))
     tg = rng.normal(size=(n, 3))
-    tg[:1] = [0.0, 0.0, -1.0]                  # the flipped tangent branch
+    tg[:1] = [0.0, 0.0, -1.0]  # the flipped tangent branch
     q = tangent_quaternions(tg)
     for qi, ti in zip(q, tg):
         assert np.allclose(qi, tangent_quaternion(ti), atol=1e-15)
@@ -62,7 +69,9 @@ def test_the_array_built_pose_array_is_byte_for_byte_what_rclpy_serializes(frame
     for p, qq in zip(pts, q):
         pose = Pose()
         pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
-        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = (float(v) for v in qq)
+        pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = (
+            float(v) for v in qq
+        )
         ref.poses.append(pose)
     raw = pose_array_cdr(stamp, frame_id, pts, q)
     want = serialize_message(ref)
@@ -91,6 +100,7 @@ def test_the_array_built_pose_stamped_is_byte_for_byte_what_rclpy_serializes(fra
     from rclpy.serialization import deserialize_message, serialize_message
 
     from needle_model.edge import pose_stamped_cdr
+
     stamp = Time(sec=1797070427, nanosec=935123456)
     p, q = [0.1, -0.2, 0.3], [0.5, -0.5, 0.5, 0.5]
     ref = PoseStamped()
@@ -107,8 +117,12 @@ def test_the_array_built_pose_stamped_is_byte_for_byte_what_rclpy_serializes(fra
     back = deserialize_message(raw, PoseStamped)
     assert back.header.frame_id == frame_id and back.header.stamp == stamp
     assert [back.pose.position.x, back.pose.position.y, back.pose.position.z] == p
-    assert [back.pose.orientation.x, back.pose.orientation.y, back.pose.orientation.z,
-            back.pose.orientation.w] == q
+    assert [
+        back.pose.orientation.x,
+        back.pose.orientation.y,
+        back.pose.orientation.z,
+        back.pose.orientation.w,
+    ] == q
 
 
 def test_a_restamped_serialized_message_is_what_rclpy_serializes_with_that_stamp():
@@ -123,6 +137,7 @@ def test_a_restamped_serialized_message_is_what_rclpy_serializes_with_that_stamp
     from sensor_msgs.msg import CameraInfo
 
     from needle_model.edge import stamped_cdr
+
     info = CameraInfo()
     info.header.frame_id, info.width, info.height = 'left_camera', 640, 480
     info.distortion_model, info.d = 'plumb_bob', [0.0] * 5
@@ -172,17 +187,28 @@ def test_tune_malloc_reuses_the_heap_for_image_sized_blocks():
     against 1.0 ms for one image from one process to another.)"""
     import subprocess
     import sys
-    env = {k: v for k, v in os.environ.items() if k not in
-           ('MALLOC_MMAP_THRESHOLD_', 'MALLOC_TRIM_THRESHOLD_', 'GLIBC_TUNABLES', 'NEEDLE_TUNE_MALLOC')}
+
+    env = {
+        k: v
+        for k, v in os.environ.items()
+        if k
+        not in ('MALLOC_MMAP_THRESHOLD_', 'MALLOC_TRIM_THRESHOLD_', 'GLIBC_TUNABLES', 'NEEDLE_TUNE_MALLOC')
+    }
 
     def probe(mode, extra=None):
-        out = subprocess.run([sys.executable, '-c', _MALLOC_PROBE, mode], env={**env, **(extra or {})},
-                             capture_output=True, text=True, check=True).stdout.split()
+        out = subprocess.run(
+            [sys.executable, '-c', _MALLOC_PROBE, mode],
+            env={**env, **(extra or {})},
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.split()
         return out[0], int(out[1])
+
     took, tuned = probe('tuned')
     held, static = probe('static')
     assert took == 'True' and held == 'True'
-    assert static > 600 * 20, static                  # about 50 faults a buffer here
+    assert static > 600 * 20, static  # about 50 faults a buffer here
     assert tuned < 600, tuned
     for extra in ({'MALLOC_MMAP_THRESHOLD_': '131072'}, {'NEEDLE_TUNE_MALLOC': '0'}):
         assert probe('tuned', extra)[0] == 'False'
@@ -195,6 +221,7 @@ def test_the_last_pose_is_read_straight_from_the_serialized_bytes():
     from rclpy.serialization import serialize_message
 
     from needle_model.edge import last_pose_of_pose_array_cdr, pose_to_matrix, quaternion_to_matrix
+
     for fid, n in (('world', 127), ('w', 1), ('abcdefg', 5)):
         msg = PoseArray()
         msg.header.frame_id = fid
@@ -214,8 +241,9 @@ def test_the_last_pose_is_read_straight_from_the_serialized_bytes():
 
 
 @pytest.mark.parametrize('frame_id', ['', 'l', 'left_camera', 'abc'])
-@pytest.mark.parametrize('encoding, shape', [('mono8', (480, 640)), ('mono8', (3, 5)),
-                                             ('rgb8', (2, 3, 3)), ('8UC1', (7, 1))])
+@pytest.mark.parametrize(
+    'encoding, shape', [('mono8', (480, 640)), ('mono8', (3, 5)), ('rgb8', (2, 3, 3)), ('8UC1', (7, 1))]
+)
 def test_the_array_built_image_is_what_rclpy_serializes_and_reads_back(frame_id, encoding, shape):
     """image_cdr against rclpy's serializer (same length; rclpy's deserializer gives the
     same message: the bytes differ only in rclpy's uninitialised padding), and RawImage
@@ -225,6 +253,7 @@ def test_the_array_built_image_is_what_rclpy_serializes_and_reads_back(frame_id,
     from sensor_msgs.msg import Image
 
     from needle_model.edge import RawImage, image_cdr
+
     a = np.random.default_rng(len(frame_id)).integers(0, 256, shape, dtype=np.uint8)
     stamp = Time(sec=1797070427, nanosec=935123456)
     ref = Image()
@@ -248,12 +277,13 @@ def test_bytes_that_are_not_an_image_are_refused():
     from builtin_interfaces.msg import Time
 
     from needle_model.edge import RawImage, image_cdr
+
     raw = image_cdr(Time(sec=1, nanosec=2), 'left_camera', np.zeros((4, 6), np.uint8))
     for cut in range(len(raw) - 1):
         with pytest.raises(ValueError):
             RawImage(raw[:cut])
     with pytest.raises(ValueError):
-        RawImage(b'\x01\x00' + raw[2:])                # big-endian CDR: not what rmw writes
+        RawImage(b'\x01\x00' + raw[2:])  # big-endian CDR: not what rmw writes
     with pytest.raises(ValueError):
         image_cdr(Time(), 'x', np.zeros((0, 4), np.uint8))
 
@@ -263,6 +293,7 @@ def test_the_vectorised_z_axes_are_quaternion_to_matrix_columns():
     quaternions (and near-unit ones, within its 1e-3 tolerance) to 1e-15; NaN rows
     exactly where quaternion_to_matrix raises (NaN, inf, zero, norm 1.01)."""
     from needle_model.edge import quaternion_to_matrix, quaternion_z_axes
+
     rng = np.random.default_rng(4)
     q = rng.normal(size=(200, 4))
     q /= np.linalg.norm(q, axis=1)[:, None]
@@ -292,18 +323,23 @@ def test_the_cores_import_without_rclpy():
     import pathlib
     import subprocess
     import sys
+
     root = pathlib.Path(__file__).resolve().parents[1] / 'src'
-    mods = sorted(f'{p.parent.name}.{p.stem}' for p in root.glob('*/*/*.py')
-                  if p.parent.name == p.parent.parent.name and not p.stem.endswith('_node')
-                  and p.stem != '__init__')
+    mods = sorted(
+        f'{p.parent.name}.{p.stem}'
+        for p in root.glob('*/*/*.py')
+        if p.parent.name == p.parent.parent.name and not p.stem.endswith('_node') and p.stem != '__init__'
+    )
     assert 'needle_model.edge' in mods and 'needle_model.model' in mods and len(mods) >= 25
-    code = ('import importlib, sys\n'
-            f'for m in {mods!r}:\n'
-            '    importlib.import_module(m)\n'
-            'top = {k.split(".")[0] for k in sys.modules}\n'
-            'ros = sorted(t for t in top if t.endswith(("_msgs", "_srvs", "_interfaces"))\n'
-            '             or t.startswith(("rclpy", "rcl_", "rosidl", "rosbag2", "rmw")))\n'
-            'print(ros)\n')
+    code = (
+        'import importlib, sys\n'
+        f'for m in {mods!r}:\n'
+        '    importlib.import_module(m)\n'
+        'top = {k.split(".")[0] for k in sys.modules}\n'
+        'ros = sorted(t for t in top if t.endswith(("_msgs", "_srvs", "_interfaces"))\n'
+        '             or t.startswith(("rclpy", "rcl_", "rosidl", "rosbag2", "rmw")))\n'
+        'print(ros)\n'
+    )
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == '[]', f'ROS modules imported by the cores: {out.stdout}'
@@ -316,6 +352,7 @@ def test_gc_pauses_counts_each_generation_and_resets():
     import time
 
     from needle_model.edge import gc_pauses
+
     g = gc_pauses()
     g.reset()
     t = time.perf_counter()
@@ -323,7 +360,7 @@ def test_gc_pauses_counts_each_generation_and_resets():
     took = time.perf_counter() - t
     gc.collect(0)
     s = g.summary()
-    assert s['gen2']['n'] == 1 and 0 < s['gen2']['max_ms'] <= took * 1e3 + 1e-3   # rounded to us
+    assert s['gen2']['n'] == 1 and 0 < s['gen2']['max_ms'] <= took * 1e3 + 1e-3  # rounded to us
     assert s['gen0']['n'] >= 1
     g.reset()
     assert g.summary()['gen2'] == {'n': 0, 'total_ms': 0.0, 'max_ms': 0.0}

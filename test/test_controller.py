@@ -5,20 +5,33 @@ random and on model Jacobians, the duty-cycling state machine driven through the
 model itself, each strategy's twist structure, stop and safety cases, the model rebuilt
 from the published state, and a closed loop with a finer needle model as the plant.
 """
+
 import math
 
 import numpy as np
 import pytest
 
-from needle_controller.control import (STRATEGIES, ConfigError, ControllerConfig, HybridController,
-                                       bevel_error, desired_velocity, duty_cycle,
-                                       insertion_twist, null_projector, pinv, sliding_mode,
-                                       steer_angle, task_hierarchy, task_hierarchy_reference,
-                                       wrap_angle)
+from needle_controller.control import (
+    STRATEGIES,
+    ConfigError,
+    ControllerConfig,
+    HybridController,
+    bevel_error,
+    desired_velocity,
+    duty_cycle,
+    insertion_twist,
+    null_projector,
+    pinv,
+    sliding_mode,
+    steer_angle,
+    task_hierarchy,
+    task_hierarchy_reference,
+    wrap_angle,
+)
 from needle_controller.state import ModelBuilder, ModelStateError, tip_frame
 from needle_model.demo import insert_straight
 from needle_model.errors import ConvergenceError
-from needle_model.frames import exp_so3, log_so3, rot_axis
+from needle_model.frames import log_so3, rot_axis
 from needle_model.jacobian import jacobian_fast
 from needle_model.model import Tissue, VirtualSpringsModel
 from needle_model.needle import Needle
@@ -50,8 +63,15 @@ def twist_apply(model, twist, dt):
     """Move the base by twist * dt, sub-stepped like the truth physics (quarter spacing,
     0.5 deg) so the cut path is sampled finely."""
     twist = np.asarray(twist, float)
-    n = max(1, math.ceil(max(np.linalg.norm(twist[:3]) * dt / (0.25 * model.spacing),
-                             np.linalg.norm(twist[3:]) * dt / math.radians(0.5))))
+    n = max(
+        1,
+        math.ceil(
+            max(
+                np.linalg.norm(twist[:3]) * dt / (0.25 * model.spacing),
+                np.linalg.norm(twist[3:]) * dt / math.radians(0.5),
+            )
+        ),
+    )
     for _ in range(n):
         model.move_base(twist, dt / n)
 
@@ -80,12 +100,12 @@ def test_desired_velocity_points_at_the_target_with_the_given_norm():
 
 
 def test_bevel_error_is_the_angle_from_the_desired_direction_to_the_bevel():
-    assert bevel_error(np.array([0.0, -1.0, 1.0])) == pytest.approx(0.0)      # bevel = -y
+    assert bevel_error(np.array([0.0, -1.0, 1.0])) == pytest.approx(0.0)  # bevel = -y
     for deg in (-170, -135, -90, -30, 0, 30, 90, 135, 170):
         a = math.radians(deg)
-        v = np.array([math.sin(a), -math.cos(a), 0.5])          # bevel turned by a about +z
+        v = np.array([math.sin(a), -math.cos(a), 0.5])  # bevel turned by a about +z
         assert bevel_error(v) == pytest.approx(-a)
-    assert bevel_error(np.array([0.0, 1.0, 1.0])) == pytest.approx(math.pi)   # wrapped, not -pi
+    assert bevel_error(np.array([0.0, 1.0, 1.0])) == pytest.approx(math.pi)  # wrapped, not -pi
     assert bevel_error(np.array([0.0, 0.0, 1.0])) == 0.0
 
 
@@ -114,7 +134,7 @@ def test_sliding_mode_is_piecewise_continuous_odd_and_saturated():
     assert sliding_mode(0.0, w) == 0.0
     assert sliding_mode(q, w) == pytest.approx(-w)
     assert sliding_mode(-q, w) == pytest.approx(w)
-    for eps in (1e-6, 1e-9):              # continuous at +-pi/4
+    for eps in (1e-6, 1e-9):  # continuous at +-pi/4
         assert sliding_mode(q - eps, w) == pytest.approx(sliding_mode(q + eps, w), abs=1e-5)
         assert sliding_mode(-q + eps, w) == pytest.approx(sliding_mode(-q - eps, w), abs=1e-5)
     for s in np.linspace(-3.1, 3.1, 63):
@@ -130,13 +150,13 @@ def test_sliding_mode_is_piecewise_continuous_odd_and_saturated():
 def test_duty_cycle_switch_and_clamping():
     k_nat, L = 1.07, 0.01
     dc, k_eff, th_dc = duty_cycle(0.0, k_nat, L)
-    assert (dc, k_eff) == (1.0, 0.0) and th_dc == pytest.approx(k_nat * L)        # eq. 23
+    assert (dc, k_eff) == (1.0, 0.0) and th_dc == pytest.approx(k_nat * L)  # eq. 23
     dc, k_eff, _ = duty_cycle(0.5 * th_dc, k_nat, L)
-    assert k_eff == pytest.approx(0.5 * th_dc / L) and dc == pytest.approx(0.5)    # eqs. 21, 24
-    for theta in (th_dc, 2 * th_dc, math.pi):              # no duty cycle beyond the switch
+    assert k_eff == pytest.approx(0.5 * th_dc / L) and dc == pytest.approx(0.5)  # eqs. 21, 24
+    for theta in (th_dc, 2 * th_dc, math.pi):  # no duty cycle beyond the switch
         dc, k_eff, _ = duty_cycle(theta, k_nat, L)
         assert dc == 0.0 and k_eff == pytest.approx(k_nat)
-    assert duty_cycle(0.001, 0.0, L) == (0.0, 0.0, 0.0)      # symmetric tip: no curvature
+    assert duty_cycle(0.001, 0.0, L) == (0.0, 0.0, 0.0)  # symmetric tip: no curvature
 
 
 # ============================================================================ algebra
@@ -153,11 +173,11 @@ def test_pinv_is_exact_above_the_threshold_and_bounded_below():
         A = U @ np.diag([1.0, 0.5, s]) @ V[:3]
         gains.append(np.linalg.norm(pinv(A, 1e-9, t, t) @ U[:, 2]))
     gains = np.array(gains)
-    assert gains.max() <= 1 / t + 1e-9                  # never above 1/threshold
+    assert gains.max() <= 1 / t + 1e-9  # never above 1/threshold
     s = np.linspace(1e-4, 0.06, 200)
-    np.testing.assert_allclose(gains[s >= t], 1 / s[s >= t], rtol=1e-12)    # exact above
-    assert np.all(np.diff(gains[s < t]) > 0)            # continuous ramp, no jump
-    assert not np.any(pinv(np.zeros((1, 6))))           # truncated, not inf
+    np.testing.assert_allclose(gains[s >= t], 1 / s[s >= t], rtol=1e-12)  # exact above
+    assert np.all(np.diff(gains[s < t]) > 0)  # continuous ramp, no jump
+    assert not np.any(pinv(np.zeros((1, 6))))  # truncated, not inf
 
 
 def test_a_single_row_in_closed_form_equals_lapacks_svd():
@@ -170,12 +190,13 @@ def test_a_single_row_in_closed_form_equals_lapacks_svd():
             U, sv, Vt = np.linalg.svd(a, full_matrices=False)
             ref = (a, U, sv, Vt)
             for args in ((1e-9, 0.03, 0.03), (1e-9, 0.0, 0.0)):
-                np.testing.assert_allclose(pinv(a, *args), pinv(a, *args, svd=ref),
-                                           rtol=1e-13, atol=1e-13 / max(scale, 1e-12))
-                np.testing.assert_allclose(null_projector(a, *args),
-                                           null_projector(a, *args, svd=ref), atol=1e-14)
-    assert not np.any(pinv(np.zeros((1, 6)))) and np.array_equal(null_projector(np.zeros((1, 6))),
-                                                                   np.eye(6))
+                np.testing.assert_allclose(
+                    pinv(a, *args), pinv(a, *args, svd=ref), rtol=1e-13, atol=1e-13 / max(scale, 1e-12)
+                )
+                np.testing.assert_allclose(
+                    null_projector(a, *args), null_projector(a, *args, svd=ref), atol=1e-14
+                )
+    assert not np.any(pinv(np.zeros((1, 6)))) and np.array_equal(null_projector(np.zeros((1, 6))), np.eye(6))
 
 
 def test_projectors_are_idempotent_symmetric_and_annihilate_their_task():
@@ -194,12 +215,12 @@ def test_damped_projector_gives_up_only_the_damped_direction():
     rng = np.random.default_rng(3)
     U, _ = np.linalg.qr(rng.normal(size=(3, 3)))
     V, _ = np.linalg.qr(rng.normal(size=(6, 6)))
-    A = U @ np.diag([1.0, 0.5, 0.01]) @ V[:3]             # third direction below 0.03
+    A = U @ np.diag([1.0, 0.5, 0.01]) @ V[:3]  # third direction below 0.03
     P = null_projector(A, 1e-9, 0.03, 0.03)
-    assert np.all(np.linalg.eigvalsh(P) > -1e-12)         # positive semi-definite
+    assert np.all(np.linalg.eigvalsh(P) > -1e-12)  # positive semi-definite
     np.testing.assert_allclose(A[:2] @ P @ V[:2].T, 0.0, atol=1e-12)
-    f = 0.01 ** 2 / (0.01 ** 2 + 0.03 ** 2 * (1 - (0.01 / 0.03) ** 2))
-    assert V[2] @ P @ V[2] == pytest.approx(1 - f)        # kept with weight 1 - f
+    f = 0.01**2 / (0.01**2 + 0.03**2 * (1 - (0.01 / 0.03) ** 2))
+    assert V[2] @ P @ V[2] == pytest.approx(1 - f)  # kept with weight 1 - f
 
 
 def test_model_jacobian_has_the_shape_the_law_assumes(model30):
@@ -223,8 +244,8 @@ def test_primary_task_met_exactly_and_untouched_by_the_lower_ones(model30):
     t1, t2, t3 = base.terms
     np.testing.assert_allclose(J[:3] @ t2, 0.0, atol=1e-15)
     np.testing.assert_allclose(J[:3] @ t3, 0.0, atol=1e-15)
-    np.testing.assert_allclose(J[5] @ t3, 0.0, atol=1e-15)       # P12 protects task 2 too
-    assert g @ t3 < 0                                            # task 3 lowers d_m
+    np.testing.assert_allclose(J[5] @ t3, 0.0, atol=1e-15)  # P12 protects task 2 too
+    assert g @ t3 < 0  # task 3 lowers d_m
     for w_b, lam, dm in ((0.0, 0.0, d_m), (-0.5, 2.0, d_m), (0.3, 5.0, 3 * d_m)):
         h = task_hierarchy(J, g, dm, v_d, w_b, lam, cfg)
         np.testing.assert_allclose(J[:3] @ h.twist, v_d, atol=1e-15, rtol=1e-12)
@@ -248,13 +269,13 @@ def _law_cases(model30):
         J = rng.normal(size=(6, 6)) * rng.choice([1e-3, 0.05, 1.0, 10.0])
         g = rng.normal(size=6) * rng.choice([1e-14, 1e-3, 1.0])
         if k % 4 == 1:
-            J[1] = 0.3 * J[0]                      # Jv of rank 2
+            J[1] = 0.3 * J[0]  # Jv of rank 2
         if k % 4 == 2:
-            J[:, 4] = 0.0                          # a base axis with no effect
+            J[:, 4] = 0.0  # a base axis with no effect
         if k % 4 == 3:
-            J[:3] *= 0.02                          # every Jv direction damped (< 0.03)
+            J[:3] *= 0.02  # every Jv direction damped (< 0.03)
         if k % 10 == 0:
-            g = np.zeros(6)                        # no displacement to lower
+            g = np.zeros(6)  # no displacement to lower
         yield J, g, rng.uniform(0.0, 1e-3), rng.normal(size=3) * 1e-3
 
 
@@ -265,8 +286,12 @@ def test_compiled_law_equals_the_numpy_reference(model30):
     take LAPACK's SVDs (equal here bit for bit); only the products' summation order
     differs (BLAS against loops), seen at 5e-14."""
     from needle_controller.control import STRATEGY_MASK
-    cfgs = (ControllerConfig(), ControllerConfig(damping_v=0.0, damping_dm=0.0),
-            ControllerConfig(rank_tol=1e-3))
+
+    cfgs = (
+        ControllerConfig(),
+        ControllerConfig(damping_v=0.0, damping_dm=0.0),
+        ControllerConfig(rank_tol=1e-3),
+    )
     n = 0
     for J, g, d_m, v_d in _law_cases(model30):
         for cfg in cfgs:
@@ -274,8 +299,7 @@ def test_compiled_law_equals_the_numpy_reference(model30):
                 for w_b in (None, 0.3):
                     a = task_hierarchy(J, g, d_m, v_d, w_b, 0.5, cfg, mask)
                     b = task_hierarchy_reference(J, g, d_m, v_d, w_b, 0.5, cfg, mask)
-                    for x, y in ((a.twist, b.twist), (a.P1, b.P1), (a.P12, b.P12),
-                                 *zip(a.terms, b.terms)):
+                    for x, y in ((a.twist, b.twist), (a.P1, b.P1), (a.P12, b.P12), *zip(a.terms, b.terms)):
                         np.testing.assert_allclose(x, y, rtol=0, atol=1e-12 * max(np.abs(y).max(), 1e-300))
                     n += 1
     assert n == 61 * 3 * 3 * 2
@@ -286,16 +310,23 @@ def test_the_compiled_law_has_one_machine_code_whatever_the_callers_types(model3
     called with one argument signature (another would be compiled, seconds, mid-run)."""
     from needle_controller import kernels
     from needle_controller.control import STRATEGY_MASK
+
     J, g = jacobian_fast(model30)
     v_d = np.array([1e-4, 0.0, 1e-3])
     ref = task_hierarchy(J, g, 1e-4, v_d, 0.3, 0.5, ControllerConfig())
-    for args in ((np.asfortranarray(J), g, 1e-4, v_d, 0.3, 0.5),
-                 (J.astype(np.float32), list(g), 1, [1e-4, 0, 1e-3], 0, 1)):
+    for args in (
+        (np.asfortranarray(J), g, 1e-4, v_d, 0.3, 0.5),
+        (J.astype(np.float32), list(g), 1, [1e-4, 0, 1e-3], 0, 1),
+    ):
         task_hierarchy(*args, ControllerConfig(damping_v=0, rank_tol=1e-9))
     task_hierarchy(J, g, 1e-4, v_d, None, 0.5, ControllerConfig(), STRATEGY_MASK['base'])
     assert len(kernels.task_hierarchy.signatures) == 1, kernels.task_hierarchy.signatures
-    np.testing.assert_allclose(task_hierarchy(np.asfortranarray(J), g, 1e-4, v_d, 0.3, 0.5,
-                                              ControllerConfig()).twist, ref.twist, rtol=0, atol=0)
+    np.testing.assert_allclose(
+        task_hierarchy(np.asfortranarray(J), g, 1e-4, v_d, 0.3, 0.5, ControllerConfig()).twist,
+        ref.twist,
+        rtol=0,
+        atol=0,
+    )
 
 
 def test_law_goes_to_the_reference_where_it_is_not_compiled(model30):
@@ -304,8 +335,10 @@ def test_law_goes_to_the_reference_where_it_is_not_compiled(model30):
     J, g = jacobian_fast(model30)
     v_d = np.array([1e-4, 0.0, 1e-3])
     cfg = ControllerConfig(length_scale=0.05)
-    for args, c in (((J, g, 1e-4, v_d, 0.3, 0.5), cfg),
-                    ((J, g, 1e-4, np.zeros(3), 0.3, 0.5), ControllerConfig())):
+    for args, c in (
+        ((J, g, 1e-4, v_d, 0.3, 0.5), cfg),
+        ((J, g, 1e-4, np.zeros(3), 0.3, 0.5), ControllerConfig()),
+    ):
         a, b = task_hierarchy(*args, c), task_hierarchy_reference(*args, c)
         assert np.array_equal(a.twist, b.twist) and np.array_equal(a.P12, b.P12)
     bad = J.copy()
@@ -337,7 +370,7 @@ def test_insertion_twist_inserts_the_tip_and_rolls_without_disturbing_it(model30
     V = insertion_twist(J, 1e-3, 0.5, cfg)
     assert J[2] @ V == pytest.approx(1e-3, rel=1e-12)
     assert J[5] @ V == pytest.approx(0.5, rel=1e-3)
-    assert np.linalg.norm(V[3:5]) < 1e-3 * 0.5            # the roll does not tilt the base
+    assert np.linalg.norm(V[3:5]) < 1e-3 * 0.5  # the roll does not tilt the base
 
 
 # ============================================================================ controller
@@ -348,7 +381,7 @@ def test_target_behind_the_tip_stops_and_stays_stopped(model30):
     assert out.done and not np.any(out.twist) and out.phase == 'done'
     assert 'target plane' in out.reason
     again = ctrl.step(model30, tip, R, target_for(model30, 0.02, 0.0, 0.0), DT)
-    assert again.done and not np.any(again.twist)          # latched
+    assert again.done and not np.any(again.twist)  # latched
     ctrl.reset()
     assert not ctrl.step(model30, tip, R, target_for(model30, 0.02, 0.0, 0.0), DT).done
 
@@ -372,9 +405,9 @@ def test_each_strategy_twist_has_its_structure(model30, strategy):
         np.testing.assert_array_equal(v, [0, 0, 1e-3, 0, 0, 0])
         assert out.phase == 'insert'
     elif strategy == 'tip':
-        assert out.phase == 'dc_rotate' and out.dc == 0.0     # far off-axis: DC = 0, orient
+        assert out.phase == 'dc_rotate' and out.dc == 0.0  # far off-axis: DC = 0, orient
         assert np.all(v[[0, 1, 3, 4]] == 0) and v[5] != 0 and v[2] == 0
-        assert np.sign(v[5]) == np.sign(-out.sigma)           # shortest way to sigma = 0
+        assert np.sign(v[5]) == np.sign(-out.sigma)  # shortest way to sigma = 0
     elif strategy == 'base':
         assert out.phase == 'steer'
         assert v[5] == 0 and np.linalg.norm(v[:2]) > 1e-4
@@ -413,7 +446,7 @@ def test_fused_duty_cycle_turns_the_bevel_then_inserts(model30):
         ins[out.phase] += (m.p_base - p0) @ R0[:, 2]
         tip, R = m.tip_pose()
         out = ctrl.step(m, tip, R, target, DT)
-        if ctrl.cycle is not cycle:          # the cycle is over
+        if ctrl.cycle is not cycle:  # the cycle is over
             break
         if log[-1].phase == 'dc_rotate' and out.phase == 'dc_insert':
             # the bevel faces the direction sigma_0 was measured from
@@ -439,7 +472,7 @@ def test_tip_strategy_orients_the_bevel_before_inserting(model30):
     tip, R = m.tip_pose()
     out = ctrl.step(m, tip, R, target, DT)
     while out.phase == 'dc_rotate':
-        assert out.twist[2] == 0.0                       # DC = 0: no insertion while turning
+        assert out.twist[2] == 0.0  # DC = 0: no insertion while turning
         twist_apply(m, out.twist, DT)
         tip, R = m.tip_pose()
         out = ctrl.step(m, tip, R, target, DT)
@@ -447,7 +480,7 @@ def test_tip_strategy_orients_the_bevel_before_inserting(model30):
     lateral = m.R_tip.T @ (target - tip)
     bevel_tip = m.R_tip.T @ m.bevel_direction()
     cosang = (lateral[:2] @ bevel_tip[:2]) / np.linalg.norm(lateral[:2]) / np.linalg.norm(bevel_tip[:2])
-    assert cosang > math.cos(0.05)                       # bevel towards the target
+    assert cosang > math.cos(0.05)  # bevel towards the target
 
 
 def test_set_config_guards_the_strategy_too(model30):
@@ -466,7 +499,7 @@ def test_strategy_change_refused_while_inserting(model30):
     assert ctrl.inserting
     why = ctrl.set_strategy('fused')
     assert 'refused' in why and ctrl.config.strategy == 'none'
-    ctrl.step(model30, np.full(3, np.nan), R, target_for(model30, 0.02, 0.0, 0.0), DT)   # hold
+    ctrl.step(model30, np.full(3, np.nan), R, target_for(model30, 0.02, 0.0, 0.0), DT)  # hold
     assert not ctrl.inserting and ctrl.set_strategy('fused') == ''
     assert ctrl.config.strategy == 'fused'
     assert 'strategy' in ctrl.set_strategy('sideways')
@@ -488,30 +521,35 @@ def _bad_jacobian(J):
     return lambda model: (J, np.zeros(6))
 
 
-@pytest.mark.parametrize('case, reason', [
-    ('nan_tip', 'non-finite input: tip position'),
-    ('inf_rotation', 'non-finite input: tip rotation'),
-    ('not_rotation', 'not a rotation matrix'),
-    ('nan_target', 'non-finite input: target'),
-    ('bad_dt', 'dt'),
-    ('model_raised', 'model error: ConvergenceError'),
-    ('jacobian_raised', 'model error: ConvergenceError'),
-    ('singular', 'jacobian near singular: condition number'),
-    ('no_insertion', 'jacobian near singular: insertion'),
-    ('no_roll', 'jacobian near singular: base roll'),
-    ('nan_jacobian', 'jacobian not finite'),
-    ('too_fast', 'twist above limit: |v|'),
-    ('too_fast_rotation', 'twist above limit: |w|'),
-])
+@pytest.mark.parametrize(
+    'case, reason',
+    [
+        ('nan_tip', 'non-finite input: tip position'),
+        ('inf_rotation', 'non-finite input: tip rotation'),
+        ('not_rotation', 'not a rotation matrix'),
+        ('nan_target', 'non-finite input: target'),
+        ('bad_dt', 'dt'),
+        ('model_raised', 'model error: ConvergenceError'),
+        ('jacobian_raised', 'model error: ConvergenceError'),
+        ('singular', 'jacobian near singular: condition number'),
+        ('no_insertion', 'jacobian near singular: insertion'),
+        ('no_roll', 'jacobian near singular: base roll'),
+        ('nan_jacobian', 'jacobian not finite'),
+        ('too_fast', 'twist above limit: |v|'),
+        ('too_fast_rotation', 'twist above limit: |w|'),
+    ],
+)
 def test_safety_gives_zero_twist_with_the_reason(model30, case, reason):
     tip, R = model30.tip_pose()
     target = target_for(model30, 0.02, 0.006, 135.0)
     model, dt, cfg, jac = model30, DT, ControllerConfig(), None
     J0, _ = jacobian_fast(model30)
     if case == 'nan_tip':
-        tip = tip.copy(); tip[1] = np.nan
+        tip = tip.copy()
+        tip[1] = np.nan
     elif case == 'inf_rotation':
-        R = R.copy(); R[0, 0] = np.inf
+        R = R.copy()
+        R[0, 0] = np.inf
     elif case == 'not_rotation':
         R = 1.1 * R
     elif case == 'nan_target':
@@ -521,19 +559,24 @@ def test_safety_gives_zero_twist_with_the_reason(model30, case, reason):
     elif case == 'model_raised':
         model = _Broken()
     elif case == 'jacobian_raised':
+
         def jac(m):
             raise ConvergenceError(60, 1e-3, 1e-6)
     elif case == 'singular':
-        J = J0.copy(); J[:, 4] = 0.0
+        J = J0.copy()
+        J[:, 4] = 0.0
         jac = _bad_jacobian(J)
     elif case == 'no_insertion':
-        J = J0.copy(); J[2, 2] = 0.1
+        J = J0.copy()
+        J[2, 2] = 0.1
         jac = _bad_jacobian(J)
     elif case == 'no_roll':
-        J = J0.copy(); J[5, 5] = 0.2
+        J = J0.copy()
+        J[5, 5] = 0.2
         jac = _bad_jacobian(J)
     elif case == 'nan_jacobian':
-        J = J0.copy(); J[3, 3] = np.nan
+        J = J0.copy()
+        J[3, 3] = np.nan
         jac = _bad_jacobian(J)
     elif case == 'too_fast':
         cfg = ControllerConfig(max_linear=1e-4)
@@ -584,7 +627,7 @@ def test_model_rebuilt_from_the_published_state_matches_the_model(model30):
     r = ModelBuilder(spacing=m.spacing).build(m.rest, m.normals, m.k_t, m.p_base, m.R_base, tip)
     assert r.n_springs == m.n_springs
     assert r.inserted == pytest.approx(m.inserted, abs=1e-8)
-    assert np.linalg.norm(r.tip_position() - tip) < 0.1e-3       # bevel load not sent
+    assert np.linalg.norm(r.tip_position() - tip) < 0.1e-3  # bevel load not sent
     J0, _ = jacobian_fast(m)
     J1, _ = jacobian_fast(r)
     np.testing.assert_allclose(J1, J0, atol=0.01 * np.abs(J0).max())
@@ -599,13 +642,24 @@ def test_rebuild_without_the_straight_solve_is_the_same_model(model30):
     tip, _ = m.tip_pose()
     b = ModelBuilder(spacing=m.spacing)
     z = m.R_base[:, 2]
-    for rest, normals, tp in ((m.rest, m.normals, tip),
-                              (np.zeros((0, 3)), np.zeros((0, 3)), m.p_base + m.needle.length * z)):
+    for rest, normals, tp in (
+        (m.rest, m.normals, tip),
+        (np.zeros((0, 3)), np.zeros((0, 3)), m.p_base + m.needle.length * z),
+    ):
         r = b.build(rest, normals, m.k_t, m.p_base, m.R_base, tp)
         n = rest.shape[0]
-        entry = rest[0] - 0.5 * m.spacing * normals[0] / np.linalg.norm(normals[0]) if n else r.tissue.surface_point
-        ref = VirtualSpringsModel(b.needle, Tissue(m.k_t, entry, normals[0] if n else z), spacing=m.spacing,
-                                  tol=b.tol, max_iter=b.max_iter)
+        entry = (
+            rest[0] - 0.5 * m.spacing * normals[0] / np.linalg.norm(normals[0])
+            if n
+            else r.tissue.surface_point
+        )
+        ref = VirtualSpringsModel(
+            b.needle,
+            Tissue(m.k_t, entry, normals[0] if n else z),
+            spacing=m.spacing,
+            tol=b.tol,
+            max_iter=b.max_iter,
+        )
         ref.set_base_pose(m.p_base, m.R_base)
         if n:
             ref.set_springs(rest, (np.arange(n) + 0.5) * m.spacing, r.inserted, entry_point=entry)
@@ -617,14 +671,14 @@ def test_rebuild_without_the_straight_solve_is_the_same_model(model30):
 
 def test_tip_frame_takes_the_tracked_axis_and_keeps_the_model_bevel_roll(model30):
     """The tracker's tip orientation is a bare tangent; the bevel roll comes from the model."""
-    R_model = model30.R_tip @ rot_axis('z', 0.7)               # a rolled bevel
+    R_model = model30.R_tip @ rot_axis('z', 0.7)  # a rolled bevel
     axis = R_model @ np.array([0.02, -0.01, 1.0])
     axis /= np.linalg.norm(axis)
     R = tip_frame(R_model, axis)
     np.testing.assert_allclose(R[:, 2], axis, atol=1e-12)
     np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)
     assert np.linalg.norm(log_so3(R_model.T @ R)) == pytest.approx(math.acos(axis @ R_model[:, 2]))
-    assert log_so3(R_model.T @ R)[2] == pytest.approx(0.0, abs=1e-12)     # no roll added
+    assert log_so3(R_model.T @ R)[2] == pytest.approx(0.0, abs=1e-12)  # no roll added
     np.testing.assert_array_equal(tip_frame(R_model, np.zeros(3)), R_model)
 
 
@@ -642,13 +696,12 @@ def test_model_state_errors():
         b.build(np.zeros((60, 3)), np.ones((60, 3)), 1e4, z, np.eye(3), z)
     with pytest.raises(ModelStateError, match='spacing'):
         ModelBuilder(spacing=0.0)
-    free = b.build(np.zeros((0, 3)), np.zeros((0, 3)), 1e4, z, np.eye(3), z)     # in air
+    free = b.build(np.zeros((0, 3)), np.zeros((0, 3)), 1e4, z, np.eye(3), z)  # in air
     np.testing.assert_allclose(free.tip_position(), [0, 0, free.needle.length], atol=1e-12)
 
 
 # ============================================================================ closed loop
-def closed_loop(strategy, lateral=0.01, depth=0.04, angle_deg=135.0, pre=0.003, seed=1,
-                t_max=150.0):
+def closed_loop(strategy, lateral=0.01, depth=0.04, angle_deg=135.0, pre=0.003, seed=1, t_max=150.0):
     """Plant: 0.5 mm springs, K_T 2e4, driven by the commanded twist (sub-stepped). The
     controller: its own 2.5 mm model at the true K_T, moved to the plant's base pose;
     tracked tip = true tip + 0.1 mm noise. Target ``lateral`` off the initial axis at
@@ -659,7 +712,7 @@ def closed_loop(strategy, lateral=0.01, depth=0.04, angle_deg=135.0, pre=0.003, 
     tissue = Tissue(2e4, np.array([0.0, 0.0, L]), np.array([0.0, 0.0, 1.0]))
     truth = VirtualSpringsModel(needle, tissue, spacing=0.5e-3)
     model = VirtualSpringsModel(needle, tissue, spacing=2.5e-3)
-    for k in range(1, 31):                      # "first inserted a few millimetres"
+    for k in range(1, 31):  # "first inserted a few millimetres"
         for m in (truth, model):
             m.update(np.array([0.0, 0.0, pre * k / 30]), np.eye(3))
     a = math.radians(angle_deg)
@@ -696,6 +749,7 @@ def test_shipped_parameter_file_is_the_validated_defaults():
     import pathlib
 
     import yaml
+
     path = pathlib.Path(__file__).resolve().parents[1] / 'config' / 'controller.yaml'
     params = yaml.safe_load(path.read_text())['needle_controller']['ros__parameters']
     defaults = ControllerConfig()
@@ -735,6 +789,7 @@ class _SteerOnly:
 
     def __init__(self, sigma0):
         from needle_controller.control import ControllerConfig
+
         self.config = ControllerConfig()
         self.sigma = sigma0
 
@@ -743,6 +798,7 @@ class _SteerOnly:
 
     def step(self, model, tip_p, tip_R, target, dt):
         from needle_controller.control import ControlOutput
+
         w = -self.config.omega_z_max * float(np.clip(self.sigma / 0.05, -1.0, 1.0))
         return ControlOutput(twist=np.array([0, 0, 1e-3, 0, 0, w]), phase='steer', sigma=self.sigma)
 
@@ -755,6 +811,7 @@ def test_the_steer_roll_near_a_wrist_limit_turns_the_long_way_round(q6_deg, sigm
     margin, the bevel comes back to sigma = 0 (the same orientation, 2 pi away), the
     insertion is zero meanwhile, and steering resumes after."""
     from needle_controller.control import WRIST_MARGIN, wrist_guard
+
     lim = math.radians(360.0)
     ctrl = _SteerOnly(math.radians(sigma_deg))
     q6 = [math.radians(q6_deg)]
@@ -773,5 +830,5 @@ def test_the_steer_roll_near_a_wrist_limit_turns_the_long_way_round(q6_deg, sigm
             break
     assert ctrl.wrist_unwinds == 1 and 'wrist_unwind' in phases
     assert phases[-1] == 'steer' and abs(ctrl.sigma) < 1e-3
-    assert lowest_room > 0.0                            # never on the limit
-    assert abs(q6[0]) < lim - WRIST_MARGIN + math.radians(1.0)   # ended well inside
+    assert lowest_room > 0.0  # never on the limit
+    assert abs(q6[0]) < lim - WRIST_MARGIN + math.radians(1.0)  # ended well inside

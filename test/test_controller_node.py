@@ -6,6 +6,7 @@ what arrives: a finite twist equal to what the core computes from the same state
 strategy change refused while inserting, a zero twist and a diagnostic with the reason
 within the timeout once the tip stream stops, and a clean failure on a bad parameter.
 """
+
 import pathlib
 import time
 
@@ -15,13 +16,13 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
 from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
 from rcl_interfaces.srv import SetParameters
+from rosgraph import pose_message, springs_message
 from std_msgs.msg import Float64
 
 from needle_controller.control import ControllerConfig, HybridController
 from needle_controller.state import ModelBuilder, tip_frame
-from needle_model.edge import tangent_quaternion
 from needle_model.common_node import LATCHED, RELIABLE1
-from rosgraph import pose_message, ros_graph, springs_message  # noqa: F401  (fixture)
+from needle_model.edge import tangent_quaternion
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -46,15 +47,19 @@ def twist_of(msg):
 
 def set_strategy(probe, value):
     req = SetParameters.Request()
-    req.parameters = [Parameter(name='strategy', value=ParameterValue(
-        type=ParameterType.PARAMETER_STRING, string_value=value))]
+    req.parameters = [
+        Parameter(
+            name='strategy', value=ParameterValue(type=ParameterType.PARAMETER_STRING, string_value=value)
+        )
+    ]
     return probe.call(SetParameters, '/needle_controller/set_parameters', req).results[0]
 
 
 def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(ros_graph, cell_state):
     model, tip, R, target = cell_state
-    node = ros_graph.start_module('needle_controller', MODULE, params_file=PARAMS,
-                                  params={'rate': 30.0, 'timeout': TIMEOUT})
+    node = ros_graph.start_module(
+        'needle_controller', MODULE, params_file=PARAMS, params={'rate': 30.0, 'timeout': TIMEOUT}
+    )
     probe = ros_graph.probe()
     twists = probe.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE1)
     diags = probe.subscribe('/diagnostics', DiagnosticArray, 50)
@@ -87,8 +92,7 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
             t = PoseStamped()
             t.header.stamp, t.header.frame_id = stamp, 'world'
             t.pose.position.x, t.pose.position.y, t.pose.position.z = (float(v) for v in tip)
-            (t.pose.orientation.x, t.pose.orientation.y, t.pose.orientation.z,
-             t.pose.orientation.w) = q_tip
+            (t.pose.orientation.x, t.pose.orientation.y, t.pose.orientation.z, t.pose.orientation.w) = q_tip
             pub['tip'].publish(t)
             state['last_tip'] = time.monotonic()
 
@@ -112,13 +116,19 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
     assert twists.messages[-1].header.frame_id == 'needle_base'
     assert np.all(np.isfinite(v)) and np.all(v != 0), v
     ctrl = HybridController(ControllerConfig())
-    rebuilt = ModelBuilder(spacing=2.5e-3).build(model.rest, model.normals, model.k_t,
-                                                 model.p_base, model.R_base, tip)
+    rebuilt = ModelBuilder(spacing=2.5e-3).build(
+        model.rest, model.normals, model.k_t, model.p_base, model.R_base, tip
+    )
     ref = ctrl.step(rebuilt, tip, tip_frame(rebuilt.R_tip, R[:, 2]), target, PERIOD)
     assert ref.phase == 'steer'
     np.testing.assert_allclose(v, ref.twist, rtol=1e-4, atol=1e-9)
-    st = status_of(probe.wait_for(diags, lambda m: status_of(m) is not None
-                                  and values(status_of(m))['phase'] == 'steer', timeout=5.0))
+    st = status_of(
+        probe.wait_for(
+            diags,
+            lambda m: status_of(m) is not None and values(status_of(m))['phase'] == 'steer',
+            timeout=5.0,
+        )
+    )
     vals = values(st)
     assert float(vals['sigma_rad']) == pytest.approx(ref.sigma, abs=1e-3)
     assert float(vals['lateral_error_mm']) == pytest.approx(6.0, abs=0.01)
@@ -134,13 +144,17 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
     # --- the tip stream stops: zero twist within the timeout, and the reason published
     state['tip'] = False
     n_t, n_d = len(twists), len(diags)
-    probe.wait_until(lambda: any(not np.any(twist_of(m)) for m in twists.messages[n_t:]),
-                     5.0, 'a zero twist')
+    probe.wait_until(lambda: any(not np.any(twist_of(m)) for m in twists.messages[n_t:]), 5.0, 'a zero twist')
     first_zero = next(t for t, m in twists.items[n_t:] if not np.any(twist_of(m)))
-    assert first_zero - state["last_tip"] <= TIMEOUT + 2 * PERIOD + 0.25   # + spin latency
-    st = status_of(probe.wait_for(diags, lambda m: status_of(m) is not None
-                                  and 'tracked tip stale' in status_of(m).message,
-                                  after=n_d, timeout=5.0))
+    assert first_zero - state['last_tip'] <= TIMEOUT + 2 * PERIOD + 0.25  # + spin latency
+    st = status_of(
+        probe.wait_for(
+            diags,
+            lambda m: status_of(m) is not None and 'tracked tip stale' in status_of(m).message,
+            after=n_d,
+            timeout=5.0,
+        )
+    )
     assert values(st)['phase'] == 'hold' and st.level == bytes([1])
     probe.spin_for(0.3, stream, PERIOD)
     assert not np.any(twist_of(twists.messages[-1]))
@@ -150,7 +164,7 @@ def test_controller_node_steers_holds_on_stale_tracking_and_guards_the_strategy(
     state['tip'] = True
     stream_until(lambda: np.any(last_twist()), 15.0, 'a non-zero twist again')
     v = last_twist()
-    assert np.all(v[[0, 1, 3, 4]] == 0) and v[5] != 0        # tip: roll only
+    assert np.all(v[[0, 1, 3, 4]] == 0) and v[5] != 0  # tip: roll only
     assert node.poll() is None
     assert node.stop() == 0, node.log()
     assert 'Traceback' not in node.log()

@@ -5,6 +5,7 @@ imports sim_phantom, checked twice: importing them all in a fresh interpreter le
 or ``from`` statement anywhere, inside functions included, or ``importlib.import_module``
 / ``__import__`` with a literal name), so an import hidden in a function that the first
 check never calls is found too."""
+
 import ast
 import pathlib
 import subprocess
@@ -17,8 +18,12 @@ SIMULATOR = 'sim_phantom'
 
 def core_files() -> list[pathlib.Path]:
     """The core modules' files of the cell packages (node files and __init__ left out)."""
-    return sorted(p for pkg in CELL_PACKAGES for p in (SRC / pkg / pkg).glob('*.py')
-                  if not p.stem.endswith('_node') and p.stem != '__init__')
+    return sorted(
+        p
+        for pkg in CELL_PACKAGES
+        for p in (SRC / pkg / pkg).glob('*.py')
+        if not p.stem.endswith('_node') and p.stem != '__init__'
+    )
 
 
 def simulator_imports(source: str, filename: str = '<source>') -> list[str]:
@@ -45,16 +50,18 @@ def test_the_source_scan_finds_every_form_of_import():
     """The scanner itself, on a snippet with each form (so a clean result below means
     something): top level, inside a function, from-import, importlib; a relative import
     and a mere mention in a string are not imports of the package."""
-    snippet = ('import numpy as np\n'
-               'import sim_phantom.scene\n'
-               'def bench():\n'
-               '    from sim_phantom.render import StereoRenderer\n'
-               '    import importlib\n'
-               "    importlib.import_module('sim_phantom.physics')\n"
-               "    __import__('sim_phantom')\n"
-               "    doc = 'the sim_phantom renderer'\n"
-               'from .sim_phantom_like import x\n'
-               'import sim_phantomish\n')
+    snippet = (
+        'import numpy as np\n'
+        'import sim_phantom.scene\n'
+        'def bench():\n'
+        '    from sim_phantom.render import StereoRenderer\n'
+        '    import importlib\n'
+        "    importlib.import_module('sim_phantom.physics')\n"
+        "    __import__('sim_phantom')\n"
+        "    doc = 'the sim_phantom renderer'\n"
+        'from .sim_phantom_like import x\n'
+        'import sim_phantomish\n'
+    )
     found = simulator_imports(snippet)
     assert [f.split(':')[0] for f in found] == ['2', '4', '6', '7'], found
 
@@ -62,20 +69,26 @@ def test_the_source_scan_finds_every_form_of_import():
 def test_no_cell_core_imports_the_simulator_in_its_source():
     files = core_files()
     names = {f'{p.parent.name}.{p.stem}' for p in files}
-    assert {'stereo_tracker.tracker', 'stereo_tracker.detect', 'needle_controller.control',
-            'needle_model.model', 'viper_driver.driver'} <= names, names
-    bad = {str(p.relative_to(SRC)): hits for p in files
-           if (hits := simulator_imports(p.read_text(), str(p)))}
+    assert {
+        'stereo_tracker.tracker',
+        'stereo_tracker.detect',
+        'needle_controller.control',
+        'needle_model.model',
+        'viper_driver.driver',
+    } <= names, names
+    bad = {str(p.relative_to(SRC)): hits for p in files if (hits := simulator_imports(p.read_text(), str(p)))}
     assert not bad, f'cell cores importing {SIMULATOR}: {bad}'
 
 
 def test_no_cell_core_brings_the_simulator_into_a_fresh_interpreter():
     mods = sorted(f'{p.parent.name}.{p.stem}' for p in core_files())
     assert len(mods) >= 25
-    code = ('import importlib, sys\n'
-            f'for m in {mods!r}:\n'
-            '    importlib.import_module(m)\n'
-            f'print(sorted(k for k in sys.modules if k.split(".")[0] == {SIMULATOR!r}))\n')
+    code = (
+        'import importlib, sys\n'
+        f'for m in {mods!r}:\n'
+        '    importlib.import_module(m)\n'
+        f'print(sorted(k for k in sys.modules if k.split(".")[0] == {SIMULATOR!r}))\n'
+    )
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, timeout=180)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == '[]', f'{SIMULATOR} modules loaded by the cell cores: {out.stdout}'

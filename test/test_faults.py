@@ -24,6 +24,7 @@ node in the test process watching ``/viper/cmd_twist`` and ``/viper/needle_base_
 
 The numbers measured are printed (``pytest -s``) and summarised in the report.
 """
+
 from __future__ import annotations
 
 import json
@@ -42,13 +43,12 @@ import yaml
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
 from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rosgraph import Probe, TrackerRig, domain_id, pose_message, springs_message
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
-from needle_model.edge import tangent_quaternion
 from needle_model.common_node import LATCHED, RELIABLE1
-from rosgraph import (Probe, TrackerRig, domain_id, pose_message, ros_graph,  # noqa: F401
-                      springs_message)
+from needle_model.edge import tangent_quaternion
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -63,6 +63,7 @@ RELIABLE_DEEP = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
 
 
 # --------------------------------------------------------------------------- helpers
+
 
 def stamp_s(msg) -> float:
     return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
@@ -97,22 +98,44 @@ def write_params(path: pathlib.Path, overrides: dict) -> pathlib.Path:
 class CellRun:
     """``scripts/start_cell.py`` in a subprocess on ``domain``, its logs in ``tmp``."""
 
-    def __init__(self, tmp: pathlib.Path, domain: int, *, record: bool = True,
-                 params: dict | None = None, extra: tuple = (), scene=SHORT):
+    def __init__(
+        self,
+        tmp: pathlib.Path,
+        domain: int,
+        *,
+        record: bool = True,
+        params: dict | None = None,
+        extra: tuple = (),
+        scene=SHORT,
+    ):
         self.tmp = tmp
         self.logs = tmp / 'logs'
         self.json = tmp / 'summary.json'
         self.bag = tmp / 'bag' if record else None
         pfile = write_params(tmp / 'params.yaml', params or {})
-        argv = [sys.executable, str(START_CELL), '--scene', str(scene), '--domain-id', str(domain),
-                '--json', str(self.json), '--log-dir', str(self.logs), '--params', str(pfile),
-                '--quiet', *extra]
+        argv = [
+            sys.executable,
+            str(START_CELL),
+            '--scene',
+            str(scene),
+            '--domain-id',
+            str(domain),
+            '--json',
+            str(self.json),
+            '--log-dir',
+            str(self.logs),
+            '--params',
+            str(pfile),
+            '--quiet',
+            *extra,
+        ]
         if record:
             argv += ['--record', str(self.bag)]
         self.out_path = tmp / 'start_cell.out'
         self._out = open(self.out_path, 'wb')
-        self.proc = subprocess.Popen(argv, stdout=self._out, stderr=subprocess.STDOUT,
-                                     start_new_session=True, cwd=str(ROOT))
+        self.proc = subprocess.Popen(
+            argv, stdout=self._out, stderr=subprocess.STDOUT, start_new_session=True, cwd=str(ROOT)
+        )
 
     def pids(self, timeout: float = 30.0) -> dict:
         f = self.logs / 'processes.json'
@@ -165,6 +188,7 @@ def probe():
 
 def wait_base_travel(probe, poses, run, travel: float, timeout: float):
     """Spin until the needle base has moved ``travel`` m from its first pose."""
+
     def moved():
         if run.proc.poll() is not None:
             raise AssertionError(f'start_cell ended early ({run.proc.returncode}):\n{run.output()}')
@@ -172,6 +196,7 @@ def wait_base_travel(probe, poses, run, travel: float, timeout: float):
             return False
         p0 = pose_vec(poses.items[0][1])[:3]
         return np.linalg.norm(pose_vec(poses.items[-1][1])[:3] - p0) >= travel
+
     probe.wait_until(moved, timeout, f'{travel * 1e3:g} mm of base travel')
 
 
@@ -189,6 +214,7 @@ def last_motion_after(poses, t_wall: float) -> float:
 def bag_read(bag: pathlib.Path, topics=('/viper/needle_base_pose', '/viper/cmd_twist')):
     """(messages per topic, last log time s) of a closed bag, via rosbags' AnyReader."""
     from rosbags.highlevel import AnyReader
+
     counts, last = {}, 0.0
     with AnyReader([bag]) as r:
         cons = [c for c in r.connections if c.topic in topics]
@@ -201,6 +227,7 @@ def bag_read(bag: pathlib.Path, topics=('/viper/needle_base_pose', '/viper/cmd_t
 
 
 # --------------------------------------------------------------------------- node kills
+
 
 @pytest.mark.parametrize('victim', NODES)
 def test_a_node_killed_mid_insertion_stops_the_needle_and_the_bag_survives(tmp_path, probe, victim):
@@ -229,8 +256,7 @@ def test_a_node_killed_mid_insertion_stops_the_needle_and_the_bag_survives(tmp_p
     else:
         stop_s = last_motion_after(poses, t_kill)
         assert stop_s < STOP_WITHIN_S, f'the base still moved {stop_s:.3f} s after the kill'
-    print(f'\n{victim} killed: base still after {max(stop_s, 0) * 1e3:.0f} ms; '
-          f'{summary.get("robot_stop")}')
+    print(f'\n{victim} killed: base still after {max(stop_s, 0) * 1e3:.0f} ms; {summary.get("robot_stop")}')
     # --- start_cell names it and exits non-zero
     assert rc == 4, out
     assert summary['dead_node'] == victim and victim in summary['exit_reason']
@@ -244,8 +270,14 @@ def test_a_node_killed_mid_insertion_stops_the_needle_and_the_bag_survives(tmp_p
 
 # --------------------------------------------------------------------------- cameras, recorder
 
-CAMERA_FAULTS = {'drop_probability': 0.3, 'fault_seed': 7, 'blackout_depth': 0.012,
-                 'blackout_duration': 1.0, 'outlier_depth': 0.020, 'outlier_offset': 0.005}
+CAMERA_FAULTS = {
+    'drop_probability': 0.3,
+    'fault_seed': 7,
+    'blackout_depth': 0.012,
+    'blackout_duration': 1.0,
+    'outlier_depth': 0.020,
+    'outlier_offset': 0.005,
+}
 
 
 @pytest.fixture(scope='module')
@@ -254,17 +286,22 @@ def faulty_run(tmp_path_factory):
     Returns what the probe saw and what start_cell reported."""
     tmp = tmp_path_factory.mktemp('faulty_run')
     p = Probe(domain_id(), 'camera_fault_probe')
-    rx = {'poses': p.subscribe('/viper/needle_base_pose', PoseStamped, RELIABLE_DEEP),
-          'twists': p.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE_DEEP),
-          'tips': p.subscribe('/needle/tracked/tip', PoseStamped, RELIABLE_DEEP),
-          'truth': p.subscribe('/phantom/needle_truth', PoseArray, 200),
-          'diags': p.subscribe('/diagnostics', DiagnosticArray, 500)}
+    rx = {
+        'poses': p.subscribe('/viper/needle_base_pose', PoseStamped, RELIABLE_DEEP),
+        'twists': p.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE_DEEP),
+        'tips': p.subscribe('/needle/tracked/tip', PoseStamped, RELIABLE_DEEP),
+        'truth': p.subscribe('/phantom/needle_truth', PoseArray, 200),
+        'diags': p.subscribe('/diagnostics', DiagnosticArray, 500),
+    }
     # the tracker processes every pair it receives (drain: all): the outlier frame then
     # surely reaches its filter's gate. With the default newest-only drain, the outlier
     # pair was itself once dropped behind a newer one under CI load: nothing published
     # (right), no rejection either (the gate untested)
-    run = CellRun(tmp, domain_id(), params={'sim_phantom': CAMERA_FAULTS,
-                                            'stereo_tracker': {'drain': 'all', 'image_depth': 3}})
+    run = CellRun(
+        tmp,
+        domain_id(),
+        params={'sim_phantom': CAMERA_FAULTS, 'stereo_tracker': {'drain': 'all', 'image_depth': 3}},
+    )
     try:
         pids = run.pids()
         wait_base_travel(p, rx['poses'], run, 5e-3, timeout=150.0)
@@ -277,8 +314,15 @@ def faulty_run(tmp_path_factory):
     finally:
         run.close()
         p.close()
-    return {'rc': rc, 'summary': run.summary(), 'out': run.output(), 't_kill': t_kill,
-            'bag': run.bag, 'tmp': tmp, **{k: v.items for k, v in rx.items()}}
+    return {
+        'rc': rc,
+        'summary': run.summary(),
+        'out': run.output(),
+        't_kill': t_kill,
+        'bag': run.bag,
+        'tmp': tmp,
+        **{k: v.items for k, v in rx.items()},
+    }
 
 
 def test_the_killed_recorder_leaves_the_cell_running_and_a_recoverable_bag(faulty_run):
@@ -289,18 +333,25 @@ def test_the_killed_recorder_leaves_the_cell_running_and_a_recoverable_bag(fault
     assert s['recorder_died']['exit_code'] == -signal.SIGKILL
     assert 'recorder died' in r['out'] and '--recover NEW_BAG' in r['out']
     assert s['recorder_died']['recover'] == shlex.join(
-        ['scripts/record.py', str(r['bag'].resolve()), '--recover', 'NEW_BAG'])
+        ['scripts/record.py', str(r['bag'].resolve()), '--recover', 'NEW_BAG']
+    )
     assert not (r['bag'] / 'metadata.yaml').exists()
     recovered = r['tmp'] / 'recovered'
-    rec = subprocess.run([sys.executable, str(RECORD), str(r['bag']), '--recover', str(recovered)],
-                         capture_output=True, text=True, timeout=300)
+    rec = subprocess.run(
+        [sys.executable, str(RECORD), str(r['bag']), '--recover', str(recovered)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert rec.returncode == 0, rec.stderr
     counts, last, total = bag_read(recovered)
     # chunks are flushed every second: what was recorded up to 1 s before the kill is there
     assert counts['/viper/needle_base_pose'] > 100
     assert last > r['t_kill'] - 2.0, (last, r['t_kill'])
-    print(f'\nrecorder killed: recovered {total} messages, the last {r["t_kill"] - last:.2f} s '
-          f'before the kill; {rec.stdout.strip()}')
+    print(
+        f'\nrecorder killed: recovered {total} messages, the last {r["t_kill"] - last:.2f} s '
+        f'before the kill; {rec.stdout.strip()}'
+    )
 
 
 def test_random_drops_keep_the_final_error_within_a_millimetre(faulty_run):
@@ -309,9 +360,11 @@ def test_random_drops_keep_the_final_error_within_a_millimetre(faulty_run):
     last = ph[-1]
     frames = int(last['frames'])
     dropped = int(last['frames_dropped'])
-    print(f'\n30 % drops: {dropped} of {frames} frames dropped, {last["blackout_frames"]} blacked '
-          f'out; final lateral {s["lateral_mm"]:.3f} mm, axial {s["axial_mm"]:.3f} mm, '
-          f'run {s["run_s"]:.0f} s')
+    print(
+        f'\n30 % drops: {dropped} of {frames} frames dropped, {last["blackout_frames"]} blacked '
+        f'out; final lateral {s["lateral_mm"]:.3f} mm, axial {s["axial_mm"]:.3f} mm, '
+        f'run {s["run_s"]:.0f} s'
+    )
     assert 0.25 < dropped / max(1, frames - int(last['blackout_frames'])) < 0.35
     assert s['lateral_mm'] < 1.0
 
@@ -327,8 +380,11 @@ def test_the_controller_holds_during_the_blackout_and_resumes(faulty_run):
     and bounded it by 2.5 s: a speed bound, and on a loaded machine another gap can be
     as large). The bound here, 5 s after the window, only says the cell recovers."""
     ph = [v for _, m in faulty_run['diags'] for st, v in [status_values(m, 'sim_phantom')] if v]
-    window = [(float(v['blackout_start']), float(v['blackout_end'])) for v in ph
-              if v.get('blackout_start', 'none') != 'none']
+    window = [
+        (float(v['blackout_start']), float(v['blackout_end']))
+        for v in ph
+        if v.get('blackout_start', 'none') != 'none'
+    ]
     assert window, 'the phantom never reported its blackout'
     t0, t1 = window[-1]
     assert t1 - t0 == pytest.approx(CAMERA_FAULTS['blackout_duration'])
@@ -348,9 +404,11 @@ def test_the_controller_holds_during_the_blackout_and_resumes(faulty_run):
     assert still and np.max(np.abs(np.array(still) - still[0])) < 1e-9
     moving = [t for t, w in twists if t > t_b and np.any(w != 0)]
     assert moving and moving[0] - t_b < 5.0, 'the controller did not resume'
-    print(f'\nblackout {t0:.3f}-{t1:.3f}: last tip {t0 - t_a:.2f} s before it, tracking back '
-          f'{t_b - t1:.2f} s after it, {len(held)} zero twists, base still for {len(still)} '
-          f'poses, resumed {moving[0] - t_b:.2f} s after tracking returned')
+    print(
+        f'\nblackout {t0:.3f}-{t1:.3f}: last tip {t0 - t_a:.2f} s before it, tracking back '
+        f'{t_b - t1:.2f} s after it, {len(held)} zero twists, base still for {len(still)} '
+        f'poses, resumed {moving[0] - t_b:.2f} s after tracking returned'
+    )
 
 
 def test_a_5mm_tip_outlier_is_rejected_and_the_twist_does_not_jump(faulty_run):
@@ -377,10 +435,12 @@ def test_a_5mm_tip_outlier_is_rejected_and_the_twist_does_not_jump(faulty_run):
     steps = [(t, float(np.linalg.norm(w[:3] - w0[:3]))) for (_, w0), (t, w) in zip(twists, twists[1:])]
     across = max(d for t, d in steps if t_out < t < t_out + 0.5)
     usual = max(d for t, d in steps if abs(t - t_out) > 1.0)
-    print(f'\noutlier at {t_out:.3f}: published {published}, tracker rejections {rejected}; tracked '
-          f'tip error max {worst * 1e3:.3f} mm at {worst_t - t_out:+.2f} s from it (within 0.5 s: '
-          f'{near * 1e3:.3f} mm); linear twist step across it {across * 1e3:.3f} mm/s, largest '
-          f'elsewhere {usual * 1e3:.3f} mm/s')
+    print(
+        f'\noutlier at {t_out:.3f}: published {published}, tracker rejections {rejected}; tracked '
+        f'tip error max {worst * 1e3:.3f} mm at {worst_t - t_out:+.2f} s from it (within 0.5 s: '
+        f'{near * 1e3:.3f} mm); linear twist step across it {across * 1e3:.3f} mm/s, largest '
+        f'elsewhere {usual * 1e3:.3f} mm/s'
+    )
     assert len(errs) > 100
     assert not published, 'the outlier frame was published'
     assert rejected >= 1
@@ -390,29 +450,39 @@ def test_a_5mm_tip_outlier_is_rejected_and_the_twist_does_not_jump(faulty_run):
 
 # --------------------------------------------------------------------------- the model fails
 
-def test_a_solver_that_does_not_converge_or_a_near_singular_jacobian_holds_the_robot(
-        ros_graph, cell_state):
+
+def test_a_solver_that_does_not_converge_or_a_near_singular_jacobian_holds_the_robot(ros_graph, cell_state):
     """Three controllers on one state (30 mm in K_T = 2e4): the reference moves, one whose
     model solve cannot converge (model_max_iter 1) and one whose Jacobian counts as
     near singular (cond_max 10, the state's is 1.5e4) command zero and say why."""
     model, tip, R, target = cell_state
-    variants = {'reference': {}, 'no_convergence': {'model_max_iter': 1},
-                'singular': {'cond_max': 10.0}}
-    inputs = ('/needle/model/springs', '/needle/model/stiffness', '/needle/target',
-              '/viper/needle_base_pose', '/needle/tracked/tip')
+    variants = {'reference': {}, 'no_convergence': {'model_max_iter': 1}, 'singular': {'cond_max': 10.0}}
+    inputs = (
+        '/needle/model/springs',
+        '/needle/model/stiffness',
+        '/needle/target',
+        '/viper/needle_base_pose',
+        '/needle/tracked/tip',
+    )
     for name, params in variants.items():
-        remaps = {'__node': f'ctrl_{name}', '/viper/cmd_twist': f'/{name}/cmd_twist',
-                  '/diagnostics': f'/{name}/diagnostics'}
-        ros_graph.start_module(f'ctrl_{name}', 'needle_controller.controller_node', params=params,
-                               remaps=remaps)
+        remaps = {
+            '__node': f'ctrl_{name}',
+            '/viper/cmd_twist': f'/{name}/cmd_twist',
+            '/diagnostics': f'/{name}/diagnostics',
+        }
+        ros_graph.start_module(
+            f'ctrl_{name}', 'needle_controller.controller_node', params=params, remaps=remaps
+        )
     probe = ros_graph.probe()
     twists = {n: probe.subscribe(f'/{n}/cmd_twist', TwistStamped, RELIABLE1) for n in variants}
     diags = {n: probe.subscribe(f'/{n}/diagnostics', DiagnosticArray, 50) for n in variants}
-    pubs = {'/needle/model/springs': probe.publisher('/needle/model/springs', PoseArray, LATCHED),
-            '/needle/model/stiffness': probe.publisher('/needle/model/stiffness', Float64, LATCHED),
-            '/needle/target': probe.publisher('/needle/target', PointStamped, LATCHED),
-            '/viper/needle_base_pose': probe.publisher('/viper/needle_base_pose', PoseStamped, RELIABLE1),
-            '/needle/tracked/tip': probe.publisher('/needle/tracked/tip', PoseStamped, RELIABLE1)}
+    pubs = {
+        '/needle/model/springs': probe.publisher('/needle/model/springs', PoseArray, LATCHED),
+        '/needle/model/stiffness': probe.publisher('/needle/model/stiffness', Float64, LATCHED),
+        '/needle/target': probe.publisher('/needle/target', PointStamped, LATCHED),
+        '/viper/needle_base_pose': probe.publisher('/viper/needle_base_pose', PoseStamped, RELIABLE1),
+        '/needle/tracked/tip': probe.publisher('/needle/tracked/tip', PoseStamped, RELIABLE1),
+    }
     for t in inputs:
         probe.wait_until(lambda t=t: pubs[t].get_subscription_count() >= 3, 30.0, f'3 on {t}')
     pubs['/needle/model/stiffness'].publish(Float64(data=float(model.k_t)))
@@ -428,13 +498,13 @@ def test_a_solver_that_does_not_converge_or_a_near_singular_jacobian_holds_the_r
         t = PoseStamped()
         t.header.stamp, t.header.frame_id = stamp, 'world'
         t.pose.position.x, t.pose.position.y, t.pose.position.z = (float(v) for v in tip)
-        (t.pose.orientation.x, t.pose.orientation.y, t.pose.orientation.z,
-         t.pose.orientation.w) = tangent_quaternion(R[:, 2])
+        (t.pose.orientation.x, t.pose.orientation.y, t.pose.orientation.z, t.pose.orientation.w) = (
+            tangent_quaternion(R[:, 2])
+        )
         pubs['/needle/tracked/tip'].publish(t)
 
     end = time.monotonic() + 30.0
-    while time.monotonic() < end and not any(np.any(twist_vec(m) != 0)
-                                             for m in twists['reference'].messages):
+    while time.monotonic() < end and not any(np.any(twist_vec(m) != 0) for m in twists['reference'].messages):
         stream()
         probe.spin_for(0.03)
     assert any(np.any(twist_vec(m) != 0) for m in twists['reference'].messages), 'reference still'
@@ -462,9 +532,13 @@ def test_a_solver_that_does_not_converge_or_a_near_singular_jacobian_holds_the_r
 
 # --------------------------------------------------------------------------- operator commands
 
+
 def test_enable_is_refused_while_a_node_is_missing_and_stop_always_works(ros_graph):
-    driver = ros_graph.start_module('viper_driver', 'viper_driver.driver_node', params={
-        'required_nodes': ['needle_controller', 'stereo_tracker']})
+    driver = ros_graph.start_module(
+        'viper_driver',
+        'viper_driver.driver_node',
+        params={'required_nodes': ['needle_controller', 'stereo_tracker']},
+    )
     probe = ros_graph.probe('operator')
     poses = probe.subscribe('/viper/needle_base_pose', PoseStamped, RELIABLE_DEEP)
     probe.wait_for(poses, timeout=30.0)
@@ -472,19 +546,24 @@ def test_enable_is_refused_while_a_node_is_missing_and_stop_always_works(ros_gra
     assert probe.call(Trigger, '/viper_driver/stop').success
     res = probe.call(Trigger, '/viper_driver/enable')
     assert not res.success and 'needle_controller, stereo_tracker' in res.message, res.message
-    stand_in = ros_graph.probe('needle_controller')        # one of the two appears
+    stand_in = ros_graph.probe('needle_controller')  # one of the two appears
     probe.wait_until(lambda: 'needle_controller' in probe.node.get_node_names(), 10.0, 'stand-in')
 
     def enable_missing():
         r = probe.call(Trigger, '/viper_driver/enable')
         return r.message
-    probe.wait_until(lambda: 'needle_controller' not in enable_missing(), 10.0,
-                     'the driver seeing the stand-in')
+
+    probe.wait_until(
+        lambda: 'needle_controller' not in enable_missing(), 10.0, 'the driver seeing the stand-in'
+    )
     res = probe.call(Trigger, '/viper_driver/enable')
     assert not res.success and 'stereo_tracker' in res.message and 'needle_controller' not in res.message
     ros_graph.probe('stereo_tracker')
-    probe.wait_until(lambda: probe.call(Trigger, '/viper_driver/enable').success, 15.0,
-                     'enable once every required node is there')
+    probe.wait_until(
+        lambda: probe.call(Trigger, '/viper_driver/enable').success,
+        15.0,
+        'enable once every required node is there',
+    )
     # enabled: a command stream moves the base; stop halts it at once and for good
     cmd = probe.publisher('/viper/cmd_twist', TwistStamped, RELIABLE1, wait_for_subscribers=1)
 
@@ -493,18 +572,21 @@ def test_enable_is_refused_while_a_node_is_missing_and_stop_always_works(ros_gra
         m.header.stamp, m.header.frame_id = probe.stamp(), frame
         m.twist.linear.z = v
         cmd.publish(m)
+
     probe.spin_for(0.5, send, 0.02)
     assert np.linalg.norm(pose_vec(poses.messages[-1])[:3] - pose_vec(poses.messages[0])[:3]) > 1e-3
     t_stop = time.time()
     assert probe.call(Trigger, '/viper_driver/stop').success
     t_answered = time.time()
-    probe.spin_for(1.0, send, 0.02)                         # commands keep coming: ignored
+    probe.spin_for(1.0, send, 0.02)  # commands keep coming: ignored
     # at once: no pose stamped after the stop's answer moved. (A first form allowed 50 ms
     # after the request was sent, which timed the service round trip too: 76 ms in CI on
     # a loaded clean clone, the driver still right. Poses are stamped on the driver's
     # cycle grid, never ahead of its clock, so the answer bounds the last motion.)
-    assert last_motion_after(poses, t_answered) <= 1e-3, (last_motion_after(poses, t_stop),
-                                                          t_answered - t_stop)
+    assert last_motion_after(poses, t_answered) <= 1e-3, (
+        last_motion_after(poses, t_stop),
+        t_answered - t_stop,
+    )
     assert probe.call(Trigger, '/viper_driver/stop').success  # twice: still fine
     # stop works while garbage floods the command topic, and while a node is missing
     stand_in.close()
@@ -516,6 +598,7 @@ def test_enable_is_refused_while_a_node_is_missing_and_stop_always_works(ros_gra
 
 
 # --------------------------------------------------------------------------- 60 Hz images
+
 
 def test_at_60_hz_the_tracker_drops_frames_not_latency(ros_graph):
     """Phantom at 60 Hz (twice the default), the driver inserting at 2 mm/s, the tracker:
@@ -538,26 +621,29 @@ def test_at_60_hz_the_tracker_drops_frames_not_latency(ros_graph):
     probe.spin_for(4.0, send, 0.02)
     probe.wait_until(lambda: len(tips) > 0, 20.0, 'a tracked tip')
     windows = []
-    for _ in range(3):        # the best of up to three 8 s windows: the machine is shared
+    for _ in range(3):  # the best of up to three 8 s windows: the machine is shared
         ph0, tr0 = stats('sim_phantom'), stats('stereo_tracker')
         tips.clear()
         probe.spin_for(8.0, send, 0.02)
         ph1, tr1 = stats('sim_phantom'), stats('stereo_tracker')
-        frames = (ph1['published']['/stereo/left/image_raw']
-                  - ph0['published']['/stereo/left/image_raw'])
+        frames = ph1['published']['/stereo/left/image_raw'] - ph0['published']['/stereo/left/image_raw']
         pairs = tr1['counters']['pairs'] - tr0['counters']['pairs']
         ok = tr1['counters']['ok'] - tr0['counters']['ok']
-        lat = tr1['latency_ms']           # the last 300 tips: about this window
-        shift = time.time() - time.monotonic()     # probe receive times on the wall clock
+        lat = tr1['latency_ms']  # the last 300 tips: about this window
+        shift = time.time() - time.monotonic()  # probe receive times on the wall clock
         rx = np.array([(t + shift) - stamp_s(m) for t, m in tips.items]) * 1e3
-        print(f'\n60 Hz: {frames} stereo frames in 8 s, {pairs} pairs processed '
-              f'({frames - pairs} dropped), {ok} tips; latency p50 {lat["p50"]} p95 {lat["p95"]} '
-              f'max {lat["max"]} ms (tracker, {lat["n"]} tips), p95 {np.percentile(rx, 95):.1f} ms '
-              f'at the probe; queue max {tr1["queue_max"]} of {tr1["queue_size"]}; image arrival '
-              f'{tr1["arrival_ms"]}, processing {tr1["processing_ms"]}')
+        print(
+            f'\n60 Hz: {frames} stereo frames in 8 s, {pairs} pairs processed '
+            f'({frames - pairs} dropped), {ok} tips; latency p50 {lat["p50"]} p95 {lat["p95"]} '
+            f'max {lat["max"]} ms (tracker, {lat["n"]} tips), p95 {np.percentile(rx, 95):.1f} ms '
+            f'at the probe; queue max {tr1["queue_max"]} of {tr1["queue_size"]}; image arrival '
+            f'{tr1["arrival_ms"]}, processing {tr1["processing_ms"]}'
+        )
         arr, proc = tr1['arrival_ms'], tr1['processing_ms']
-        bounded = (lat['p50'] <= arr['p50'] + 2.5 * proc['p50'] + 5.0 and
-                   lat['p95'] <= arr['p95'] + (tr1['queue_size'] + 1) * proc['p95'] + 10.0)
+        bounded = (
+            lat['p50'] <= arr['p50'] + 2.5 * proc['p50'] + 5.0
+            and lat['p95'] <= arr['p95'] + (tr1['queue_size'] + 1) * proc['p95'] + 10.0
+        )
         windows.append((not bounded, lat['p95'], frames, ok, lat, arr, proc))
         if bounded:
             break
@@ -572,22 +658,40 @@ def test_at_60_hz_the_tracker_drops_frames_not_latency(ros_graph):
 
 # --------------------------------------------------------------------------- soak
 
+
 @pytest.mark.skipif(os.environ.get('NEEDLE_SKIP_SOAK') == '1', reason='NEEDLE_SKIP_SOAK=1')
 def test_soak_two_minutes_loses_no_message_and_no_memory(tmp_path):
     out = tmp_path / 'soak.json'
-    run = subprocess.run([sys.executable, str(ROOT / 'scripts' / 'soak.py'), '--minutes', '2',
-                          '--scenes', str(SHORT), '--json', str(out), '--domain-id',
-                          str(domain_id()), '--log-dir', str(tmp_path / 'logs'), '--quiet'],
-                         capture_output=True, text=True, timeout=600, cwd=str(ROOT))
+    run = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / 'scripts' / 'soak.py'),
+            '--minutes',
+            '2',
+            '--scenes',
+            str(SHORT),
+            '--json',
+            str(out),
+            '--domain-id',
+            str(domain_id()),
+            '--log-dir',
+            str(tmp_path / 'logs'),
+            '--quiet',
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        cwd=str(ROOT),
+    )
     assert run.returncode == 0, run.stdout + run.stderr
     rep = json.loads(out.read_text())
     print('\n' + run.stdout)
     assert rep['restarts'] == []
-    assert rep['lost_messages'] and all(v == 0 for v in rep['lost_messages'].values()), \
-        rep['lost_messages']
+    assert rep['lost_messages'] and all(v == 0 for v in rep['lost_messages'].values()), rep['lost_messages']
     assert rep['bag_matches_recorder']
     assert set(rep['rss_growth_mb']) >= set(NODES) | {'recorder'}
     assert all(g < 20.0 for g in rep['rss_growth_mb'].values()), rep['rss_growth_mb']
-    assert rep['runs'] and not any(r['end'].startswith(('node died', 'reset failed', 'enable'))
-                                   for r in rep['runs']), rep['runs']
+    assert rep['runs'] and not any(
+        r['end'].startswith(('node died', 'reset failed', 'enable')) for r in rep['runs']
+    ), rep['runs']
     assert rep['topics']['/stereo/left/image_raw']['recorded'] > 1000

@@ -8,6 +8,7 @@ One run of the short scene through the graph, recorded, watched by a probe:
 And every node alone: started by its console script, it comes up, publishes its
 diagnostics and ends cleanly on SIGINT.
 """
+
 import json
 import os
 import pathlib
@@ -22,14 +23,13 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.highlevel import AnyReader
-
-from rosgraph import Probe, domain_id, graph_env, ros_graph  # noqa: F401  (fixture)
+from rosgraph import Probe, domain_id, graph_env
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SHORT = ROOT / 'config' / 'scenes' / 'short.yaml'
 
-CONTRACT = {   # topic: (type, nominal rate Hz or None)
+CONTRACT = {  # topic: (type, nominal rate Hz or None)
     '/stereo/left/image_raw': ('sensor_msgs/msg/Image', 30.0),
     '/stereo/right/image_raw': ('sensor_msgs/msg/Image', 30.0),
     '/stereo/left/camera_info': ('sensor_msgs/msg/CameraInfo', 30.0),
@@ -50,6 +50,7 @@ CONTRACT = {   # topic: (type, nominal rate Hz or None)
 
 def msg_class(ros_type):
     import importlib
+
     pkg, kind, name = ros_type.split('/')
     return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
 
@@ -62,12 +63,30 @@ def graph_run(tmp_path_factory):
     env = graph_env(domain)
     bag = tmp / 'bag'
     out = tmp / 'result.json'
-    proc = subprocess.Popen([sys.executable, str(ROOT / 'scripts' / 'start_cell.py'), '--scene', str(SHORT),
-                             '--domain-id', str(domain), '--record', str(bag), '--json', str(out),
-                             '--record-compression', 'zstd',
-                             '--quiet', '--log-dir', str(tmp / 'logs')],
-                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            start_new_session=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            str(ROOT / 'scripts' / 'start_cell.py'),
+            '--scene',
+            str(SHORT),
+            '--domain-id',
+            str(domain),
+            '--record',
+            str(bag),
+            '--json',
+            str(out),
+            '--record-compression',
+            'zstd',
+            '--quiet',
+            '--log-dir',
+            str(tmp / 'logs'),
+        ],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,
+    )
     probe = Probe(domain, 'graph_probe')
     counts = {t: 0 for t in CONTRACT}
     window = {t: 0 for t in CONTRACT}
@@ -84,16 +103,18 @@ def graph_run(tmp_path_factory):
                     types_seen[topic] = types
                     subscribed.add(topic)
                     if topic.endswith('image_raw'):
-                        continue     # 2 x 9 MB/s: the recorder counts them, the probe need not
+                        continue  # 2 x 9 MB/s: the recorder counts them, the probe need not
 
                     def cb(_m, topic=topic):
                         counts[topic] += 1
-                        if t_window is not None and t_window[0] <= time.monotonic() <= t_window[1]:
+                        # t_window read when the callback runs (set later): late binding wanted
+                        if t_window is not None and t_window[0] <= time.monotonic() <= t_window[1]:  # noqa: B023
                             window[topic] += 1
+
                     probe.node.create_subscription(msg_class(types[0]), topic, cb, qos, raw=True)
             if t_window is None and counts['/needle/tracked/tip'] > 30:
                 now = time.monotonic()
-                t_window = (now + 1.0, now + 6.0)          # a 5 s window mid-insertion
+                t_window = (now + 1.0, now + 6.0)  # a 5 s window mid-insertion
         stdout = proc.communicate(timeout=120)[0]
     finally:
         if proc.poll() is None:
@@ -104,8 +125,17 @@ def graph_run(tmp_path_factory):
                 os.killpg(proc.pid, signal.SIGKILL)
         probe.close()
     result = json.loads(out.read_text()) if out.exists() else {}
-    return {'rc': proc.returncode, 'stdout': stdout, 'result': result, 'bag': bag, 'counts': counts,
-            'window': window, 'window_s': 5.0, 'types': types_seen, 'logs': tmp / 'logs'}
+    return {
+        'rc': proc.returncode,
+        'stdout': stdout,
+        'result': result,
+        'bag': bag,
+        'counts': counts,
+        'window': window,
+        'window_s': 5.0,
+        'types': types_seen,
+        'logs': tmp / 'logs',
+    }
 
 
 def bag_times(bag):
@@ -166,20 +196,28 @@ def test_every_contract_topic_has_its_type_and_rate(graph_run):
         if rate is not None:
             got = sum(a <= t <= b for t in times.get(topic, [])) / (b - a)
             print(f'\n{topic}: {got:.1f} Hz ({got / rate:.2f} of nominal)', end='')
-            if topic.startswith(('/stereo/', '/viper/needle_base_pose', '/joint_states',
-                                 '/phantom/')):
+            if topic.startswith(('/stereo/', '/viper/needle_base_pose', '/joint_states', '/phantom/')):
                 kept = 0.5 if topic.endswith('image_raw') else 0.6
                 assert got >= kept * rate, f'{topic}: {got:.1f} Hz, nominal {rate:g} Hz'
     # downstream of the cameras each node follows its input: the tracker at least every
     # other frame (it drops what it cannot take), the model update every tracked frame,
     # the controller a twist per tracked tip
-    n = {t: sum(a <= x <= b for x in times[t]) for t in
-         ('/stereo/left/camera_info', '/needle/tracked/tip', '/needle/model/stiffness', '/viper/cmd_twist')}
+    n = {
+        t: sum(a <= x <= b for x in times[t])
+        for t in (
+            '/stereo/left/camera_info',
+            '/needle/tracked/tip',
+            '/needle/model/stiffness',
+            '/viper/cmd_twist',
+        )
+    }
     assert n['/needle/tracked/tip'] >= 0.5 * n['/stereo/left/camera_info'], n
     assert n['/needle/model/stiffness'] >= 0.9 * n['/needle/tracked/tip'], n
     assert n['/viper/cmd_twist'] >= 0.95 * n['/needle/tracked/tip'], n
     cams = ('/stereo/left', '/stereo/right')
-    stamps = bag_header_stamps(graph_run['bag'], [c + t for c in cams for t in ('/image_raw', '/camera_info')])
+    stamps = bag_header_stamps(
+        graph_run['bag'], [c + t for c in cams for t in ('/image_raw', '/camera_info')]
+    )
     for c in cams:
         images, infos = stamps[c + '/image_raw'], stamps[c + '/camera_info']
         # both best effort: a camera_info can be lost too, rarely (it is 0.1 % of the bytes)
@@ -194,6 +232,7 @@ def test_the_short_scene_reaches_its_target_like_the_in_process_loop(graph_run):
     assert res['lateral_mm'] < 1.0 and abs(res['axial_mm']) < 1.0, res
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings
     from sim_phantom.scene import load_scene
+
     ref = ClosedLoop(load_scene(SHORT), LoopSettings(strategy='fused')).run()
     assert abs(res['lateral_mm'] - ref['lateral_mm']) <= 0.3, (res['lateral_mm'], ref['lateral_mm'])
     assert abs(res['axial_mm'] - ref['axial_mm']) <= 0.3, (res['axial_mm'], ref['axial_mm'])
@@ -204,6 +243,7 @@ def test_the_bag_reads_back_with_what_the_probe_received(graph_run):
     assert (bag / 'metadata.yaml').is_file(), graph_run['stdout'][-2000:]
     # start_cell's --record-compression reached the recorder: every chunk is zstd
     from mcap.reader import make_reader
+
     with open(next(bag.glob('*.mcap')), 'rb') as f:
         assert {c.compression for c in make_reader(f).get_summary().chunk_indexes} == {'zstd'}
     counts = {}
@@ -211,7 +251,7 @@ def test_the_bag_reads_back_with_what_the_probe_received(graph_run):
         for con, _, raw in r.messages():
             counts[con.topic] = counts.get(con.topic, 0) + 1
             if counts[con.topic] == 1:
-                r.deserialize(raw, con.msgtype)          # every type decodes
+                r.deserialize(raw, con.msgtype)  # every type decodes
     for topic in CONTRACT:
         got = graph_run['counts'][topic]
         if topic in ('/needle/target',) or got < 10:
@@ -222,9 +262,13 @@ def test_the_bag_reads_back_with_what_the_probe_received(graph_run):
         assert abs(counts.get(topic, 0) - got) <= 1.5 * rate + 0.05 * got, (topic, counts.get(topic), got)
 
 
-NODES = [('sim_phantom', 'sim_phantom'), ('viper_driver', 'viper_driver'),
-         ('stereo_tracker', 'stereo_tracker'), ('model_update', 'model_update'),
-         ('needle_controller', 'needle_controller')]
+NODES = [
+    ('sim_phantom', 'sim_phantom'),
+    ('viper_driver', 'viper_driver'),
+    ('stereo_tracker', 'stereo_tracker'),
+    ('model_update', 'model_update'),
+    ('needle_controller', 'needle_controller'),
+]
 
 
 @pytest.mark.parametrize('exe, status', NODES)

@@ -11,13 +11,14 @@ follow from the clamp (w = delta, w' = 0 at the base), continuity of w, w', w'',
 at the entry point and a free tip (w'' = w''' = 0). The 8x8 system is solved in 40-digit
 arithmetic (mpmath), so the reference carries no discretisation and no round-off.
 """
+
 import math
 
 import mpmath as mp
 import numpy as np
 import pytest
-
 from conftest import static_model
+
 from needle_model.needle import Needle
 
 mp.mp.dps = 40
@@ -30,13 +31,13 @@ def hetenyi_tip(EI, k, L, D, delta=None, tip_force=None):
     z1 = beta * mp.mpc(1, 1)
     z2 = beta * mp.mpc(-1, 1)
 
-    def emb(xi, n):   # n-th derivative of the 4 embedded functions at xi
-        e1 = z1 ** n * mp.exp(z1 * (xi - D))
-        e2 = z2 ** n * mp.exp(z2 * xi)
+    def emb(xi, n):  # n-th derivative of the 4 embedded functions at xi
+        e1 = z1**n * mp.exp(z1 * (xi - D))
+        e2 = z2**n * mp.exp(z2 * xi)
         return [e1.real, e1.imag, e2.real, e2.imag]
 
-    def cub(x, n):    # n-th derivative of 1, x, x^2, x^3
-        c = [[1, x, x ** 2, x ** 3], [0, 1, 2 * x, 3 * x ** 2], [0, 0, 2, 6 * x], [0, 0, 0, 6]]
+    def cub(x, n):  # n-th derivative of 1, x, x^2, x^3
+        c = [[1, x, x**2, x**3], [0, 1, 2 * x, 3 * x**2], [0, 0, 2, 6 * x], [0, 0, 0, 6]]
         return c[n]
 
     A = mp.zeros(8, 8)
@@ -52,7 +53,7 @@ def hetenyi_tip(EI, k, L, D, delta=None, tip_force=None):
         A[6, 4 + j] = v
     for j, v in enumerate(emb(D, 3)):
         A[7, 4 + j] = v
-    if tip_force is not None:   # EI w''' = -P at the free end
+    if tip_force is not None:  # EI w''' = -P at the free end
         b[7] = -mp.mpf(tip_force) / mp.mpf(EI)
     x = mp.lu_solve(A, b)
     return float(sum(x[4 + j] * v for j, v in enumerate(emb(D, 0))))

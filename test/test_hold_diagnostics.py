@@ -10,6 +10,7 @@
 * the tracker: 10 s of junk camera_info alternating with good camera_info give a
   bounded number of camera_info log lines (throttled per camera), not one a message.
 """
+
 from __future__ import annotations
 
 import json
@@ -22,7 +23,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
 from rclpy.qos import qos_profile_sensor_data
 from rclpy.time import Time
-from rosgraph import pose_message, ros_graph, springs_message  # noqa: F401  (fixture)
+from rosgraph import pose_message, springs_message
 from sensor_msgs.msg import CameraInfo
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
@@ -35,9 +36,14 @@ from sim_phantom.scene import load_scene
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
 NAN, INF = float('nan'), float('inf')
-CONTROLLER_REMAPS = {'/needle/model/springs': '/hd/springs', '/needle/model/stiffness': '/hd/stiffness',
-                     '/needle/tracked/tip': '/hd/tip', '/needle/target': '/hd/target',
-                     '/viper/needle_base_pose': '/hd/base_pose', '/viper/cmd_twist': '/hd/cmd_out'}
+CONTROLLER_REMAPS = {
+    '/needle/model/springs': '/hd/springs',
+    '/needle/model/stiffness': '/hd/stiffness',
+    '/needle/tracked/tip': '/hd/tip',
+    '/needle/target': '/hd/target',
+    '/viper/needle_base_pose': '/hd/base_pose',
+    '/viper/cmd_twist': '/hd/cmd_out',
+}
 
 
 def status_of(msg, name):
@@ -54,23 +60,34 @@ def stamp_at(t: float):
 
 # --------------------------------------------------------------------------- controller
 
+
 def test_the_controller_names_the_refused_or_stale_input_in_its_diagnostic(ros_graph, cell_state):
     model, tip, R, target = cell_state
-    node = ros_graph.start_module('needle_controller', 'needle_controller.controller_node',
-                                  params={'timeout': 0.3}, remaps=CONTROLLER_REMAPS)
+    node = ros_graph.start_module(
+        'needle_controller',
+        'needle_controller.controller_node',
+        params={'timeout': 0.3},
+        remaps=CONTROLLER_REMAPS,
+    )
     probe = ros_graph.probe('hold_probe')
     diags = probe.subscribe('/diagnostics', DiagnosticArray, 500)
-    pub = {'springs': probe.publisher('/hd/springs', PoseArray, LATCHED),
-           'k': probe.publisher('/hd/stiffness', Float64, LATCHED),
-           'target': probe.publisher('/hd/target', PointStamped, LATCHED),
-           'base': probe.publisher('/hd/base_pose', PoseStamped, RELIABLE1),
-           'tip': probe.publisher('/hd/tip', PoseStamped, RELIABLE1)}
+    pub = {
+        'springs': probe.publisher('/hd/springs', PoseArray, LATCHED),
+        'k': probe.publisher('/hd/stiffness', Float64, LATCHED),
+        'target': probe.publisher('/hd/target', PointStamped, LATCHED),
+        'base': probe.publisher('/hd/base_pose', PoseStamped, RELIABLE1),
+        'tip': probe.publisher('/hd/tip', PoseStamped, RELIABLE1),
+    }
     for name, p in pub.items():
         probe.wait_until(lambda p=p: p.get_subscription_count() >= 1, 60.0, f'a reader on {name}')
 
     def controller_status(pred, after, what, timeout=10.0):
-        m = probe.wait_for(diags, lambda m: (st := status_of(m, 'needle_controller')) is not None
-                           and pred(st), timeout=timeout, after=after)
+        m = probe.wait_for(
+            diags,
+            lambda m: (st := status_of(m, 'needle_controller')) is not None and pred(st),
+            timeout=timeout,
+            after=after,
+        )
         return status_of(m, 'needle_controller')
 
     # --- nothing yet: the hold names the first input missing, by its topic
@@ -84,10 +101,13 @@ def test_the_controller_names_the_refused_or_stale_input_in_its_diagnostic(ros_g
     for v in junk:
         n = len(diags)
         pub['k'].publish(Float64(data=v))
-        st = controller_status(lambda s: s.message.startswith('input /hd/stiffness refused'), n,
-                               f'the refusal of K_T = {v!r}')
-        assert st.message == (f'input /hd/stiffness refused: K_T = {v!r}: allowed 0 < K_T <= 1e+10 '
-                              'N/m^2 (previous 20000.0 kept)'), st.message
+        st = controller_status(
+            lambda s: s.message.startswith('input /hd/stiffness refused'), n, f'the refusal of K_T = {v!r}'
+        )
+        assert st.message == (
+            f'input /hd/stiffness refused: K_T = {v!r}: allowed 0 < K_T <= 1e+10 '
+            'N/m^2 (previous 20000.0 kept)'
+        ), st.message
         assert st.level == b'\x01'
         vals = values(st)
         assert vals['refused_input'] == '/hd/stiffness'
@@ -120,16 +140,20 @@ def test_the_controller_names_the_refused_or_stale_input_in_its_diagnostic(ros_g
     n = len(diags)
     probe.spin_for(1.0, lambda: stream(tip_age=1.0), 1 / 30)
     st = controller_status(lambda s: 'tracked tip stale' in s.message, n, 'the stale hold')
-    assert re.fullmatch(r'tracked tip stale: the last on /hd/tip is 1\.\d{3} s old \(timeout 0\.3 s\)',
-                        st.message), st.message
+    assert re.fullmatch(
+        r'tracked tip stale: the last on /hd/tip is 1\.\d{3} s old \(timeout 0\.3 s\)', st.message
+    ), st.message
     assert values(st)['phase'] == 'hold'
 
     # --- a fresh tip with a NaN quaternion: refused (WARN), and the period holds on it
     # (ERROR), both naming the tip's topic
     n = len(diags)
     probe.spin_for(1.0, lambda: stream(tip_age=0.0, q=(NAN, 0.0, 0.0, 1.0)), 1 / 30)
-    seen = {(s.level, s.message, values(s)['phase']) for m in diags.messages[n:]
-            if (s := status_of(m, 'needle_controller')) is not None}
+    seen = {
+        (s.level, s.message, values(s)['phase'])
+        for m in diags.messages[n:]
+        if (s := status_of(m, 'needle_controller')) is not None
+    }
     why = 'tracked tip: pose has NaN or infinite values'
     assert (b'\x01', f'input /hd/tip refused: {why}: the robot holds', 'hold') in seen, seen
     assert (b'\x02', f'input /hd/tip refused: {why}', 'hold') in seen, seen
@@ -139,24 +163,35 @@ def test_the_controller_names_the_refused_or_stale_input_in_its_diagnostic(ros_g
 
 # --------------------------------------------------------------------------- driver
 
+
 def test_the_driver_names_its_command_topic_when_it_holds(ros_graph):
-    node = ros_graph.start_module('viper_driver', 'viper_driver.driver_node', params={'start_enabled': True},
-                                  remaps={'/viper/cmd_twist': '/hd/cmd'})
+    node = ros_graph.start_module(
+        'viper_driver',
+        'viper_driver.driver_node',
+        params={'start_enabled': True},
+        remaps={'/viper/cmd_twist': '/hd/cmd'},
+    )
     probe = ros_graph.probe('driver_hold_probe')
     diags = probe.subscribe('/diagnostics', DiagnosticArray, 500)
     cmd = probe.publisher('/hd/cmd', TwistStamped, RELIABLE1, wait_for_subscribers=1, timeout=60.0)
 
     def driver_status(pred, after, what):
-        m = probe.wait_for(diags, lambda m: (st := status_of(m, 'viper_driver')) is not None and pred(st),
-                           timeout=10.0, after=after)
+        m = probe.wait_for(
+            diags,
+            lambda m: (st := status_of(m, 'viper_driver')) is not None and pred(st),
+            timeout=10.0,
+            after=after,
+        )
         return status_of(m, 'viper_driver')
 
     # idle (no command): the watchdog's hold names the input it waits for
     st = driver_status(lambda s: values(s)['status'] == 'idle', 0, 'idle')
     assert st.message.startswith('/hd/cmd: idle: no command within'), st.message
     assert values(st)['input'] == '/hd/cmd'
-    for case, twist, age, words in (('NaN', (NAN, 0.0, 0.0), 0.0, 'non-finite twist component'),
-                                    ('stale', (0.0, 0.0, 0.001), 1.0, 'stale: stamp 1.0')):
+    for case, twist, age, words in (
+        ('NaN', (NAN, 0.0, 0.0), 0.0, 'non-finite twist component'),
+        ('stale', (0.0, 0.0, 0.001), 1.0, 'stale: stamp 1.0'),
+    ):
         n = len(diags)
         m = TwistStamped()
         m.header.stamp, m.header.frame_id = stamp_at(probe.now() - age), 'needle_base'
@@ -171,18 +206,23 @@ def test_the_driver_names_its_command_topic_when_it_holds(ros_graph):
 
 # --------------------------------------------------------------------------- tracker
 
+
 def _info(cam, stamp, **change):
     d = {**cam.camera_info_dict(), **change}
     m = CameraInfo()
     m.header.stamp, m.header.frame_id = stamp, f'{cam.name}_camera'
     m.width, m.height, m.distortion_model = int(d['width']), int(d['height']), d['distortion_model']
-    m.d, m.k, m.r, m.p = ([float(v) for v in d['d']], [float(v) for v in d['k']],
-                          [float(v) for v in d['r']], [float(v) for v in d['p']])
+    m.d, m.k, m.r, m.p = (
+        [float(v) for v in d['d']],
+        [float(v) for v in d['k']],
+        [float(v) for v in d['r']],
+        [float(v) for v in d['p']],
+    )
     return m
 
 
 JUNK_S = 10.0
-THROTTLE_S = 2.0       # stereo_tracker.tracker_node.LOG_THROTTLE_S
+THROTTLE_S = 2.0  # stereo_tracker.tracker_node.LOG_THROTTLE_S
 
 
 def test_junk_camera_info_gives_a_bounded_number_of_log_lines(ros_graph):
@@ -190,10 +230,19 @@ def test_junk_camera_info_gives_a_bounded_number_of_log_lines(ros_graph):
     cams = {c.name: c for c in StereoRenderer(scene).cameras}
     node = ros_graph.start_module('stereo_tracker', 'stereo_tracker.tracker_node')
     probe = ros_graph.probe('camera_info_probe')
-    pubs = {s: probe.publisher(f'/stereo/{s}/camera_info', CameraInfo, qos_profile_sensor_data,
-                               wait_for_subscribers=1, timeout=60.0) for s in cams}
-    probe.wait_until(lambda: 'waiting for /stereo' in node.log() or node.poll() is not None, 60.0,
-                     'the tracker ready')
+    pubs = {
+        s: probe.publisher(
+            f'/stereo/{s}/camera_info',
+            CameraInfo,
+            qos_profile_sensor_data,
+            wait_for_subscribers=1,
+            timeout=60.0,
+        )
+        for s in cams
+    }
+    probe.wait_until(
+        lambda: 'waiting for /stereo' in node.log() or node.poll() is not None, 60.0, 'the tracker ready'
+    )
     n0 = len(node.log().splitlines())
     sent = 0
     end = time.monotonic() + JUNK_S
@@ -218,5 +267,7 @@ def test_junk_camera_info_gives_a_bounded_number_of_log_lines(ros_graph):
     assert 2 * len(cams) <= len(lines) <= bound, (len(lines), bound, lines)
     assert node.poll() is None and stats['callback_errors'] == 0
     assert node.stop() == 0 and 'Traceback' not in node.log()
-    print(f'\ntracker: {sent} camera_info in {JUNK_S:g} s (half junk), refused {refused}, '
-          f'{len(lines)} camera_info log lines (bound {bound})')
+    print(
+        f'\ntracker: {sent} camera_info in {JUNK_S:g} s (half junk), refused {refused}, '
+        f'{len(lines)} camera_info log lines (bound {bound})'
+    )

@@ -3,7 +3,6 @@
 Synthetic tracking comes from the simulated phantom's truth (a finer model with its
 own K_T = 2e4, which the updater never reads), with seeded Gaussian noise.
 """
-import math
 
 import numpy as np
 import pytest
@@ -15,7 +14,7 @@ from sim_phantom.scene import load_scene
 SCENE = load_scene('config/scenes/default.yaml')
 TRUE_K = SCENE.phantom.layers[0].k_t
 RATE = 30.0
-SPEED = 1e-3                                   # m/s
+SPEED = 1e-3  # m/s
 
 
 def run(depth, noise=1e-4, withdraw=0.0, seed=0, config=None):
@@ -23,8 +22,7 @@ def run(depth, noise=1e-4, withdraw=0.0, seed=0, config=None):
     updater, the truth and the (depth, K_T, std) curve."""
     ph = TruthPhysics(SCENE)
     p, R = start_base_pose(SCENE)
-    up = ModelUpdater(SCENE.needle_model_needle(), SCENE.insertion.point,
-                      SCENE.insertion.direction, config)
+    up = ModelUpdater(SCENE.needle_model_needle(), SCENE.insertion.point, SCENE.insertion.direction, config)
     rng = np.random.default_rng(seed)
     step = SPEED / RATE
     pos = 0.0
@@ -37,6 +35,7 @@ def run(depth, noise=1e-4, withdraw=0.0, seed=0, config=None):
         res = up.update(ph.model.p_base, ph.model.R_base, tip, pts)
         assert res.ok, res.reason
         curve.append((ph.depth, up.k_t, up.k_std))
+
     while ph.depth < depth:
         pos += step
         assert ph.step(p + R[:, 2] * pos, R).ok
@@ -92,8 +91,7 @@ def test_a_fit_beyond_what_the_data_support_keeps_the_estimate(inserted_60mm):
     before = up.k_t
     # a shape of a much stiffer tissue: a needle 3 mm straighter than the tracked one
     pts = ph.inserted_points(2e-3)
-    straight = SCENE.insertion.point + np.outer(np.linspace(0, ph.depth, len(pts)),
-                                                SCENE.insertion.direction)
+    straight = SCENE.insertion.point + np.outer(np.linspace(0, ph.depth, len(pts)), SCENE.insertion.direction)
     res = up.update(ph.model.p_base, ph.model.R_base, ph.model.tip_position(), straight)
     assert res.ok and not res.fit_accepted
     assert 'K_T kept' in res.reason

@@ -1,13 +1,13 @@
 """The model_update node in a real process: tracked frames in, springs and K_T out."""
+
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Pose, PoseArray, PoseStamped
 from std_msgs.msg import Float64
 from visualization_msgs.msg import MarkerArray
 
-from needle_model.edge import fill_pose
 from needle_model.common_node import LATCHED
-from rosgraph import ros_graph  # noqa: F401  (fixture)
+from needle_model.edge import fill_pose
 from sim_phantom.physics import TruthPhysics, start_base_pose
 from sim_phantom.scene import load_scene
 
@@ -19,8 +19,9 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
     # max_frame_age 10 s: this test is about growing springs, not stale frames (those are
     # test_fuzz's); the default 1 s would refuse a frame delivered late on a loaded
     # machine, the likely cause of one timeout seen here while other jobs ran
-    node = ros_graph.start_module('model_update', 'needle_model.model_update_node',
-                                  params={'max_frame_age': 10.0})
+    node = ros_graph.start_module(
+        'model_update', 'needle_model.model_update_node', params={'max_frame_age': 10.0}
+    )
     probe = ros_graph.probe()
     springs = probe.subscribe('/needle/model/springs', PoseArray, LATCHED)
     stiff = probe.subscribe('/needle/model/stiffness', Float64, LATCHED)
@@ -47,7 +48,7 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
         if len(stiff) > n0:
             break
     assert len(stiff) > n0, 'the node never published its state on a base pose'
-    for k in range(1, 13):                       # 12 mm in 1 mm frames
+    for k in range(1, 13):  # 12 mm in 1 mm frames
         ph.step(p + R[:, 2] * 1e-3 * k, R)
         pts = ph.inserted_points(2e-3)
         stamp = probe.stamp()
@@ -75,10 +76,12 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
         try:
             probe.wait_for(stiff, after=n, timeout=30.0)
         except AssertionError as e:
-            seen = list(dict.fromkeys(s.message for _, m in diags.items for s in m.status
-                                      if s.name == 'model_update'))
-            raise AssertionError(f'frame {k}: {e}; model_update diagnostics seen: {seen}; '
-                                 f'node log:\n{node.log()[-3000:]}') from None
+            seen = list(
+                dict.fromkeys(s.message for _, m in diags.items for s in m.status if s.name == 'model_update')
+            )
+            raise AssertionError(
+                f'frame {k}: {e}; model_update diagnostics seen: {seen}; node log:\n{node.log()[-3000:]}'
+            ) from None
     msg = probe.wait_for(springs, lambda m: len(m.poses) >= 4, timeout=5.0)
     assert len(msg.poses) == int((ph.depth - 1.25e-3) // 2.5e-3) + 1
     assert probe.wait_for(markers, timeout=5.0).markers
@@ -89,8 +92,12 @@ def test_model_update_node_grows_springs_from_tracking(ros_graph):
     bad.pose.position.x = float('nan')
     n = len(diags)
     tip_pub.publish(bad)
-    d = probe.wait_for(diags, lambda m: any(s.name == 'model_update' and 'not finite' in s.message
-                                            for s in m.status), after=n, timeout=5.0)
+    d = probe.wait_for(
+        diags,
+        lambda m: any(s.name == 'model_update' and 'not finite' in s.message for s in m.status),
+        after=n,
+        timeout=5.0,
+    )
     assert d is not None and node.poll() is None
     assert node.stop() == 0, node.log()
     assert 'Traceback' not in node.log()

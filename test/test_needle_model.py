@@ -1,11 +1,12 @@
 """Physics and numerics of the virtual-springs model against independent references."""
+
 import math
 
 import mpmath as mp
 import numpy as np
 import pytest
-
 from conftest import static_model
+
 from needle_model import banded
 from needle_model.errors import ConvergenceError, InvalidInput, InvalidParameter
 from needle_model.estimator import fit_stiffness
@@ -19,24 +20,30 @@ from needle_model.needle import Needle
 # ---------------------------------------------------------------- geometry and loads
 def test_second_moment_is_eq_10():
     n = Needle()
-    assert n.second_moment == pytest.approx(math.pi / 64 * (0.7e-3 ** 4 - 0.48e-3 ** 4), rel=1e-15)
-    assert n.EI == pytest.approx(1.84e-3, rel=0.01)   # docs/model.md
+    assert n.second_moment == pytest.approx(math.pi / 64 * (0.7e-3**4 - 0.48e-3**4), rel=1e-15)
+    assert n.EI == pytest.approx(1.84e-3, rel=0.01)  # docs/model.md
 
 
 def test_bevel_load_closed_forms():
     n = Needle()
     f0, m0 = n.tip_load(2e4, 0.0)
-    assert f0 == pytest.approx(-2e4 * 0.7e-3 ** 2 / (4 * math.sin(math.radians(24))), rel=1e-12)
-    assert f0 == pytest.approx(-6.0e-3, rel=0.01)      # about 6 mN (docs/model.md)
+    assert f0 == pytest.approx(-2e4 * 0.7e-3**2 / (4 * math.sin(math.radians(24))), rel=1e-12)
+    assert f0 == pytest.approx(-6.0e-3, rel=0.01)  # about 6 mN (docs/model.md)
     assert m0 > 0
     assert math.degrees(n.balance_angle()) == pytest.approx(12.5, abs=0.1)
     assert Needle(beveled=False).tip_load(2e4, 0.0) == (0.0, 0.0)
 
 
-@pytest.mark.parametrize('field,kw', [
-    ('length', {'length': -1}), ('d_out', {'d_out': float('nan')}),
-    ('d_in', {'d_in': 0.8e-3}), ('young', {'young': 0}), ('bevel_angle', {'bevel_angle': 2.0}),
-])
+@pytest.mark.parametrize(
+    'field,kw',
+    [
+        ('length', {'length': -1}),
+        ('d_out', {'d_out': float('nan')}),
+        ('d_in', {'d_in': 0.8e-3}),
+        ('young', {'young': 0}),
+        ('bevel_angle', {'bevel_angle': 2.0}),
+    ],
+)
 def test_invalid_needle_names_the_field(field, kw):
     with pytest.raises(InvalidParameter, match=field):
         Needle(**kw)
@@ -84,8 +91,11 @@ def test_spring_loads_balance_the_base_reaction():
 
 
 def test_moving_the_whole_scene_moves_the_solution():
-    base = static_model(k_t=2e4, needle=Needle(), rest_offset=lambda s: np.column_stack(
-        [1e-4 * np.sin(40 * s), 2e-4 * s, 0 * s]))
+    base = static_model(
+        k_t=2e4,
+        needle=Needle(),
+        rest_offset=lambda s: np.column_stack([1e-4 * np.sin(40 * s), 2e-4 * s, 0 * s]),
+    )
     base.bevel_scale = 1.0
     base.solve()
     R = exp_so3(np.array([0.3, -0.7, 1.1]))
@@ -101,7 +111,9 @@ def test_moving_the_whole_scene_moves_the_solution():
 
 
 def test_banded_equals_dense():
-    m = static_model(k_t=2e4, needle=Needle(), rest_offset=lambda s: np.column_stack([3e-4 * s, 0 * s, 0 * s]))
+    m = static_model(
+        k_t=2e4, needle=Needle(), rest_offset=lambda s: np.column_stack([3e-4 * s, 0 * s, 0 * s])
+    )
     m.bevel_scale = 1.0
     m.set_base_pose(np.array([1e-3, 0, 0]), rot_axis('y', 0.1))
     m.solve()
@@ -167,19 +179,20 @@ def test_tiny_last_segment_is_accurate(ratio):
     depth = 0.08
     n = int(depth / h)
     s = (np.arange(n) + 0.5) * h
-    s = np.append(s, depth + 0.5 * h)        # a spring just added at the tip
+    s = np.append(s, depth + 0.5 * h)  # a spring just added at the tip
     D = s[-1] + ratio * h
-    m = VirtualSpringsModel(Needle(), Tissue(2e4, np.array([0, 0, 0.126 - D]), np.array([0, 0, 1.0])),
-                            spacing=h, tol=1e-12)
+    m = VirtualSpringsModel(
+        Needle(), Tissue(2e4, np.array([0, 0, 0.126 - D]), np.array([0, 0, 1.0])), spacing=h, tol=1e-12
+    )
     rest = np.column_stack([np.zeros(s.size), 1e-4 * s, 0.126 - D + s])
     m.set_springs(rest, s, D)
     m.bevel_scale = 1.0
-    m._solve_linear()                      # the linear system at exactly these lengths
+    m._solve_linear()  # the linear system at exactly these lengths
     assert m.seglen[-1] == pytest.approx(ratio * h, rel=1e-9)
     assert np.all(np.isfinite(m.coef))
     assert forward_error(m) <= 1e-9
     m.tol = 1e-10
-    assert m.solve().converged             # and the full iteration from there
+    assert m.solve().converged  # and the full iteration from there
     assert np.all(np.isfinite(m.coef)) and forward_error(m) <= 1e-9
 
 
@@ -204,8 +217,7 @@ def test_large_base_rotations(deg):
     assert info.converged
     assert forward_error(m) <= 1e-9
     rel = abs(m.length() / 0.126 - 1)
-    print(f'{deg} deg: {info.iterations} iterations, length error {rel:.2e}, '
-          f'springs {n0} -> {m.n_springs}')
+    print(f'{deg} deg: {info.iterations} iterations, length error {rel:.2e}, springs {n0} -> {m.n_springs}')
     assert rel <= 1e-6
     # planes are normal to the needle at every junction
     np.testing.assert_allclose(m.normals, m.junction_tangents(), atol=1e-9)
@@ -223,23 +235,25 @@ def test_non_convergence_is_reported_and_state_kept():
 # ---------------------------------------------------------------- insertion and natural curvature
 def test_springs_follow_insertion_and_withdrawal():
     from needle_model.demo import insert_straight
-    for D, _, m in insert_straight(2e4, 0.02):
+
+    for _D, _, m in insert_straight(2e4, 0.02):
         pass
     np.testing.assert_allclose(m.depth, (np.arange(m.n_springs) + 0.5) * 2.5e-3, atol=1e-9)
     assert m.n_springs == 8
-    for k in range(60):   # withdraw 6 mm
+    for _k in range(60):  # withdraw 6 mm
         m.update(m.p_base - np.array([0, 0, 1e-4]), np.eye(3))
     assert m.depth[-1] <= m.inserted + 1e-12
     assert m.n_springs == int((m.inserted - 1.25e-3) // 2.5e-3) + 1
-    assert m.bevel_scale == 0.0                      # no bevel load while withdrawing
-    for k in range(200):
+    assert m.bevel_scale == 0.0  # no bevel load while withdrawing
+    for _k in range(200):
         m.update(m.p_base - np.array([0, 0, 1e-4]), np.eye(3))
-    assert m.n_springs == 0 and not m.in_tissue      # a free cantilever again
+    assert m.n_springs == 0 and not m.in_tissue  # a free cantilever again
 
 
 def tip_path_radius(spacing, k_t=2e4):
     """Circle fit of the tip path in its bending plane between 20 and 80 mm."""
     from needle_model.demo import insert_straight
+
     pts, signs = [], []
     for D, tip, m in insert_straight(k_t, 0.08, spacing=spacing):
         if D >= 0.02:
@@ -249,9 +263,9 @@ def tip_path_radius(spacing, k_t=2e4):
     p = np.array(pts)
     y, z = p[:, 1], p[:, 2]
     A = np.column_stack([y, z, np.ones_like(y)])
-    sol, *_ = np.linalg.lstsq(A, -(y ** 2 + z ** 2), rcond=None)
+    sol, *_ = np.linalg.lstsq(A, -(y**2 + z**2), rcond=None)
     yc, zc = -sol[0] / 2, -sol[1] / 2
-    R = math.sqrt(yc ** 2 + zc ** 2 - sol[2])
+    R = math.sqrt(yc**2 + zc**2 - sol[2])
     return R, np.array(signs), m
 
 
@@ -275,6 +289,7 @@ def test_natural_curvature_matches_steady_state_formula(k_t):
     mean rest-point offset the sharp-edge rule produced; curvature read off the model
     tip path over its last 40 mm (steady state)."""
     from needle_model.demo import insert_straight
+
     n = Needle()
     EI = n.EI
     pts = []
@@ -284,7 +299,7 @@ def test_natural_curvature_matches_steady_state_formula(k_t):
     p = np.array(pts)
     y, z = p[:, 1], p[:, 2]
     A = np.column_stack([y, z, np.ones_like(y)])
-    sol, *_ = np.linalg.lstsq(A, -(y ** 2 + z ** 2), rcond=None)
+    sol, *_ = np.linalg.lstsq(A, -(y**2 + z**2), rcond=None)
     R = math.sqrt(sol[0] ** 2 / 4 + sol[1] ** 2 / 4 - sol[2])
     f0, m0 = n.tip_load(k_t, 0.0)
     bw = (k_t / (4 * EI)) ** 0.25
@@ -296,6 +311,7 @@ def test_natural_curvature_matches_steady_state_formula(k_t):
 
 def test_rolling_the_needle_mirrors_the_path():
     from needle_model.model import Tissue
+
     out = []
     for roll in (0.0, math.pi):
         m = VirtualSpringsModel(Needle(), Tissue(2e4, np.array([0, 0, 0.126]), np.array([0, 0, 1.0])))
@@ -414,8 +430,9 @@ def _scene(name):
         n = int(depth / h)
         s = np.append((np.arange(n) + 0.5) * h, depth + 0.5 * h)
         D = s[-1] + ratio * h
-        m = VirtualSpringsModel(Needle(), Tissue(2e4, np.array([0, 0, 0.126 - D]), np.array([0, 0, 1.0])),
-                                spacing=h, tol=1e-10)
+        m = VirtualSpringsModel(
+            Needle(), Tissue(2e4, np.array([0, 0, 0.126 - D]), np.array([0, 0, 1.0])), spacing=h, tol=1e-10
+        )
         m.set_springs(np.column_stack([np.zeros(s.size), 1e-4 * s, 0.126 - D + s]), s, D)
         m.bevel_scale = 1.0
         m.solve()
@@ -444,6 +461,7 @@ def test_compiled_band_solve_equals_lapack(name):
     matrix of banded.assemble_band exactly."""
     from needle_model import kernels
     from needle_model.frames import plane_basis
+
     m = _scene(name)
     N, vals, rhs = m.linear_system()
     ab_lapack = banded.to_band(N, vals)
@@ -465,16 +483,27 @@ def test_compiled_band_solve_equals_lapack(name):
     assert np.linalg.norm(X - X_ref) <= 1e-12 * np.linalg.norm(X_ref)
     # assembly
     lam = m.seglen / m.H
-    kappa = m.spring_stiffness() * m.weights() * (m.H ** 3 / (6.0 * m.EI))
+    kappa = m.spring_stiffness() * m.weights() * (m.H**3 / (6.0 * m.EI))
     e1, e2 = plane_basis(m.normals) if N else (m.normals, m.normals)
     ab_k = np.empty((12 * (N + 1), kernels.LDAB))
     kernels.assemble_band(lam, kappa, e1, e2, np.ascontiguousarray(m.normals), ab_k)
     np.testing.assert_array_equal(ab_k.T, banded.assemble_band(lam, kappa, e1, e2, m.normals))
     # the kernel's own system (its assembly, LU and solve) against LAPACK on linear_system
     fv, mv, f, mt = m.tip_load_vectors()
-    xk, info = kernels.solve_linear_system(m.seglen, np.ascontiguousarray(m.normals), m.rest, m.depth,
-                                           m.spring_stiffness(), m.p_base, m.R_base, m.R_tip, m.H,
-                                           m.EI, f, mt)
+    xk, info = kernels.solve_linear_system(
+        m.seglen,
+        np.ascontiguousarray(m.normals),
+        m.rest,
+        m.depth,
+        m.spring_stiffness(),
+        m.p_base,
+        m.R_base,
+        m.R_tip,
+        m.H,
+        m.EI,
+        f,
+        mt,
+    )
     assert info == 0
     assert np.linalg.norm(xk - x_ref) <= 1e-12 * np.linalg.norm(x_ref)
 
@@ -493,10 +522,15 @@ def _roundoff_spread(m, ref, trials=3):
         p.rest = p.rest * (1 + np.finfo(float).eps * rng.standard_normal(p.rest.shape))
         p.p_base = p.p_base * (1 + np.finfo(float).eps * rng.standard_normal(3))
         p._solve_reference()
-        spread = np.maximum(spread, [np.abs(p.coef - ref.coef).max() / scale,
-                                     np.abs(p.normals - ref.normals).max(),
-                                     np.abs(p.seglen - ref.seglen).max() / m.needle.length,
-                                     np.abs(p.R_tip - ref.R_tip).max()])
+        spread = np.maximum(
+            spread,
+            [
+                np.abs(p.coef - ref.coef).max() / scale,
+                np.abs(p.normals - ref.normals).max(),
+                np.abs(p.seglen - ref.seglen).max() / m.needle.length,
+                np.abs(p.R_tip - ref.R_tip).max(),
+            ],
+        )
     return spread
 
 
@@ -541,6 +575,7 @@ def test_compiled_iteration_equals_reference(name):
 @pytest.mark.parametrize('mode', ['converged', 'frozen'])
 def test_compiled_jacobian_equals_reference(inserted_80mm, mode):
     from needle_model.jacobian import jacobian_fast_reference
+
     m = inserted_80mm
     m.plane_update = mode
     J, g = jacobian_fast(m)
@@ -549,7 +584,7 @@ def test_compiled_jacobian_equals_reference(inserted_80mm, mode):
     assert passes == m._jacobian_passes
     assert np.abs(J - Jr).max() <= 1e-10 * np.abs(Jr).max()
     assert np.abs(g - gr).max() <= 1e-10 * np.abs(gr).max()
-    s = static_model(k_t=1e4, needle=Needle())       # no bevel load, all springs on the axis
+    s = static_model(k_t=1e4, needle=Needle())  # no bevel load, all springs on the axis
     J, g = jacobian_fast(s)
     Jr, gr = jacobian_fast_reference(s)
     assert np.abs(J - Jr).max() <= 1e-10 * np.abs(Jr).max()
@@ -562,13 +597,15 @@ def test_kernel_work_buffers_carry_no_state(inserted_80mm):
     own (two models of different sizes solved and differentiated side by side give what
     each gives alone)."""
     import threading
+
     from needle_model import kernels
+
     m = inserted_80mm
     J0, g0 = jacobian_fast(m)
     s0 = m.copy()
     s0.set_base_pose(m.p_base + np.array([1e-4, 0, 1e-4]), m.R_base)
     s0.solve()
-    fw, iw = kernels.workspace(1, 1)       # this thread's buffers, as they are
+    fw, iw = kernels.workspace(1, 1)  # this thread's buffers, as they are
     fw[:] = np.nan
     iw[:] = -7
     J1, g1 = jacobian_fast(m)
@@ -578,14 +615,17 @@ def test_kernel_work_buffers_carry_no_state(inserted_80mm):
     assert np.array_equal(J1, J0) and np.array_equal(g1, g0)
     assert np.array_equal(s1.coef, s0.coef) and np.array_equal(s1.normals, s0.normals)
     other = static_model(k_t=2e4, spacing=1e-3, needle=Needle())
-    alone = {'small': [jacobian_fast(m)[0] for _ in range(3)],
-             'large': [jacobian_fast(other)[0] for _ in range(3)]}
+    alone = {
+        'small': [jacobian_fast(m)[0] for _ in range(3)],
+        'large': [jacobian_fast(other)[0] for _ in range(3)],
+    }
     got = {}
     buffers = {'main': id(kernels.workspace(1, 1)[0])}
 
     def work(name, model):
         got[name] = [jacobian_fast(model)[0] for _ in range(40)]
         buffers[name] = id(kernels.workspace(1, 1)[0])
+
     ts = [threading.Thread(target=work, args=a) for a in (('small', m), ('large', other))]
     for t in ts:
         t.start()
@@ -600,6 +640,7 @@ def test_kernel_work_buffers_carry_no_state(inserted_80mm):
 
 def test_compiled_fit_residuals_equal_reference(inserted_80mm):
     from needle_model.estimator import _shape_sensitivity, residuals, residuals_reference, shape_sensitivity
+
     m = inserted_80mm
     pts = measured_shape(m, 40) + np.random.default_rng(5).normal(0, 1e-4, (40, 3))
     d, dr = shape_sensitivity(m), _shape_sensitivity(m)
@@ -615,15 +656,18 @@ def test_predictor_is_carried_over_added_springs():
     """After a step that adds a spring, the next step starts from the secant predictor
     (not from the last state): fewer passes, the same insertion within the solver's
     own error."""
+
     def insert(carry):
-        m = VirtualSpringsModel(Needle(), Tissue(2e4, np.array([0, 0, 0.126]), np.array([0, 0, 1.0])),
-                                spacing=0.2e-3)
+        m = VirtualSpringsModel(
+            Needle(), Tissue(2e4, np.array([0, 0, 0.126]), np.array([0, 0, 1.0])), spacing=0.2e-3
+        )
         if not carry:
             m._pred_added = lambda pred, n: None
         its = 0
         for k in range(200):
             its += m.update(np.array([0, 0, (k + 1) * 1e-4]), np.eye(3)).iterations
         return m, its
+
     a, its_a = insert(True)
     b, its_b = insert(False)
     assert a._pred is not None and a._pred[0] == a.n_springs
@@ -638,16 +682,19 @@ def test_numba_cache_is_reused_by_a_fresh_process():
     fresh process loads every kernel it calls from the cache and compiles none."""
     import subprocess
     import sys
-    code = ('import numpy as np\n'
-            'from needle_model import kernels\n'
-            'from needle_model.demo import insert_straight\n'
-            'from needle_model.jacobian import jacobian_fast\n'
-            'for _, _, m in insert_straight(2e4, 0.01): pass\n'
-            'jacobian_fast(m)\n'
-            'ks = [kernels.solve_fixed_point, kernels.jacobian_fast, kernels.pose_check]\n'
-            'print(sum(sum(k.stats.cache_hits.values()) for k in ks),'
-            ' sum(sum(k.stats.cache_misses.values()) for k in ks))\n')
-    for _ in range(2):       # the first may compile (and store), the second must not
+
+    code = (
+        'import numpy as np\n'
+        'from needle_model import kernels\n'
+        'from needle_model.demo import insert_straight\n'
+        'from needle_model.jacobian import jacobian_fast\n'
+        'for _, _, m in insert_straight(2e4, 0.01): pass\n'
+        'jacobian_fast(m)\n'
+        'ks = [kernels.solve_fixed_point, kernels.jacobian_fast, kernels.pose_check]\n'
+        'print(sum(sum(k.stats.cache_hits.values()) for k in ks),'
+        ' sum(sum(k.stats.cache_misses.values()) for k in ks))\n'
+    )
+    for _ in range(2):  # the first may compile (and store), the second must not
         out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True, check=True)
     hits, misses = (int(v) for v in out.stdout.split())
     assert misses == 0 and hits >= 3

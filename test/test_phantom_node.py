@@ -6,6 +6,7 @@ image; the latched target; the truth following the driver's base pose as the rob
 inserts; a bad base pose rejected with a diagnostic; the /clock mode running faster
 than real time.
 """
+
 import pathlib
 
 import numpy as np
@@ -17,7 +18,6 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
 from needle_model.common_node import LATCHED, SENSOR
-from rosgraph import ros_graph  # noqa: F401  (fixture)
 from sim_phantom.scene import load_scene
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
@@ -69,10 +69,10 @@ def test_phantom_renders_the_needle_the_driver_moves(ros_graph):
     P = np.asarray(ci.p, dtype=float).reshape(3, 4)
     tr = probe.wait_for(truth, timeout=5.0)
     tip = tip_of(tr)
-    uvw = P @ np.append(tip - 0.005 * np.array([0, 0, -1.0]), 1.0)   # 5 mm up the shaft
+    uvw = P @ np.append(tip - 0.005 * np.array([0, 0, -1.0]), 1.0)  # 5 mm up the shaft
     u, v = uvw[:2] / uvw[2]
     pix = np.frombuffer(left.messages[-1].data, np.uint8).reshape(480, 640)
-    patch = pix[int(round(v)) - 1:int(round(v)) + 2, int(round(u)) - 1:int(round(u)) + 2]
+    patch = pix[int(round(v)) - 1 : int(round(v)) + 2, int(round(u)) - 1 : int(round(u)) + 2]
     assert patch.min() < SCENE.cameras.background - 60
 
     # --- enable the robot, insert: the truth tip goes down into the phantom
@@ -84,15 +84,20 @@ def test_phantom_renders_the_needle_the_driver_moves(ros_graph):
         m = TwistStamped()
         m.header.stamp = probe.stamp()
         m.header.frame_id = 'needle_base'
-        m.twist.linear.z = 0.01               # 10 mm/s along the needle
+        m.twist.linear.z = 0.01  # 10 mm/s along the needle
         cmd.publish(m)
+
     probe.spin_for(1.0, send, 0.02)
     probe.spin_for(0.3)
     end = tip_of(probe.wait_for(truth, after=len(truth), timeout=5.0))
     assert 0.005 < start[2] - end[2] < 0.015
-    d = probe.wait_for(diags, lambda m: status(m) is not None
-                       and float({kv.key: kv.value for kv in status(m).values}['depth_mm']) > 3.0,
-                       timeout=5.0)
+    d = probe.wait_for(
+        diags,
+        lambda m: (
+            status(m) is not None and float({kv.key: kv.value for kv in status(m).values}['depth_mm']) > 3.0
+        ),
+        timeout=5.0,
+    )
     values = {kv.key: kv.value for kv in status(d).values}
     assert int(values['springs']) > 0
     # the true K_T at the tip's depth, as the scene's tissue gives it there
@@ -109,8 +114,9 @@ def test_phantom_renders_the_needle_the_driver_moves(ros_graph):
     for _ in range(5):
         bad.publish(m)
         probe.spin_for(0.05)
-    w = probe.wait_for(diags, lambda m: status(m) is not None and 'rejected' in status(m).message,
-                       after=n, timeout=5.0)
+    w = probe.wait_for(
+        diags, lambda m: status(m) is not None and 'rejected' in status(m).message, after=n, timeout=5.0
+    )
     assert 'frame_id' in status(w).message
     held = tip_of(probe.wait_for(truth, after=len(truth), timeout=5.0))
     np.testing.assert_allclose(held, end, atol=1e-4)
@@ -121,17 +127,18 @@ def test_phantom_renders_the_needle_the_driver_moves(ros_graph):
 
 
 def test_phantom_clock_runs_faster_than_real_time(ros_graph):
-    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
-                                     params={'publish_clock': True, 'speed': 2.0, 'rate': 10.0})
+    phantom = ros_graph.start_module(
+        'sim_phantom', 'sim_phantom.phantom_node', params={'publish_clock': True, 'speed': 2.0, 'rate': 10.0}
+    )
     probe = ros_graph.probe()
     clock = probe.subscribe('/clock', Clock, 100)
     images = probe.subscribe('/stereo/left/image_raw', Image, SENSOR)
     probe.wait_for(clock, timeout=25.0)
     probe.wait_for(images, timeout=5.0)
-    t0, c0, n0 = probe.now(), clock.messages[-1].clock, len(images)
+    c0, n0 = clock.messages[-1].clock, len(images)
     k0 = len(clock)
     probe.spin_for(3.0)
-    t1, c1 = probe.now(), clock.messages[-1].clock
+    c1 = clock.messages[-1].clock
     sim = (c1.sec + c1.nanosec * 1e-9) - (c0.sec + c0.nanosec * 1e-9)
     # faster than real time (the factor reached depends on the machine's load: at most 2,
     # as the phantom advances its clock by speed x its own wall time).
@@ -162,10 +169,10 @@ def test_phantom_clock_runs_faster_than_real_time(ros_graph):
 
 def test_phantom_refuses_a_bad_scene(ros_graph, tmp_path):
     bad = tmp_path / 'bad.yaml'
-    bad.write_text((ROOT / 'config' / 'scenes' / 'default.yaml').read_text()
-                   .replace('k_t: 20000.0', 'k_t: -5.0'))
-    node = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
-                                  params={'scene': str(bad)})
+    bad.write_text(
+        (ROOT / 'config' / 'scenes' / 'default.yaml').read_text().replace('k_t: 20000.0', 'k_t: -5.0')
+    )
+    node = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node', params={'scene': str(bad)})
     assert node.wait(25.0) == 2
     assert 'phantom.layers[0].k_t' in node.log()
 
@@ -178,12 +185,16 @@ def test_a_stalled_phantom_skips_frames_or_catches_them_up_on_its_grid(ros_graph
     import os
     import signal
     import time
+
     from rclpy.qos import QoSProfile, ReliabilityPolicy
-    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
-                                     params={'catch_up': catch_up})
+
+    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node', params={'catch_up': catch_up})
     probe = ros_graph.probe()
-    infos = probe.subscribe('/stereo/left/camera_info', CameraInfo,
-                            QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT))
+    infos = probe.subscribe(
+        '/stereo/left/camera_info',
+        CameraInfo,
+        QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT),
+    )
     probe.wait_for(infos, timeout=30.0)
     probe.spin_for(1.0)
     n0 = len(infos)
@@ -193,19 +204,19 @@ def test_a_stalled_phantom_skips_frames_or_catches_them_up_on_its_grid(ros_graph
     finally:
         os.killpg(phantom.pid, signal.SIGCONT)
     probe.spin_for(1.5)
-    stamps = np.array([stamp(m) for m in infos.messages[n0 - 5:]])
+    stamps = np.array([stamp(m) for m in infos.messages[n0 - 5 :]])
     gaps = np.diff(stamps)
-    assert np.all(gaps > 0), gaps                       # in order, never twice
+    assert np.all(gaps > 0), gaps  # in order, never twice
     P = 1.0 / 30.0
     # frames over the window against the 30 Hz grid's: each wake-up's last frame is at
     # its own time (a timer call is stamped when it runs, within a period of its grid
     # time), the missed ones before it at their grid times
     missing = (stamps[-1] - stamps[0]) / P + 1 - len(stamps)
     if catch_up:
-        assert abs(missing) <= 1.0, np.round(gaps * 1e3, 1)   # every frame is there
-        assert np.sum(np.abs(gaps - P) < 1e-4) >= 7          # the caught-up ones on the grid
+        assert abs(missing) <= 1.0, np.round(gaps * 1e3, 1)  # every frame is there
+        assert np.sum(np.abs(gaps - P) < 1e-4) >= 7  # the caught-up ones on the grid
     else:
-        assert missing >= 7, missing                          # the stall's frames are lost
+        assert missing >= 7, missing  # the stall's frames are lost
         assert gaps.max() > 0.25, gaps.max()
     assert phantom.stop() == 0, phantom.log()
 
@@ -218,13 +229,17 @@ def test_the_images_are_the_seeded_sequence_whenever_the_noise_is_drawn(ros_grap
     scene's seed (frame after frame, the noise drawn inside each render), and they come in
     that sequence's order. A draw skipped, repeated or taken out of order would make
     images that are not in it."""
+    import time
+
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
     from sim_phantom.physics import TruthPhysics, start_base_pose
     from sim_phantom.render import StereoRenderer
-    import time
-    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
     t_start = time.monotonic()
-    phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node',
-                                     params={'noise_delay': noise_delay})
+    phantom = ros_graph.start_module(
+        'sim_phantom', 'sim_phantom.phantom_node', params={'noise_delay': noise_delay}
+    )
     probe = ros_graph.probe()
     qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT)
     left = probe.subscribe('/stereo/left/image_raw', Image, qos)

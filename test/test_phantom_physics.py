@@ -5,8 +5,8 @@ path), the measured natural curvature of a 22G bevel needle in gel (5-10 mm
 over 80 mm; the paper's uncontrolled run drifted 7.6 mm), the sign of the bevel force
 (eq. 3 with the cut angle bounded to [0, alpha]), and robustness to bad base poses.
 """
+
 import copy
-import math
 
 import numpy as np
 import pytest
@@ -15,7 +15,7 @@ from sim_phantom.physics import TruthPhysics, start_base_pose
 from sim_phantom.scene import load_scene, scene_from_dict
 
 SCENE = 'config/scenes/default.yaml'
-SPEED_STEP = 1e-3 / 30           # 1 mm/s at 30 Hz camera frames
+SPEED_STEP = 1e-3 / 30  # 1 mm/s at 30 Hz camera frames
 
 
 def push_straight(scene, depth=0.08, step=SPEED_STEP):
@@ -72,8 +72,9 @@ def test_rolling_the_needle_180_deg_mirrors_the_path(default_80mm):
 
 
 def test_layers_change_the_truth_stiffness_with_depth():
-    layered = variant(**{'phantom.layers': [{'thickness': 0.02, 'k_t': 1e4},
-                                            {'thickness': 0.08, 'k_t': 4e4}]})
+    layered = variant(
+        **{'phantom.layers': [{'thickness': 0.02, 'k_t': 1e4}, {'thickness': 0.08, 'k_t': 4e4}]}
+    )
     ph = push_straight(layered, depth=0.04, step=1e-4)
     k = ph.model.spring_stiffness()
     d = ph.model.depth

@@ -5,6 +5,7 @@ phantom model's own spring elongations, and the script on bags: a synthetic one 
 rosbags (every figure, the summary's numbers against the construction, with and without
 --scene, mcap and sqlite3), a real one recorded from the phantom and the driver, and bad
 input refused with exit code 2."""
+
 import json
 import math
 import pathlib
@@ -14,7 +15,6 @@ import sys
 
 import numpy as np
 import pytest
-from rosgraph import ros_graph  # noqa: F401  (fixture)
 from scipy.spatial.transform import Rotation
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -25,10 +25,16 @@ PLOT_BAG = [sys.executable, str(ROOT / 'scripts' / 'plot_bag.py')]
 RECORD = [sys.executable, str(ROOT / 'scripts' / 'record.py')]
 SHORT = ROOT / 'config' / 'scenes' / 'short.yaml'
 DEFAULT = ROOT / 'config' / 'scenes' / 'default.yaml'
-FIGURES = ('errors.png', 'tip_paths.png', 'stiffness.png', 'base_twist.png', 'tissue_safety.png',
-           'tissue_displacement.png')
+FIGURES = (
+    'errors.png',
+    'tip_paths.png',
+    'stiffness.png',
+    'base_twist.png',
+    'tissue_safety.png',
+    'tissue_displacement.png',
+)
 DOWN = np.array([0.0, 0.0, -1.0])
-Q_DOWN = np.array([1.0, 0.0, 0.0, 0.0])       # half turn about x: z -> -z (x, y, z, w)
+Q_DOWN = np.array([1.0, 0.0, 0.0, 0.0])  # half turn about x: z -> -z (x, y, z, w)
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
 
@@ -40,12 +46,15 @@ def vertical_needle(tip, n=127, spacing=1e-3):
 
 # --------------------------------------------------------------------------- metrics
 
+
 def test_quaternion_matrices_equal_scipys():
-    q = Rotation.random(50, random_state=4).as_quat()          # x, y, z, w
-    np.testing.assert_allclose(plot_bag.quat_matrices(q), Rotation.from_quat(q).as_matrix(),
-                               rtol=0, atol=1e-14)
-    np.testing.assert_allclose(plot_bag.quat_matrices(3.0 * q[:1]), Rotation.from_quat(q[:1]).as_matrix(),
-                               rtol=0, atol=1e-14)             # normalised first
+    q = Rotation.random(50, random_state=4).as_quat()  # x, y, z, w
+    np.testing.assert_allclose(
+        plot_bag.quat_matrices(q), Rotation.from_quat(q).as_matrix(), rtol=0, atol=1e-14
+    )
+    np.testing.assert_allclose(
+        plot_bag.quat_matrices(3.0 * q[:1]), Rotation.from_quat(q[:1]).as_matrix(), rtol=0, atol=1e-14
+    )  # normalised first
 
 
 @pytest.mark.parametrize('offset_mm', [(0.3, 0.4), (0.0, 0.0), (-1.2, 0.5)])
@@ -60,9 +69,9 @@ def test_a_needle_crossing_the_surface_at_a_known_offset_stretches_it_by_that_of
 
 def test_a_slanted_needle_crosses_where_its_line_meets_the_plane():
     entry = np.array([0.45, 0.0, 0.22])
-    u = np.array([math.sin(0.2), 0.0, -math.cos(0.2)])           # 0.2 rad from the vertical, in x-z
+    u = np.array([math.sin(0.2), 0.0, -math.cos(0.2)])  # 0.2 rad from the vertical, in x-z
     cross = entry + np.array([0.8e-3, -0.1e-3, 0.0])
-    pts = cross + np.outer(np.linspace(-0.1, 0.02, 121), u)      # 120 mm above, 20 mm below
+    pts = cross + np.outer(np.linspace(-0.1, 0.02, 121), u)  # 120 mm above, 20 mm below
     np.testing.assert_allclose(plot_bag.surface_crossing(pts, entry, DOWN), cross, rtol=0, atol=1e-15)
     assert plot_bag.surface_stretch(pts, entry, DOWN) == pytest.approx(math.hypot(0.8e-3, 0.1e-3), abs=1e-15)
 
@@ -102,7 +111,7 @@ def test_the_running_lateral_speed_is_the_distance_over_its_window():
     run = plot_bag.running_lateral_speed(t, p, DOWN, 0.5)
     at = lambda s: run[int(round(s / 0.01))]  # noqa: E731
     assert at(0.8) == pytest.approx(2e-3, rel=1e-9)
-    assert at(1.25) == pytest.approx(1e-3, rel=1e-9)         # half of the window still moving
+    assert at(1.25) == pytest.approx(1e-3, rel=1e-9)  # half of the window still moving
     assert at(1.6) == pytest.approx(0.0, abs=1e-15)
 
 
@@ -128,7 +137,7 @@ def test_the_cut_point_of_a_bevel_and_of_a_symmetric_tip():
 
 def test_the_cut_path_keeps_only_new_depth_in_the_tissue():
     entry = np.zeros(3)
-    h = np.array([-0.002, -0.001, 0.001, 0.002, 0.0015, 0.003])   # into, withdrawn a little, on
+    h = np.array([-0.002, -0.001, 0.001, 0.002, 0.0015, 0.003])  # into, withdrawn a little, on
     tips = np.outer(h, DOWN)
     idx, depth, pts = plot_bag.cut_path(tips, np.tile(Q_DOWN, (6, 1)), entry, DOWN, 1e-3, 0.7e-3, False)
     assert idx.tolist() == [2, 3, 5]
@@ -145,14 +154,14 @@ def test_a_needle_slanted_off_a_straight_cut_is_displaced_by_its_normal_distance
     cut = entry + np.outer(depths, DOWN)
     k, u0 = 0.02, 1e-4
     tan = np.array([k, 0.0, -1.0]) / math.hypot(1.0, k)
-    s = np.linspace(-0.05, 0.025, 76)                           # 1 mm points, 25 mm in
+    s = np.linspace(-0.05, 0.025, 76)  # 1 mm points, 25 mm in
     line = entry + np.array([u0, 0.0, 0.0]) + np.outer(s, tan)
     q = np.tile(Rotation.align_vectors([tan], [[0, 0, 1.0]])[0].as_quat(), (len(s), 1))
     h, v = plot_bag.tissue_displacement(line, q, entry, DOWN, depths, cut)
     assert h.min() > 0 and h.max() == pytest.approx(0.025 / math.hypot(1.0, k), abs=1e-12)
     u = u0 + k * h
     np.testing.assert_allclose(np.linalg.norm(v, axis=1), u / math.hypot(1.0, k), rtol=0, atol=1e-12)
-    np.testing.assert_allclose(v @ tan, 0.0, atol=1e-15)          # in the normal plane
+    np.testing.assert_allclose(v @ tan, 0.0, atol=1e-15)  # in the normal plane
     empty = plot_bag.tissue_displacement(line, q, entry, DOWN, np.zeros(0), np.zeros((0, 3)))
     assert empty[0].size == 0 and empty[1].shape == (0, 3)
 
@@ -169,8 +178,9 @@ def test_the_hermite_refinement_stays_on_a_circle():
     assert len(x) == 40 * 20 + 1
     np.testing.assert_allclose(np.linalg.norm(x, axis=1), r, rtol=0, atol=1e-10)
     ang = np.arctan2(x[:, 1], x[:, 0])
-    np.testing.assert_allclose(t, np.column_stack([-np.sin(ang), np.cos(ang), np.zeros_like(ang)]),
-                               rtol=0, atol=1e-6)
+    np.testing.assert_allclose(
+        t, np.column_stack([-np.sin(ang), np.cos(ang), np.zeros_like(ang)]), rtol=0, atol=1e-6
+    )
     np.testing.assert_array_equal(x[::20], pts)
 
 
@@ -185,6 +195,7 @@ def test_the_tissue_displacement_equals_the_phantom_models_spring_elongations():
     from needle_model.frames import exp_so3
     from sim_phantom.physics import TruthPhysics, start_base_pose
     from sim_phantom.scene import load_scene
+
     sc = load_scene(SHORT)
     ph = TruthPhysics(sc)
     p0, R0 = start_base_pose(sc)
@@ -196,12 +207,14 @@ def test_the_tissue_displacement_equals_the_phantom_models_spring_elongations():
     checked = 0
     n = 900
     for k in range(1, n + 1):
-        kk = k if k < 300 else (300 if k < 450 else k - 150)          # 300..450: the sideways sweep
+        kk = k if k < 300 else (300 if k < 450 else k - 150)  # 300..450: the sideways sweep
         depth = 0.03 * kk / n + (1e-5 * (k - 300) if 300 <= k < 450 else 0.0)
         lat = 2e-3 * math.sin(4 * math.pi * k / n) * min(1.0, k / 100)
         ang = 0.03 * math.sin(2.6 * math.pi * k / n)
-        assert ph.step(p0 + depth * d + np.array([lat, 0.5 * lat, 0.0]),
-                       exp_so3(np.array([0.3 * ang, ang, 0.2 * ang])) @ R0).ok
+        assert ph.step(
+            p0 + depth * d + np.array([lat, 0.5 * lat, 0.0]),
+            exp_so3(np.array([0.3 * ang, ang, 0.2 * ang])) @ R0,
+        ).ok
         m = ph.model
         pts = np.asarray(m.point_at(s), float)
         q = tangent_quaternions(ph.tangents_at(s))
@@ -211,8 +224,9 @@ def test_the_tissue_displacement_equals_the_phantom_models_spring_elongations():
         tip_q.append(q[-1])
         if k % 50 or m.n_springs < 8:
             continue
-        _, hs, cs = plot_bag.cut_path(np.array(tips), np.array(tip_q), entry, d, needle.bevel_a,
-                                      needle.d_out, True)
+        _, hs, cs = plot_bag.cut_path(
+            np.array(tips), np.array(tip_q), entry, d, needle.bevel_a, needle.d_out, True
+        )
         h, v = plot_bag.tissue_displacement(pts, q, entry, d, hs, cs)
         hj = (m.junction_points() - entry) @ d
         at_springs = np.column_stack([np.interp(hj, h, v[:, i]) for i in range(3)])
@@ -222,7 +236,7 @@ def test_the_tissue_displacement_equals_the_phantom_models_spring_elongations():
         assert err[~deep].max() < 3e-5, (k, err[~deep].max())
         checked += 1
     assert checked >= 14
-    assert np.linalg.norm(m.elongations(), axis=1).max() > 3e-4       # a displacement worth checking
+    assert np.linalg.norm(m.elongations(), axis=1).max() > 3e-4  # a displacement worth checking
 
 
 def test_the_entry_face_and_the_lateral_axes():
@@ -230,7 +244,7 @@ def test_the_entry_face_and_the_lateral_axes():
     np.testing.assert_array_equal(plot_bag.entry_face_normal(lo, hi, [0.45, 0.0, 0.22], DOWN), [0, 0, -1.0])
     side = plot_bag.entry_face_normal(lo, hi, [0.4, 0.0, 0.17], [0.8, 0.0, -0.6])
     np.testing.assert_array_equal(side, [1.0, 0, 0])
-    edge = plot_bag.entry_face_normal(lo, hi, [0.4, 0.0, 0.22], [0.8, 0.0, -0.6])   # top-left edge
+    edge = plot_bag.entry_face_normal(lo, hi, [0.4, 0.0, 0.22], [0.8, 0.0, -0.6])  # top-left edge
     np.testing.assert_array_equal(edge, [1.0, 0, 0])
     axes = plot_bag.lateral_axes(DOWN)
     assert [(n, exact) for n, _, exact in axes] == [('x', True), ('y', True)]
@@ -244,17 +258,17 @@ def test_the_entry_face_and_the_lateral_axes():
 
 # --------------------------------------------------------------------------- the script on a synthetic bag
 
-T0 = 1000.0                          # stamps (s)
+T0 = 1000.0  # stamps (s)
 ENTRY = np.array([0.45, 0.0, 0.22])  # short.yaml
 TARGET = np.array([0.45, 0.0, 0.19])
-OFFSET = np.array([0.3e-3, 0.4e-3, 0.0])   # the needle runs 0.5 mm beside the entry axis
-BASE_V = np.array([3e-3, 4e-3, -10e-3])    # 5 mm/s lateral
+OFFSET = np.array([0.3e-3, 0.4e-3, 0.0])  # the needle runs 0.5 mm beside the entry axis
+BASE_V = np.array([3e-3, 4e-3, -10e-3])  # 5 mm/s lateral
 TILT_DEG = 2.0
 K_EST, K_TRUE = 15000.0, 20000.0
 
 
 def tip_depth(t):
-    return -0.002 + 0.01 * t           # 2 mm above the surface at t = 0, 10 mm/s
+    return -0.002 + 0.01 * t  # 2 mm above the surface at t = 0, 10 mm/s
 
 
 def write_bag(path, storage='mcap'):
@@ -262,55 +276,112 @@ def write_bag(path, storage='mcap'):
     axis, the base moving 5 mm/s sideways, tilted 2 deg, K_T estimated at 15 000."""
     from rosbags.rosbag2 import StoragePlugin, Writer
     from rosbags.typesys import Stores, get_typestore
+
     ts = get_typestore(Stores.ROS2_JAZZY)
     T = ts.types
 
     def header(t, frame='world'):
         sec = int(math.floor(t))
-        return T['std_msgs/msg/Header'](stamp=T['builtin_interfaces/msg/Time'](
-            sec=sec, nanosec=int(round((t - sec) * 1e9))), frame_id=frame)
+        return T['std_msgs/msg/Header'](
+            stamp=T['builtin_interfaces/msg/Time'](sec=sec, nanosec=int(round((t - sec) * 1e9))),
+            frame_id=frame,
+        )
 
     def pose(p, q):
-        return T['geometry_msgs/msg/Pose'](position=T['geometry_msgs/msg/Point'](x=p[0], y=p[1], z=p[2]),
-                                           orientation=T['geometry_msgs/msg/Quaternion'](
-                                               x=q[0], y=q[1], z=q[2], w=q[3]))
+        return T['geometry_msgs/msg/Pose'](
+            position=T['geometry_msgs/msg/Point'](x=p[0], y=p[1], z=p[2]),
+            orientation=T['geometry_msgs/msg/Quaternion'](x=q[0], y=q[1], z=q[2], w=q[3]),
+        )
 
     plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
     base_q = (Rotation.from_rotvec([math.radians(TILT_DEG), 0, 0]) * Rotation.from_quat(Q_DOWN)).as_quat()
     msgs = []
-    for k in range(61):                                        # 30 Hz frames
+    for k in range(61):  # 30 Hz frames
         t = T0 + k / 30.0
         pts, q = vertical_needle(ENTRY + OFFSET + tip_depth(t - T0) * DOWN)
-        msgs.append((t, '/phantom/needle_truth', 'geometry_msgs/msg/PoseArray',
-                     T['geometry_msgs/msg/PoseArray'](
-                         header=header(t), poses=[pose(p, qq) for p, qq in zip(pts, q, strict=True)])))
-        if k in (15, 45):                                      # depths 3 and 13 mm
+        msgs.append(
+            (
+                t,
+                '/phantom/needle_truth',
+                'geometry_msgs/msg/PoseArray',
+                T['geometry_msgs/msg/PoseArray'](
+                    header=header(t), poses=[pose(p, qq) for p, qq in zip(pts, q, strict=True)]
+                ),
+            )
+        )
+        if k in (15, 45):  # depths 3 and 13 mm
             st = T['diagnostic_msgs/msg/DiagnosticStatus'](
-                level=0, name='sim_phantom', message='running', hardware_id='sim_phantom',
-                values=[T['diagnostic_msgs/msg/KeyValue'](key=key, value=value) for key, value in (
-                    ('depth_mm', f'{tip_depth(t - T0) * 1e3:.2f}'), ('k_t', f'{K_TRUE:.1f}'))])
-            msgs.append((t, '/diagnostics', 'diagnostic_msgs/msg/DiagnosticArray',
-                         T['diagnostic_msgs/msg/DiagnosticArray'](header=header(t), status=[st])))
+                level=0,
+                name='sim_phantom',
+                message='running',
+                hardware_id='sim_phantom',
+                values=[
+                    T['diagnostic_msgs/msg/KeyValue'](key=key, value=value)
+                    for key, value in (
+                        ('depth_mm', f'{tip_depth(t - T0) * 1e3:.2f}'),
+                        ('k_t', f'{K_TRUE:.1f}'),
+                    )
+                ],
+            )
+            msgs.append(
+                (
+                    t,
+                    '/diagnostics',
+                    'diagnostic_msgs/msg/DiagnosticArray',
+                    T['diagnostic_msgs/msg/DiagnosticArray'](header=header(t), status=[st]),
+                )
+            )
         if k % 3 == 0:
-            msgs.append((t + 0.02, '/needle/model/stiffness', 'std_msgs/msg/Float64',
-                         T['std_msgs/msg/Float64'](data=K_EST)))
+            msgs.append(
+                (
+                    t + 0.02,
+                    '/needle/model/stiffness',
+                    'std_msgs/msg/Float64',
+                    T['std_msgs/msg/Float64'](data=K_EST),
+                )
+            )
             tip = ENTRY + OFFSET + tip_depth(t - T0) * DOWN
-            msgs.append((t + 0.01, '/needle/tracked/tip', 'geometry_msgs/msg/PoseStamped',
-                         T['geometry_msgs/msg/PoseStamped'](header=header(t), pose=pose(tip, Q_DOWN))))
+            msgs.append(
+                (
+                    t + 0.01,
+                    '/needle/tracked/tip',
+                    'geometry_msgs/msg/PoseStamped',
+                    T['geometry_msgs/msg/PoseStamped'](header=header(t), pose=pose(tip, Q_DOWN)),
+                )
+            )
             vec = T['geometry_msgs/msg/Vector3']
-            twist = T['geometry_msgs/msg/Twist'](linear=vec(x=0.0, y=0.0, z=0.01),
-                                                 angular=vec(x=0.0, y=0.0, z=0.1))
-            msgs.append((t + 0.03, '/viper/cmd_twist', 'geometry_msgs/msg/TwistStamped',
-                         T['geometry_msgs/msg/TwistStamped'](header=header(t, 'needle_base'), twist=twist)))
+            twist = T['geometry_msgs/msg/Twist'](
+                linear=vec(x=0.0, y=0.0, z=0.01), angular=vec(x=0.0, y=0.0, z=0.1)
+            )
+            msgs.append(
+                (
+                    t + 0.03,
+                    '/viper/cmd_twist',
+                    'geometry_msgs/msg/TwistStamped',
+                    T['geometry_msgs/msg/TwistStamped'](header=header(t, 'needle_base'), twist=twist),
+                )
+            )
     rng = np.random.default_rng(2)
-    for k in range(201):                                       # 100 Hz base poses, jittered stamps
+    for k in range(201):  # 100 Hz base poses, jittered stamps
         t = T0 + k / 100.0 + rng.uniform(-1e-3, 1e-3)
         p = np.array([0.45, 0.0, 0.35]) + (t - T0) * BASE_V
-        msgs.append((t + 0.001, '/viper/needle_base_pose', 'geometry_msgs/msg/PoseStamped',
-                     T['geometry_msgs/msg/PoseStamped'](header=header(t), pose=pose(p, base_q))))
+        msgs.append(
+            (
+                t + 0.001,
+                '/viper/needle_base_pose',
+                'geometry_msgs/msg/PoseStamped',
+                T['geometry_msgs/msg/PoseStamped'](header=header(t), pose=pose(p, base_q)),
+            )
+        )
     point = T['geometry_msgs/msg/Point'](x=TARGET[0], y=TARGET[1], z=TARGET[2])
-    msgs.append((T0 + 0.005, '/needle/target', 'geometry_msgs/msg/PointStamped',
-                 T['geometry_msgs/msg/PointStamped'](header=header(T0), point=point)))
+    msgs.append(
+        (
+            T0 + 0.005,
+            '/needle/target',
+            'geometry_msgs/msg/PointStamped',
+            T['geometry_msgs/msg/PointStamped'](header=header(T0), point=point),
+        )
+    )
     msgs.sort(key=lambda m: m[0])
     conns = {}
     with Writer(path, version=9, storage_plugin=plugin) as w:
@@ -322,13 +393,15 @@ def write_bag(path, storage='mcap'):
 
 
 def run_plot(bag, out, *extra):
-    return subprocess.run([*PLOT_BAG, str(bag), '--out', str(out), *extra], capture_output=True, text=True,
-                          timeout=300)
+    return subprocess.run(
+        [*PLOT_BAG, str(bag), '--out', str(out), *extra], capture_output=True, text=True, timeout=300
+    )
 
 
 def png_size(path):
     """(width, height) of a PNG, from its IHDR chunk; also checks the image is not blank."""
     import matplotlib.image
+
     data = path.read_bytes()
     assert data[:8] == b'\x89PNG\r\n\x1a\n' and data[12:16] == b'IHDR', path
     img = matplotlib.image.imread(path)
@@ -347,8 +420,9 @@ def synthetic_bags(tmp_path_factory):
 
 
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
-def test_the_script_plots_a_synthetic_run_with_the_metrics_it_was_built_with(synthetic_bags, storage,
-                                                                             tmp_path):
+def test_the_script_plots_a_synthetic_run_with_the_metrics_it_was_built_with(
+    synthetic_bags, storage, tmp_path
+):
     bag, counts = synthetic_bags[storage]
     run = run_plot(bag, tmp_path, '--scene', str(SHORT))
     assert run.returncode == 0, run.stderr
@@ -383,7 +457,7 @@ def test_without_the_scene_the_geometry_and_the_true_k_t_come_from_the_bag(synth
     # on the needle's start axis, at the surface (the phantom's depth 3.00 mm at t = 0.5 s)
     assert summary['geometry']['entry_point_m'] == pytest.approx((ENTRY + OFFSET).tolist(), abs=1e-12)
     assert summary['max_surface_stretch_mm'] == pytest.approx(0.0, abs=1e-9)
-    assert summary['k_t_true_final'] == K_TRUE                    # the phantom's diagnostic 'k_t'
+    assert summary['k_t_true_final'] == K_TRUE  # the phantom's diagnostic 'k_t'
     assert 'max_tissue_displacement_mm' not in summary
     assert any('bevel' in n for n in summary['notes'])
 
@@ -398,10 +472,12 @@ def test_a_scene_of_another_run_is_named_in_the_notes(synthetic_bags, tmp_path):
 def test_bad_input_is_refused_with_exit_code_2(tmp_path, synthetic_bags):
     bag, _ = synthetic_bags['mcap']
     (tmp_path / 'half').mkdir()
-    cases = [((tmp_path / 'half',), 'not a closed rosbag2 bag'),
-             ((bag, '--scene', str(tmp_path / 'none.yaml')), '--scene'),
-             ((bag, '--window', '0'), '--window must be'),
-             ((bag, '--window', 'nan'), '--window must be')]
+    cases = [
+        ((tmp_path / 'half',), 'not a closed rosbag2 bag'),
+        ((bag, '--scene', str(tmp_path / 'none.yaml')), '--scene'),
+        ((bag, '--window', '0'), '--window must be'),
+        ((bag, '--window', 'nan'), '--window must be'),
+    ]
     for args, words in cases:
         run = run_plot(args[0], tmp_path / 'out', *args[1:])
         assert run.returncode == 2, (args, run.stderr)
@@ -414,6 +490,7 @@ def test_bad_input_is_refused_with_exit_code_2(tmp_path, synthetic_bags):
 
 # --------------------------------------------------------------------------- the script on a recorded bag
 
+
 def test_the_script_plots_a_bag_recorded_from_the_phantom_and_the_driver(ros_graph, tmp_path):  # noqa: F811
     """The phantom and the driver on a graph, the recorder on the topics plot_bag reads; the
     base pushed 8 mm in along the needle with 2 mm/s sideways (needle_base x), as commanded
@@ -422,6 +499,7 @@ def test_the_script_plots_a_bag_recorded_from_the_phantom_and_the_driver(ros_gra
     does not tilt (no angular command); the needle crossed the surface."""
     from geometry_msgs.msg import PoseArray, TwistStamped
     from std_srvs.srv import Trigger
+
     ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node')
     ros_graph.start_module('viper_driver', 'viper_driver.driver_node')
     probe = ros_graph.probe()
@@ -429,9 +507,14 @@ def test_the_script_plots_a_bag_recorded_from_the_phantom_and_the_driver(ros_gra
     probe.wait_for(truth, timeout=30.0)
     bag = tmp_path / 'bag'
     rec = ros_graph.start('recorder', [*RECORD, str(bag), '--topics', *plot_bag.TOPICS])
-    probe.wait_until(lambda: probe.node.count_subscribers('/viper/needle_base_pose') >= 2
-                     and probe.node.count_subscribers('/phantom/needle_truth') >= 2, 30.0,
-                     'the recorder subscriptions')
+    probe.wait_until(
+        lambda: (
+            probe.node.count_subscribers('/viper/needle_base_pose') >= 2
+            and probe.node.count_subscribers('/phantom/needle_truth') >= 2
+        ),
+        30.0,
+        'the recorder subscriptions',
+    )
     cmd = probe.publisher('/viper/cmd_twist', TwistStamped, 1, wait_for_subscribers=1)
     assert probe.call(Trigger, '/viper_driver/enable').success
 
@@ -442,6 +525,7 @@ def test_the_script_plots_a_bag_recorded_from_the_phantom_and_the_driver(ros_gra
         m.twist.linear.x = 0.002
         m.twist.linear.z = 0.01
         cmd.publish(m)
+
     probe.spin_for(1.0, send, 0.02)
     assert probe.call(Trigger, '/viper_driver/stop').success
     probe.spin_for(1.0)
@@ -451,8 +535,13 @@ def test_the_script_plots_a_bag_recorded_from_the_phantom_and_the_driver(ros_gra
     run = run_plot(bag, out, '--scene', str(DEFAULT))
     assert run.returncode == 0, run.stderr
     summary = json.loads((out / 'summary.json').read_text())
-    assert {'errors.png', 'tip_paths.png', 'base_twist.png', 'tissue_safety.png',
-            'tissue_displacement.png'} <= set(summary['plots'])
+    assert {
+        'errors.png',
+        'tip_paths.png',
+        'base_twist.png',
+        'tissue_safety.png',
+        'tissue_displacement.png',
+    } <= set(summary['plots'])
     assert summary['skipped'] == ['stiffness.png (no /needle/model/stiffness)']
     for name in summary['plots']:
         png_size(out / name)

@@ -4,6 +4,7 @@ SIGTERM, partly recoverable after SIGKILL (mcap), and an existing folder refused
 topic's offered QoS recorded as rosbag2 Jazzy writes it, compressed bags read back by
 rosbags and by the mcap package alike, --image-every keeping whole stereo frames, and
 the documented command forms parsed by the recorder's own parser."""
+
 import itertools
 import pathlib
 import signal
@@ -12,7 +13,6 @@ import sys
 import pytest
 from geometry_msgs.msg import PoseArray
 from rosbags.highlevel import AnyReader
-from rosgraph import ros_graph  # noqa: F401  (fixture)
 from sensor_msgs.msg import Image
 
 from needle_model.common_node import SENSOR
@@ -40,13 +40,28 @@ def test_recorded_bag_reads_back_with_the_received_counts(ros_graph, tmp_path, s
     images = probe.subscribe('/stereo/left/image_raw', Image, SENSOR)
     probe.wait_for(truth, timeout=25.0)
     bag = tmp_path / 'bag'
-    rec = ros_graph.start('recorder', [*RECORD, str(bag), '--storage', storage,
-                                       '--topics', '/phantom/needle_truth', '/stereo/left/image_raw',
-                                       '/needle/target'])
+    rec = ros_graph.start(
+        'recorder',
+        [
+            *RECORD,
+            str(bag),
+            '--storage',
+            storage,
+            '--topics',
+            '/phantom/needle_truth',
+            '/stereo/left/image_raw',
+            '/needle/target',
+        ],
+    )
     # the recorder is on once it subscribes to both streams (start-up under load varies)
-    probe.wait_until(lambda: probe.node.count_subscribers('/phantom/needle_truth') >= 2
-                     and probe.node.count_subscribers('/stereo/left/image_raw') >= 2, 30.0,
-                     'the recorder subscriptions')
+    probe.wait_until(
+        lambda: (
+            probe.node.count_subscribers('/phantom/needle_truth') >= 2
+            and probe.node.count_subscribers('/stereo/left/image_raw') >= 2
+        ),
+        30.0,
+        'the recorder subscriptions',
+    )
     probe.spin_for(0.5)
     n_probe = len(truth)
     n_img = len(images)
@@ -60,12 +75,13 @@ def test_recorded_bag_reads_back_with_the_received_counts(ros_graph, tmp_path, s
     # the recorder saw everything the probe saw in the last 2 s (plus its start-up part)
     assert counts['/phantom/needle_truth'] >= 0.95 * got_truth
     assert counts['/stereo/left/image_raw'] >= 0.9 * got_img
-    assert counts.get('/needle/target', 0) >= 1               # latched, recorded late
+    assert counts.get('/needle/target', 0) >= 1  # latched, recorded late
     assert phantom.stop() == 0
 
 
 def test_an_existing_bag_folder_is_refused_and_untouched(tmp_path):
     import subprocess
+
     bag = tmp_path / 'bag'
     bag.mkdir()
     (bag / 'keep.txt').write_text('precious')
@@ -85,10 +101,12 @@ def test_a_killed_mcap_recorder_leaves_its_flushed_chunks_readable(ros_graph, tm
     truth = probe.subscribe('/phantom/needle_truth', PoseArray, 100)
     probe.wait_for(truth, timeout=25.0)
     bag = tmp_path / 'bag'
-    rec = ros_graph.start('recorder', [*RECORD, str(bag), '--topics', '/phantom/needle_truth',
-                                       '--flush', '0.5'])
-    probe.wait_until(lambda: probe.node.count_subscribers('/phantom/needle_truth') >= 2, 30.0,
-                     'the recorder subscription')
+    rec = ros_graph.start(
+        'recorder', [*RECORD, str(bag), '--topics', '/phantom/needle_truth', '--flush', '0.5']
+    )
+    probe.wait_until(
+        lambda: probe.node.count_subscribers('/phantom/needle_truth') >= 2, 30.0, 'the recorder subscription'
+    )
     probe.spin_for(4.0)
     rec._signal(signal.SIGKILL)
     rec.wait(10.0)
@@ -101,16 +119,18 @@ def test_a_killed_mcap_recorder_leaves_its_flushed_chunks_readable(ros_graph, tm
             for record in mcap.StreamReader(f, skip_magic=False).records:
                 if type(record).__name__ == 'Message':
                     n += 1
-        except Exception:          # the torn end of the file
+        except Exception:  # the torn end of the file
             pass
-    assert n >= 30                 # about 3 s at 30 Hz were flushed before the kill
+    assert n >= 30  # about 3 s at 30 Hz were flushed before the kill
     assert phantom.stop() == 0
 
 
 # --------------------------------------------------------------------------- command line
 
+
 def _record_module():
     import importlib.util
+
     spec = importlib.util.spec_from_file_location('record', ROOT / 'scripts' / 'record.py')
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
@@ -121,22 +141,29 @@ def test_the_documented_recover_form_parses_to_bag_and_new_bag():
     """The docstring's recover command, word for word, through record.py's own parser:
     the killed bag is the positional, the new one the value of --recover."""
     rec = _record_module()
-    lines = [ln.strip() for ln in rec.__doc__.splitlines() if '--recover' in ln
-             and ln.strip().startswith('scripts/record.py')]
+    lines = [
+        ln.strip()
+        for ln in rec.__doc__.splitlines()
+        if '--recover' in ln and ln.strip().startswith('scripts/record.py')
+    ]
     assert lines == ['scripts/record.py BAG --recover NEW_BAG']
     args = rec.build_parser().parse_args(lines[0].split()[1:])
     assert (args.dir, args.recover) == ('BAG', 'NEW_BAG')
     recover_help = next(a.help for a in rec.build_parser()._actions if a.dest == 'recover')
-    assert '(scripts/record.py BAG --recover NEW_BAG)' in recover_help         # --help says the same
+    assert '(scripts/record.py BAG --recover NEW_BAG)' in recover_help  # --help says the same
 
 
 def test_bad_compression_and_decimation_options_are_refused_naming_the_allowed_values(tmp_path):
     import subprocess
-    for extra, words in ((['--storage', 'sqlite3', '--compression', 'lz4'], ('lz4', 'zstd')),
-                         (['--image-every', '0'], ('--image-every', '>= 1')),
-                         (['--compression', 'gzip'], ('--compression', 'zstd', 'lz4'))):
-        run = subprocess.run([*RECORD, str(tmp_path / 'bag'), *extra], capture_output=True, text=True,
-                             timeout=60)
+
+    for extra, words in (
+        (['--storage', 'sqlite3', '--compression', 'lz4'], ('lz4', 'zstd')),
+        (['--image-every', '0'], ('--image-every', '>= 1')),
+        (['--compression', 'gzip'], ('--compression', 'zstd', 'lz4')),
+    ):
+        run = subprocess.run(
+            [*RECORD, str(tmp_path / 'bag'), *extra], capture_output=True, text=True, timeout=60
+        )
         assert run.returncode == 2, (extra, run.stderr)
         assert all(w in run.stderr for w in words), (extra, run.stderr)
         assert 'Traceback' not in run.stderr
@@ -145,9 +172,11 @@ def test_bad_compression_and_decimation_options_are_refused_naming_the_allowed_v
 
 # --------------------------------------------------------------------------- offline: writer, decimation
 
+
 def _image_cdr(sec: int, nsec: int, value: int, frame: str = 'left', size=(48, 64)) -> bytes:
     """A serialized mono8 sensor_msgs/Image (rclpy's own serialization)."""
     from rclpy.serialization import serialize_message
+
     m = Image()
     m.header.stamp.sec, m.header.stamp.nanosec, m.header.frame_id = sec, nsec, frame
     m.height, m.width, m.encoding, m.step = size[0], size[1], 'mono8', size[1]
@@ -159,6 +188,7 @@ def _image_cdr(sec: int, nsec: int, value: int, frame: str = 'left', size=(48, 6
 def _truth_cdr(z: float) -> bytes:
     from geometry_msgs.msg import Pose
     from rclpy.serialization import serialize_message
+
     m = PoseArray()
     m.poses = [Pose() for _ in range(3)]
     for i, pose in enumerate(m.poses):
@@ -166,14 +196,16 @@ def _truth_cdr(z: float) -> bytes:
     return serialize_message(m)
 
 
-@pytest.mark.parametrize('storage, compression', [('mcap', 'none'), ('mcap', 'zstd'), ('mcap', 'lz4'),
-                                                  ('sqlite3', 'zstd')])
+@pytest.mark.parametrize(
+    'storage, compression', [('mcap', 'none'), ('mcap', 'zstd'), ('mcap', 'lz4'), ('sqlite3', 'zstd')]
+)
 def test_a_compressed_bag_reads_back_whole_with_rosbags_and_the_mcap_reader(tmp_path, storage, compression):
     """What BagRecorder writes, compressed, comes back byte for byte: through rosbags'
     AnyReader (and deserialized by rosbags, the same pixels as rclpy's own
     deserialization of what was written) and, for mcap, through the mcap package's own
     reader (the chunks name their compression); the same message counts."""
     from rclpy.serialization import deserialize_message
+
     rec = _record_module()
     bag_path = tmp_path / 'bag'
     bag = rec.BagRecorder(bag_path, storage, compression)
@@ -181,8 +213,10 @@ def test_a_compressed_bag_reads_back_whole_with_rosbags_and_the_mcap_reader(tmp_
     bag.add('/phantom/needle_truth', 'geometry_msgs/msg/PoseArray')
     written = {'/stereo/left/image_raw': [], '/phantom/needle_truth': []}
     for k in range(40):
-        for topic, raw in (('/stereo/left/image_raw', _image_cdr(100, k * 33_000_000, k)),
-                           ('/phantom/needle_truth', _truth_cdr(k * 1e-3))):
+        for topic, raw in (
+            ('/stereo/left/image_raw', _image_cdr(100, k * 33_000_000, k)),
+            ('/phantom/needle_truth', _truth_cdr(k * 1e-3)),
+        ):
             bag.write(topic, 1_000 + k, raw)
             written[topic].append(raw)
     bag.close()
@@ -200,6 +234,7 @@ def test_a_compressed_bag_reads_back_whole_with_rosbags_and_the_mcap_reader(tmp_
         assert 'compression_mode: message' in meta and 'compression_format: zstd' in meta
         return
     from mcap.reader import make_reader
+
     mcap_file = next(bag_path.glob('*.mcap'))
     with open(mcap_file, 'rb') as f:
         reader = make_reader(f)
@@ -211,7 +246,7 @@ def test_a_compressed_bag_reads_back_whole_with_rosbags_and_the_mcap_reader(tmp_
     assert by_mcap == written
     plain = sum(len(x) for v in written.values() for x in v)
     if compression != 'none':
-        assert mcap_file.stat().st_size < 0.8 * plain          # it did compress
+        assert mcap_file.stat().st_size < 0.8 * plain  # it did compress
     else:
         assert mcap_file.stat().st_size > plain
 
@@ -219,6 +254,7 @@ def test_a_compressed_bag_reads_back_whole_with_rosbags_and_the_mcap_reader(tmp_
 def _info_cdr(sec: int, nsec: int) -> bytes:
     from rclpy.serialization import serialize_message
     from sensor_msgs.msg import CameraInfo
+
     m = CameraInfo()
     m.header.stamp.sec, m.header.stamp.nanosec = sec, nsec
     m.width, m.height = 64, 48
@@ -231,12 +267,15 @@ def test_decimation_keeps_every_nth_frame_of_a_rig_whole_whatever_the_order_and_
     stamps of a pair 1 ms apart: each kept frame has all its surviving messages (a pair
     stays a pair), every third frame seen is kept, and other topics are all kept."""
     import random
+
     rec = _record_module()
     dec = rec.ImageDecimator(3)
-    cams = {'/stereo/left/image_raw': 'sensor_msgs/msg/Image',
-            '/stereo/right/image_raw': 'sensor_msgs/msg/Image',
-            '/stereo/left/camera_info': 'sensor_msgs/msg/CameraInfo',
-            '/stereo/right/camera_info': 'sensor_msgs/msg/CameraInfo'}
+    cams = {
+        '/stereo/left/image_raw': 'sensor_msgs/msg/Image',
+        '/stereo/right/image_raw': 'sensor_msgs/msg/Image',
+        '/stereo/left/camera_info': 'sensor_msgs/msg/CameraInfo',
+        '/stereo/right/camera_info': 'sensor_msgs/msg/CameraInfo',
+    }
     for topic, kind in cams.items():
         dec.add(topic, kind)
     dec.add('/phantom/needle_truth', 'geometry_msgs/msg/PoseArray')
@@ -244,17 +283,18 @@ def test_decimation_keeps_every_nth_frame_of_a_rig_whole_whatever_the_order_and_
     kept: dict[int, set] = {}
     seen_frames = []
     for k in range(60):
-        if k == 17:                                   # the whole frame lost
+        if k == 17:  # the whole frame lost
             continue
         t = 1_700_000_000 * 10**9 + k * 33_333_333
         msgs = []
         for topic in cams:
             if k == 25 and topic == '/stereo/right/image_raw':
-                continue                              # one image lost
-            shift = 1_000_000 if 'right' in topic else 0      # 1 ms apart: within the tolerance
+                continue  # one image lost
+            shift = 1_000_000 if 'right' in topic else 0  # 1 ms apart: within the tolerance
             sec, nsec = divmod(t + shift, 10**9)
-            msgs.append((topic, _image_cdr(sec, nsec, k, size=(4, 4)) if 'image' in topic
-                         else _info_cdr(sec, nsec)))
+            msgs.append(
+                (topic, _image_cdr(sec, nsec, k, size=(4, 4)) if 'image' in topic else _info_cdr(sec, nsec))
+            )
         rng.shuffle(msgs)
         seen_frames.append(k)
         for topic, raw in msgs:
@@ -280,15 +320,26 @@ def test_a_killed_compressed_recorder_is_recovered_with_its_qos(tmp_path):
     import shutil
 
     from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
+
     rec = _record_module()
     inf = QosTime(9223372036, 854775807)
-    latched = Qos(QosHistory.UNKNOWN, 0, QosReliability.RELIABLE, QosDurability.TRANSIENT_LOCAL,
-                  inf, inf, QosLiveliness.AUTOMATIC, inf, False)
+    latched = Qos(
+        QosHistory.UNKNOWN,
+        0,
+        QosReliability.RELIABLE,
+        QosDurability.TRANSIENT_LOCAL,
+        inf,
+        inf,
+        QosLiveliness.AUTOMATIC,
+        inf,
+        False,
+    )
     bag = rec.BagRecorder(tmp_path / 'bag', 'mcap', 'lz4')
     bag.add('/stereo/left/image_raw', 'sensor_msgs/msg/Image')
     bag.add('/needle/target', 'geometry_msgs/msg/PointStamped', [latched])
     from geometry_msgs.msg import PointStamped
     from rclpy.serialization import serialize_message
+
     bag.write('/needle/target', 999, serialize_message(PointStamped()))
     for k in range(30):
         bag.write('/stereo/left/image_raw', 1_000 + k, _image_cdr(100, k, k))
@@ -307,8 +358,12 @@ def test_a_killed_compressed_recorder_is_recovered_with_its_qos(tmp_path):
 
 # --------------------------------------------------------------------------- live: QoS, decimation
 
-CAMERA_TOPICS = ('/stereo/left/image_raw', '/stereo/right/image_raw',
-                 '/stereo/left/camera_info', '/stereo/right/camera_info')
+CAMERA_TOPICS = (
+    '/stereo/left/image_raw',
+    '/stereo/right/image_raw',
+    '/stereo/left/camera_info',
+    '/stereo/right/camera_info',
+)
 INFINITE = {'sec': 9223372036, 'nsec': 854775807}
 
 
@@ -317,10 +372,12 @@ def _stored_qos_strings(bag, storage):
     channel metadata (read with the mcap package's reader), or the sqlite3 topics table."""
     if storage == 'mcap':
         from mcap.reader import make_reader
+
         with open(next(bag.glob('*.mcap')), 'rb') as f:
             channels = make_reader(f).get_summary().channels.values()
             return {c.topic: c.metadata['offered_qos_profiles'] for c in channels}
     import sqlite3
+
     con = sqlite3.connect(next(bag.glob('*.db3')))
     try:
         return dict(con.execute('SELECT name, offered_qos_profiles FROM topics').fetchall())
@@ -329,8 +386,9 @@ def _stored_qos_strings(bag, storage):
 
 
 @pytest.mark.parametrize('storage, compression, every', [('mcap', 'lz4', 3), ('sqlite3', 'zstd', 2)])
-def test_a_live_recording_keeps_the_offered_qos_and_every_nth_stereo_frame(ros_graph, tmp_path, storage,
-                                                                           compression, every):
+def test_a_live_recording_keeps_the_offered_qos_and_every_nth_stereo_frame(
+    ros_graph, tmp_path, storage, compression, every
+):
     """The phantom's topics recorded compressed and decimated. QoS: metadata.yaml holds,
     per topic, the phantom's offer as rosbag2 Jazzy writes it (metadata version 9: a
     list, policy names): the latched /needle/target reliable + transient local, the
@@ -345,39 +403,67 @@ def test_a_live_recording_keeps_the_offered_qos_and_every_nth_stereo_frame(ros_g
     from sensor_msgs.msg import CameraInfo
 
     from needle_model.common_node import LATCHED, SENSOR
+
     phantom = ros_graph.start_module('sim_phantom', 'sim_phantom.phantom_node')
     probe = ros_graph.probe()
     truth = probe.subscribe('/phantom/needle_truth', PoseArray, 100)
     # every frame published (its stamp), the reference of which frames were left out
-    frames = probe.subscribe('/stereo/left/camera_info', CameraInfo,
-                             QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT))
+    frames = probe.subscribe(
+        '/stereo/left/camera_info',
+        CameraInfo,
+        QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT),
+    )
     probe.wait_for(truth, timeout=25.0)
     bag = tmp_path / 'bag'
     topics = ['/needle/target', '/phantom/needle_truth', *CAMERA_TOPICS]
-    rec = ros_graph.start('recorder', [*RECORD, str(bag), '--storage', storage, '--compression', compression,
-                                       '--image-every', str(every), '--topics', *topics])
-    probe.wait_until(lambda: probe.node.count_subscribers('/phantom/needle_truth') >= 2
-                     and all(probe.node.count_subscribers(t) >= 1 for t in CAMERA_TOPICS), 30.0,
-                     'the recorder subscriptions')
+    rec = ros_graph.start(
+        'recorder',
+        [
+            *RECORD,
+            str(bag),
+            '--storage',
+            storage,
+            '--compression',
+            compression,
+            '--image-every',
+            str(every),
+            '--topics',
+            *topics,
+        ],
+    )
+    probe.wait_until(
+        lambda: (
+            probe.node.count_subscribers('/phantom/needle_truth') >= 2
+            and all(probe.node.count_subscribers(t) >= 1 for t in CAMERA_TOPICS)
+        ),
+        30.0,
+        'the recorder subscriptions',
+    )
     probe.spin_for(3.0)
     graph = {t: probe.node.get_publishers_info_by_topic(t) for t in topics}
     rec._signal(signal.SIGINT)
     assert rec.wait(15.0) == 0, rec.log()
     assert phantom.stop() == 0
 
-    def name(policy) -> str:            # rclpy's enum -> rosbag2's name (rmw's *_to_str)
+    def name(policy) -> str:  # rclpy's enum -> rosbag2's name (rmw's *_to_str)
         return policy.name.lower()
-    contract = {'/needle/target': LATCHED, '/phantom/needle_truth': None,
-                **{t: SENSOR for t in CAMERA_TOPICS}}
+
+    contract = {
+        '/needle/target': LATCHED,
+        '/phantom/needle_truth': None,
+        **{t: SENSOR for t in CAMERA_TOPICS},
+    }
     meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
     assert meta['version'] == 9
-    recorded = {t['topic_metadata']['name']: t['topic_metadata']['offered_qos_profiles']
-                for t in meta['topics_with_message_count']}
+    recorded = {
+        t['topic_metadata']['name']: t['topic_metadata']['offered_qos_profiles']
+        for t in meta['topics_with_message_count']
+    }
     stored = {t: yaml.safe_load(text) for t, text in _stored_qos_strings(bag, storage).items()}
     assert set(recorded) == set(topics)
     for topic in topics:
         profiles = recorded[topic]
-        assert len(profiles) == len(graph[topic]) == 1, (topic, profiles)    # the phantom's one publisher
+        assert len(profiles) == len(graph[topic]) == 1, (topic, profiles)  # the phantom's one publisher
         q = profiles[0]
         want = contract[topic]
         assert q['reliability'] == ('reliable' if want is None else name(want.reliability)), topic
@@ -390,9 +476,10 @@ def test_a_live_recording_keeps_the_offered_qos_and_every_nth_stereo_frame(ros_g
     assert recorded['/needle/target'][0]['durability'] == 'transient_local'
 
     stamps = {t: [] for t in CAMERA_TOPICS}
-    assert meta['compression_mode'] == ('message' if storage == 'sqlite3' else '')   # mcap: in the chunks
+    assert meta['compression_mode'] == ('message' if storage == 'sqlite3' else '')  # mcap: in the chunks
     if storage == 'mcap':
         from mcap.reader import make_reader
+
         with open(next(bag.glob('*.mcap')), 'rb') as f:
             assert {c.compression for c in make_reader(f).get_summary().chunk_indexes} == {compression}
     with AnyReader([bag]) as r:
@@ -405,11 +492,11 @@ def test_a_live_recording_keeps_the_offered_qos_and_every_nth_stereo_frame(ros_g
     hi = min(max(v) for v in stamps.values())
     kept = {t: {x for x in v if lo <= x <= hi} for t, v in stamps.items()}
     for t in CAMERA_TOPICS[1:]:
-        assert kept[t] == kept[CAMERA_TOPICS[0]], t     # both images, both camera_infos: whole
+        assert kept[t] == kept[CAMERA_TOPICS[0]], t  # both images, both camera_infos: whole
     kept_frames = sorted(kept[CAMERA_TOPICS[0]])
     published = sorted({m.header.stamp.sec * 10**9 + m.header.stamp.nanosec for m in frames.messages})
     index = {t: i for i, t in enumerate(published)}
-    seen = [t for t in kept_frames if t in index]         # (the probe too may miss a frame)
+    seen = [t for t in kept_frames if t in index]  # (the probe too may miss a frame)
     assert len(kept_frames) >= 5 and len(seen) >= 0.9 * len(kept_frames)
     steps = [index[b] - index[a] for a, b in itertools.pairwise(seen)]
     # one in N of the frames published: N frames from one kept frame to the next (a frame

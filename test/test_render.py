@@ -2,6 +2,7 @@
 camera placement (what is in view), the needle's darkness, width and ends, clipping of
 the shaft that leaves the image, noise, determinism, checkerboards. No speed targets
 here (shared, noisy machine): ``bench_render`` is the benchmark script's."""
+
 from pathlib import Path
 
 import cv2
@@ -9,8 +10,7 @@ import numpy as np
 import pytest
 
 from sim_phantom.cameras import PinholeCamera, look_at_rotation, stereo_pair
-from sim_phantom.render import (StereoRenderer, bench_render, checkerboard_corners,
-                                render_checkerboard)
+from sim_phantom.render import StereoRenderer, bench_render, checkerboard_corners, render_checkerboard
 from sim_phantom.scene import CameraSpec, load_scene
 
 SCENES = Path(__file__).resolve().parents[1] / 'config' / 'scenes'
@@ -40,19 +40,31 @@ def random_cameras(rng, k=5):
         pos = rng.uniform(-1, 1, 3)
         look = pos + rng.normal(size=3)
         up = rng.normal(size=3)
-        yield PinholeCamera(CameraSpec('c', width=800, height=600, fx=rng.uniform(300, 2000),
-                                       fy=rng.uniform(300, 2000), cx=rng.uniform(300, 500),
-                                       cy=rng.uniform(200, 400), position=pos, look_at=look, up=up))
+        yield PinholeCamera(
+            CameraSpec(
+                'c',
+                width=800,
+                height=600,
+                fx=rng.uniform(300, 2000),
+                fy=rng.uniform(300, 2000),
+                cx=rng.uniform(300, 500),
+                cy=rng.uniform(200, 400),
+                position=pos,
+                look_at=look,
+                up=up,
+            )
+        )
 
 
 def points_in_front(cam, rng, n=200):
     """World points 0.1-2 m in front of the camera, spread over its field of view."""
     pc = np.column_stack([rng.uniform(-0.5, 0.5, n), rng.uniform(-0.4, 0.4, n), np.ones(n)])
     pc *= rng.uniform(0.1, 2.0, n)[:, None]
-    return (pc - cam.t_cw) @ cam.R_cw   # inverse of R p + t
+    return (pc - cam.t_cw) @ cam.R_cw  # inverse of R p + t
 
 
 # --------------------------------------------------------------------------------- cameras
+
 
 def test_projection_equals_cv2_project_points(scene):
     rng = np.random.default_rng(0)
@@ -74,11 +86,11 @@ def test_camera_frame_is_opencv_z_forward_x_right_y_down(scene):
         np.testing.assert_allclose(cam.project(spec.look_at[None]), [[spec.cx, spec.cy]], atol=1e-9)
         assert cam.depth(spec.look_at[None])[0] == pytest.approx(np.linalg.norm(spec.look_at - spec.position))
         above, right = cam.project(np.array([spec.look_at + [0, 0, 0.01], spec.look_at + [0.01, 0, 0]]))
-        assert above[1] < spec.cy - 10 and abs(above[0] - spec.cx) < 1e-9   # world up = image up
-        assert right[0] > spec.cx + 10   # seen from -y, world +x is image right
+        assert above[1] < spec.cy - 10 and abs(above[0] - spec.cx) < 1e-9  # world up = image up
+        assert right[0] > spec.cx + 10  # seen from -y, world +x is image right
         np.testing.assert_allclose(cam.t_cw, -R @ spec.position)
     left, right = stereo_pair(scene)
-    assert left.position[0] < right.position[0]   # the left camera is on the left
+    assert left.position[0] < right.position[0]  # the left camera is on the left
     with pytest.raises(ValueError):
         look_at_rotation([0, 0, 0], [0, 0, 1], [0, 0, 2])
 
@@ -126,13 +138,19 @@ def test_box_target_and_needle_below_15mm_above_the_surface_are_in_both_images(n
     s = load_scene(SCENES / f'{name}.yaml')
     left, right = stereo_pair(s)
     assert np.linalg.norm(right.position - left.position) == pytest.approx(0.15)
-    for pts_name, pts in (('start', needle_points(s, -s.insertion.standoff)),
-                          ('deepest', needle_points(s, s.physics.max_depth))):
+    for pts_name, pts in (
+        ('start', needle_points(s, -s.insertion.standoff)),
+        ('deepest', needle_points(s, s.physics.max_depth)),
+    ):
         below = pts[pts[:, 2] <= Z_SEEN]
         assert below[0, 2] > Z_SEEN - 0.5e-3 and len(below) > 20
         for cam in (left, right):
-            for what, p in (('box', s.phantom.corners()), ('target', s.target[None]),
-                            (pts_name, below), ('z = 0.235', [[0.45, 0.0, Z_SEEN]])):
+            for what, p in (
+                ('box', s.phantom.corners()),
+                ('target', s.target[None]),
+                (pts_name, below),
+                ('z = 0.235', [[0.45, 0.0, Z_SEEN]]),
+            ):
                 assert cam.in_image(p, margin=5).all(), (name, cam.name, what)
             # the base is well above the image top: the upper shaft is out of view
             assert not cam.in_image(pts[:1]).any()
@@ -141,16 +159,15 @@ def test_box_target_and_needle_below_15mm_above_the_surface_are_in_both_images(n
         assert cam.width == 640 and cam.height == 480 and cam.f == 1200.0
         assert np.linalg.norm(cam.position - s.phantom.center) == pytest.approx(0.33, abs=0.01)
         axis = cam.R_cw[2]
-        assert axis[1] > 0.9                         # looks at the phantom from the -y side
-        assert -np.sin(np.radians(10)) <= axis[2] <= 1e-12   # horizontal or slightly down
+        assert axis[1] > 0.9  # looks at the phantom from the -y side
+        assert -np.sin(np.radians(10)) <= axis[2] <= 1e-12  # horizontal or slightly down
     # converging: the two optical axes meet (within 1 mm) near the middle of the box
     a, b = left.R_cw[2], right.R_cw[2]
     n = np.cross(a, b)
-    assert np.linalg.norm(n) > np.sin(np.radians(15))   # a real convergence angle
+    assert np.linalg.norm(n) > np.sin(np.radians(15))  # a real convergence angle
     gap = abs(np.dot(right.position - left.position, n)) / np.linalg.norm(n)
     assert gap < 1e-3
-    ta, tb = np.linalg.lstsq(np.column_stack([a, -b]), right.position - left.position,
-                             rcond=None)[0]
+    ta, tb = np.linalg.lstsq(np.column_stack([a, -b]), right.position - left.position, rcond=None)[0]
     meet = 0.5 * (left.position + ta * a + right.position + tb * b)
     assert s.phantom.contains(meet) and np.linalg.norm(meet - s.phantom.center) < 0.01
 
@@ -164,17 +181,27 @@ def test_needle_width_and_triangulation_precision_at_the_placement(scene):
         for cam in (left, right):
             assert scene.needle.d_out * cam.f / cam.depth(X[None])[0] == pytest.approx(2.54, abs=0.03)
         e = 1e-6
-        J = np.vstack([np.column_stack([(cam.project((X + e * d)[None]) - cam.project((X - e * d)[None]))[0] / (2 * e)
-                                        for d in np.eye(3)]) for cam in (left, right)])
-        sigma = np.sqrt(np.diag(np.linalg.inv(J.T @ J)))   # m per px, world x, y, z
+        J = np.vstack(
+            [
+                np.column_stack(
+                    [
+                        (cam.project((X + e * d)[None]) - cam.project((X - e * d)[None]))[0] / (2 * e)
+                        for d in np.eye(3)
+                    ]
+                )
+                for cam in (left, right)
+            ]
+        )
+        sigma = np.sqrt(np.diag(np.linalg.inv(J.T @ J)))  # m per px, world x, y, z
         assert sigma[1] < 0.9e-3 and sigma[0] < 0.25e-3 and sigma[2] < 0.25e-3, sigma
 
 
 # --------------------------------------------------------------------------------- needle
 
+
 def along(pts, lo=0.1, hi=0.9):
     k = len(pts)
-    return pts[int(lo * k):int(hi * k)]
+    return pts[int(lo * k) : int(hi * k)]
 
 
 def seen(cam, pts, margin=12):
@@ -191,7 +218,7 @@ def test_needle_is_dark_where_it_projects_and_background_10px_away(scene, render
         iu, iv = np.rint(uv).astype(int).T
         dark = static[iv, iu] - img[iv, iu]
         assert dark.mean() > 50 and dark.min() > 30, dark.mean()
-        for off in (-10, 10):   # the needle is about vertical in both images
+        for off in (-10, 10):  # the needle is about vertical in both images
             side = img[iv, iu + off].astype(float) - static[iv, iu + off]
             assert abs(side.mean()) < 0.7 and np.abs(side).max() < 12
 
@@ -228,12 +255,12 @@ def test_rendered_width_matches_the_projected_diameter(scene, renderer):
     for img, r in zip(imgs, (renderer.left, renderer.right)):
         m = row_widths(r, img, pts)
         assert m[:, 0].mean() == pytest.approx(m[:, 1].mean(), rel=0.20)
-        assert 2.4 < m[:, 1].mean() < 2.7   # d_out f / z at 0.33 m
-        m = row_widths(r, r.clean(pts), pts)   # noise-free: exact area coverage
+        assert 2.4 < m[:, 1].mean() < 2.7  # d_out f / z at 0.33 m
+        m = row_widths(r, r.clean(pts), pts)  # noise-free: exact area coverage
         np.testing.assert_allclose(m[:, 0], m[:, 1], rtol=0.01)
         # centred on the projection: the centroid of area-sampled pixels has a bias
         # periodic in the sub-pixel phase (up to ~0.09 px at 1.3 px wide), zero mean
-        assert len(m) > 200   # the tip region down to 60 mm deep, about 230 rows
+        assert len(m) > 200  # the tip region down to 60 mm deep, about 230 rows
         assert abs(m[:, 2].mean()) < 0.01 and np.abs(m[:, 2]).max() < 0.1
 
 
@@ -249,7 +276,7 @@ def test_coverage_equals_a_supersampled_reference(scene, renderer):
     k = 64
     sub = (np.arange(k) + 0.5) / k - 0.5
     assert cam.in_image(pts[[150, 190, 240]], margin=20).all()
-    for i in (150, 190, 240):   # rows through three needle points in the image
+    for i in (150, 190, 240):  # rows through three needle points in the image
         v0 = int(round(uv[i, 1]))
         u0 = int(round(uv[i, 0]))
         near = slice(max(i - 12, 0), i + 12)
@@ -272,6 +299,7 @@ def test_the_compiled_coverage_equals_the_numpy_reference(seed):
     direction, widths below and above a pixel, both end kinds and image offsets, with
     pixels already covered (max-combined)."""
     from sim_phantom.render import needle_coverage, needle_coverage_reference
+
     rng = np.random.default_rng(seed)
     for _ in range(50):
         n = int(rng.integers(2, 12))
@@ -313,14 +341,15 @@ def test_needle_ends_are_cut_flat_at_the_true_end_points(scene, renderer):
         length = np.hypot(*(uv[-1] - uv[0]))
         per_row = cov.sum(axis=1)
         assert per_row.sum() / w.mean() == pytest.approx(length, abs=0.05)
-        v_tip = uv[-1, 1]   # below the tip row nothing
-        assert per_row[int(np.ceil(v_tip + 0.5)) + 1:].max() < 1e-6
-        assert per_row[:int(np.floor(uv[0, 1] - 0.5)) - 1].max() < 1e-6
+        v_tip = uv[-1, 1]  # below the tip row nothing
+        assert per_row[int(np.ceil(v_tip + 0.5)) + 1 :].max() < 1e-6
+        assert per_row[: int(np.floor(uv[0, 1] - 0.5)) - 1].max() < 1e-6
 
 
 def test_thin_needle_keeps_its_integrated_darkness(scene):
     """Sub-pixel widths (< 1 px) still integrate to the projected width."""
     from dataclasses import replace
+
     s = replace(scene, needle=replace(scene.needle, d_out=0.15e-3, d_in=0.1e-3))
     r = StereoRenderer(s).left
     pts = needle_points(s, 0.05, bend=0.004)
@@ -334,7 +363,7 @@ def test_points_behind_the_camera_are_skipped(scene, renderer):
     behind = cam.position - 0.1 * cam.R_cw[2]
     front = scene.insertion.point
     through = behind + np.outer(np.linspace(0, 1, 50), front - behind)
-    img = renderer.left.clean(through)   # the visible part is drawn, no error
+    img = renderer.left.clean(through)  # the visible part is drawn, no error
     assert (img < renderer.left.static - 50).any()
     away = np.array([behind, behind - [0, 0.05, 0], behind - [0.02, 0.1, 0]])
     np.testing.assert_array_equal(renderer.left.clean(away), renderer.left.static)
@@ -349,7 +378,7 @@ def test_needle_leaving_the_image_at_the_top_is_clipped(scene, renderer, depth, 
     pts = needle_points(scene, depth, bend=bend)
     cut = pts[pts[:, 2] <= 0.25]
     rng = np.random.default_rng(5)
-    imgs = renderer.render(pts, rng)   # no error, with noise
+    imgs = renderer.render(pts, rng)  # no error, with noise
     for img, r in zip(imgs, (renderer.left, renderer.right)):
         cam = r.camera
         assert img.shape == (480, 640) and img.dtype == np.uint8
@@ -359,12 +388,12 @@ def test_needle_leaving_the_image_at_the_top_is_clipped(scene, renderer, depth, 
         np.testing.assert_allclose(full, part, rtol=0, atol=1e-4)
         cov = (r.static - full) / (r.static - r.needle_grey)
         w = r.d_out * cam.f / cam.depth(pts[-1:])[0]
-        u_top = np.interp(-0.5, *cam.project(pts).T[::-1])   # where it leaves (v rises)
-        top = cov[0, int(round(u_top)) - 5:int(round(u_top)) + 6]
-        assert top.sum() == pytest.approx(w, rel=0.05)   # full width through row 0
+        u_top = np.interp(-0.5, *cam.project(pts).T[::-1])  # where it leaves (v rises)
+        top = cov[0, int(round(u_top)) - 5 : int(round(u_top)) + 6]
+        assert top.sum() == pytest.approx(w, rel=0.05)  # full width through row 0
         v_tip = cam.project(pts[-1:])[0, 1]
         per_row = cov.sum(axis=1)
-        assert per_row[int(np.ceil(v_tip + 0.5)) + 1:].max() < 1e-6
+        assert per_row[int(np.ceil(v_tip + 0.5)) + 1 :].max() < 1e-6
 
 
 def test_a_needle_far_outside_or_across_the_image_is_clipped(scene, renderer):
@@ -383,18 +412,19 @@ def test_a_needle_far_outside_or_across_the_image_is_clipped(scene, renderer):
         assert not cam.in_image(inner[[0, -1]]).any()
         np.testing.assert_allclose(r.clean(wire), r.clean(inner), rtol=0, atol=1e-3)
         cov = (r.static - r.clean(wire)) / (r.static - r.needle_grey)
-        assert (cov[:, [0, 320, 639]].sum(axis=0) > 1.5).all()   # crosses every column
+        assert (cov[:, [0, 320, 639]].sum(axis=0) > 1.5).all()  # crosses every column
 
 
 def test_box_edges_are_drawn(scene, renderer):
     for r in (renderer.left, renderer.right):
         for a, b in scene.phantom.edges():
             u, v = np.rint(r.camera.project(((a + b) / 2)[None])[0]).astype(int)
-            patch = r.static[v - 1:v + 2, u - 1:u + 2]
+            patch = r.static[v - 1 : v + 2, u - 1 : u + 2]
             assert patch.min() <= (scene.cameras.background + scene.cameras.edge_grey) / 2
 
 
 # --------------------------------------------------------------------------------- noise
+
 
 def test_images_are_deterministic_for_a_seed(scene, renderer):
     pts = needle_points(scene, 0.04, bend=0.003)
@@ -408,7 +438,7 @@ def test_images_are_deterministic_for_a_seed(scene, renderer):
     assert a[0].tobytes() != a[1].tobytes()
     rng = np.random.default_rng(7)
     first = renderer.render(pts, rng)
-    second = renderer.render(pts, rng)   # the next frame has fresh noise
+    second = renderer.render(pts, rng)  # the next frame has fresh noise
     assert first[0].tobytes() != second[0].tobytes()
 
 
@@ -422,9 +452,10 @@ def test_noise_drawn_ahead_gives_the_same_images(scene):
         a = inline.render(p, rng_a)
         b = ahead.render(p, rng_b)
         ahead.draw_noise(rng_b)
-        ahead.draw_noise(rng_b)          # a second call draws nothing more
+        ahead.draw_noise(rng_b)  # a second call draws nothing more
         for x, y in zip(a, b):
             assert x.tobytes() == y.tobytes()
+
 
 @pytest.mark.parametrize('noise', [2.0, 0.0])
 def test_the_needle_box_render_equals_the_whole_image_composition(scene, noise):
@@ -434,19 +465,22 @@ def test_the_needle_box_render_equals_the_whole_image_composition(scene, noise):
     deep, shallow, leaving the image at the top, out of view and absent, with and
     without sensor noise."""
     from dataclasses import replace
+
     sc = scene if noise else replace(scene, cameras=replace(scene.cameras, noise_std=0.0))
     fast, ref = StereoRenderer(sc), StereoRenderer(sc)
     rng_a, rng_b = np.random.default_rng(11), np.random.default_rng(11)
     far = needle_points(scene, 0.04) + [5.0, 0.0, 0.0]
-    frames = [needle_points(scene, d, bend=b) for d, b in
-              ((0.06, 0.004), (0.005, 0.0), (-0.02, 0.001), (0.09, -0.003))] + [far, np.zeros((0, 3))]
+    frames = [
+        needle_points(scene, d, bend=b)
+        for d, b in ((0.06, 0.004), (0.005, 0.0), (-0.02, 0.001), (0.09, -0.003))
+    ] + [far, np.zeros((0, 3))]
     for i, p in enumerate(frames):
         for cf, cr in zip((fast.left, fast.right), (ref.left, ref.right)):
             a = cf.render(p, rng_a)
             b = cr.render_reference(p, rng_b)
             assert a.tobytes() == b.tobytes(), i
         if i % 2:
-            fast.draw_noise(rng_a)               # drawn ahead, as the node does
+            fast.draw_noise(rng_a)  # drawn ahead, as the node does
             ref.draw_noise(rng_b)
 
 
@@ -454,29 +488,30 @@ def test_noise_is_gaussian_with_the_scene_std_and_independent(scene, renderer):
     rng = np.random.default_rng(9)
     left, right = renderer.render(np.empty((0, 3)), rng)
     left2, _ = renderer.render(np.empty((0, 3)), rng)
-    sl = (slice(0, 480), slice(0, 640))   # the static image is integer: noise = image - static
+    sl = (slice(0, 480), slice(0, 640))  # the static image is integer: noise = image - static
     n = left[sl].astype(float) - renderer.left.static[sl]
     n2 = left2[sl].astype(float) - renderer.left.static[sl]
     nr = right[sl].astype(float) - renderer.right.static[sl]
-    std = np.sqrt(scene.cameras.noise_std ** 2 + 1 / 12)   # plus rounding
+    std = np.sqrt(scene.cameras.noise_std**2 + 1 / 12)  # plus rounding
     assert n.mean() == pytest.approx(0.0, abs=0.02)
     assert n.std() == pytest.approx(std, rel=0.02)
     z = n / n.std()
-    assert (z ** 4).mean() - 3.0 == pytest.approx(0.0, abs=0.1)   # Gaussian kurtosis
-    for other in (n[:, 1:], n[1:, :], n2, nr):   # neighbours, next frame, other camera
-        a = n[:other.shape[0], :other.shape[1]]
+    assert (z**4).mean() - 3.0 == pytest.approx(0.0, abs=0.1)  # Gaussian kurtosis
+    for other in (n[:, 1:], n[1:, :], n2, nr):  # neighbours, next frame, other camera
+        a = n[: other.shape[0], : other.shape[1]]
         assert abs(np.corrcoef(a.ravel(), other.ravel())[0, 1]) < 0.01
 
 
 # --------------------------------------------------------------------------------- checkerboard
 
+
 def board_pose(yaw_deg, pitch_deg, centre):
-    R0 = np.column_stack([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])   # facing the -y side
+    R0 = np.column_stack([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])  # facing the -y side
     Rz = cv2.Rodrigues(np.array([0, 0, np.radians(yaw_deg)]))[0]
     Rx = cv2.Rodrigues(np.array([np.radians(pitch_deg), 0, 0]))[0]
     T = np.eye(4)
     T[:3, :3] = Rz @ Rx @ R0
-    T[:3, 3] = centre - T[:3, :3] @ [0.035, 0.02, 0.0]   # board centre at ``centre``
+    T[:3, 3] = centre - T[:3, :3] @ [0.035, 0.02, 0.0]  # board centre at ``centre``
     return T
 
 
@@ -484,16 +519,16 @@ def board_pose(yaw_deg, pitch_deg, centre):
 def test_checkerboard_corners_are_found_where_they_project(scene, yaw, pitch, y):
     T = board_pose(yaw, pitch, np.array([0.45, y, 0.172]))
     for k, cam in enumerate(stereo_pair(scene)):
-        img = render_checkerboard(cam, T, squares=(9, 6), square=0.01,
-                                  rng=np.random.default_rng(k))
+        img = render_checkerboard(cam, T, squares=(9, 6), square=0.01, rng=np.random.default_rng(k))
         ok, corners = cv2.findChessboardCorners(img, (8, 5))
         assert ok, (cam.name, yaw, pitch)
-        corners = cv2.cornerSubPix(img, corners, (5, 5), (-1, -1),
-                                   (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 50, 1e-4))
+        corners = cv2.cornerSubPix(
+            img, corners, (5, 5), (-1, -1), (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 50, 1e-4)
+        )
         c = corners.reshape(-1, 2)
         true = cam.project(checkerboard_corners(T, (9, 6), 0.01))
         if np.linalg.norm(c[0] - true[0]) > np.linalg.norm(c[0] - true[-1]):
-            c = c[::-1]   # OpenCV may report the grid from either end
+            c = c[::-1]  # OpenCV may report the grid from either end
         err = np.linalg.norm(c - true, axis=1)
         assert err.max() < 0.3, (cam.name, err.max())
 
@@ -504,11 +539,12 @@ def test_checkerboard_without_noise_is_deterministic_and_clean(scene):
     a = render_checkerboard(cam, T)
     b = render_checkerboard(cam, T)
     assert a.dtype == np.uint8 and a.shape == (480, 640) and a.tobytes() == b.tobytes()
-    assert set(np.unique(a[:5, :5])) == {200}   # untouched background, no noise
+    assert set(np.unique(a[:5, :5])) == {200}  # untouched background, no noise
     assert a.min() == 30 and a.max() == 230
 
 
 # --------------------------------------------------------------------------------- benchmark
+
 
 def test_bench_render_runs():
     """The benchmark entry point works; its speed target lives in the benchmark

@@ -1,4 +1,5 @@
 """Scene files: the shipped scenes load, bad scenes fail naming the key, layered K_T."""
+
 import copy
 import dataclasses
 import math
@@ -9,8 +10,19 @@ import pytest
 import yaml
 
 from needle_model.needle import Needle
-from sim_phantom.scene import (Cameras, CameraSpec, Insertion, Layer, NeedleSpec, Phantom,
-                               Physics, Scene, SceneError, load_scene, scene_from_dict)
+from sim_phantom.scene import (
+    Cameras,
+    CameraSpec,
+    Insertion,
+    Layer,
+    NeedleSpec,
+    Phantom,
+    Physics,
+    Scene,
+    SceneError,
+    load_scene,
+    scene_from_dict,
+)
 
 SCENES = Path(__file__).resolve().parents[1] / 'config' / 'scenes'
 
@@ -34,6 +46,7 @@ def fails(d, key, *words):
 
 
 # ------------------------------------------------------------------------------ shipped
+
 
 def test_default_scene_loads_with_the_documented_values():
     s = load_scene(SCENES / 'default.yaml')
@@ -98,7 +111,7 @@ def test_scene_is_frozen_and_its_vectors_read_only(raw):
         s.target[0] = 1.0
     with pytest.raises(ValueError):
         s.cameras.left.position[0] = 1.0
-    raw['phantom']['layers'][0]['k_t'] = 1.0   # the scene keeps its own copy
+    raw['phantom']['layers'][0]['k_t'] = 1.0  # the scene keeps its own copy
     assert s.phantom.layers[0].k_t == 20000.0 and s.raw['phantom']['layers'][0]['k_t'] == 20000.0
 
 
@@ -156,9 +169,20 @@ def test_unreadable_and_invalid_files(tmp_path):
 
 # ------------------------------------------------------------------------------ bad scenes
 
-@pytest.mark.parametrize('path', [
-    ('target',), ('seed',), ('phantom',), ('cameras',), ('phantom', 'layers'),
-    ('insertion', 'direction'), ('cameras', 'right'), ('cameras', 'left', 'look_at')])
+
+@pytest.mark.parametrize(
+    'path',
+    [
+        ('target',),
+        ('seed',),
+        ('phantom',),
+        ('cameras',),
+        ('phantom', 'layers'),
+        ('insertion', 'direction'),
+        ('cameras', 'right'),
+        ('cameras', 'left', 'look_at'),
+    ],
+)
 def test_missing_key_is_named(raw, path):
     d = raw
     for p in path[:-1]:
@@ -172,38 +196,44 @@ def test_missing_layer_key_is_named_with_its_index(raw):
     fails(raw, 'phantom.layers[1].k_t', 'missing')
 
 
-@pytest.mark.parametrize('path,value,words', [
-    ('phantom.layers[0].k_t', 'soft', ['finite number', "'soft'"]),
-    ('phantom.layers[0].k_t', True, ['bool']),
-    ('seed', 1.5, ['integer']),
-    ('cameras.rate_hz', [30], ['number']),
-    ('cameras.left.width', 640.0, ['integer']),
-    ('needle.beveled', 'yes', ['true or false']),
-    ('name', 3, ['string']),
-    ('phantom.box_min', [0.4, -0.05], ['3 finite numbers']),
-    ('insertion.point[2]', None, ['null']),
-    ('controller', [1], ['mapping']),
-])
+@pytest.mark.parametrize(
+    'path,value,words',
+    [
+        ('phantom.layers[0].k_t', 'soft', ['finite number', "'soft'"]),
+        ('phantom.layers[0].k_t', True, ['bool']),
+        ('seed', 1.5, ['integer']),
+        ('cameras.rate_hz', [30], ['number']),
+        ('cameras.left.width', 640.0, ['integer']),
+        ('needle.beveled', 'yes', ['true or false']),
+        ('name', 3, ['string']),
+        ('phantom.box_min', [0.4, -0.05], ['3 finite numbers']),
+        ('insertion.point[2]', None, ['null']),
+        ('controller', [1], ['mapping']),
+    ],
+)
 def test_wrong_type_is_named(raw, path, value, words):
     _set(raw, path, value)
     fails(raw, path, *words)
 
 
-@pytest.mark.parametrize('path,value,words', [
-    ('phantom.layers[0].k_t', -20000.0, ['out of range', '0 < k_t <= 1e+10']),
-    ('phantom.layers[0].k_t', 0.0, ['out of range']),
-    ('phantom.layers[0].k_t', float('inf'), ['finite']),
-    ('phantom.layers[0].k_t', float('nan'), ['finite']),
-    ('phantom.layers[0].thickness', 0.0, ['0 < thickness']),
-    ('needle.d_in', 0.8e-3, ['d_in < 0.0007']),
-    ('needle.bevel_angle_deg', 90.0, ['bevel_angle_deg <= 89']),
-    ('cameras.noise_std', -1.0, ['noise_std']),
-    ('cameras.background', 256, ['0 <= background <= 255']),
-    ('cameras.left.fx', 0.0, ['0 < fx']),
-    ('physics.max_depth', 0.2, ['max_depth <= 0.126']),
-    ('physics.spacing', -1e-3, ['spacing']),
-    ('insertion.standoff', -0.001, ['standoff']),
-])
+@pytest.mark.parametrize(
+    'path,value,words',
+    [
+        ('phantom.layers[0].k_t', -20000.0, ['out of range', '0 < k_t <= 1e+10']),
+        ('phantom.layers[0].k_t', 0.0, ['out of range']),
+        ('phantom.layers[0].k_t', float('inf'), ['finite']),
+        ('phantom.layers[0].k_t', float('nan'), ['finite']),
+        ('phantom.layers[0].thickness', 0.0, ['0 < thickness']),
+        ('needle.d_in', 0.8e-3, ['d_in < 0.0007']),
+        ('needle.bevel_angle_deg', 90.0, ['bevel_angle_deg <= 89']),
+        ('cameras.noise_std', -1.0, ['noise_std']),
+        ('cameras.background', 256, ['0 <= background <= 255']),
+        ('cameras.left.fx', 0.0, ['0 < fx']),
+        ('physics.max_depth', 0.2, ['max_depth <= 0.126']),
+        ('physics.spacing', -1e-3, ['spacing']),
+        ('insertion.standoff', -0.001, ['standoff']),
+    ],
+)
 def test_out_of_range_is_named_with_the_allowed_range(raw, path, value, words):
     _set(raw, path, value)
     fails(raw, path, *words)
@@ -235,18 +265,18 @@ def test_unknown_nested_key_is_named(raw):
 def test_target_outside_the_phantom(raw):
     raw['target'] = [0.45, 0.0, 0.10]
     fails(raw, 'target', 'outside the phantom')
-    raw['target'] = [0.45, 0.0, 0.12]   # on the bottom face: allowed
+    raw['target'] = [0.45, 0.0, 0.12]  # on the bottom face: allowed
     assert scene_from_dict(raw).target_depth() == pytest.approx(0.10)
 
 
 def test_insertion_point_off_the_surface(raw):
     bad = copy.deepcopy(raw)
-    bad['insertion']['point'] = [0.45, 0.0, 0.219]   # 1 mm inside
+    bad['insertion']['point'] = [0.45, 0.0, 0.219]  # 1 mm inside
     fails(bad, 'insertion.point', 'not on the phantom surface', 'inside')
-    bad['insertion']['point'] = [0.45, 0.0, 0.23]    # 1 cm above
+    bad['insertion']['point'] = [0.45, 0.0, 0.23]  # 1 cm above
     fails(bad, 'insertion.point', 'not on the phantom surface', 'outside')
     ok = copy.deepcopy(raw)
-    ok['insertion']['point'] = [0.45, 0.0, 0.22 + 5e-7]   # within the 1e-6 tolerance
+    ok['insertion']['point'] = [0.45, 0.0, 0.22 + 5e-7]  # within the 1e-6 tolerance
     scene_from_dict(ok)
 
 
@@ -256,9 +286,9 @@ def test_insertion_direction_must_enter_the_box(raw):
         bad['insertion']['direction'] = v
         fails(bad, 'insertion.direction')
     ok = copy.deepcopy(raw)
-    ok['insertion']['direction'] = [0.0, 3.0, -4.0]   # oblique, normalised on load
+    ok['insertion']['direction'] = [0.0, 3.0, -4.0]  # oblique, normalised on load
     np.testing.assert_allclose(scene_from_dict(ok).insertion.direction, [0, 0.6, -0.8])
-    side = copy.deepcopy(raw)   # entering through a side face is allowed too
+    side = copy.deepcopy(raw)  # entering through a side face is allowed too
     side['insertion']['point'] = [0.40, 0.0, 0.17]
     side['insertion']['direction'] = [1.0, 0.0, 0.0]
     side['target'] = [0.48, 0.0, 0.17]
@@ -272,7 +302,7 @@ def test_bad_cut_rule_lists_the_choices(raw):
 
 def test_camera_geometry_errors(raw):
     bad = copy.deepcopy(raw)
-    left = bad['cameras']['left']   # up parallel to the viewing direction
+    left = bad['cameras']['left']  # up parallel to the viewing direction
     left['up'] = [2 * (a - b) for a, b in zip(left['look_at'], left['position'])]
     fails(bad, 'cameras.left.up', 'parallel')
     bad = copy.deepcopy(raw)
@@ -295,6 +325,7 @@ def test_scene_error_is_a_value_error_with_key_and_message(raw):
 
 # ------------------------------------------------------------------------------ k_t_at
 
+
 def layered(raw, layers):
     raw['phantom']['layers'] = [{'thickness': t, 'k_t': k} for t, k in layers]
     return scene_from_dict(raw)
@@ -302,8 +333,18 @@ def layered(raw, layers):
 
 def test_k_t_at_stacks_layers_from_the_surface(raw):
     s = layered(raw, [(0.01, 1e4), (0.02, 3e4), (0.05, 5e4)])
-    cases = [(0.0, 1e4), (0.005, 1e4), (0.0099, 1e4), (0.01, 3e4), (0.029, 3e4),
-             (0.03, 5e4), (0.0799, 5e4), (0.08, 5e4), (0.5, 5e4), (-0.001, 0.0)]
+    cases = [
+        (0.0, 1e4),
+        (0.005, 1e4),
+        (0.0099, 1e4),
+        (0.01, 3e4),
+        (0.029, 3e4),
+        (0.03, 5e4),
+        (0.0799, 5e4),
+        (0.08, 5e4),
+        (0.5, 5e4),
+        (-0.001, 0.0),
+    ]
     for depth, k in cases:
         assert s.k_t_at(depth) == k, depth
         assert isinstance(s.k_t_at(depth), float)
@@ -327,6 +368,7 @@ def test_k_t_at_single_layer_continues_past_its_thickness(raw):
 
 # ------------------------------------------------------------------------------ helpers
 
+
 def _set(d, path, value):
     """Set d[...] at a dotted path with [i] indices."""
     parts = []
@@ -347,10 +389,10 @@ def _set(d, path, value):
 # ----------------------------------------------------------------- scene contents, model tolerance
 # optional `contains` (what the scene holds) and `model` (the accuracy it needs)
 
+
 def test_contains_and_model_default_and_are_inferred(raw):
     s = scene_from_dict(raw)
-    assert s.contains == {'tip': 'bevel', 'layers': 1, 'tracking': 'cameras',
-                          'tissue_motion': False}
+    assert s.contains == {'tip': 'bevel', 'layers': 1, 'tracking': 'cameras', 'tissue_motion': False}
     assert s.model_request == {}
 
 

@@ -4,6 +4,7 @@ kernels compiling) a signal ends it at once with exit code 128 + the signal's nu
 (130, 143), a one-line message and no traceback; once it spins, SIGINT or SIGTERM ends
 it cleanly (exit code 0, its final stats line). Plus the console-script entry points
 of the packages, which start every node in needle_model.startup."""
+
 from __future__ import annotations
 
 import ast
@@ -18,15 +19,20 @@ import time
 from importlib.metadata import EntryPoint
 
 import pytest
-from rosgraph import RosGraph, ros_graph  # noqa: F401  (the fixture)
+from rosgraph import RosGraph
 from std_srvs.srv import Trigger
 
 from needle_model.startup import NodeEntry, exit_code, node
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-NODE_MODULES = ('needle_model.model_update_node', 'needle_controller.controller_node',
-                'stereo_tracker.tracker_node', 'stereo_tracker.capture_node',
-                'viper_driver.driver_node', 'sim_phantom.phantom_node')
+NODE_MODULES = (
+    'needle_model.model_update_node',
+    'needle_controller.controller_node',
+    'stereo_tracker.tracker_node',
+    'stereo_tracker.capture_node',
+    'viper_driver.driver_node',
+    'sim_phantom.phantom_node',
+)
 
 
 def _signal_caught(pid: int, sig: int) -> bool:
@@ -53,8 +59,9 @@ def _signal_and_wait(process, sig: int, timeout: float) -> int:
     try:
         return process.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
-        raise AssertionError(f'no exit within {timeout:g} s of {signal.Signals(sig).name}:\n'
-                             f'{process.log()}') from None
+        raise AssertionError(
+            f'no exit within {timeout:g} s of {signal.Signals(sig).name}:\n{process.log()}'
+        ) from None
 
 
 def test_exit_codes_are_128_plus_the_signal():
@@ -109,8 +116,9 @@ def test_a_signal_once_the_node_spins_ends_it_cleanly(ros_graph, sig):  # noqa: 
 
 
 def test_the_usage_of_the_startup_module_is_explained():
-    run = subprocess.run([sys.executable, '-m', 'needle_model.startup'], capture_output=True, text=True,
-                         timeout=60)
+    run = subprocess.run(
+        [sys.executable, '-m', 'needle_model.startup'], capture_output=True, text=True, timeout=60
+    )
     assert run.returncode == 2 and 'usage: python -m needle_model.startup MODULE' in run.stderr, run.stderr
     assert 'Traceback' not in run.stderr
 
@@ -123,8 +131,14 @@ def test_entry_points_resolve_to_the_node_modules():
     for setup_py in sorted((ROOT / 'src').glob('*/setup.py')):
         for exe, target in re.findall(r"'(\w+) = (needle_model\.startup:[\w.]+)'", setup_py.read_text()):
             found[exe] = target
-    assert set(found) == {'model_update', 'needle_controller', 'stereo_tracker', 'stereo_capture',
-                          'viper_driver', 'sim_phantom'}, found
+    assert set(found) == {
+        'model_update',
+        'needle_controller',
+        'stereo_tracker',
+        'stereo_capture',
+        'viper_driver',
+        'sim_phantom',
+    }, found
     modules = set()
     for exe, target in found.items():
         entry = EntryPoint(exe, target, 'console_scripts').load()

@@ -12,6 +12,7 @@ output is always valid JSON.
   the ones computed here from the phantom's own messages, every junk input is refused
   with a throttled log line naming its topic, and the run goes on.
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -56,16 +57,32 @@ def load_script(name: str, path: pathlib.Path):
 
 def strict_json(text: str):
     """json.loads that refuses the non-JSON words NaN, Infinity and -Infinity."""
+
     def reject(word):
         raise ValueError(f'not JSON: {word}')
+
     return json.loads(text, parse_constant=reject)
 
 
 # --------------------------------------------------------------------------- the checks
 
-@pytest.mark.parametrize('k, ok', [(2e4, True), (1.0, True), (1e10, True), (0.0, False), (-0.0, False),
-                                   (-2e4, False), (NAN, False), (INF, False), (-INF, False),
-                                   (1.0001e10, False), ('soft', False)])
+
+@pytest.mark.parametrize(
+    'k, ok',
+    [
+        (2e4, True),
+        (1.0, True),
+        (1e10, True),
+        (0.0, False),
+        (-0.0, False),
+        (-2e4, False),
+        (NAN, False),
+        (INF, False),
+        (-INF, False),
+        (1.0001e10, False),
+        ('soft', False),
+    ],
+)
 def test_stiffness_needs_a_finite_positive_k_t(k, ok):
     why = inputs.stiffness_problem(k)
     assert (why == '') == ok, why
@@ -73,10 +90,19 @@ def test_stiffness_needs_a_finite_positive_k_t(k, ok):
         assert why.startswith('K_T = ') and '0 < K_T <= 1e+10 N/m^2' in why
 
 
-@pytest.mark.parametrize('xyz, ok', [((0.45, 0.0, 0.19), True), ((-1e3, 1e3, 0.0), True),
-                                     ((NAN, 0.0, 0.19), False), ((0.45, -INF, 0.19), False),
-                                     ((1e300, 0.0, 0.0), False), ((0.45, 0.0), False),
-                                     ((0.45, 0.0, 0.19, 1.0), False), (('a', 'b', 'c'), False)])
+@pytest.mark.parametrize(
+    'xyz, ok',
+    [
+        ((0.45, 0.0, 0.19), True),
+        ((-1e3, 1e3, 0.0), True),
+        ((NAN, 0.0, 0.19), False),
+        ((0.45, -INF, 0.19), False),
+        ((1e300, 0.0, 0.0), False),
+        ((0.45, 0.0), False),
+        ((0.45, 0.0, 0.19, 1.0), False),
+        (('a', 'b', 'c'), False),
+    ],
+)
 def test_a_point_needs_three_finite_coordinates_within_reach(xyz, ok):
     why = inputs.point_problem('target', xyz)
     assert (why == '') == ok, why
@@ -94,6 +120,7 @@ def test_frame_problem_names_the_input_and_the_allowed_frame():
 def test_header_frame_id_reads_what_rclpy_serialized(frame):
     from builtin_interfaces.msg import Time
     from rclpy.serialization import serialize_message
+
     m = PoseArray()
     m.header.stamp, m.header.frame_id = Time(sec=12, nanosec=34), frame
     pose = Pose()
@@ -108,21 +135,36 @@ def test_header_frame_id_reads_what_rclpy_serialized(frame):
 
 
 def test_jsonsafe_writes_null_for_every_non_finite_float():
-    obj = {'lateral_mm': NAN, 'axial_mm': INF, 'k': np.float64(-np.inf), 'n': np.int64(3),
-           'ok': np.bool_(True), 'list': [1.5, NAN, (np.float32(np.nan), 2)], 'arr': np.array([1.0, np.inf]),
-           'nested': {'depth_mm': np.float64(12.5), 'name': 'x'}}
+    obj = {
+        'lateral_mm': NAN,
+        'axial_mm': INF,
+        'k': np.float64(-np.inf),
+        'n': np.int64(3),
+        'ok': np.bool_(True),
+        'list': [1.5, NAN, (np.float32(np.nan), 2)],
+        'arr': np.array([1.0, np.inf]),
+        'nested': {'depth_mm': np.float64(12.5), 'name': 'x'},
+    }
     text = jsonsafe.dumps(obj, indent=2)
     assert 'NaN' not in text and 'Infinity' not in text
     back = strict_json(text)
-    assert back == {'lateral_mm': None, 'axial_mm': None, 'k': None, 'n': 3, 'ok': True,
-                    'list': [1.5, None, [None, 2]], 'arr': [1.0, None],
-                    'nested': {'depth_mm': 12.5, 'name': 'x'}}
+    assert back == {
+        'lateral_mm': None,
+        'axial_mm': None,
+        'k': None,
+        'n': 3,
+        'ok': True,
+        'list': [1.5, None, [None, 2]],
+        'arr': [1.0, None],
+        'nested': {'depth_mm': 12.5, 'name': 'x'},
+    }
     # what json.dumps itself writes for the same floats is refused by the strict parser
     with pytest.raises(ValueError):
         strict_json(json.dumps({'lateral_mm': NAN}))
 
 
 # --------------------------------------------------------------------------- the recovery command
+
 
 def parse_record_args(argv):
     """record.py's own parser: ``build_parser()`` where record.py has it, else its
@@ -139,19 +181,25 @@ def test_the_printed_recovery_command_is_what_record_py_parses(tmp_path):
     cmd = start_cell.recover_command(str(bag))
     assert cmd[0] == 'scripts/record.py'
     args = parse_record_args(cmd[1:])
-    assert pathlib.Path(args.dir) == bag.resolve()          # the killed bag: the positional
-    assert args.recover == 'NEW_BAG'                          # the new one: --recover's value
+    assert pathlib.Path(args.dir) == bag.resolve()  # the killed bag: the positional
+    assert args.recover == 'NEW_BAG'  # the new one: --recover's value
     # run as printed (the script's real path, a new folder for NEW_BAG) on a bag that is
     # not there: record.py's error names the killed bag, not the new one
     new = tmp_path / 'recovered'
-    run = subprocess.run([sys.executable, str(RECORD), *cmd[1:-1], str(new)], capture_output=True,
-                         text=True, timeout=60, cwd=str(ROOT))
+    run = subprocess.run(
+        [sys.executable, str(RECORD), *cmd[1:-1], str(new)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        cwd=str(ROOT),
+    )
     assert run.returncode == 2, run.stderr
     assert f'cannot recover {bag.resolve()}' in run.stderr, run.stderr
     assert not new.exists()
 
 
 # --------------------------------------------------------------------------- junk at a running start_cell
+
 
 def _point(frame, xyz):
     m = PointStamped()
@@ -180,26 +228,52 @@ def _status(name, level, **values):
     return m
 
 
-JUNK = {   # topic -> (type, qos, [messages])
-    '/needle/target': (PointStamped, LATCHED, [
-        _point('world', (NAN, 0.0, 0.19)), _point('world', (0.45, INF, 0.19)),
-        _point('world', (0.45, 0.0, -INF)), _point('world', (1e300, 0.0, 0.19)),
-        _point('camera', (0.45, 0.01, 0.19))]),
-    '/phantom/needle_truth': (PoseArray, 10, [
-        _truth('world', (NAN, 0.0, 0.2)), _truth('world', (0.45, INF, 0.2)),
-        _truth('world', (1e300, 0.0, 0.2)), _truth('camera', (0.45, 0.01, 0.2)),
-        _truth('world', (0.45, 0.0, 0.2), q=(0.0, 0.0, 0.0, 7.0)),
-        _truth('world', (0.45, 0.0, 0.2), q=(NAN, 0.0, 0.0, 1.0)), _truth('world', (0, 0, 0), n=0)]),
-    '/needle/model/stiffness': (Float64, LATCHED, [
-        Float64(data=v) for v in (0.0, -2e4, NAN, INF, -INF, 1e300)]),
-    '/diagnostics': (DiagnosticArray, 10, [
-        _status('sim_phantom', 0, depth_mm='nan'), _status('sim_phantom', 0, depth_mm='inf'),
-        _status('sim_phantom', 0, depth_mm='-Infinity'), _status('sim_phantom', 0, depth_mm='deep'),
-        _status('sim_phantom', 0, depth_mm='1e300'), _status('sim_phantom', 9, depth_mm='12.0'),
-        _status('needle_controller', 200, phase='steer')]),
+JUNK = {  # topic -> (type, qos, [messages])
+    '/needle/target': (
+        PointStamped,
+        LATCHED,
+        [
+            _point('world', (NAN, 0.0, 0.19)),
+            _point('world', (0.45, INF, 0.19)),
+            _point('world', (0.45, 0.0, -INF)),
+            _point('world', (1e300, 0.0, 0.19)),
+            _point('camera', (0.45, 0.01, 0.19)),
+        ],
+    ),
+    '/phantom/needle_truth': (
+        PoseArray,
+        10,
+        [
+            _truth('world', (NAN, 0.0, 0.2)),
+            _truth('world', (0.45, INF, 0.2)),
+            _truth('world', (1e300, 0.0, 0.2)),
+            _truth('camera', (0.45, 0.01, 0.2)),
+            _truth('world', (0.45, 0.0, 0.2), q=(0.0, 0.0, 0.0, 7.0)),
+            _truth('world', (0.45, 0.0, 0.2), q=(NAN, 0.0, 0.0, 1.0)),
+            _truth('world', (0, 0, 0), n=0),
+        ],
+    ),
+    '/needle/model/stiffness': (
+        Float64,
+        LATCHED,
+        [Float64(data=v) for v in (0.0, -2e4, NAN, INF, -INF, 1e300)],
+    ),
+    '/diagnostics': (
+        DiagnosticArray,
+        10,
+        [
+            _status('sim_phantom', 0, depth_mm='nan'),
+            _status('sim_phantom', 0, depth_mm='inf'),
+            _status('sim_phantom', 0, depth_mm='-Infinity'),
+            _status('sim_phantom', 0, depth_mm='deep'),
+            _status('sim_phantom', 0, depth_mm='1e300'),
+            _status('sim_phantom', 9, depth_mm='12.0'),
+            _status('needle_controller', 200, phase='steer'),
+        ],
+    ),
 }
-JUNK_S = 6.0          # seconds of junk, from 2 s after the robot is enabled
-DURATION_S = 12.0     # start_cell --duration
+JUNK_S = 6.0  # seconds of junk, from 2 s after the robot is enabled
+DURATION_S = 12.0  # start_cell --duration
 
 
 def _good_truth(m) -> bool:
@@ -208,8 +282,9 @@ def _good_truth(m) -> bool:
         return False
     p, o = m.poses[-1].position, m.poses[-1].orientation
     v = np.array([p.x, p.y, p.z, o.x, o.y, o.z, o.w])
-    return bool(np.all(np.isfinite(v)) and np.all(np.abs(v[:3]) < 10)
-                and abs(np.linalg.norm(v[3:]) - 1) < 1e-3)
+    return bool(
+        np.all(np.isfinite(v)) and np.all(np.abs(v[:3]) < 10) and abs(np.linalg.norm(v[3:]) - 1) < 1e-3
+    )
 
 
 def _errors_mm(m, target):
@@ -226,24 +301,44 @@ def test_junk_on_every_supervisor_input_never_reaches_its_progress_or_json(tmp_p
     domain = domain_id()
     out_path, summary_path = tmp_path / 'start_cell.out', tmp_path / 'summary.json'
     probe = Probe(domain, 'supervisor_junk_probe')
-    truths, targets = [], []          # the phantom's last true tip; every target
+    truths, targets = [], []  # the phantom's last true tip; every target
 
     def on_truth(m):
         if _good_truth(m):
             truths[:] = [m]
+
     probe.node.create_subscription(PoseArray, '/phantom/needle_truth', on_truth, 50)
     probe.node.create_subscription(PointStamped, '/needle/target', targets.append, LATCHED)
     pubs = {t: probe.publisher(t, mtype, qos) for t, (mtype, qos, _) in JUNK.items()}
     with open(out_path, 'wb') as out:
-        proc = subprocess.Popen([sys.executable, str(START_CELL), '--scene', str(SHORT),
-                                 '--domain-id', str(domain), '--duration', str(DURATION_S),
-                                 '--json', str(summary_path), '--log-dir', str(tmp_path / 'logs')],
-                                stdout=out, stderr=subprocess.STDOUT, env=graph_env(domain),
-                                start_new_session=True, cwd=str(ROOT))
+        proc = subprocess.Popen(
+            [
+                sys.executable,
+                str(START_CELL),
+                '--scene',
+                str(SHORT),
+                '--domain-id',
+                str(domain),
+                '--duration',
+                str(DURATION_S),
+                '--json',
+                str(summary_path),
+                '--log-dir',
+                str(tmp_path / 'logs'),
+            ],
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            env=graph_env(domain),
+            start_new_session=True,
+            cwd=str(ROOT),
+        )
     sent = {t: 0 for t in JUNK}
     try:
-        probe.wait_until(lambda: proc.poll() is not None or 'robot enabled' in out_path.read_text(),
-                         240.0, 'the robot enabled')
+        probe.wait_until(
+            lambda: proc.poll() is not None or 'robot enabled' in out_path.read_text(),
+            240.0,
+            'the robot enabled',
+        )
         assert proc.poll() is None, out_path.read_text()
         probe.spin_for(2.0)
         good_target = next(m for m in targets if m.header.frame_id == 'world')
@@ -302,5 +397,7 @@ def test_junk_on_every_supervisor_input_never_reaches_its_progress_or_json(tmp_p
         assert lines, f'no refusal logged for {topic}'
         # at most one a second per input (+1: the window's two ends)
         assert len(lines) <= JUNK_S / 1.0 + 2 < sent[topic], (topic, len(lines), sent[topic])
-    print(f'\nsupervisor: junk sent {sent}; refused {refused}; lateral {summary["lateral_mm"]:.3f} mm '
-          f'(here {lat:.3f}), axial {summary["axial_mm"]:.3f} mm (here {ax:.3f}); {len(live)} live lines')
+    print(
+        f'\nsupervisor: junk sent {sent}; refused {refused}; lateral {summary["lateral_mm"]:.3f} mm '
+        f'(here {lat:.3f}), axial {summary["axial_mm"]:.3f} mm (here {ax:.3f}); {len(live)} live lines'
+    )

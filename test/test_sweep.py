@@ -1,5 +1,6 @@
 """Sweep runner (sim_phantom.sweep): local processes, cache, and a Dask LocalCluster
 with results identical to the local run for the same seeds."""
+
 import math
 
 import numpy as np
@@ -11,6 +12,7 @@ from sim_phantom.sweep import run_sweep
 def _noisy_insertion(seed, depth_mm):
     """A small deterministic job using the model core (module level: picklable)."""
     from needle_model.model import Tissue, VirtualSpringsModel
+
     rng = np.random.default_rng(seed)
     m = VirtualSpringsModel(tissue=Tissue(2e4, [0, 0, 0.126], [0, 0, 1]), spacing=2.5e-3)
     p, R = np.zeros(3), np.eye(3)
@@ -39,9 +41,9 @@ def test_local_matches_inprocess_and_cache(tmp_path):
 def test_dask_local_cluster_identical():
     distributed = pytest.importorskip('distributed')
     ref = run_sweep(_noisy_insertion, JOBS, workers=0, progress=False)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster:
-        res = run_sweep(_noisy_insertion, JOBS, scheduler=cluster.scheduler_address,
-                        progress=False)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        res = run_sweep(_noisy_insertion, JOBS, scheduler=cluster.scheduler_address, progress=False)
     assert res == ref
     assert all(math.isfinite(v) for r in res for v in r['tip'])

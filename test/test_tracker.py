@@ -3,6 +3,7 @@ cameras and noise: tip and shape accuracy for straight and bent needles (shapes 
 the needle model) at 10-80 mm, the Kalman filter's noise reduction and outlier gate,
 and every bad-frame case returning a status and a reason without raising. Camera,
 triangulation, fit and pairing pieces are checked against independent references."""
+
 import copy
 import math
 from pathlib import Path
@@ -40,10 +41,11 @@ from stereo_tracker.tracker import (
 ROOT = Path(__file__).resolve().parents[1]
 DEPTHS = (0.010, 0.030, 0.060, 0.080)
 FRAMES = 20
-TIP_GOAL, SHAPE_GOAL = 0.25e-3, 0.30e-3        # m RMS (the tracker's accuracy goals)
+TIP_GOAL, SHAPE_GOAL = 0.25e-3, 0.30e-3  # m RMS (the tracker's accuracy goals)
 
 
 # --------------------------------------------------------------------------- fixtures
+
 
 @pytest.fixture(scope='module')
 def scene():
@@ -79,7 +81,7 @@ def to_world(scene, X_model, azimuth):
     e1 = np.cross(d, ref)
     e1 /= np.linalg.norm(e1)
     e2 = np.cross(d, e1)
-    y = -(math.cos(azimuth) * e1 + math.sin(azimuth) * e2)    # model -y -> azimuth
+    y = -(math.cos(azimuth) * e1 + math.sin(azimuth) * e2)  # model -y -> azimuth
     R = np.column_stack([np.cross(y, d), y, d])
     return ins.point + (np.asarray(X_model).reshape(-1, 3) - [0.0, 0.0, L]) @ R.T
 
@@ -92,8 +94,12 @@ def straight_needle(scene, depth, n=2521):
 
 def make_tracker(scene, cameras, **kw):
     ins = scene.insertion
-    cfg = TrackerConfig(insertion_point=tuple(ins.point), insertion_direction=tuple(ins.direction),
-                        needle_diameter=scene.needle.d_out, **kw)
+    cfg = TrackerConfig(
+        insertion_point=tuple(ins.point),
+        insertion_direction=tuple(ins.direction),
+        needle_diameter=scene.needle.d_out,
+        **kw,
+    )
     tr = StereoTracker(cfg)
     for side, cam in zip(('left', 'right'), cameras, strict=True):
         assert tr.set_camera_info(side, cam.camera_info_dict()) == ''
@@ -146,9 +152,15 @@ def test_tip_and_shape_accuracy_over_noisy_frames(scene, renderer, model_shapes,
     tip_r = np.array([r.measured.tip for r in results])
     shape_f = np.concatenate([distance_to_polyline(pts, r.curve.point(u)) for r in results])
     shape_r = np.concatenate([distance_to_polyline(pts, r.measured.point(u)) for r in results])
-    rms = {name: float(np.sqrt(np.mean(e ** 2))) for name, e in (
-        ('tip', np.linalg.norm(tip_f - tip, axis=1)), ('tip_raw', np.linalg.norm(tip_r - tip, axis=1)),
-        ('shape', shape_f), ('shape_raw', shape_r))}
+    rms = {
+        name: float(np.sqrt(np.mean(e**2)))
+        for name, e in (
+            ('tip', np.linalg.norm(tip_f - tip, axis=1)),
+            ('tip_raw', np.linalg.norm(tip_r - tip, axis=1)),
+            ('shape', shape_f),
+            ('shape_raw', shape_r),
+        )
+    }
     ACCURACY[(kind, azimuth, depth)] = rms
     text = ', '.join(f'{k} {v * 1e3:.3f} mm' for k, v in rms.items())
     print(f'\n{kind} az={azimuth} depth {depth * 1e3:.0f} mm: {text}')
@@ -190,10 +202,10 @@ def displaced_tip(scene, pts, offset, last=0.010):
     return pts + w[:, None] * np.asarray(offset)
 
 
-@pytest.mark.parametrize('offset', [(0.005, 0.0, 0.0), (0.0, 0.005, 0.0)],
-                         ids=['across', 'in-depth'])
+@pytest.mark.parametrize('offset', [(0.005, 0.0, 0.0), (0.0, 0.005, 0.0)], ids=['across', 'in-depth'])
 def test_a_frame_with_the_tip_5mm_off_is_rejected_and_the_output_does_not_jump(
-        scene, renderer, model_shapes, offset):
+    scene, renderer, model_shapes, offset
+):
     X, _ = model_shapes[0.030]
     pts = to_world(scene, X, 0.0)
     tr = make_tracker(scene, renderer.cameras)
@@ -203,16 +215,15 @@ def test_a_frame_with_the_tip_5mm_off_is_rejected_and_the_output_does_not_jump(
     out = run(tr, renderer, displaced_tip(scene, pts, offset), 1, rng, t0=10 / 30)[0]
     assert out.status == 'rejected', (out.status, out.reason)
     assert 'outlier' in out.reason and tr.counters['rejected'] == 1
-    assert out.points is None and out.tip is None          # nothing to publish
-    assert np.linalg.norm(out.measured.tip - before[-1].tip) > 3e-3    # it was measured 5 mm off
-    assert np.linalg.norm(out.curve.tip - before[-1].tip) < 0.05e-3    # the estimate held
+    assert out.points is None and out.tip is None  # nothing to publish
+    assert np.linalg.norm(out.measured.tip - before[-1].tip) > 3e-3  # it was measured 5 mm off
+    assert np.linalg.norm(out.curve.tip - before[-1].tip) < 0.05e-3  # the estimate held
     after = run(tr, renderer, pts, 3, rng, t0=11 / 30)
     assert all(r.ok for r in after)
     assert max(np.linalg.norm(r.tip - before[-1].tip) for r in after) < 0.05e-3
 
 
-def test_the_tip_5mm_further_along_the_needle_is_rejected_by_the_length_gate(
-        scene, renderer):
+def test_the_tip_5mm_further_along_the_needle_is_rejected_by_the_length_gate(scene, renderer):
     tr = make_tracker(scene, renderer.cameras)
     rng = np.random.default_rng(6)
     assert all(r.ok for r in run(tr, renderer, straight_needle(scene, 0.030), 8, rng))
@@ -246,8 +257,11 @@ def test_the_filter_follows_an_insertion_without_lag_or_rejections(scene, render
     assert tr.filter.kf_len.x[1, 0] == pytest.approx(0.006, abs=0.001)
 
 
-@pytest.mark.parametrize('direction', [(0.3, 0.0, -1.0), (0.0, 0.3, -1.0), (0.25, 0.25, -1.0)],
-                         ids=['tilted-across', 'tilted-in-depth', 'tilted-both'])
+@pytest.mark.parametrize(
+    'direction',
+    [(0.3, 0.0, -1.0), (0.0, 0.3, -1.0), (0.25, 0.25, -1.0)],
+    ids=['tilted-across', 'tilted-in-depth', 'tilted-both'],
+)
 def test_oblique_insertions_are_tracked(scene, direction):
     """Insertion directions 17-20 deg off vertical: the strip follows the projected axis."""
     raw = copy.deepcopy(scene.raw)
@@ -264,6 +278,7 @@ def test_oblique_insertions_are_tracked(scene, direction):
 
 # --------------------------------------------------------------------------- bad frames
 
+
 @pytest.fixture
 def tracker(scene, renderer):
     return make_tracker(scene, renderer.cameras)
@@ -275,8 +290,7 @@ def good_pair(scene, renderer):
 
 
 def test_rgb8_is_converted_to_mono(scene, renderer, tracker):
-    res = run(tracker, renderer, straight_needle(scene, 0.03), 2, np.random.default_rng(3),
-              encoding='rgb8')
+    res = run(tracker, renderer, straight_needle(scene, 0.03), 2, np.random.default_rng(3), encoding='rgb8')
     assert all(r.ok for r in res), [r.reason for r in res]
     assert np.linalg.norm(res[-1].tip - straight_needle(scene, 0.03)[-1]) < 0.1e-3
 
@@ -316,8 +330,9 @@ def test_left_and_right_cameras_of_different_sizes(scene):
     raw = copy.deepcopy(scene.raw)
     rc = raw['cameras']['right']
     k = 800 / rc.get('width', 640)
-    rc.update(width=800, height=600, fx=rc.get('fx', 1200.0) * k, fy=rc.get('fy', 1200.0) * k,
-              cx=399.5, cy=299.5)
+    rc.update(
+        width=800, height=600, fx=rc.get('fx', 1200.0) * k, fy=rc.get('fy', 1200.0) * k, cx=399.5, cy=299.5
+    )
     sc = scene_from_dict(raw)
     rend = StereoRenderer(sc)
     tr = make_tracker(sc, rend.cameras)
@@ -341,14 +356,14 @@ def test_empty_black_and_needle_free_images(scene, renderer, tracker, good_pair)
 
 
 def test_needle_not_inserted_yet(scene, renderer, tracker):
-    above = straight_needle(scene, -0.004)          # tip 4 mm above the surface
+    above = straight_needle(scene, -0.004)  # tip 4 mm above the surface
     r = run(tracker, renderer, above, 1, np.random.default_rng(0))[0]
     assert r.status == 'not_found' and 'insertion point' in r.reason
 
 
 def test_two_dark_curves_are_ambiguous_and_nothing_is_published(scene, renderer, tracker):
     pts = straight_needle(scene, 0.04)
-    second = straight_needle(scene, 0.05) + [0.004, 0.0, 0.0]     # a second needle 4 mm away
+    second = straight_needle(scene, 0.05) + [0.004, 0.0, 0.0]  # a second needle 4 mm away
     rng = np.random.default_rng(0)
     a = renderer.left.render(np.vstack([pts, [[np.nan] * 3], second]), rng)
     b = renderer.right.render(np.vstack([pts, [[np.nan] * 3], second]), rng)
@@ -365,17 +380,18 @@ def test_stamps_out_of_order_and_unpaired_frames(scene, renderer, tracker, good_
     # through the pairer: exact stamps pair, a lone frame is dropped and counted
     assert tracker.push('left', Frame(a, 'mono8', 3.0)) == []
     assert [x.status for x in tracker.push('right', Frame(b, 'mono8', 3.0))] == ['ok']
-    assert tracker.push('left', Frame(a, 'mono8', 3.5)) == []          # never gets a partner
+    assert tracker.push('left', Frame(a, 'mono8', 3.5)) == []  # never gets a partner
     assert tracker.push('left', Frame(a, 'mono8', 4.0)) == []
     assert [x.status for x in tracker.push('right', Frame(b, 'mono8', 4.0))] == ['ok']
     assert tracker.counters['dropped'] == 1 and 'never paired' in tracker.last_drop_reason
-    assert tracker.push('right', Frame(b, 'mono8', 3.9)) == []         # older than the last pair
+    assert tracker.push('right', Frame(b, 'mono8', 3.9)) == []  # older than the last pair
     assert tracker.counters['dropped'] == 2 and 'out of order' in tracker.last_drop_reason
 
 
 def test_an_internal_error_is_a_result_not_an_exception(tracker, good_pair, monkeypatch):
     def boom(*args):
         raise RuntimeError('synthetic failure')
+
     monkeypatch.setattr(tracker_mod, 'detect_needle', boom)
     a, b = good_pair
     r = tracker.process(Frame(a, 'mono8', 1.0), Frame(b, 'mono8', 1.0))
@@ -393,14 +409,15 @@ def test_config_values_out_of_range_name_the_setting():
 
 # --------------------------------------------------------------------------- pieces
 
+
 def test_pairing_within_a_tolerance():
     p = StereoPairer(tolerance=0.004)
-    f = lambda t: Frame(None, 'mono8', t)   # noqa: E731
+    f = lambda t: Frame(None, 'mono8', t)  # noqa: E731
     assert p.push('left', f(1.000)) == ([], [])
     pairs, dropped = p.push('right', f(1.003))
     assert len(pairs) == 1 and pairs[0][0].stamp == 1.000 and not dropped
     p.push('left', f(1.100))
-    pairs, dropped = p.push('right', f(1.110))       # 10 ms: no pair, the left can never pair
+    pairs, dropped = p.push('right', f(1.110))  # 10 ms: no pair, the left can never pair
     assert pairs == [] and len(dropped) == 1 and dropped[0][0] == 'left'
 
 
@@ -425,8 +442,7 @@ def test_distorted_and_rectified_cameras_are_consistent():
     P = Kp @ np.hstack([np.eye(3), [[-0.1], [0.0], [0.0]]])
     cam = CameraModel(width=640, height=480, K=K, D=D, R=R, P=P)
     rng = np.random.default_rng(1)
-    X = np.column_stack([rng.uniform(-0.1, 0.1, 40), rng.uniform(-0.08, 0.08, 40),
-                         rng.uniform(0.4, 0.8, 40)])
+    X = np.column_stack([rng.uniform(-0.1, 0.1, 40), rng.uniform(-0.08, 0.08, 40), rng.uniform(0.4, 0.8, 40)])
     raw = cam.project(X)
     np.testing.assert_allclose(cam.ideal_from_raw(raw), cam.project_ideal(X), atol=1e-3)
     with pytest.raises(CameraInfoError, match='rotation'):
@@ -443,7 +459,7 @@ def test_triangulation_and_epipolar_matching_recover_world_points(scene):
     idx, m = epipolar_matches(F, xl[::7], xr)
     assert len(idx) >= 25
     Y = triangulate(left.P, right.P, xl[::7][idx], m)
-    np.testing.assert_allclose(Y, X[::7][idx], atol=2e-6)    # polyline interpolation only
+    np.testing.assert_allclose(Y, X[::7][idx], atol=2e-6)  # polyline interpolation only
 
 
 def test_the_batched_triangulation_is_opencvs(scene):
@@ -451,6 +467,7 @@ def test_the_batched_triangulation_is_opencvs(scene):
     exact and with 0.5 px of noise (the noisy case is where two ways of solving the
     same DLT could part): within 1e-9 m; and no points gives no points."""
     from stereo_tracker.stereo import triangulate_opencv
+
     left, right = (CameraModel.from_camera_info(c.camera_info_dict()) for c in stereo_pair(scene))
     rng = np.random.default_rng(5)
     X = scene.insertion.point + rng.uniform([-0.01, -0.01, -0.08], [0.01, 0.01, 0.01], (300, 3))
@@ -458,8 +475,12 @@ def test_the_batched_triangulation_is_opencvs(scene):
     for noise in (0.0, 0.5):
         nl = xl + rng.normal(0.0, noise, xl.shape)
         nr = xr + rng.normal(0.0, noise, xr.shape)
-        np.testing.assert_allclose(triangulate(left.P, right.P, nl, nr),
-                                   triangulate_opencv(left.P, right.P, nl, nr), rtol=0, atol=1e-9)
+        np.testing.assert_allclose(
+            triangulate(left.P, right.P, nl, nr),
+            triangulate_opencv(left.P, right.P, nl, nr),
+            rtol=0,
+            atol=1e-9,
+        )
     assert triangulate(left.P, right.P, np.zeros((0, 2)), np.zeros((0, 2))).shape == (0, 3)
 
 
@@ -492,7 +513,7 @@ def test_shape_filter_restarts_when_stale():
     f = ShapeFilter()
     C = np.array([[0, 0, 0], [0, 0, -0.01], [0, 0, -0.02], [0, 0, -0.03]], float)
     assert f.update(CubicCurve(C, 0.03), 0.0).accepted
-    out = f.update(CubicCurve(C + 0.01, 0.03), 5.0)      # long after: a fresh start
+    out = f.update(CubicCurve(C + 0.01, 0.03), 5.0)  # long after: a fresh start
     assert out.accepted and out.restarted and 'no accepted frame' in out.reason
 
 
@@ -501,10 +522,11 @@ def test_orientations_put_z_on_the_tangent_and_stay_steady():
     t /= np.linalg.norm(t, axis=1, keepdims=True)
     q = orientations(t, [0, 0, -1.0])
     from scipy.spatial.transform import Rotation
+
     Rs = Rotation.from_quat(q)
     np.testing.assert_allclose(Rs.apply([0, 0, 1.0]), t, atol=1e-12)
     x = Rs.apply([1.0, 0, 0])
-    assert np.all(x[:3] @ x[0] > 0.999)     # x barely turns for small tangent changes
+    assert np.all(x[:3] @ x[0] > 0.999)  # x barely turns for small tangent changes
 
 
 @pytest.mark.parametrize('ref', [[0, 0, -1.0], [0, 0, 1.0], [0.3, -0.2, -0.9], [1.0, 0, 0]])
@@ -513,6 +535,7 @@ def test_orientations_equal_scipys_composition_of_smallest_rotations(ref):
     ref -> t (from its axis-angle: axis ref x t, angle acos(ref . t)) after the smallest
     rotation z -> ref; tangents include ref itself and its opposite (a half turn)."""
     from scipy.spatial.transform import Rotation
+
     ref = np.asarray(ref, float) / np.linalg.norm(ref)
     rng = np.random.default_rng(4)
     t = np.vstack([ref, -ref, rng.normal(size=(20, 3)), ref + 0.05 * rng.normal(size=(5, 3))])
@@ -529,6 +552,7 @@ def test_orientations_equal_scipys_composition_of_smallest_rotations(ref):
             if np.linalg.norm(ax) < 1e-6:
                 ax = np.cross(a, [0, 1.0, 0])
         return Rotation.from_rotvec(ang * ax / np.linalg.norm(ax))
+
     base = smallest(np.array([0, 0, 1.0]), ref)
     for qi, ti in zip(q, t, strict=True):
         expect = (smallest(ref, ti) * base).as_matrix()
@@ -543,8 +567,16 @@ def test_the_tip_orientation_in_floats_equals_the_vectorised_one(ref):
     opposite (the half turn) and near both."""
     rng = np.random.default_rng(11)
     r = np.asarray(ref, float) / np.linalg.norm(ref)
-    t = np.vstack([r, -r, 3.0 * r, rng.normal(size=(30, 3)), r + 1e-7 * rng.normal(size=(3, 3)),
-                   -r + 1e-3 * rng.normal(size=(3, 3))])
+    t = np.vstack(
+        [
+            r,
+            -r,
+            3.0 * r,
+            rng.normal(size=(30, 3)),
+            r + 1e-7 * rng.normal(size=(3, 3)),
+            -r + 1e-3 * rng.normal(size=(3, 3)),
+        ]
+    )
     frame = orientation_frame(ref)
     eps = np.finfo(float).eps
     for ti in t:
@@ -553,8 +585,9 @@ def test_the_tip_orientation_in_floats_equals_the_vectorised_one(ref):
         # grows by its inverse near the half turn (4e-13 at 1e-3 from -r)
         c = 1.0 + float(r @ ti) / np.linalg.norm(ti)
         bound = 8 * eps / math.sqrt(2.0 * c) if c > 1e-12 else 8 * eps
-        np.testing.assert_allclose(tip_orientation(ti, frame), orientations(ti[None], ref)[0],
-                                   rtol=0, atol=max(bound, 8 * eps))
+        np.testing.assert_allclose(
+            tip_orientation(ti, frame), orientations(ti[None], ref)[0], rtol=0, atol=max(bound, 8 * eps)
+        )
 
 
 def test_the_perception_bench_times_the_tracker_on_rendered_pairs(scene):
@@ -562,8 +595,10 @@ def test_the_perception_bench_times_the_tracker_on_rendered_pairs(scene):
     not timed here): a finite, positive median over pairs that all tracked ``ok`` (the
     bench times the path the cell runs, not a failing one)."""
     import sys
+
     sys.path.insert(0, str(ROOT / 'scripts'))
     import bench_perception
+
     ms, tracked = bench_perception.tracker_pair_ms(scene, 3)
     assert np.isfinite(ms) and ms > 0
     assert tracked['pairs'] == 3 and tracked['ok'] == 3, tracked
@@ -594,7 +629,7 @@ def test_a_view_detected_before_its_pair_gives_the_same_result(scene, renderer):
     info = renderer.cameras[0].camera_info_dict()
     info['k'] = list(info['k'])
     info['p'] = list(info['p'])
-    info['k'][2] += 0.5                      # the principal point moved half a pixel
+    info['k'][2] += 0.5  # the principal point moved half a pixel
     info['p'][2] += 0.5 * info['p'][10]
     assert early.set_camera_info('left', info) == ''
     res = early.process(left, Frame(b, 'mono8', 1.0))
@@ -607,19 +642,21 @@ def test_a_view_detected_before_its_pair_gives_the_same_result(scene, renderer):
 
 # --------------------------------------------------------------------------- compiled kernels
 
+
 def test_the_compiled_line_following_is_the_numpy_one():
     """follow_ridge (numba) against follow_ridge_reference (numpy argmax) on random
     responses with ties (quantised values), gaps (below threshold) and -inf borders,
     float32 strided views (what detect passes) and float64, both directions."""
     from stereo_tracker.detect import follow_ridge, follow_ridge_reference
+
     rng = np.random.default_rng(3)
     n = 0
     for trial in range(300):
         T, W = int(rng.integers(5, 120)), int(rng.integers(3, 30))
-        full = np.round(rng.normal(0.0, 1.0, (T, W + 4)) * 2) / 2     # many equal values
+        full = np.round(rng.normal(0.0, 1.0, (T, W + 4)) * 2) / 2  # many equal values
         full[:, :2] = -np.inf
         full[rng.random((T, W + 4)) < 0.05] = -np.inf
-        R = full[:, 2:2 + W]
+        R = full[:, 2 : 2 + W]
         R = R.astype(np.float32) if trial % 3 else R
         start, col = int(rng.integers(0, T)), int(rng.integers(0, W))
         thr = float(rng.choice([-0.5, 0.0, 0.25, 1.0]))
@@ -630,12 +667,12 @@ def test_the_compiled_line_following_is_the_numpy_one():
             np.testing.assert_array_equal(a[0], b[0])
             np.testing.assert_array_equal(a[1], b[1])
             n += len(a[0])
-    assert n > 2000         # the lines were followed, not stopped at once
+    assert n > 2000  # the lines were followed, not stopped at once
 
 
-def test_detection_with_the_compiled_kernel_is_identical_on_rendered_images(scene, renderer,
-                                                                            monkeypatch):
+def test_detection_with_the_compiled_kernel_is_identical_on_rendered_images(scene, renderer, monkeypatch):
     from stereo_tracker import detect
+
     tr = make_tracker(scene, renderer.cameras)
     rng = np.random.default_rng(5)
     pts = straight_needle(scene, 0.04) + np.outer(np.linspace(0, 1, 2521) ** 2, [0.002, 0.0, 0.0])
@@ -672,6 +709,7 @@ def test_the_compiled_ridge_and_window_sums_are_the_numpy_ones():
     against its numpy count; _window_sums against window_sums_reference to float32
     round-off, on windows with positive, zero and negative darkness."""
     from stereo_tracker import detect
+
     rng = np.random.default_rng(4)
     rows_seen = 0
     for trial in range(200):
@@ -689,13 +727,14 @@ def test_the_compiled_ridge_and_window_sums_are_the_numpy_ones():
         rows = np.sort(rng.choice(T, size=min(T, 20), replace=False))
         cols = rng.integers(0, Rs.shape[1], len(rows))
         sep, thr = int(rng.integers(1, 6)), float(rng.choice([-10.0, 0.0, 5.0, 20.0]))
-        assert (detect.second_ridge_rows(Rs, rows, cols, sep, thr)
-                == detect.second_ridge_rows_reference(Rs, rows, cols, sep, thr))
+        assert detect.second_ridge_rows(Rs, rows, cols, sep, thr) == detect.second_ridge_rows_reference(
+            Rs, rows, cols, sep, thr
+        )
         h, f = int(rng.integers(2, 6)), int(rng.integers(1, 4))
         if N <= 2 * (h + f) + 1:
             continue
         centres = rng.integers(h + f, N - h - f, len(rows))
-        S[rows[::3], :] = 100.0                          # flat rows: zero darkness
+        S[rows[::3], :] = 100.0  # flat rows: zero darkness
         area, cen = detect._window_sums(S, rows, centres, h, f)
         area_r, cen_r = detect.window_sums_reference(S, rows, centres, h, f)
         np.testing.assert_allclose(area, area_r, rtol=1e-5, atol=1e-3)
@@ -710,6 +749,7 @@ def test_the_compiled_closest_point_search_is_the_numpy_one():
     polylines, with repeated samples (zero-length segments) and points exactly on
     samples (ties between the two neighbouring segments): the same bytes."""
     from stereo_tracker.shape import _closest_params, closest_params_reference
+
     rng = np.random.default_rng(0)
     for t in range(300):
         m, n = int(rng.integers(8, 80)), int(rng.integers(1, 150))
@@ -719,7 +759,7 @@ def test_the_compiled_closest_point_search_is_the_numpy_one():
         s_cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
         X = pts[rng.integers(0, m, n)] + rng.normal(size=(n, 3)) * 1e-4
         if t % 5 == 0:
-            X[:n // 2] = pts[rng.integers(0, m, n // 2)]
+            X[: n // 2] = pts[rng.integers(0, m, n // 2)]
         a, b = _closest_params(pts, s_cum, X), closest_params_reference(pts, s_cum, X)
         assert a[0].tobytes() == b[0].tobytes() and a[1].tobytes() == b[1].tobytes(), t
 
@@ -734,23 +774,26 @@ def test_the_compiled_least_squares_is_lstsq():
     exact cubic is reproduced (its control points are its values at the nodes); a system
     with fewer distinct parameters than coefficients gets lstsq's minimum-norm answer."""
     from stereo_tracker.shape import NODES, _solve, solve_reference
+
     rng = np.random.default_rng(8)
     for _trial in range(200):
         n = int(rng.integers(4, 60))
         u = np.sort(rng.uniform(0.0, 1.0, n))
         u[0], u[-1] = 0.0, 1.0
-        X = np.column_stack([0.01 * u ** 2, 0.002 * u ** 3, 0.06 * u]) + rng.normal(0, 1e-4, (n, 3))
+        X = np.column_stack([0.01 * u**2, 0.002 * u**3, 0.06 * u]) + rng.normal(0, 1e-4, (n, 3))
         w = np.ones(n)
         w[-1] = float(rng.choice([1.0, 100.0, 1000.0]))
         for degree in (1, 2, 3):
-            np.testing.assert_allclose(_solve(u, X, w, degree), solve_reference(u, X, w, degree),
-                                       rtol=0, atol=1e-10)
+            np.testing.assert_allclose(
+                _solve(u, X, w, degree), solve_reference(u, X, w, degree), rtol=0, atol=1e-10
+            )
     coef = rng.normal(size=(4, 3))
     u = np.linspace(0.0, 1.0, 9)
     X = np.vander(u, 4, increasing=True) @ coef
-    np.testing.assert_allclose(_solve(u, X, np.ones(9), 3), np.vander(NODES, 4, increasing=True) @ coef,
-                               rtol=0, atol=1e-13)
-    u = np.array([0.0, 0.0, 1.0, 1.0, 1.0])                 # two distinct values, a cubic
+    np.testing.assert_allclose(
+        _solve(u, X, np.ones(9), 3), np.vander(NODES, 4, increasing=True) @ coef, rtol=0, atol=1e-13
+    )
+    u = np.array([0.0, 0.0, 1.0, 1.0, 1.0])  # two distinct values, a cubic
     X = rng.normal(size=(5, 3))
     np.testing.assert_array_equal(_solve(u, X, np.ones(5), 3), solve_reference(u, X, np.ones(5), 3))
 
@@ -763,14 +806,15 @@ def test_the_hot_path_helpers_equal_numpy_and_filterpy():
     from filterpy.common import Q_discrete_white_noise
 
     from stereo_tracker.shape import kron_eye3, median, white_noise_q2
+
     rng = np.random.default_rng(3)
     for n in (1, 2, 3, 4, 7, 10, 201, 1000):
         for dtype in (np.float32, np.float64):
             a = rng.normal(size=n).astype(dtype)
             assert median(a) == float(np.median(a))
-            b = np.round(a * 2) / 2                          # many ties
+            b = np.round(a * 2) / 2  # many ties
             assert median(b) == float(np.median(b))
-        u = rng.integers(200, 256, n).astype(np.uint8)      # integers: no overflow in the mean
+        u = rng.integers(200, 256, n).astype(np.uint8)  # integers: no overflow in the mean
         assert median(u) == float(np.median(u))
     c = rng.normal(size=(40, 30)).astype(np.float32)
     c[3, 4] = -np.inf
@@ -778,13 +822,15 @@ def test_the_hot_path_helpers_equal_numpy_and_filterpy():
     assert median(c) == float(np.median(c))
     assert math.isnan(median(np.array([])))
     from stereo_tracker.tracker import _cross
+
     a, B = rng.normal(size=3), rng.normal(size=(21, 3))
     for x, y in ((a, B), (B, a), (a, a), (B, B), (a, [1.0, 0.0, 0.0]), (B[:, :3], a)):
         assert _cross(x, y).tobytes() == np.cross(x, y).tobytes()
     for dt in (1e-3, 1.0 / 30.0, 0.5, 2.0):
         for var in (1e-8, 1.0):
-            np.testing.assert_allclose(white_noise_q2(dt, var), Q_discrete_white_noise(2, dt, var),
-                                       rtol=1e-15, atol=0)
+            np.testing.assert_allclose(
+                white_noise_q2(dt, var), Q_discrete_white_noise(2, dt, var), rtol=1e-15, atol=0
+            )
     for n in (1, 4):
         M = rng.normal(size=(n, n))
         assert np.array_equal(kron_eye3(M), np.kron(M, np.eye(3)))

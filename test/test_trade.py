@@ -2,8 +2,8 @@
 (needle_model.selection): finer spacing never predicts worse than coarser on the same
 scene, a loose tolerance picks a cheaper model than a tight one, and both meet their
 tolerance on the phantom."""
+
 import json
-import os
 import pathlib
 import subprocess
 import sys
@@ -11,21 +11,39 @@ import time
 
 import pytest
 
-from needle_model.selection import (SelectionError, build_cell_model, choose_from_table,
-                                    choose_model, load_table)
+from needle_model.selection import (
+    SelectionError,
+    build_cell_model,
+    choose_from_table,
+    choose_model,
+    load_table,
+)
 from sim_phantom.scene import load_scene
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SCENES = ROOT / 'config' / 'scenes'
-SLACK_MM = 1e-3     # 1 um: differences below it are solver tolerance, not the spacing
+SLACK_MM = 1e-3  # 1 um: differences below it are solver tolerance, not the spacing
 
 
 @pytest.fixture(scope='module')
 def quick(tmp_path_factory):
     out = tmp_path_factory.mktemp('trade')
     t = time.perf_counter()
-    subprocess.run([sys.executable, str(ROOT / 'scripts' / 'trade_study.py'), '--quick', '--out',
-                    str(out), '--workers', '2', '--no-progress'], check=True, cwd=ROOT, timeout=600)
+    subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / 'scripts' / 'trade_study.py'),
+            '--quick',
+            '--out',
+            str(out),
+            '--workers',
+            '2',
+            '--no-progress',
+        ],
+        check=True,
+        cwd=ROOT,
+        timeout=600,
+    )
     elapsed = time.perf_counter() - t
     return out, json.loads((out / 'results.json').read_text()), elapsed
 
@@ -43,12 +61,16 @@ def test_quick_mode_outputs_and_time(quick):
 
 def test_finer_spacing_never_predicts_worse(quick):
     _, res, _ = quick
-    rows = [r for r in res['model_rows'] if r['kind'] == 'springs' and r['rule'] == 'dual'
-            and r['plane'] == 'converged' and r['jac'] == 'fast']
+    rows = [
+        r
+        for r in res['model_rows']
+        if r['kind'] == 'springs' and r['rule'] == 'dual' and r['plane'] == 'converged' and r['jac'] == 'fast'
+    ]
     cases = {(r['scene'], r['depth_mm'], r['motion']) for r in rows}
     for c in cases:
-        rs = sorted((r for r in rows if (r['scene'], r['depth_mm'], r['motion']) == c),
-                    key=lambda r: r['spacing_mm'])
+        rs = sorted(
+            (r for r in rows if (r['scene'], r['depth_mm'], r['motion']) == c), key=lambda r: r['spacing_mm']
+        )
         assert len(rs) >= 3
         for fine, coarse in zip(rs, rs[1:]):
             assert fine['err_mm'] <= coarse['err_mm'] + SLACK_MM, (c, fine, coarse)
@@ -94,8 +116,10 @@ def test_the_closed_loop_and_start_cell_build_the_model_the_scene_asks_for():
     (spacing, plane update), and start_cell's node parameters (the spacing of the model
     update and the controller); a scene without a tolerance keeps the cell's defaults."""
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings
+
     sys.path.insert(0, str(ROOT / 'scripts'))
     import start_cell
+
     for name in ('tolerance_loose.yaml', 'tolerance_tight.yaml', 'short.yaml'):
         scene = load_scene(SCENES / name)
         plan = build_cell_model(scene, truth_tracking=True)
@@ -108,10 +132,13 @@ def test_the_closed_loop_and_start_cell_build_the_model_the_scene_asks_for():
         if scene.model_request.get('tolerance_mm') is None:
             assert 'spacing' not in params['model_update']
         else:
-            assert params['model_update']['spacing'] == params['needle_controller']['spacing'] \
+            assert (
+                params['model_update']['spacing']
+                == params['needle_controller']['spacing']
                 == plan.updater['spacing']
+            )
     loose = build_cell_model(load_scene(SCENES / 'tolerance_loose.yaml'))
-    assert loose.updater['spacing'] > 2.5e-3        # the loose tolerance buys a coarser model
+    assert loose.updater['spacing'] > 2.5e-3  # the loose tolerance buys a coarser model
     # a scene fed from the truth (contains.tracking: truth) builds no tracker and no images
     tight = ClosedLoop(load_scene(SCENES / 'tolerance_tight.yaml'))
     assert tight.settings.truth_tracking and not hasattr(tight, 'tracker') and not hasattr(tight, 'renderer')
@@ -122,6 +149,7 @@ def test_chosen_model_meets_tolerance_on_the_phantom_from_the_committed_table():
     """The committed table's choices, re-measured now on another depth of the phantom."""
     sys.path.insert(0, str(ROOT / 'scripts'))
     import trade_study as ts
+
     for tol in (0.005, 0.5):
         cfg, err, cost = choose_model(tol)
         for motion in ('insert', 'lateral'):

@@ -4,6 +4,7 @@ References are independent of the code under test: the DH chain is recomposed he
 from scipy rotations, the Jacobian is checked against central finite differences of
 the pose, and motions are checked by integrating and measuring the needle-base pose.
 """
+
 import copy
 import math
 import pathlib
@@ -42,9 +43,10 @@ def random_q(rng, cfg, n, margin_deg=10.0):
 
 # ----------------------------------------------------------------- independent DH chain
 
-def hom(R=np.eye(3), t=(0.0, 0.0, 0.0)):
+
+def hom(R=None, t=(0.0, 0.0, 0.0)):
     T = np.eye(4)
-    T[:3, :3] = R
+    T[:3, :3] = np.eye(3) if R is None else R
     T[:3, 3] = t
     return T
 
@@ -91,7 +93,7 @@ def test_forward_kinematics_reproduces_visp_poses_with_our_flange_offset(cfg):
     wrist = np.array([0.075 + 0.295, 0.0, 0.335 + 0.270 + 0.090])
     np.testing.assert_allclose(fk.frames[6][:3, 3], wrist, atol=1e-12)
     np.testing.assert_allclose(fk.flange[:3, 3], wrist - [0, 0, 0.080], atol=1e-12)
-    np.testing.assert_allclose(fk.flange[:3, 2], [0, 0, -1], atol=1e-12)       # tool z down
+    np.testing.assert_allclose(fk.flange[:3, 2], [0, 0, -1], atol=1e-12)  # tool z down
     np.testing.assert_allclose(fk.needle_base[:3, 3], fk.flange[:3, 3] + [0, 0, -0.05], atol=1e-12)
 
 
@@ -112,6 +114,7 @@ def test_jacobian_matches_central_finite_differences_of_the_pose(cfg):
 
 
 # ----------------------------------------------------------------- twist execution
+
 
 def run(viper, twist, seconds, dt=0.01, t0=0.0, frame=FRAME):
     """Command ``twist`` every step for ``seconds`` (stamp = now) and integrate."""
@@ -144,7 +147,7 @@ def test_rotation_about_the_needle_axis_keeps_the_needle_base_point(cfg, q_start
     run(viper, [0, 0, 0, 0, 0, 0.3], 1.0)
     T = viper.needle_base_pose()
     np.testing.assert_allclose(T[:3, 3], T0[:3, 3], atol=1e-6)
-    rv = Rotation.from_matrix(T0[:3, :3].T @ T[:3, :3]).as_rotvec()     # in needle-base axes
+    rv = Rotation.from_matrix(T0[:3, :3].T @ T[:3, :3]).as_rotvec()  # in needle-base axes
     np.testing.assert_allclose(rv, [0, 0, 0.3], atol=1e-5)
 
 
@@ -155,12 +158,15 @@ def achieved_twist(cfg, q, q_dot):
     return np.concatenate([R.T @ x[:3], R.T @ x[3:]])
 
 
-@pytest.mark.parametrize('twist, binding', [
-    ([0.3, -0.4, 0.0, 0.0, 0.0, 0.1], 'linear'),    # |v| = 0.5 m/s
-    ([0.01, 0.0, 0.02, 1.0, 1.0, -0.5], 'angular'),  # |w| = 1.5 rad/s
-    ([0.4, 0.0, 0.0, 0.0, 0.7, 0.0], 'linear'),      # both over, linear binds (0.5 < 1)
-    ([0.1, 0.0, 0.0, 2.8, 0.0, 0.0], 'angular'),     # both under / over: angular binds
-])
+@pytest.mark.parametrize(
+    'twist, binding',
+    [
+        ([0.3, -0.4, 0.0, 0.0, 0.0, 0.1], 'linear'),  # |v| = 0.5 m/s
+        ([0.01, 0.0, 0.02, 1.0, 1.0, -0.5], 'angular'),  # |w| = 1.5 rad/s
+        ([0.4, 0.0, 0.0, 0.0, 0.7, 0.0], 'linear'),  # both over, linear binds (0.5 < 1)
+        ([0.1, 0.0, 0.0, 2.8, 0.0, 0.0], 'angular'),  # both under / over: angular binds
+    ],
+)
 def test_saturation_scales_the_whole_twist_and_caps_it(cfg, q_start, twist, binding):
     twist = np.array(twist)
     r = kin.base_twist_to_joint_velocity(cfg, q_start, twist)
@@ -207,16 +213,16 @@ def test_a_joint_reaching_its_limit_stops_exactly_there(cfg, q_start):
     viper.enable()
     twist = twist_for_joint_rate(cfg, q0, [0.3, 0, 0, 0, 0, 0])  # J1 at +0.3 rad/s
     t = run(viper, twist, 0.2)
-    assert viper.q[0] == cfg.joints.q_max[0]                       # exactly on it
+    assert viper.q[0] == cfg.joints.q_max[0]  # exactly on it
     pose = viper.needle_base_pose()
-    t = run(viper, twist, 0.2, t0=t)                               # keeps pushing
+    t = run(viper, twist, 0.2, t0=t)  # keeps pushing
     assert viper.q[0] == cfg.joints.q_max[0]
     np.testing.assert_array_equal(viper.needle_base_pose(), pose)  # whole arm held
     assert viper.last_result.status is Status.JOINT_LIMIT
     assert viper.last_result.joint == 'joint_1'
     st = viper.state()
     assert st.level is Level.WARN and 'joint_1' in st.message
-    run(viper, -twist, 0.1, t0=t)                                  # moving away is allowed
+    run(viper, -twist, 0.1, t0=t)  # moving away is allowed
     assert viper.q[0] < cfg.joints.q_max[0] - math.radians(1.0)
 
 
@@ -237,7 +243,7 @@ def test_integration_shortens_the_step_uniformly_at_a_limit(cfg):
     q_dot = np.array([0.1, 0.0, 2.0, 0.0, 0.0, 0.0])
     q_new, hit = kin.integrate(cfg, q, q_dot, 0.01)
     assert hit == 'joint_3' and q_new[2] == cfg.joints.q_max[2]
-    np.testing.assert_allclose(q_new[0], 0.1 * 0.005, rtol=1e-9)   # half the step
+    np.testing.assert_allclose(q_new[0], 0.1 * 0.005, rtol=1e-9)  # half the step
 
 
 def test_wrist_singularity_slows_then_stops_with_status(cfg, q_start):
@@ -276,7 +282,7 @@ def test_driving_into_the_wrist_singularity_never_crosses_the_hard_stop(cfg, q_s
 
 def test_leaving_a_singularity_is_allowed_beyond_the_hard_stop(cfg, q_start):
     q = q_start.copy()
-    q[4] = math.radians(1.0)                                        # kappa ~ 310 > 200
+    q[4] = math.radians(1.0)  # kappa ~ 310 > 200
     away = twist_for_joint_rate(cfg, q, [0, 0, 0, 0, 0.1, 0])
     r = kin.base_twist_to_joint_velocity(cfg, q, away)
     leave_upper = 40.0 + 2.0 * (200.0 - 40.0)
@@ -286,6 +292,7 @@ def test_leaving_a_singularity_is_allowed_beyond_the_hard_stop(cfg, q_start):
 
 
 # ----------------------------------------------------------------- driver: watchdog, commands
+
 
 def test_watchdog_stops_the_robot_after_the_command_timeout(cfg, q_start):
     viper = SimulatedViper(cfg, q_start)
@@ -320,7 +327,7 @@ def test_bad_commands_are_rejected_and_the_robot_holds(cfg, q_start, name):
     twist, frame, stamp_offset, words = BAD_COMMANDS[name]
     viper = SimulatedViper(cfg, q_start)
     viper.enable()
-    t = run(viper, [0, 0, 0.01, 0, 0, 0], 0.05)                 # moving
+    t = run(viper, [0, 0, 0.01, 0, 0, 0], 0.05)  # moving
     reason = viper.command(twist, frame, t + stamp_offset, t)
     assert reason and words in reason
     q = viper.q.copy()
@@ -329,7 +336,7 @@ def test_bad_commands_are_rejected_and_the_robot_holds(cfg, q_start, name):
     np.testing.assert_array_equal(viper.q, q)
     st = viper.state()
     assert st.level is Level.ERROR and words in st.message and st.status == 'rejected'
-    run(viper, [0, 0, 0.01, 0, 0, 0], 0.02, t0=t + 0.05)      # a good command clears it
+    run(viper, [0, 0, 0.01, 0, 0, 0], 0.02, t0=t + 0.05)  # a good command clears it
     assert viper.state().level is Level.OK and not np.array_equal(viper.q, q)
 
 
@@ -350,7 +357,7 @@ def test_twist_between_saturation_and_rejection_is_saturated(cfg, q_start):
 
 def test_disabled_driver_ignores_commands_and_stop_disables(cfg, q_start):
     viper = SimulatedViper(cfg, q_start)
-    assert not viper.enabled                                    # start_enabled: false
+    assert not viper.enabled  # start_enabled: false
     assert viper.command([0, 0, 0.01, 0, 0, 0], FRAME, 0.0, 0.0) == 'disabled'
     q = viper.q.copy()
     viper.step(0.01, 0.0)
@@ -376,6 +383,7 @@ def test_start_outside_the_joint_limits_is_refused(cfg):
 
 # ----------------------------------------------------------------- config validation
 
+
 def mutated(path, value):
     data = copy.deepcopy(RAW)
     node = data
@@ -389,33 +397,36 @@ def mutated(path, value):
     return data
 
 
-@pytest.mark.parametrize('path, value, key', [
-    (('dh', 'a'), [0.075, 0.270, 0.090], 'dh.a'),
-    (('dh', 'd'), [0.335, 0, 0, float('nan'), 0, 0], 'dh.d[3]'),
-    (('dh', 'flange_d'), 'long', 'dh.flange_d'),
-    (('joints', 'velocity_max'), [5.72, 5.24, 0.0, 6.54, 6.54, 10.47], 'joints.velocity_max[2]'),
-    (('joints', 'position_max_deg'), [170, 45, -40, 190, 120, 360], 'joints.position_max_deg[2]'),
-    (('joints', 'names'), ['j'] * 6, 'joints.names'),
-    (('tool', 'translation'), [0, 0, 5.0], 'tool.translation[2]'),
-    (('twist_saturation', 'linear'), -0.2, 'twist_saturation.linear'),
-    (('twist_saturation', 'angular'), 0, 'twist_saturation.angular'),
-    (('singularity', 'stop_condition'), 30.0, 'singularity.stop_condition'),
-    (('singularity', 'slowdown_condition'), 0.5, 'singularity.slowdown_condition'),
-    (('dls', 'damping_max'), 2.0, 'dls.damping_max'),
-    (('ik', 'max_iterations'), 0, 'ik.max_iterations'),
-    (('command', 'timeout'), 0.0, 'command.timeout'),
-    (('command', 'reject_linear'), 0.1, 'command.reject_linear'),
-    (('command', 'frame_id'), '', 'command.frame_id'),
-    (('driver', 'rate'), 'fast', 'driver.rate'),
-    (('driver', 'start_enabled'), 'yes', 'driver.start_enabled'),
-    (('driver', 'diagnostics_rate'), 500.0, 'driver.diagnostics_rate'),
-    (('driver', 'rest_pose_deg'), [0, -90, 180, 0, 130, 0], 'driver.rest_pose_deg[4]'),
-    (('start', 'direction'), [0, 0, 0], 'start.direction'),
-    (('start', 'standoff'), -0.001, 'start.standoff'),
-    (('command', 'timeout'), KeyError, 'command.timeout'),
-    (('command', 'timout'), 0.1, 'command.timout'),
-    (('dh', 'a'), KeyError, 'dh.a'),
-])
+@pytest.mark.parametrize(
+    'path, value, key',
+    [
+        (('dh', 'a'), [0.075, 0.270, 0.090], 'dh.a'),
+        (('dh', 'd'), [0.335, 0, 0, float('nan'), 0, 0], 'dh.d[3]'),
+        (('dh', 'flange_d'), 'long', 'dh.flange_d'),
+        (('joints', 'velocity_max'), [5.72, 5.24, 0.0, 6.54, 6.54, 10.47], 'joints.velocity_max[2]'),
+        (('joints', 'position_max_deg'), [170, 45, -40, 190, 120, 360], 'joints.position_max_deg[2]'),
+        (('joints', 'names'), ['j'] * 6, 'joints.names'),
+        (('tool', 'translation'), [0, 0, 5.0], 'tool.translation[2]'),
+        (('twist_saturation', 'linear'), -0.2, 'twist_saturation.linear'),
+        (('twist_saturation', 'angular'), 0, 'twist_saturation.angular'),
+        (('singularity', 'stop_condition'), 30.0, 'singularity.stop_condition'),
+        (('singularity', 'slowdown_condition'), 0.5, 'singularity.slowdown_condition'),
+        (('dls', 'damping_max'), 2.0, 'dls.damping_max'),
+        (('ik', 'max_iterations'), 0, 'ik.max_iterations'),
+        (('command', 'timeout'), 0.0, 'command.timeout'),
+        (('command', 'reject_linear'), 0.1, 'command.reject_linear'),
+        (('command', 'frame_id'), '', 'command.frame_id'),
+        (('driver', 'rate'), 'fast', 'driver.rate'),
+        (('driver', 'start_enabled'), 'yes', 'driver.start_enabled'),
+        (('driver', 'diagnostics_rate'), 500.0, 'driver.diagnostics_rate'),
+        (('driver', 'rest_pose_deg'), [0, -90, 180, 0, 130, 0], 'driver.rest_pose_deg[4]'),
+        (('start', 'direction'), [0, 0, 0], 'start.direction'),
+        (('start', 'standoff'), -0.001, 'start.standoff'),
+        (('command', 'timeout'), KeyError, 'command.timeout'),
+        (('command', 'timout'), 0.1, 'command.timout'),
+        (('dh', 'a'), KeyError, 'dh.a'),
+    ],
+)
 def test_bad_config_values_raise_naming_the_key_and_the_range(path, value, key):
     with pytest.raises(ConfigError) as e:
         kin.config_from_dict(mutated(path, value))
@@ -442,11 +453,12 @@ def test_unreadable_config_file_raises_a_config_error(tmp_path):
 
 # ----------------------------------------------------------------- IK and start pose
 
+
 def test_ik_round_trip_from_a_nearby_seed(cfg):
     rng = np.random.default_rng(3)
     for q in random_q(rng, cfg, 15, margin_deg=15.0):
         if kin.condition_number(kin.jacobian(cfg, q)) > 100:
-            continue                                          # too close to a singularity
+            continue  # too close to a singularity
         T = kin.needle_base_pose(cfg, q)
         seed = q + rng.normal(0, math.radians(5), 6)
         q_sol = kin.solve_ik(cfg, T, seed)
@@ -507,12 +519,13 @@ def test_the_driver_publishes_every_controller_cycle_when_its_timer_is_late(late
     times increase."""
     from needle_model.cycles import CycleGrid
     from viper_driver.driver import MAX_CATCH_UP_S
+
     P, t0 = 0.01, 100.0
     rng = np.random.default_rng(int(late_fraction * 100))
     n = 2000
     delays = rng.uniform(0.0, 0.6 * P, n)
     late = rng.random(n) < late_fraction
-    delays[late] = rng.uniform(1.0 * P, 2.9 * P, late.sum())   # a wake-up 1-3 periods late
+    delays[late] = rng.uniform(1.0 * P, 2.9 * P, late.sum())  # a wake-up 1-3 periods late
     grid = CycleGrid.covering(P, t0, MAX_CATCH_UP_S)
     cycles = [t for now in _rcl_timer_calls(P, t0, delays) for t in grid.due(now)]
     span = cycles[-1] - t0
@@ -520,20 +533,21 @@ def test_the_driver_publishes_every_controller_cycle_when_its_timer_is_late(late
     assert np.all(np.diff(cycles) > 0)
     if late_fraction:
         calls = _rcl_timer_calls(P, t0, delays)
-        assert len(calls) < 0.97 * span / P      # rcl did skip: the catch-up is what fills it
+        assert len(calls) < 0.97 * span / P  # rcl did skip: the catch-up is what fills it
 
 
 @pytest.mark.parametrize('period', [0.01, 1.0 / 30.0])
 def test_the_cycle_grid_catches_up_the_stalls_this_machine_has(period):
     """Stalls of 50-130 ms, about one a second (what a bare sleep loop saw on this VM,
-    idle: 8 over 20 ms in 5 s, the longest 73-137 ms): a 100 Hz controller (the driver) or a 30 Hz camera (the phantom) keeps
-    every cycle, each at its grid time; rcl's timer alone loses them."""
+    idle: 8 over 20 ms in 5 s, the longest 73-137 ms): a 100 Hz controller (the driver)
+    or a 30 Hz camera (the phantom) keeps every cycle, each at its grid time; rcl's timer alone loses them."""
     from needle_model.cycles import CycleGrid
     from viper_driver.driver import MAX_CATCH_UP_S
+
     t0, n = 50.0, 3000
     rng = np.random.default_rng(7)
     delays = rng.uniform(0.0, 0.3 * period, n)
-    stall = rng.random(n) < period        # about one a second
+    stall = rng.random(n) < period  # about one a second
     delays[stall] = rng.uniform(0.05, 0.13, stall.sum())
     grid = CycleGrid.covering(period, t0, MAX_CATCH_UP_S)
     calls = _rcl_timer_calls(period, t0, delays)
@@ -548,13 +562,14 @@ def test_the_cycle_grid_catches_up_the_stalls_this_machine_has(period):
 def test_the_cycle_grid_resyncs_on_a_clock_jump_and_caps_a_long_gap():
     from needle_model.cycles import CycleGrid
     from viper_driver.driver import MAX_CATCH_UP_S
+
     g = CycleGrid.covering(0.01, 5.0, MAX_CATCH_UP_S)
-    assert g.max_cycles == 25                           # 0.25 s of 100 Hz cycles
+    assert g.max_cycles == 25  # 0.25 s of 100 Hz cycles
     assert g.due(5.0105) == [5.0105]
-    late = g.due(9.0)                                   # 4 s gap: capped, then re-synced
+    late = g.due(9.0)  # 4 s gap: capped, then re-synced
     assert len(late) == 25 and late[-1] == 9.0 and np.all(np.diff(late) > 0)
     assert g.due(9.0102) == [9.0102]
-    assert g.due(1.0) == [1.0]                          # simulated time reset: back in time
+    assert g.due(1.0) == [1.0]  # simulated time reset: back in time
     assert g.due(1.0101) == [1.0101]
     assert g.due(float('nan')) == []
     with pytest.raises(ValueError):

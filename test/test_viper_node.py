@@ -4,19 +4,18 @@ Asserts on what arrives on the topics: the start pose, insertion along the needl
 axis once enabled, the watchdog, a NaN command held with an ERROR diagnostic, ~/stop,
 and a clean failure on a bad parameter.
 """
+
 import math
 import pathlib
 import time
 
 import numpy as np
 import pytest
-
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, TwistStamped
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
-from rosgraph import ros_graph  # noqa: F401  (fixture)
 from viper_driver import kinematics as kin
 
 # message support imports lark, which warns about sre_parse / sre_constants (docs/ros.md)
@@ -24,8 +23,8 @@ pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning'
 
 MODULE = 'viper_driver.driver_node'
 CONFIG = pathlib.Path(__file__).resolve().parents[1] / 'config' / 'viper_s650.yaml'
-SPEED = 0.01                      # m/s along the needle axis
-PUBLISH_PERIOD = 0.02             # s (50 Hz command stream)
+SPEED = 0.01  # m/s along the needle axis
+PUBLISH_PERIOD = 0.02  # s (50 Hz command stream)
 
 
 def position(msg: PoseStamped) -> np.ndarray:
@@ -58,8 +57,9 @@ def test_driver_node_executes_insertion_twists_and_holds_when_told(ros_graph):
     np.testing.assert_allclose(position(first), expected[:3, 3], atol=1e-6)
     js = probe.wait_for(joints, timeout=5.0)
     assert list(js.name) == [f'joint_{i}' for i in range(1, 7)]
-    np.testing.assert_allclose(kin.needle_base_pose(cfg, np.array(js.position))[:3, 3],
-                               expected[:3, 3], atol=1e-6)
+    np.testing.assert_allclose(
+        kin.needle_base_pose(cfg, np.array(js.position))[:3, 3], expected[:3, 3], atol=1e-6
+    )
     probe.wait_until(lambda: cmd.get_subscription_count() >= 1, 10.0, 'the driver subscription')
 
     def send(vz=SPEED, frame='needle_base'):
@@ -83,6 +83,7 @@ def test_driver_node_executes_insertion_twists_and_holds_when_told(ros_graph):
 
     def stream():
         last_sent[0] = send()
+
     probe.spin_for(0.6, stream, PUBLISH_PERIOD)
     t_last = last_sent[0]
 
@@ -93,9 +94,9 @@ def test_driver_node_executes_insertion_twists_and_holds_when_told(ros_graph):
     assert len(tail) > 20
     final = position(tail[-1][1])
     changes = [stamp_s(m) for _, m in tail if not np.allclose(position(m), final, atol=1e-12)]
-    assert changes and max(changes) - t_last <= 0.2, (max(changes) - t_last if changes else None)
+    assert changes and max(changes) - t_last <= 0.2, max(changes) - t_last if changes else None
     moved = final - start
-    axial = -moved[2]                                       # needle axis = world -z
+    axial = -moved[2]  # needle axis = world -z
     assert SPEED * 0.5 < axial < SPEED * (0.6 + 0.2 + 0.05)
     assert np.linalg.norm(moved[:2]) < 1e-3 * axial
     d_ok = driver_status(probe.wait_for(diags, after=len(diags), timeout=2.0))
@@ -104,11 +105,15 @@ def test_driver_node_executes_insertion_twists_and_holds_when_told(ros_graph):
     assert keys['enabled'] == 'true' and {'status', 'last_command_age_s'} <= set(keys)
 
     # --- NaN command: ERROR diagnostic naming it, the pose does not move
-    probe.spin_for(0.2, stream, PUBLISH_PERIOD)             # moving again
+    probe.spin_for(0.2, stream, PUBLISH_PERIOD)  # moving again
     n_diag = len(diags)
     send(vz=math.nan)
-    bad = probe.wait_for(diags, lambda m: (s := driver_status(m)) is not None
-                         and s.level == DiagnosticStatus.ERROR, timeout=2.0, after=n_diag)
+    bad = probe.wait_for(
+        diags,
+        lambda m: (s := driver_status(m)) is not None and s.level == DiagnosticStatus.ERROR,
+        timeout=2.0,
+        after=n_diag,
+    )
     assert 'non-finite' in driver_status(bad).message
     probe.spin_for(0.05)
     held = position(probe.wait_for(poses, after=len(poses), timeout=2.0))
@@ -134,10 +139,13 @@ def test_driver_node_executes_insertion_twists_and_holds_when_told(ros_graph):
     assert 'Traceback' not in node.log()
 
 
-@pytest.mark.parametrize('params, words', [
-    ({'rate': -5.0}, ['rate', '[1, 1000]']),
-    ({'start_insertion_point': [2.0, 0.0, 0.2]}, ['unreachable', 'start_insertion_point']),
-])
+@pytest.mark.parametrize(
+    'params, words',
+    [
+        ({'rate': -5.0}, ['rate', '[1, 1000]']),
+        ({'start_insertion_point': [2.0, 0.0, 0.2]}, ['unreachable', 'start_insertion_point']),
+    ],
+)
 def test_bad_parameter_fails_the_start_with_its_name_and_range(ros_graph, params, words):
     node = ros_graph.start_module('viper_driver', MODULE, params=params)
     t0 = time.monotonic()
@@ -151,6 +159,7 @@ def test_bad_parameter_fails_the_start_with_its_name_and_range(ros_graph, params
 
 def test_robot_config_default_comes_from_the_env_var_or_the_repo(monkeypatch, tmp_path):
     from viper_driver.driver_node import default_config_path
+
     monkeypatch.delenv('NEEDLE_CELL_CONFIG_DIR', raising=False)
     assert pathlib.Path(default_config_path()) == CONFIG
     monkeypatch.setenv('NEEDLE_CELL_CONFIG_DIR', str(tmp_path))

@@ -10,6 +10,7 @@ beside the installed modules and no node compiles them at its start. A wheel bui
 (``pip install``, ``bdist_wheel``: ``install`` into a staging root) skips that step, and
 so does ``NEEDLE_CELL_WARM=0``.
 """
+
 import os
 import subprocess
 import sys
@@ -26,8 +27,9 @@ def config_files() -> list[tuple[str, list[str]]]:
     out = []
     for folder, _, files in sorted(os.walk('config')):
         if files:
-            out.append((os.path.join('share', PACKAGE, folder),
-                        sorted(os.path.join(folder, f) for f in files)))
+            out.append(
+                (os.path.join('share', PACKAGE, folder), sorted(os.path.join(folder, f) for f in files))
+            )
     return out
 
 
@@ -39,18 +41,22 @@ class InstallAndWarm(install):
         if self.root is not None or os.environ.get(WARM_ENV, '1') == '0':
             return
         lib = os.path.abspath(self.install_lib)
-        code = ('import importlib, sys\n'
-                'm = importlib.import_module(sys.argv[1])\n'
-                'if not m.__file__.startswith(sys.argv[2]):\n'
-                '    sys.exit(f"{m.__name__} imported from {m.__file__}, not from {sys.argv[2]}")\n'
-                'sys.exit(m.main())\n')
+        code = (
+            'import importlib, sys\n'
+            'm = importlib.import_module(sys.argv[1])\n'
+            'if not m.__file__.startswith(sys.argv[2]):\n'
+            '    sys.exit(f"{m.__name__} imported from {m.__file__}, not from {sys.argv[2]}")\n'
+            'sys.exit(m.main())\n'
+        )
         path = os.pathsep.join(p for p in (lib, os.environ.get('PYTHONPATH')) if p)
         env = dict(os.environ, PYTHONPATH=path)
         print(f'{PACKAGE}: compiling the numba kernels of the installed copy in {lib}', flush=True)
         done = subprocess.run([sys.executable, '-c', code, PACKAGE + '.warmup', lib], cwd=lib, env=env)
         if done.returncode:
-            raise SystemExit(f'{PACKAGE}: compiling the kernels of the installed copy failed '
-                             f'(exit code {done.returncode}); {WARM_ENV}=0 skips this step')
+            raise SystemExit(
+                f'{PACKAGE}: compiling the kernels of the installed copy failed '
+                f'(exit code {done.returncode}); {WARM_ENV}=0 skips this step'
+            )
 
 
 setup(
@@ -69,8 +75,10 @@ setup(
     description=open('package.xml').read().split('<description>')[1].split('</description>')[0],
     license='Apache-2.0',
     cmdclass={'install': InstallAndWarm},
-    entry_points={'console_scripts': [
-        'needle_demo = needle_model.demo:main',
-        'model_update = needle_model.startup:node.needle_model.model_update_node',
-    ]},
+    entry_points={
+        'console_scripts': [
+            'needle_demo = needle_model.demo:main',
+            'model_update = needle_model.startup:node.needle_model.model_update_node',
+        ]
+    },
 )

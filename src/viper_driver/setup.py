@@ -3,6 +3,7 @@
 Installs its config files (``config/``, the real files; the repository's root
 ``config/`` links to them) to ``share/viper_driver/config``.
 """
+
 import os
 
 from setuptools import find_packages, setup
@@ -15,8 +16,9 @@ def config_files() -> list[tuple[str, list[str]]]:
     out = []
     for folder, _, files in sorted(os.walk('config')):
         if files:
-            out.append((os.path.join('share', PACKAGE, folder),
-                        sorted(os.path.join(folder, f) for f in files)))
+            out.append(
+                (os.path.join('share', PACKAGE, folder), sorted(os.path.join(folder, f) for f in files))
+            )
     return out
 
 
@@ -35,7 +37,9 @@ setup(
     maintainer_email='cell@needle-cell.invalid',
     description=open('package.xml').read().split('<description>')[1].split('</description>')[0],
     license='Apache-2.0',
-    entry_points={'console_scripts': [
-        'viper_driver = needle_model.startup:node.viper_driver.driver_node',
-    ]},
+    entry_points={
+        'console_scripts': [
+            'viper_driver = needle_model.startup:node.viper_driver.driver_node',
+        ]
+    },
 )

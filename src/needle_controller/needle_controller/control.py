@@ -35,6 +35,7 @@ Choices (the reasons and measurements: docs/steering.md):
 * Zero desired velocity (a target at the tip, or ``speed`` = 0): sigma is undefined and
   the base is not asked to move: zero twist.
 """
+
 from __future__ import annotations
 
 import math
@@ -89,9 +90,17 @@ RANGES = {
     'max_depth': _range(0.0, 0.2, lo_open=True),
 }
 UNITS = {
-    'speed': 'm/s', 'insertion_speed': 'm/s', 'rotation_speed': 'rad/s', 'omega_z_max': 'rad/s',
-    'lambda_dm': '1/s', 'l_dc': 'm', 'k_nat': '1/m', 'cut_offset': 'm', 'max_linear': 'm/s',
-    'max_angular': 'rad/s', 'max_depth': 'm',
+    'speed': 'm/s',
+    'insertion_speed': 'm/s',
+    'rotation_speed': 'rad/s',
+    'omega_z_max': 'rad/s',
+    'lambda_dm': '1/s',
+    'l_dc': 'm',
+    'k_nat': '1/m',
+    'cut_offset': 'm',
+    'max_linear': 'm/s',
+    'max_angular': 'rad/s',
+    'max_depth': 'm',
 }
 
 
@@ -150,32 +159,33 @@ class ControllerConfig:
 
     def __post_init__(self):
         if self.strategy not in STRATEGIES:
-            raise ConfigError(f'strategy = {self.strategy!r} is invalid: allowed one of '
-                              f'{", ".join(STRATEGIES)}')
+            raise ConfigError(
+                f'strategy = {self.strategy!r} is invalid: allowed one of {", ".join(STRATEGIES)}'
+            )
         for f in fields(self):
             if f.name not in RANGES:
                 continue
             v = getattr(self, f.name)
             if isinstance(v, bool) or not isinstance(v, (int, float)):
-                raise ConfigError(f'{f.name} = {v!r} is invalid: allowed a number, '
-                                  f'{describe_range(f.name)}')
+                raise ConfigError(f'{f.name} = {v!r} is invalid: allowed a number, {describe_range(f.name)}')
             lo, hi, lo_open, hi_open = RANGES[f.name]
             ok = math.isfinite(v) and (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
             if not ok:
                 raise ConfigError(f'{f.name} = {v!r} is invalid: allowed {describe_range(f.name)}')
             object.__setattr__(self, f.name, float(v))
 
-    def with_changes(self, **kw) -> 'ControllerConfig':
+    def with_changes(self, **kw) -> ControllerConfig:
         """A validated copy with some fields changed (unknown names raise ConfigError)."""
         names = {f.name for f in fields(self)}
         bad = sorted(set(kw) - names)
         if bad:
-            raise ConfigError(f'unknown controller setting(s) {", ".join(bad)}: allowed '
-                              f'{", ".join(sorted(names))}')
+            raise ConfigError(
+                f'unknown controller setting(s) {", ".join(bad)}: allowed {", ".join(sorted(names))}'
+            )
         return replace(self, **kw)
 
     @classmethod
-    def from_dict(cls, d: dict | None) -> 'ControllerConfig':
+    def from_dict(cls, d: dict | None) -> ControllerConfig:
         """From a mapping (a scene's ``controller`` block); unknown keys raise ConfigError."""
         return cls().with_changes(**dict(d or {}))
 
@@ -250,15 +260,16 @@ def _filter(s, rank_tol, damp_threshold, damping):
     cut = max(rank_tol * float(s[0]), 1e-12) if s.size else 0.0
     keep = s > cut
     if damp_threshold > 0.0 and damping > 0.0:
-        mu2 = np.where(s < damp_threshold, damping ** 2 * (1.0 - (s / damp_threshold) ** 2), 0.0)
+        mu2 = np.where(s < damp_threshold, damping**2 * (1.0 - (s / damp_threshold) ** 2), 0.0)
     else:
         mu2 = np.zeros_like(s)
     f = np.where(keep, s * s / np.where(keep, s * s + mu2, 1.0), 0.0)
     return keep, f
 
 
-def pinv(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float = 0.0,
-         svd=None) -> np.ndarray:
+def pinv(
+    A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float = 0.0, svd=None
+) -> np.ndarray:
     """Damped, truncated pseudo-inverse of A (m x n) -> (n x m).
 
     Singular values s <= max(rank_tol s_max, 1e-12) are dropped. Below ``damp_threshold``
@@ -273,8 +284,9 @@ def pinv(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float 
     return (Vt.T * inv) @ U.T
 
 
-def null_projector(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0,
-                   damping: float = 0.0, svd=None) -> np.ndarray:
+def null_projector(
+    A, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float = 0.0, svd=None
+) -> np.ndarray:
     """P = I - A^# A (eqs. 19, 20) with the same damped, truncated A^# as ``pinv``:
     I - sum f_i v_i v_i^T. Wherever no singular value is damped (all above
     ``damp_threshold``, or no damping) it is the exact orthogonal projector onto the null
@@ -287,8 +299,9 @@ def null_projector(A, rank_tol: float = 1e-9, damp_threshold: float = 0.0,
     return np.eye(A.shape[1]) - (Vt.T * f) @ Vt
 
 
-def weighted_pinv(A, length_scale: float, rank_tol: float = 1e-9, damp_threshold: float = 0.0,
-                  damping: float = 0.0) -> np.ndarray:
+def weighted_pinv(
+    A, length_scale: float, rank_tol: float = 1e-9, damp_threshold: float = 0.0, damping: float = 0.0
+) -> np.ndarray:
     """Pseudo-inverse of A (m x 6, columns [v, w]) minimising |v / length_scale|^2 + |w|^2
     instead of |v|^2 + |w|^2: S (A S)^+ with S = diag(l, l, l, 1, 1, 1). The damping
     acts on the singular values of A S."""
@@ -318,9 +331,11 @@ _EYE3 = np.eye(3)
 def _det3(R) -> float:
     """det of a 3 x 3 matrix by its triple product (only its sign is asked for, of a
     matrix within 1e-3 of orthonormal: LAPACK's LU is not needed)."""
-    return (R[0, 0] * (R[1, 1] * R[2, 2] - R[1, 2] * R[2, 1])
-            - R[0, 1] * (R[1, 0] * R[2, 2] - R[1, 2] * R[2, 0])
-            + R[0, 2] * (R[1, 0] * R[2, 1] - R[1, 1] * R[2, 0]))
+    return (
+        R[0, 0] * (R[1, 1] * R[2, 2] - R[1, 2] * R[2, 1])
+        - R[0, 1] * (R[1, 0] * R[2, 2] - R[1, 2] * R[2, 0])
+        + R[0, 2] * (R[1, 0] * R[2, 1] - R[1, 1] * R[2, 0])
+    )
 
 
 @dataclass
@@ -331,9 +346,16 @@ class Hierarchy:
     terms: tuple
 
 
-def task_hierarchy(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarray,
-                   omega_b: float | None, lambda_dm: float, cfg: ControllerConfig,
-                   mask: np.ndarray | None = None) -> Hierarchy:
+def task_hierarchy(
+    J: np.ndarray,
+    grad_dm: np.ndarray,
+    d_m: float,
+    v_d: np.ndarray,
+    omega_b: float | None,
+    lambda_dm: float,
+    cfg: ControllerConfig,
+    mask: np.ndarray | None = None,
+) -> Hierarchy:
     """Eq. 17 (``task_hierarchy_reference``, see there), compiled for the Euclidean law
     (``length_scale`` 1: ``kernels.task_hierarchy``, equal to the reference to rounding,
     tested); a weighted law, other shapes or non-finite input go to the reference."""
@@ -343,20 +365,43 @@ def task_hierarchy(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarr
     g = np.ascontiguousarray(grad_dm, float)
     v = np.ascontiguousarray(v_d, float)
     M = _ONES6 if mask is None else np.ascontiguousarray(mask, float)
-    if (cfg.length_scale == 1.0 and J.shape == (6, 6) and g.shape == (6,) and v.shape == (3,)
-            and M.shape == (6,)):
+    if (
+        cfg.length_scale == 1.0
+        and J.shape == (6, 6)
+        and g.shape == (6,)
+        and v.shape == (3,)
+        and M.shape == (6,)
+    ):
         ok, twist, P1, P12, t1, t2, t3 = _kernels.task_hierarchy(
-            J, g, float(d_m), v, 0.0 if omega_b is None else float(omega_b), omega_b is not None,
-            float(lambda_dm), M, float(cfg.rank_tol), float(cfg.damp_threshold_v),
-            float(cfg.damping_v), float(cfg.damp_threshold_dm), float(cfg.damping_dm))
+            J,
+            g,
+            float(d_m),
+            v,
+            0.0 if omega_b is None else float(omega_b),
+            omega_b is not None,
+            float(lambda_dm),
+            M,
+            float(cfg.rank_tol),
+            float(cfg.damp_threshold_v),
+            float(cfg.damping_v),
+            float(cfg.damp_threshold_dm),
+            float(cfg.damping_dm),
+        )
         if ok:
             return Hierarchy(twist, P1, P12, (t1, t2, t3))
     return task_hierarchy_reference(J, grad_dm, d_m, v_d, omega_b, lambda_dm, cfg, mask)
 
 
-def task_hierarchy_reference(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d: np.ndarray,
-                             omega_b: float | None, lambda_dm: float, cfg: ControllerConfig,
-                             mask: np.ndarray | None = None) -> Hierarchy:
+def task_hierarchy_reference(
+    J: np.ndarray,
+    grad_dm: np.ndarray,
+    d_m: float,
+    v_d: np.ndarray,
+    omega_b: float | None,
+    lambda_dm: float,
+    cfg: ControllerConfig,
+    mask: np.ndarray | None = None,
+) -> Hierarchy:
     """Eq. 17: V = Jv^+ v_d + P1 Jwz^+ omega_b - lambda P12 Jdm^+ d_m.
 
     Jv^+ (damped) and Jdm^+ (damped) are Euclidean in [m/s, rad/s] (``length_scale`` 1,
@@ -392,8 +437,9 @@ def task_hierarchy_reference(J: np.ndarray, grad_dm: np.ndarray, d_m: float, v_d
         t2 = np.zeros(6)
         P12 = P1
     g = (np.asarray(grad_dm, float) * M)[None, :]
-    t3 = -lambda_dm * (P12 @ (weighted_pinv(g, ls, tol, cfg.damp_threshold_dm, cfg.damping_dm)
-                              @ np.array([d_m])))
+    t3 = -lambda_dm * (
+        P12 @ (weighted_pinv(g, ls, tol, cfg.damp_threshold_dm, cfg.damping_dm) @ np.array([d_m]))
+    )
     t1, t2, t3 = t1 * M, t2 * M, t3 * M
     return Hierarchy(t1 + t2 + t3, P1, P12, (t1, t2, t3))
 
@@ -415,20 +461,20 @@ def insertion_twist(J: np.ndarray, v_tip: float, w_tip: float, cfg: ControllerCo
 class ControlOutput:
     """One step of the controller. Angles in rad, lengths in m."""
 
-    twist: np.ndarray                 # (6,) base screw, needle-base frame
-    phase: str                        # steer | dc_rotate | dc_insert | insert | done | hold | wrist_unwind
-    sigma: float = float('nan')       # eq. 14
-    theta_d: float = float('nan')     # eq. 22
-    d_m: float = float('nan')         # eq. 16
-    lateral_error: float = float('nan')   # distance target - tip axis
+    twist: np.ndarray  # (6,) base screw, needle-base frame
+    phase: str  # steer | dc_rotate | dc_insert | insert | done | hold | wrist_unwind
+    sigma: float = float('nan')  # eq. 14
+    theta_d: float = float('nan')  # eq. 22
+    d_m: float = float('nan')  # eq. 16
+    lateral_error: float = float('nan')  # distance target - tip axis
     done: bool = False
-    reason: str = ''                  # why the twist is zero ('' while steering)
-    dc: float = float('nan')          # duty cycle of the current cycle
+    reason: str = ''  # why the twist is zero ('' while steering)
+    dc: float = float('nan')  # duty cycle of the current cycle
     k_nat: float = float('nan')
-    theta_dc: float = float('nan')    # eq. 23
+    theta_dc: float = float('nan')  # eq. 23
     target_tip: np.ndarray = field(default_factory=lambda: np.full(3, np.nan))  # p_tar (tip frame)
-    depth: float = float('nan')       # model insertion depth
-    cond: float = float('nan')        # condition number of the 6x6 tJb (nan if not computed)
+    depth: float = float('nan')  # model insertion depth
+    cond: float = float('nan')  # condition number of the 6x6 tJb (nan if not computed)
 
     @property
     def moving(self) -> bool:
@@ -442,11 +488,11 @@ class _Cycle:
 
     dc: float
     angle: float
-    rot_speed: float          # |w| of the rotation phase
-    rot_ins_speed: float      # insertion speed during the rotation phase
+    rot_speed: float  # |w| of the rotation phase
+    rot_ins_speed: float  # insertion speed during the rotation phase
     ins_length: float
-    turned: float = 0.0       # |angle| done so far
-    inserted: float = 0.0     # insertion-phase length done so far
+    turned: float = 0.0  # |angle| done so far
+    inserted: float = 0.0  # insertion-phase length done so far
 
     @property
     def phase(self) -> str:
@@ -486,8 +532,8 @@ class HybridController:
         self.done = False
         self.done_reason = ''
         self.last: ControlOutput | None = None
-        self._base = None            # base pose (p, R) at the previous step
-        self.roll_total = 0.0        # base roll accumulated since the reset (rad)
+        self._base = None  # base pose (p, R) at the previous step
+        self.roll_total = 0.0  # base roll accumulated since the reset (rad)
 
     @property
     def inserting(self) -> bool:
@@ -525,6 +571,7 @@ class HybridController:
         if self.config.k_nat > 0.0:
             return self.config.k_nat
         from needle_model.kinematic import natural_curvature
+
         off = getattr(model, 'offset', None)
         offset = self.config.cut_offset
         if off is not None and np.size(off):
@@ -543,6 +590,7 @@ class HybridController:
             return 0.0, 0.0
         p0, R0 = prev
         from needle_model.frames import log_so3
+
         ins = float((p - p0) @ R0[:, 2])
         roll = float(log_so3(R0.T @ R)[2])
         return ins, roll
@@ -579,16 +627,17 @@ class HybridController:
         # The sense that brings the accumulated roll back towards zero is taken, so the
         # turns alternate and the wrist (J6 +-360 deg on the Viper) never reaches a limit.
         ks = (1, -1) if dc > 0.0 else (0, 1, -1)
-        angle = min((k * TWO_PI - sigma for k in ks),
-                    key=lambda a: (round(abs(self.roll_total + a) / math.pi), abs(a)))
+        angle = min(
+            (k * TWO_PI - sigma for k in ks),
+            key=lambda a: (round(abs(self.roll_total + a) / math.pi), abs(a)),
+        )
         w = cfg.rotation_speed
         duration = abs(angle) / w
         v_rot = dc * cfg.l_dc / duration if duration > 0 else 0.0
-        if v_rot > cfg.insertion_speed:       # keep the insertion speed bounded
+        if v_rot > cfg.insertion_speed:  # keep the insertion speed bounded
             w *= cfg.insertion_speed / v_rot
             v_rot = cfg.insertion_speed
-        return _Cycle(dc=dc, angle=angle, rot_speed=w, rot_ins_speed=v_rot,
-                      ins_length=(1.0 - dc) * cfg.l_dc)
+        return _Cycle(dc=dc, angle=angle, rot_speed=w, rot_ins_speed=v_rot, ins_length=(1.0 - dc) * cfg.l_dc)
 
     def _cycle_command(self, c: _Cycle, dt: float) -> tuple[float, float, str]:
         """(tip insertion speed, tip roll rate, phase) of the cycle in progress; the last
@@ -678,14 +727,22 @@ class HybridController:
             s = np.linalg.svd(J, compute_uv=False)
             out.cond = float(s[0] / s[-1]) if s[-1] > 0 else math.inf
             if not out.cond <= cfg.cond_max:
-                return self._hold(out, f'jacobian near singular: condition number {out.cond:.3g} '
-                                       f'> cond_max {cfg.cond_max:g}')
+                return self._hold(
+                    out,
+                    f'jacobian near singular: condition number {out.cond:.3g} > cond_max {cfg.cond_max:g}',
+                )
             if J[2, 2] < cfg.min_axial_gain:
-                return self._hold(out, f'jacobian near singular: insertion advances the tip by '
-                                       f'{J[2, 2]:.3g} < min_axial_gain {cfg.min_axial_gain:g}')
+                return self._hold(
+                    out,
+                    f'jacobian near singular: insertion advances the tip by '
+                    f'{J[2, 2]:.3g} < min_axial_gain {cfg.min_axial_gain:g}',
+                )
             if strategy == 'fused' and J[5, 5] < cfg.min_axial_gain:
-                return self._hold(out, f'jacobian near singular: base roll turns the tip by '
-                                       f'{J[5, 5]:.3g} < min_axial_gain {cfg.min_axial_gain:g}')
+                return self._hold(
+                    out,
+                    f'jacobian near singular: base roll turns the tip by '
+                    f'{J[5, 5]:.3g} < min_axial_gain {cfg.min_axial_gain:g}',
+                )
         if strategy == 'none':
             twist = np.array([0, 0, cfg.insertion_speed, 0, 0, 0], float)
             phase = 'insert'
@@ -694,8 +751,9 @@ class HybridController:
             h = task_hierarchy(J, grad, d_m, v_d, None, cfg.lambda_dm, cfg, mask)
             twist, phase = h.twist, 'steer'
         else:
-            twist, phase = self._tip_or_fused(strategy, J, grad, d_m, v_d, sigma, theta_d,
-                                              k_nat, dt, mask, out)
+            twist, phase = self._tip_or_fused(
+                strategy, J, grad, d_m, v_d, sigma, theta_d, k_nat, dt, mask, out
+            )
         out.twist = np.asarray(twist, float) * mask
         out.phase = phase
         if self.cycle is not None:
@@ -704,14 +762,17 @@ class HybridController:
         if not np.isfinite(out.twist).all():
             return self._hold(out, 'twist not finite')
         v, w = out.twist[:3], out.twist[3:]
-        vn = math.sqrt(float(v @ v))      # = np.linalg.norm, without its checks
+        vn = math.sqrt(float(v @ v))  # = np.linalg.norm, without its checks
         wn = math.sqrt(float(w @ w))
         if vn > cfg.max_linear:
-            return self._hold(out, f'twist above limit: |v| = {vn * 1e3:.3g} mm/s > max_linear '
-                                   f'{cfg.max_linear * 1e3:g} mm/s')
+            return self._hold(
+                out,
+                f'twist above limit: |v| = {vn * 1e3:.3g} mm/s > max_linear {cfg.max_linear * 1e3:g} mm/s',
+            )
         if wn > cfg.max_angular:
-            return self._hold(out, f'twist above limit: |w| = {wn:.3g} rad/s > max_angular '
-                                   f'{cfg.max_angular:g} rad/s')
+            return self._hold(
+                out, f'twist above limit: |w| = {wn:.3g} rad/s > max_angular {cfg.max_angular:g} rad/s'
+            )
         self.last = out
         return out
 
@@ -721,14 +782,15 @@ class HybridController:
         c = self.cycle
         if strategy == 'fused':
             if c is not None and theta_d > cfg.dc_exit_factor * theta_dc:
-                c = self.cycle = None                     # target moved off-axis: back to eq. 17
+                c = self.cycle = None  # target moved off-axis: back to eq. 17
             if c is not None and c.finished:
                 c = self.cycle = None
             if c is None and theta_d < theta_dc:
                 c = self.cycle = self._new_cycle(sigma, theta_d, k_nat)
             if c is None:
-                h = task_hierarchy(J, grad, d_m, v_d, sliding_mode(sigma, cfg.omega_z_max),
-                                   cfg.lambda_dm, cfg, mask)
+                h = task_hierarchy(
+                    J, grad, d_m, v_d, sliding_mode(sigma, cfg.omega_z_max), cfg.lambda_dm, cfg, mask
+                )
                 return h.twist, 'steer'
             v, w, phase = self._cycle_command(c, dt)
             return insertion_twist(J, v, w, cfg), phase
@@ -741,8 +803,8 @@ class HybridController:
         return np.array([0, 0, v, 0, 0, w], float), phase
 
 
-WRIST_MARGIN = math.radians(60.0)   # a turn may not end closer than this to a J6 limit
-WRIST_UNWIND_DONE = math.radians(5.0)   # |sigma| that ends a steer-phase unwind
+WRIST_MARGIN = math.radians(60.0)  # a turn may not end closer than this to a J6 limit
+WRIST_UNWIND_DONE = math.radians(5.0)  # |sigma| that ends a steer-phase unwind
 
 
 def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
@@ -782,7 +844,7 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
         q6 = wrist()
         if q6 is None:
             return c
-        base = c.angle - TWO_PI * round(c.angle / TWO_PI)      # -sigma, in (-pi, pi]
+        base = c.angle - TWO_PI * round(c.angle / TWO_PI)  # -sigma, in (-pi, pi]
         dc = c.dc
         if dc > 0.0:
             alt = min((base + TWO_PI, base - TWO_PI), key=lambda a: abs(q6 + a))
@@ -802,8 +864,7 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
             w *= cfg.insertion_speed / v_rot
             v_rot = cfg.insertion_speed
         ctrl.wrist_flips += 1
-        return type(c)(dc=dc, angle=alt, rot_speed=w, rot_ins_speed=v_rot,
-                       ins_length=(1.0 - dc) * cfg.l_dc)
+        return type(c)(dc=dc, angle=alt, rot_speed=w, rot_ins_speed=v_rot, ins_length=(1.0 - dc) * cfg.l_dc)
 
     ctrl._new_cycle = new_cycle
 
@@ -822,7 +883,7 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
         out = orig_step(model, tip_p, tip_R, target, dt)
         q6 = wrist()
         if q6 is None or out.phase != 'steer':
-            unwind['sense'] = 0.0               # hold, done, a duty cycle: theirs
+            unwind['sense'] = 0.0  # hold, done, a duty cycle: theirs
             return out
         w = float(out.twist[5])
         if not unwind['sense']:
@@ -839,8 +900,10 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
         out.twist = np.array([0.0, 0.0, 0.0, 0.0, 0.0, unwind['sense'] * speed])
         out.phase = 'wrist_unwind'
         # the J6 of the unwind's start: one reason for the whole unwind (logged once)
-        out.reason = (f'J6 at {math.degrees(unwind["q0"]):.0f} deg, near its limit: the bevel '
-                      f'turns the long way round to sigma = 0, not inserting')
+        out.reason = (
+            f'J6 at {math.degrees(unwind["q0"]):.0f} deg, near its limit: the bevel '
+            f'turns the long way round to sigma = 0, not inserting'
+        )
         return out
 
     ctrl.step = step

@@ -49,6 +49,7 @@ caught: the period publishes a zero twist with the reason ``internal error``. On
 way out (SIGINT/SIGTERM) a last zero twist is published. Services ``~/reset`` (also
 forgets the inputs of the previous run) and ``~/stats`` (published counts, JSON).
 """
+
 from __future__ import annotations
 
 import json
@@ -68,18 +69,43 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
+from needle_model.common_node import (
+    ERROR,
+    LATCHED,
+    OK,
+    RELIABLE1,
+    WARN,
+    NodeStats,
+    declare,
+    declare_needle,
+    diagnostic,
+    guarded,
+    refuse_unknown_parameters,
+    run_node,
+    sec_to_stamp,
+)
+from needle_model.edge import (
+    DurationHistogram,
+    SetupError,
+    ms_summary,
+    pose_to_matrix,
+    quaternion_z_axes,
+    stamp_to_sec,
+)
 from needle_model.errors import NeedleModelError
+from needle_model.inputs import frame_problem, point_problem, stiffness_problem
 from needle_model.needle import Needle
 from needle_model.warmup import warm as warm_kernels
-from needle_model.edge import (DurationHistogram, SetupError, ms_summary, pose_to_matrix,
-                               quaternion_z_axes, stamp_to_sec)
-from needle_model.inputs import frame_problem, point_problem, stiffness_problem
-from needle_model.common_node import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare,
-                                     declare_needle, diagnostic, guarded,
-                                     refuse_unknown_parameters, run_node, sec_to_stamp)
 
-from .control import (RANGES, STRATEGIES, ConfigError, ControllerConfig, ControlOutput,
-                      HybridController, wrist_guard)
+from .control import (
+    RANGES,
+    STRATEGIES,
+    ConfigError,
+    ControllerConfig,
+    ControlOutput,
+    HybridController,
+    wrist_guard,
+)
 from .state import ModelBuilder, ModelStateError, tip_frame
 from .warmup import warm as warm_law
 
@@ -123,9 +149,13 @@ class ControllerNode(Node):
         super().__init__(NODE_NAME, **kwargs)
         D = declare
         defaults = ControllerConfig()
-        strategy = D(self, 'strategy', defaults.strategy,
-                     f'{" | ".join(STRATEGIES)}; changeable at run time when not inserting',
-                     read_only=False)
+        strategy = D(
+            self,
+            'strategy',
+            defaults.strategy,
+            f'{" | ".join(STRATEGIES)}; changeable at run time when not inserting',
+            read_only=False,
+        )
         values = {'strategy': strategy}
         for name, (lo, hi, _, _) in RANGES.items():
             values[name] = D(self, name, float(getattr(defaults, name)), DESCRIPTIONS[name], (lo, hi))
@@ -133,29 +163,54 @@ class ControllerNode(Node):
             cfg = ControllerConfig(**values)
         except ConfigError as e:
             raise SetupError(f'parameter {e}') from None
-        self.rate = D(self, 'rate', 30.0, 'control rate (Hz): the timer, and the step dt',
-                      (1.0, 200.0))
-        self.trigger = D(self, 'trigger', 'tip', 'tip: a period on each tracked tip (the timer '
-                         'as watchdog); timer: periods on the timer only', choices=TRIGGERS)
-        guard = D(self, 'wrist_guard', True, 'keep duty-cycle turns within the roll joint\'s '
-                  'range (its angle from /joint_states)')
+        self.rate = D(self, 'rate', 30.0, 'control rate (Hz): the timer, and the step dt', (1.0, 200.0))
+        self.trigger = D(
+            self,
+            'trigger',
+            'tip',
+            'tip: a period on each tracked tip (the timer as watchdog); timer: periods on the timer only',
+            choices=TRIGGERS,
+        )
+        guard = D(
+            self,
+            'wrist_guard',
+            True,
+            "keep duty-cycle turns within the roll joint's range (its angle from /joint_states)",
+        )
         self.wrist_joint = D(self, 'wrist_joint', 'joint_6', 'the joint that rolls the needle')
         wmin = D(self, 'wrist_min_deg', -360.0, 'roll joint lower limit (deg)', (-3600.0, 0.0))
         wmax = D(self, 'wrist_max_deg', 360.0, 'roll joint upper limit (deg)', (0.0, 3600.0))
-        self.timeout = D(self, 'timeout', 0.3, 'tip, base pose or springs older than this: '
-                         'zero twist (s)', (0.01, 10.0))
+        self.timeout = D(
+            self, 'timeout', 0.3, 'tip, base pose or springs older than this: zero twist (s)', (0.01, 10.0)
+        )
         self.diag_rate = D(self, 'diagnostics_rate', 5.0, 'diagnostics rate (Hz)', (0.1, 100.0))
         spacing = D(self, 'spacing', 2.5e-3, 'spring spacing of the published model (m)', (1e-4, 0.05))
-        self.max_mismatch = math.radians(D(self, 'max_axis_mismatch_deg', 30.0,
-                                           'tracked tip axis against the model tip axis: hold '
-                                           'beyond (deg)', (0.1, 180.0)))
+        self.max_mismatch = math.radians(
+            D(
+                self,
+                'max_axis_mismatch_deg',
+                30.0,
+                'tracked tip axis against the model tip axis: hold beyond (deg)',
+                (0.1, 180.0),
+            )
+        )
         needle_kw = declare_needle(self)
         self.frame_id = D(self, 'frame_id', 'world', 'frame of the inputs')
         self.base_frame = D(self, 'base_frame', 'needle_base', 'frame of the published twist')
-        max_iter = D(self, 'model_max_iter', 60, 'fixed-point iterations of the rebuilt model '
-                     'before it counts as not converged', (1, 1000))
-        tol = D(self, 'model_tol', 1e-6, 'convergence tolerance of the rebuilt model (rad, '
-                'length/spacing)', (1e-14, 1e-2))
+        max_iter = D(
+            self,
+            'model_max_iter',
+            60,
+            'fixed-point iterations of the rebuilt model before it counts as not converged',
+            (1, 1000),
+        )
+        tol = D(
+            self,
+            'model_tol',
+            1e-6,
+            'convergence tolerance of the rebuilt model (rad, length/spacing)',
+            (1e-14, 1e-2),
+        )
         refuse_unknown_parameters(self)
         try:
             needle = Needle(**needle_kw)
@@ -163,17 +218,17 @@ class ControllerNode(Node):
         except (ValueError, ModelStateError) as e:
             raise SetupError(f'parameter {e}') from None
         self.ctrl = HybridController(cfg)
-        self.q_wrist = None        # the roll joint's angle (rad), from /joint_states
+        self.q_wrist = None  # the roll joint's angle (rad), from /joint_states
         self.wrist_range = (math.radians(wmin), math.radians(wmax))
         if guard:
             # without it a duty cycle's full turn can end past J6's +-360 deg: the arm
             # stops on the limit and the rotation phase never ends (seen in make cell)
             wrist_guard(self.ctrl, lambda: self.q_wrist, math.radians(wmin), math.radians(wmax))
 
-        self.springs = None       # (rest (N, 3), normals (N, 3), stamp s)
+        self.springs = None  # (rest (N, 3), normals (N, 3), stamp s)
         self.k_t = None
-        self.tip = None           # (p, axis, stamp s)
-        self.base = None          # (p, R, stamp s)
+        self.tip = None  # (p, axis, stamp s)
+        self.base = None  # (p, R, stamp s)
         self.target = None
         self.last_out: ControlOutput | None = None
         self.last_key = None
@@ -181,20 +236,20 @@ class ControllerNode(Node):
         self.step_ms = float('nan')
         self.n_springs = 0
         self.refusals = 0
-        self._last_refusal = None        # (reason, time) of the last refusal diagnostic
-        self._refused_topic = ''         # the topic of the last refusal
+        self._last_refusal = None  # (reason, time) of the last refusal diagnostic
+        self._refused_topic = ''  # the topic of the last refusal
         # inputs whose last message was refused but kept, to hold on: {what: reason}
         # (a tip or springs with NaN is no tip or model: holding beats moving on the old)
         self._unusable: dict[str, str] = {}
-        self._error = ''                 # the last callback exception, for the next period
-        self.last_period = -math.inf     # monotonic time of the last period
-        self.latencies = deque(maxlen=300)   # image stamp -> twist, tip-triggered periods (s)
-        self.tip_arrivals = deque(maxlen=300)   # image stamp -> tracked tip callback (s)
-        self.steps = deque(maxlen=300)          # the tip-triggered periods' computation (s)
-        self.steps_cpu = deque(maxlen=300)      # the same in this thread's CPU time (s): less
+        self._error = ''  # the last callback exception, for the next period
+        self.last_period = -math.inf  # monotonic time of the last period
+        self.latencies = deque(maxlen=300)  # image stamp -> twist, tip-triggered periods (s)
+        self.tip_arrivals = deque(maxlen=300)  # image stamp -> tracked tip callback (s)
+        self.steps = deque(maxlen=300)  # the tip-triggered periods' computation (s)
+        self.steps_cpu = deque(maxlen=300)  # the same in this thread's CPU time (s): less
         # than the wall time by what the period waited for a core
-        self.status_times = deque(maxlen=300)   # their log line and diagnostics, after the twist (s)
-        self.latency_run = DurationHistogram()   # the same over the whole run
+        self.status_times = deque(maxlen=300)  # their log line and diagnostics, after the twist (s)
+        self.latency_run = DurationHistogram()  # the same over the whole run
         # (wall time, latency) of every tip-triggered period, written at shutdown to the
         # file named by $NEEDLE_LATENCY_LOG (bench_graph: the latency against the stalls)
         self.latency_log = os.environ.get(LATENCY_LOG_ENV, '')
@@ -202,31 +257,40 @@ class ControllerNode(Node):
         self.periods = {'tip': 0, 'timer': 0}
 
         self.stats = NodeStats(self)
-        self.stats.extra = lambda: {'trigger': self.trigger, 'periods': dict(self.periods),
-                                    'latency_ms': ms_summary(self.latencies),
-                                    'latency_ms_run': self.latency_run.summary(),
-                                    'tip_arrival_ms': ms_summary(self.tip_arrivals),
-                                    'step_ms': round(self.step_ms, 3),
-                                    'steps_ms': ms_summary(self.steps),
-                                    'steps_cpu_ms': ms_summary(self.steps_cpu),
-                                    'status_ms': ms_summary(self.status_times)}
+        self.stats.extra = lambda: {
+            'trigger': self.trigger,
+            'periods': dict(self.periods),
+            'latency_ms': ms_summary(self.latencies),
+            'latency_ms_run': self.latency_run.summary(),
+            'tip_arrival_ms': ms_summary(self.tip_arrivals),
+            'step_ms': round(self.step_ms, 3),
+            'steps_ms': ms_summary(self.steps),
+            'steps_cpu_ms': ms_summary(self.steps_cpu),
+            'status_ms': ms_summary(self.status_times),
+        }
         self.pub_twist = self.stats.publisher(TwistStamped, '/viper/cmd_twist', RELIABLE1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
         g = self._guard
         subs = {
-            'springs': self.create_subscription(PoseArray, '/needle/model/springs',
-                                                g('springs', self._on_springs), LATCHED),
-            'stiffness': self.create_subscription(Float64, '/needle/model/stiffness',
-                                                  g('stiffness', self._on_stiffness), LATCHED),
-            'tracked tip': self.create_subscription(PoseStamped, '/needle/tracked/tip',
-                                                    g('tracked tip', self._on_tip), RELIABLE1),
-            'target': self.create_subscription(PointStamped, '/needle/target',
-                                               g('target', self._on_target), LATCHED),
-            'base pose': self.create_subscription(PoseStamped, '/viper/needle_base_pose',
-                                                  g('base pose', self._on_base), RELIABLE1),
+            'springs': self.create_subscription(
+                PoseArray, '/needle/model/springs', g('springs', self._on_springs), LATCHED
+            ),
+            'stiffness': self.create_subscription(
+                Float64, '/needle/model/stiffness', g('stiffness', self._on_stiffness), LATCHED
+            ),
+            'tracked tip': self.create_subscription(
+                PoseStamped, '/needle/tracked/tip', g('tracked tip', self._on_tip), RELIABLE1
+            ),
+            'target': self.create_subscription(
+                PointStamped, '/needle/target', g('target', self._on_target), LATCHED
+            ),
+            'base pose': self.create_subscription(
+                PoseStamped, '/viper/needle_base_pose', g('base pose', self._on_base), RELIABLE1
+            ),
             # J6 now: the newest only (a catch-up burst is 25)
-            'joint states': self.create_subscription(JointState, '/joint_states',
-                                                     g('joint states', self._on_joints), RELIABLE1),
+            'joint states': self.create_subscription(
+                JointState, '/joint_states', g('joint states', self._on_joints), RELIABLE1
+            ),
         }
         # each input's topic as resolved (remappings included), for the diagnostics
         self.topics = {what: sub.topic_name for what, sub in subs.items()}
@@ -236,9 +300,11 @@ class ControllerNode(Node):
         self.create_timer(1.0 / self.rate, self._on_timer)
         # the model's compiled kernels loaded now, not on the first tracked frames
         t_warm = warm_kernels(('solve', 'jacobian')) + warm_law()
-        self.get_logger().info(f'controller ready: strategy {cfg.strategy}, {self.rate:g} Hz, '
-                               f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm '
-                               f'(kernels loaded in {t_warm:.2f} s)')
+        self.get_logger().info(
+            f'controller ready: strategy {cfg.strategy}, {self.rate:g} Hz, '
+            f'timeout {self.timeout:g} s, springs every {spacing * 1e3:g} mm '
+            f'(kernels loaded in {t_warm:.2f} s)'
+        )
 
     # ------------------------------------------------------------------ parameters
     def _on_set_parameters(self, params) -> SetParametersResult:
@@ -246,8 +312,9 @@ class ControllerNode(Node):
             if p.name != 'strategy':
                 continue
             if p.type_ != p.Type.STRING or p.value not in STRATEGIES:
-                return SetParametersResult(successful=False, reason=f'strategy = {p.value!r}: '
-                                           f'allowed one of {", ".join(STRATEGIES)}')
+                return SetParametersResult(
+                    successful=False, reason=f'strategy = {p.value!r}: allowed one of {", ".join(STRATEGIES)}'
+                )
             why = self.ctrl.set_strategy(p.value)
             if why:
                 self.get_logger().warning(why)
@@ -260,8 +327,9 @@ class ControllerNode(Node):
         return self.get_clock().now().nanoseconds * 1e-9
 
     def _guard(self, what, fn):
-        return guarded(self, what, fn, lambda w, e: self._refuse(
-            w, f'{w}: internal error {type(e).__name__}: {e}'))
+        return guarded(
+            self, what, fn, lambda w, e: self._refuse(w, f'{w}: internal error {type(e).__name__}: {e}')
+        )
 
     def _refuse(self, what: str, why: str) -> None:
         """An input refused at the edge: counted, logged (throttled) and on /diagnostics
@@ -294,8 +362,9 @@ class ControllerNode(Node):
         if not self._frame_ok('springs', msg.header.frame_id):
             return
         rest = np.array([[q.position.x, q.position.y, q.position.z] for q in msg.poses]).reshape(-1, 3)
-        normals = quaternion_z_axes([[q.orientation.x, q.orientation.y, q.orientation.z,
-                                      q.orientation.w] for q in msg.poses])
+        normals = quaternion_z_axes(
+            [[q.orientation.x, q.orientation.y, q.orientation.z, q.orientation.w] for q in msg.poses]
+        )
         self._unusable.pop('springs', None)
         if not (np.all(np.isfinite(rest)) and np.all(np.isfinite(normals))):
             # the model is unusable: hold (the build refuses it too), do not keep moving
@@ -351,8 +420,11 @@ class ControllerNode(Node):
             return self._refuse('joint states', f'joint states without {self.wrist_joint!r}: ignored')
         lo, hi = self.wrist_range
         if not (math.isfinite(q) and lo - 0.5 <= q <= hi + 0.5):
-            return self._refuse('joint states', f'{self.wrist_joint} = {q!r} rad refused: allowed '
-                                f'within its limits [{lo:.3f}, {hi:.3f}] rad (+-0.5)')
+            return self._refuse(
+                'joint states',
+                f'{self.wrist_joint} = {q!r} rad refused: allowed '
+                f'within its limits [{lo:.3f}, {hi:.3f}] rad (+-0.5)',
+            )
         self.q_wrist = q
 
     def _on_target(self, msg: PointStamped):
@@ -365,8 +437,10 @@ class ControllerNode(Node):
         ahead = stamp_to_sec(msg.header.stamp) - self._now()
         if self._now() > 0 and ahead > 1.0:
             # a latched target may be old; one from the future says the clocks disagree
-            return self._refuse('target', f'target stamped {ahead:.3f} s in the future: ignored '
-                                '(previous kept; clocks out of sync?)')
+            return self._refuse(
+                'target',
+                f'target stamped {ahead:.3f} s in the future: ignored (previous kept; clocks out of sync?)',
+            )
         if self.target is not None and np.all(np.isfinite(t)) and np.linalg.norm(t - self.target) > 1e-6:
             if self.ctrl.done:
                 self.ctrl.reset()
@@ -386,19 +460,28 @@ class ControllerNode(Node):
     def _stale(self, now: float) -> str:
         """Why the inputs do not make a period ('' if they do), naming the input's topic."""
         t = self.topics
-        for what, value in (('tracked tip', self.tip), ('base pose', self.base),
-                            ('springs', self.springs), ('stiffness', self.k_t),
-                            ('target', self.target)):
+        for what, value in (
+            ('tracked tip', self.tip),
+            ('base pose', self.base),
+            ('springs', self.springs),
+            ('stiffness', self.k_t),
+            ('target', self.target),
+        ):
             if value is None:
                 return f'no {"model " if what in ("springs", "stiffness") else ""}{what} yet on {t[what]}'
-        for what, stamp in (('tracked tip', self.tip[2]), ('base pose', self.base[2]),
-                            ('springs', self.springs[2])):
+        for what, stamp in (
+            ('tracked tip', self.tip[2]),
+            ('base pose', self.base[2]),
+            ('springs', self.springs[2]),
+        ):
             age = now - stamp
             name = 'model springs' if what == 'springs' else what
             if not abs(age) <= self.timeout:
-                return (f'{name} stale: the last on {t[what]} is {age:.3f} s old (timeout '
-                        f'{self.timeout:g} s)' if age > 0
-                        else f'{name} on {t[what]} stamped {-age:.3f} s in the future')
+                return (
+                    f'{name} stale: the last on {t[what]} is {age:.3f} s old (timeout {self.timeout:g} s)'
+                    if age > 0
+                    else f'{name} on {t[what]} stamped {-age:.3f} s in the future'
+                )
         return ''
 
     def _on_timer(self):
@@ -469,13 +552,15 @@ class ControllerNode(Node):
             return self.ctrl.hold(f'model error: {type(e).__name__}: {e}'), ERROR
         R_model = model.R_tip
         if not np.isfinite(axis).all():
-            return self.ctrl.hold(f'non-finite input on {self.topics["tracked tip"]}: tracked tip '
-                                  'orientation'), ERROR
-        mismatch = math.acos(min(1.0, max(-1.0, float(axis @ R_model[:, 2])
-                                          / math.sqrt(float(axis @ axis)))))
+            return self.ctrl.hold(
+                f'non-finite input on {self.topics["tracked tip"]}: tracked tip orientation'
+            ), ERROR
+        mismatch = math.acos(min(1.0, max(-1.0, float(axis @ R_model[:, 2]) / math.sqrt(float(axis @ axis)))))
         if mismatch > self.max_mismatch:
-            return self.ctrl.hold(f'tracked tip axis {math.degrees(mismatch):.1f} deg off the model '
-                                  f'(max_axis_mismatch_deg {math.degrees(self.max_mismatch):g})'), ERROR
+            return self.ctrl.hold(
+                f'tracked tip axis {math.degrees(mismatch):.1f} deg off the model '
+                f'(max_axis_mismatch_deg {math.degrees(self.max_mismatch):g})'
+            ), ERROR
         out = self.ctrl.step(model, tip_p, tip_frame(R_model, axis), self.target, 1.0 / self.rate)
         if out.phase == 'hold':
             return out, ERROR
@@ -516,22 +601,32 @@ class ControllerNode(Node):
     def _publish_diag(self, now: float, out: ControlOutput, level: int, refused: str = ''):
         def f(x, scale=1.0, fmt='.4f'):
             return format(x * scale, fmt) if np.isfinite(x) else 'nan'
+
         values = {
-            'strategy': self.ctrl.config.strategy, 'phase': out.phase,
-            'sigma_rad': f(out.sigma), 'theta_d_rad': f(out.theta_d, fmt='.5f'),
-            'd_m_mm': f(out.d_m, 1e3), 'lateral_error_mm': f(out.lateral_error, 1e3),
-            'reason': out.reason, 'done': str(out.done).lower(), 'dc': f(out.dc, fmt='.3f'),
-            'k_nat_per_m': f(out.k_nat, fmt='.3f'), 'depth_mm': f(out.depth, 1e3, '.2f'),
-            'springs': str(self.n_springs), 'jacobian_cond': f(out.cond, fmt='.3g'),
-            'twist': ' '.join(f'{x:.6f}' for x in out.twist), 'step_ms': f(self.step_ms, fmt='.2f'),
+            'strategy': self.ctrl.config.strategy,
+            'phase': out.phase,
+            'sigma_rad': f(out.sigma),
+            'theta_d_rad': f(out.theta_d, fmt='.5f'),
+            'd_m_mm': f(out.d_m, 1e3),
+            'lateral_error_mm': f(out.lateral_error, 1e3),
+            'reason': out.reason,
+            'done': str(out.done).lower(),
+            'dc': f(out.dc, fmt='.3f'),
+            'k_nat_per_m': f(out.k_nat, fmt='.3f'),
+            'depth_mm': f(out.depth, 1e3, '.2f'),
+            'springs': str(self.n_springs),
+            'jacobian_cond': f(out.cond, fmt='.3g'),
+            'twist': ' '.join(f'{x:.6f}' for x in out.twist),
+            'step_ms': f(self.step_ms, fmt='.2f'),
             'latency_ms': f(self.latencies[-1] if self.latencies else math.nan, 1e3, '.1f'),
-            'inputs_refused': str(self.refusals), 'last_refused': refused or (
-                self._last_refusal[0] if self._last_refusal else ''),
+            'inputs_refused': str(self.refusals),
+            'last_refused': refused or (self._last_refusal[0] if self._last_refusal else ''),
             'refused_input': self._refused_topic,
             'callback_errors': str(self.stats.callback_errors),
         }
-        message = (f'input {self._refused_topic} refused: {refused}' if refused else '') \
-            or out.reason or out.phase
+        message = (
+            (f'input {self._refused_topic} refused: {refused}' if refused else '') or out.reason or out.phase
+        )
         self.pub_diag.publish(diagnostic(NODE_NAME, level, message, values, sec_to_stamp(now)))
 
     def on_shutdown(self):

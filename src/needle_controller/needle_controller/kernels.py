@@ -12,6 +12,7 @@ and the inverses and projectors are built from them in the same order of operati
 Compiled once per machine into ``__pycache__`` beside this file (``cache=True``);
 ``needle_controller.warmup`` runs it (``make warm``, and the controller node at start).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,7 +31,7 @@ def _filter(s, rank_tol, damp_threshold, damping, f):
             mu2 = 0.0
             if damped and s[i] < damp_threshold:
                 r = s[i] / damp_threshold
-                mu2 = damping ** 2 * (1.0 - r * r)
+                mu2 = damping**2 * (1.0 - r * r)
             f[i] = s[i] * s[i] / (s[i] * s[i] + mu2)
         else:
             f[i] = 0.0
@@ -49,8 +50,21 @@ def _projector(Vt, f, P):
 
 
 @njit(cache=True)
-def task_hierarchy(J, grad_dm, d_m, v_d, omega_b, has_roll, lambda_dm, M, rank_tol,
-                   damp_threshold_v, damping_v, damp_threshold_dm, damping_dm):
+def task_hierarchy(
+    J,
+    grad_dm,
+    d_m,
+    v_d,
+    omega_b,
+    has_roll,
+    lambda_dm,
+    M,
+    rank_tol,
+    damp_threshold_v,
+    damping_v,
+    damp_threshold_dm,
+    damping_dm,
+):
     """Eq. 17 with Euclidean inverses: (ok, twist, P1, P12, t1, t2, t3), each as
     ``control.task_hierarchy_reference`` (see there). J (6, 6), grad_dm (6,), v_d (3,),
     M (6,) the strategy's mask as floats; ``has_roll`` False drops task 2. The first
@@ -72,7 +86,7 @@ def task_hierarchy(J, grad_dm, d_m, v_d, omega_b, has_roll, lambda_dm, M, rank_t
     _filter(s, rank_tol, damp_threshold_v, damping_v, f)
     inv = np.zeros(s.size)
     for i in range(s.size):
-        if f[i] > 0.0:                 # kept
+        if f[i] > 0.0:  # kept
             inv[i] = f[i] / s[i]
     Jv_pinv = (Vt.T * inv) @ U.T
     t1 = Jv_pinv @ v_d
@@ -105,7 +119,7 @@ def task_hierarchy(J, grad_dm, d_m, v_d, omega_b, has_roll, lambda_dm, M, rank_t
     if sg[0] > 0.0:
         fg = np.empty(1)
         _filter(sg, rank_tol, damp_threshold_dm, damping_dm, fg)
-        if fg[0] > 0.0:                # kept
+        if fg[0] > 0.0:  # kept
             g_pinv = (g / sg[0]) * (fg[0] / sg[0])
             t3 = -lambda_dm * (P12 @ (g_pinv * d_m))
     t1 = t1 * M

@@ -24,6 +24,7 @@ so not rebuilt: the explicit bevel load (``set_springs`` leaves it off; its effe
 Jacobian is second order: the cut offset, which is in the rest points, steers the
 needle 20-40 times more, docs/model.md) and the planes (the solve finds them).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -38,8 +39,9 @@ class ModelStateError(ValueError):
     """The published model state cannot be turned into a model (message says why)."""
 
 
-def inserted_length(rest: np.ndarray, normals: np.ndarray, tip: np.ndarray, spacing: float,
-                    needle_length: float) -> float:
+def inserted_length(
+    rest: np.ndarray, normals: np.ndarray, tip: np.ndarray, spacing: float, needle_length: float
+) -> float:
     """D from the last spring (depth (N - 0.5) h) and the tracked tip (see module doc)."""
     n = rest.shape[0]
     if n == 0:
@@ -67,8 +69,9 @@ def tip_frame(model_R_tip: np.ndarray, tracked_axis: np.ndarray) -> np.ndarray:
 class ModelBuilder:
     """Rebuilds the model from arrays (the node converts the messages to these)."""
 
-    def __init__(self, needle: Needle | None = None, spacing: float = 2.5e-3, tol: float = 1e-6,
-                 max_iter: int = 60):
+    def __init__(
+        self, needle: Needle | None = None, spacing: float = 2.5e-3, tol: float = 1e-6, max_iter: int = 60
+    ):
         self.needle = needle or Needle()
         if not (1e-4 <= spacing <= 0.05):
             raise ModelStateError(f'spacing = {spacing!r} is invalid: allowed 1e-4 <= spacing <= 0.05 m')
@@ -87,22 +90,32 @@ class ModelBuilder:
             raise ModelStateError('springs contain NaN or infinite values')
         if rest.shape[0] and np.min(np.linalg.norm(normals, axis=1)) < 1e-9:
             raise ModelStateError('a spring plane normal is zero')
-        why = stiffness_problem(k_t)          # the node's refusal rule, the same words
+        why = stiffness_problem(k_t)  # the node's refusal rule, the same words
         if why:
             raise ModelStateError(why)
         L = self.needle.length
         n = rest.shape[0]
         if n * self.spacing >= L:
-            raise ModelStateError(f'{n} springs every {self.spacing * 1e3:g} mm do not fit on a '
-                                  f'{L * 1e3:g} mm needle (wrong spacing?)')
+            raise ModelStateError(
+                f'{n} springs every {self.spacing * 1e3:g} mm do not fit on a '
+                f'{L * 1e3:g} mm needle (wrong spacing?)'
+            )
         R_base = np.asarray(R_base, float)
         z = R_base[:, 2]
         D = inserted_length(rest, normals, tip, self.spacing, L)
-        entry = (rest[0] - 0.5 * self.spacing * normals[0] / np.linalg.norm(normals[0])
-                 if n else np.asarray(p_base, float) + L * z)
-        model = VirtualSpringsModel(self.needle, Tissue(float(k_t), entry, normals[0] if n else z),
-                                    spacing=self.spacing, tol=self.tol, max_iter=self.max_iter,
-                                    straight=False)
+        entry = (
+            rest[0] - 0.5 * self.spacing * normals[0] / np.linalg.norm(normals[0])
+            if n
+            else np.asarray(p_base, float) + L * z
+        )
+        model = VirtualSpringsModel(
+            self.needle,
+            Tissue(float(k_t), entry, normals[0] if n else z),
+            spacing=self.spacing,
+            tol=self.tol,
+            max_iter=self.max_iter,
+            straight=False,
+        )
         model.set_base_pose(p_base, R_base)
         if n:
             depths = (np.arange(n) + 0.5) * self.spacing

@@ -26,6 +26,7 @@ The model's own solves run the same assembly and the same elimination compiled
 transposed); the numpy / LAPACK functions here are their reference (tests: the
 solutions agree to 1e-12 on the extreme scenes).
 """
+
 from __future__ import annotations
 
 from functools import lru_cache
@@ -35,7 +36,7 @@ from scipy.linalg import blas, lapack
 
 from .frames import plane_basis
 
-KL, KU = 7, 8          # band widths of the row order below (checked in tests)
+KL, KU = 7, 8  # band widths of the row order below (checked in tests)
 NROW_AB = 2 * KL + KU + 1
 
 
@@ -50,33 +51,45 @@ def pattern(n_springs: int):
     rows, cols = [], []
     # base rows 0..5
     for j in range(3):
-        rows.append(j); cols.append(j)
+        rows.append(j)
+        cols.append(j)
     for j in range(3):
-        rows.append(3 + j); cols.append(3 + j)
+        rows.append(3 + j)
+        cols.append(3 + j)
     base_len = len(rows)
     # junction block template (local row, local col)
     tmpl_r, tmpl_c = [], []
-    for j in range(3):                       # C0
+    for j in range(3):  # C0
         for k in range(4):
-            tmpl_r.append(j); tmpl_c.append(3 * k + j)
-        tmpl_r.append(j); tmpl_c.append(12 + j)
-    for j in range(3):                       # C1
+            tmpl_r.append(j)
+            tmpl_c.append(3 * k + j)
+        tmpl_r.append(j)
+        tmpl_c.append(12 + j)
+    for j in range(3):  # C1
         for k in range(1, 4):
-            tmpl_r.append(3 + j); tmpl_c.append(3 * k + j)
-        tmpl_r.append(3 + j); tmpl_c.append(15 + j)
-    for j in range(3):                       # C2
+            tmpl_r.append(3 + j)
+            tmpl_c.append(3 * k + j)
+        tmpl_r.append(3 + j)
+        tmpl_c.append(15 + j)
+    for j in range(3):  # C2
         for k in range(2, 4):
-            tmpl_r.append(6 + j); tmpl_c.append(3 * k + j)
-        tmpl_r.append(6 + j); tmpl_c.append(18 + j)
-    for s in range(2):                       # shear jump rows
+            tmpl_r.append(6 + j)
+            tmpl_c.append(3 * k + j)
+        tmpl_r.append(6 + j)
+        tmpl_c.append(18 + j)
+    for s in range(2):  # shear jump rows
         for j in range(3):
-            tmpl_r.append(9 + s); tmpl_c.append(9 + j)
+            tmpl_r.append(9 + s)
+            tmpl_c.append(9 + j)
         for j in range(3):
-            tmpl_r.append(9 + s); tmpl_c.append(21 + j)
+            tmpl_r.append(9 + s)
+            tmpl_c.append(21 + j)
         for j in range(3):
-            tmpl_r.append(9 + s); tmpl_c.append(12 + j)
-    for j in range(3):                       # plane row
-        tmpl_r.append(11); tmpl_c.append(12 + j)
+            tmpl_r.append(9 + s)
+            tmpl_c.append(12 + j)
+    for j in range(3):  # plane row
+        tmpl_r.append(11)
+        tmpl_c.append(12 + j)
     tr = np.array(tmpl_r)
     tc = np.array(tmpl_c)
     i = np.arange(N)[:, None]
@@ -84,11 +97,14 @@ def pattern(n_springs: int):
     jc = (12 * i + tc[None, :]).ravel()
     n = 12 * (N + 1)
     tip_r, tip_c = [], []
-    for j in range(3):                       # shear at tip: c3
-        tip_r.append(n - 6 + j); tip_c.append(n - 12 + 9 + j)
-    for j in range(3):                       # moment at tip: 2 c2 + 6 lam c3
-        tip_r.append(n - 3 + j); tip_c.append(n - 12 + 6 + j)
-        tip_r.append(n - 3 + j); tip_c.append(n - 12 + 9 + j)
+    for j in range(3):  # shear at tip: c3
+        tip_r.append(n - 6 + j)
+        tip_c.append(n - 12 + 9 + j)
+    for j in range(3):  # moment at tip: 2 c2 + 6 lam c3
+        tip_r.append(n - 3 + j)
+        tip_c.append(n - 12 + 6 + j)
+        tip_r.append(n - 3 + j)
+        tip_c.append(n - 12 + 9 + j)
     R = np.concatenate([np.array(rows), jr, np.array(tip_r)])
     C = np.concatenate([np.array(cols), jc, np.array(tip_c)])
     # positions in gbsv band storage: ab[KL + KU + r - c, c]
@@ -102,18 +118,19 @@ def _template(n_springs: int) -> np.ndarray:
     N = n_springs
     t = np.zeros((N, 57))
     for j in range(3):
-        t[:, 5 * j] = 1.0                    # C0: c0 of left
-        t[:, 5 * j + 4] = -1.0               # C0: c0 of right
-        t[:, 15 + 4 * j] = 1.0               # C1: c1 of left
-        t[:, 15 + 4 * j + 3] = -1.0          # C1: c1 of right
-        t[:, 27 + 3 * j] = 2.0               # C2: c2 of left
-        t[:, 27 + 3 * j + 2] = -2.0          # C2: c2 of right
+        t[:, 5 * j] = 1.0  # C0: c0 of left
+        t[:, 5 * j + 4] = -1.0  # C0: c0 of right
+        t[:, 15 + 4 * j] = 1.0  # C1: c1 of left
+        t[:, 15 + 4 * j + 3] = -1.0  # C1: c1 of right
+        t[:, 27 + 3 * j] = 2.0  # C2: c2 of left
+        t[:, 27 + 3 * j + 2] = -2.0  # C2: c2 of right
     t.setflags(write=False)
     return t
 
 
-def junction_values(lam: np.ndarray, kappa: np.ndarray, e1: np.ndarray, e2: np.ndarray,
-                    n: np.ndarray) -> np.ndarray:
+def junction_values(
+    lam: np.ndarray, kappa: np.ndarray, e1: np.ndarray, e2: np.ndarray, n: np.ndarray
+) -> np.ndarray:
     """Non-zero values of all junction blocks, (N, 57), in ``pattern`` order.
 
     lam: (N,) left segment length / H; kappa: (N,) K_i H^3 / (6 EI); e1, e2, n: (N, 3).
@@ -154,13 +171,13 @@ def assemble_values(lam, kappa, normals, p_base, t_base, H, EI, f_tip_vec, m_tip
     vals[:6] = 1.0
     if N:
         e1, e2 = plane_basis(normals)
-        vals[6:6 + 57 * N] = junction_values(lam[:N], kappa, e1, e2, normals).ravel()
+        vals[6 : 6 + 57 * N] = junction_values(lam[:N], kappa, e1, e2, normals).ravel()
     else:
         e1 = e2 = np.zeros((0, 3))
     lt = lam[N]
-    vals[6 + 57 * N:] = (1.0, 1.0, 1.0, 2.0, 6.0 * lt, 2.0, 6.0 * lt, 2.0, 6.0 * lt)
-    rhs[n - 6:n - 3] = -f_tip_vec * H ** 3 / (6.0 * EI)
-    rhs[n - 3:] = -m_tip_vec * H ** 2 / EI
+    vals[6 + 57 * N :] = (1.0, 1.0, 1.0, 2.0, 6.0 * lt, 2.0, 6.0 * lt, 2.0, 6.0 * lt)
+    rhs[n - 6 : n - 3] = -f_tip_vec * H**3 / (6.0 * EI)
+    rhs[n - 3 :] = -m_tip_vec * H**2 / EI
     return vals, rhs, e1, e2
 
 
@@ -178,10 +195,14 @@ def spring_rhs(rhs: np.ndarray, kappa, e1, e2, normals, rest):
 
 # Columns of a junction block (module docstring order) that depend on the segment
 # length: per coordinate j, lam, lam^2, lam^3 (C0), 2 lam, 3 lam^2 (C1), 6 lam (C2).
-_LAM_COLS = np.array([c for j in range(3)
-                      for c in (5 * j + 1, 5 * j + 2, 5 * j + 3, 15 + 4 * j + 1, 15 + 4 * j + 2,
-                                27 + 3 * j + 1)])
-_GEO_COLS = np.arange(36, 57)        # -e1, e1, kappa e1, -e2, e2, kappa e2, n
+_LAM_COLS = np.array(
+    [
+        c
+        for j in range(3)
+        for c in (5 * j + 1, 5 * j + 2, 5 * j + 3, 15 + 4 * j + 1, 15 + 4 * j + 2, 27 + 3 * j + 1)
+    ]
+)
+_GEO_COLS = np.arange(36, 57)  # -e1, e1, kappa e1, -e2, e2, kappa e2, n
 
 
 @lru_cache(maxsize=64)
@@ -195,12 +216,12 @@ def _band_layout(n_springs: int):
     const = np.zeros(6 + 57 * N + 9)
     const[:6] = 1.0
     if N:
-        const[6:6 + 57 * N] = _template(N).ravel()
-    const[6 + 57 * N:] = (1.0, 1.0, 1.0, 2.0, 0.0, 2.0, 0.0, 2.0, 0.0)
+        const[6 : 6 + 57 * N] = _template(N).ravel()
+    const[6 + 57 * N :] = (1.0, 1.0, 1.0, 2.0, 0.0, 2.0, 0.0, 2.0, 0.0)
     ab = np.zeros((NROW_AB, n))
     ab.ravel()[flat] = const
     ab.setflags(write=False)
-    junction = flat[6:6 + 57 * N].reshape(N, 57)
+    junction = flat[6 : 6 + 57 * N].reshape(N, 57)
     lam_idx = junction[:, _LAM_COLS].copy()
     geo_idx = junction[:, _GEO_COLS].copy()
     tip_idx = flat[6 + 57 * N + np.array([4, 6, 8])]
@@ -241,8 +262,8 @@ def band_rhs(N: int, p_base, t_base, H, EI, f_tip_vec, m_tip_vec, kappa, e1, e2,
         rhs[base + 9] = kappa * np.einsum('ij,ij->i', e1, rest)
         rhs[base + 10] = kappa * np.einsum('ij,ij->i', e2, rest)
         rhs[base + 11] = np.einsum('ij,ij->i', normals, rest)
-    rhs[n - 6:n - 3] = -f_tip_vec * (H ** 3 / (6.0 * EI))
-    rhs[n - 3:] = -m_tip_vec * (H ** 2 / EI)
+    rhs[n - 6 : n - 3] = -f_tip_vec * (H**3 / (6.0 * EI))
+    rhs[n - 3 :] = -m_tip_vec * (H**2 / EI)
     return rhs
 
 

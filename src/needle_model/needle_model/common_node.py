@@ -19,6 +19,7 @@ Security: nothing here (or in the nodes) evaluates parameter or message content;
 only files opened from parameters are YAML files checked by ``edge.checked_file`` and
 read with ``yaml.safe_load`` (or a SafeLoader subclass).
 """
+
 from __future__ import annotations
 
 import gc
@@ -49,8 +50,9 @@ from .startup import exit_code, interrupted_message
 
 SENSOR = qos_profile_sensor_data
 RELIABLE1 = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+LATCHED = QoSProfile(
+    depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL
+)
 
 OK, WARN, ERROR, STALE = 0, 1, 2, 3
 PROFILE_ENV = 'NEEDLE_PROFILE'
@@ -68,13 +70,16 @@ TYPE_NAMES = {
     ParameterType.PARAMETER_STRING: 'string',
     ParameterType.PARAMETER_DOUBLE_ARRAY: 'double array',
 }
-PTYPE = {bool: ParameterType.PARAMETER_BOOL, int: ParameterType.PARAMETER_INTEGER,
-         float: ParameterType.PARAMETER_DOUBLE, str: ParameterType.PARAMETER_STRING,
-         list: ParameterType.PARAMETER_DOUBLE_ARRAY}
+PTYPE = {
+    bool: ParameterType.PARAMETER_BOOL,
+    int: ParameterType.PARAMETER_INTEGER,
+    float: ParameterType.PARAMETER_DOUBLE,
+    str: ParameterType.PARAMETER_STRING,
+    list: ParameterType.PARAMETER_DOUBLE_ARRAY,
+}
 
 
-def declare(node, name: str, default, description: str, rng=None, read_only: bool = True,
-            choices=None):
+def declare(node, name: str, default, description: str, rng=None, read_only: bool = True, choices=None):
     """Declare a typed parameter (type from ``default``) with its range in the descriptor.
 
     A value of the wrong type, outside ``rng`` = (lo, hi) or not one of ``choices``,
@@ -86,15 +91,15 @@ def declare(node, name: str, default, description: str, rng=None, read_only: boo
         if ptype == ParameterType.PARAMETER_INTEGER:
             desc.integer_range = [IntegerRange(from_value=int(rng[0]), to_value=int(rng[1]), step=1)]
         else:
-            desc.floating_point_range = [FloatingPointRange(from_value=float(rng[0]),
-                                                            to_value=float(rng[1]), step=0.0)]
+            desc.floating_point_range = [
+                FloatingPointRange(from_value=float(rng[0]), to_value=float(rng[1]), step=0.0)
+            ]
         desc.description = f'{description} [{rng[0]:g}, {rng[1]:g}]'
     if choices is not None:
         desc.description = f'{description} [{" | ".join(map(str, choices))}]'
     try:
         value = node.declare_parameter(name, default, desc).value
-    except (InvalidParameterValueException, InvalidParameterTypeException,
-            ParameterUninitializedException):
+    except (InvalidParameterValueException, InvalidParameterTypeException, ParameterUninitializedException):
         kind = TYPE_NAMES.get(ptype, 'value')
         allowed = f'{"an" if kind[0] in "aeiou" else "a"} {kind}'
         if rng is not None:
@@ -105,17 +110,19 @@ def declare(node, name: str, default, description: str, rng=None, read_only: boo
     if ptype == ParameterType.PARAMETER_DOUBLE_ARRAY and not np.all(np.isfinite(np.asarray(value, float))):
         raise SetupError(f'parameter {name} = {list(value)} is invalid: allowed finite numbers')
     if choices is not None and value not in choices:
-        raise SetupError(f'parameter {name} = {value!r} is invalid: allowed one of '
-                         f'{", ".join(map(str, choices))}')
+        raise SetupError(
+            f'parameter {name} = {value!r} is invalid: allowed one of {", ".join(map(str, choices))}'
+        )
     return value
 
 
-NEEDLE_PARAMETERS = (    # name, default, description, range: as needle_model.needle.Needle
+NEEDLE_PARAMETERS = (  # name, default, description, range: as needle_model.needle.Needle
     ('needle_length', 0.126, 'needle free length (m)', (1e-3, 1.0)),
     ('needle_d_out', 0.70e-3, 'outer diameter (m)', (1e-5, 0.05)),
     ('needle_d_in', 0.48e-3, 'inner diameter (m)', (0.0, 0.05)),
     ('needle_young', 200e9, 'Young modulus (Pa)', (1e6, 1e13)),
-    ('needle_bevel_deg', 24.0, 'bevel angle (deg)', (1.0, 89.0)))
+    ('needle_bevel_deg', 24.0, 'bevel angle (deg)', (1.0, 89.0)),
+)
 
 
 def declare_needle(node) -> dict:
@@ -124,9 +131,14 @@ def declare_needle(node) -> dict:
     the Needle itself checks the combination (d_in < d_out, ...)."""
     v = {name: declare(node, name, default, desc, rng) for name, default, desc, rng in NEEDLE_PARAMETERS}
     beveled = declare(node, 'needle_beveled', True, 'beveled (true) or symmetric tip')
-    return {'length': v['needle_length'], 'd_out': v['needle_d_out'], 'd_in': v['needle_d_in'],
-            'young': v['needle_young'], 'bevel_angle': math.radians(v['needle_bevel_deg']),
-            'beveled': beveled}
+    return {
+        'length': v['needle_length'],
+        'd_out': v['needle_d_out'],
+        'd_in': v['needle_d_in'],
+        'young': v['needle_young'],
+        'bevel_angle': math.radians(v['needle_bevel_deg']),
+        'beveled': beveled,
+    }
 
 
 def sec_to_stamp(t: float):
@@ -135,8 +147,9 @@ def sec_to_stamp(t: float):
 
 def diagnostic(name: str, level: int, message: str, values: dict, stamp, hardware_id: str = ''):
     """A DiagnosticArray with one status."""
-    st = DiagnosticStatus(level=bytes([int(level)]), name=name, message=message,
-                          hardware_id=hardware_id or name)
+    st = DiagnosticStatus(
+        level=bytes([int(level)]), name=name, message=message, hardware_id=hardware_id or name
+    )
     st.values = [KeyValue(key=str(k), value=str(v)) for k, v in values.items()]
     msg = DiagnosticArray()
     msg.header.stamp = stamp
@@ -152,9 +165,11 @@ def refuse_unknown_parameters(node) -> None:
     unknown = sorted(k for k in given if not node.has_parameter(k))
     if unknown:
         known = sorted(k for k in node._parameters if k not in ('start_type_description_service',))
-        raise SetupError(f'unknown parameter{"s" if len(unknown) > 1 else ""} '
-                         f'{", ".join(unknown)} for node {node.get_name()}: allowed '
-                         f'{", ".join(known)}')
+        raise SetupError(
+            f'unknown parameter{"s" if len(unknown) > 1 else ""} '
+            f'{", ".join(unknown)} for node {node.get_name()}: allowed '
+            f'{", ".join(known)}'
+        )
 
 
 class CountingPublisher:
@@ -187,8 +202,9 @@ class NodeStats:
         self.callback_errors = 0
         self.started = time.time()
         gc_pauses()
-        self.extra = None            # optional () -> dict merged into as_dict (node specifics)
+        self.extra = None  # optional () -> dict merged into as_dict (node specifics)
         from std_srvs.srv import Trigger
+
         node.create_service(Trigger, '~/stats', self._on_stats)
 
     def publisher(self, msg_type, topic: str, qos):
@@ -201,6 +217,7 @@ class NodeStats:
         acknowledged what was published: the last messages (a final zero twist, a final
         diagnostic) are delivered before the node goes away."""
         from rclpy.duration import Duration
+
         end = time.monotonic() + timeout_s
         ok = True
         for p in self.publishers:
@@ -228,11 +245,18 @@ class NodeStats:
         return out
 
     def as_dict(self) -> dict:
-        return {'node': self.node.get_name(), 'pid': os.getpid(), 'time': time.time(),
-                'published': self.published(), 'refused_inputs': dict(self.refused_inputs),
-                'callback_errors': self.callback_errors, 'rss_mb': round(rss_mb(), 2),
-                'uptime_s': round(time.time() - self.started, 3), 'gc': gc_pauses().summary(),
-                **(self.extra() if self.extra is not None else {})}
+        return {
+            'node': self.node.get_name(),
+            'pid': os.getpid(),
+            'time': time.time(),
+            'published': self.published(),
+            'refused_inputs': dict(self.refused_inputs),
+            'callback_errors': self.callback_errors,
+            'rss_mb': round(rss_mb(), 2),
+            'uptime_s': round(time.time() - self.started, 3),
+            'gc': gc_pauses().summary(),
+            **(self.extra() if self.extra is not None else {}),
+        }
 
     def _on_stats(self, request, response):
         response.success, response.message = True, jsonsafe.dumps(self.as_dict())
@@ -255,6 +279,7 @@ class Deferred:
         def fire():
             self._timer.cancel()
             callback()
+
         self._timer = node.create_timer(delay_s, fire, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._timer.cancel()
 
@@ -288,6 +313,7 @@ def guarded(node, what: str, fn, on_error=None, throttle_s: float = 1.0):
                 except Exception:  # noqa: BLE001
                     pass
             return None
+
     return wrapper
 
 
@@ -303,6 +329,7 @@ def make_executor(kind: str | None = None):
         raise SetupError(f'environment {EXECUTOR_ENV}={kind!r}: allowed one of {list(EXECUTORS)}')
     if kind == 'events':
         from rclpy.experimental import EventsExecutor
+
         return EventsExecutor()
     return SingleThreadedExecutor()
 
@@ -345,7 +372,7 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
             state['phase'], state['interrupted'] = 'interrupted', int(sig)
             raise StartupInterrupted(sig)
         if state['phase'] == 'interrupted':
-            exit_now(sig)                 # a second signal while the interrupted start cleans up
+            exit_now(sig)  # a second signal while the interrupted start cleans up
         state['signals'] += 1
         if state['signals'] > 1:
             raise KeyboardInterrupt
@@ -353,6 +380,7 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     def exit_now(sig: int) -> None:
         print(interrupted_message(name, sig), file=sys.stderr, flush=True)
         os._exit(exit_code(sig))
+
     unraisable = sys.unraisablehook
 
     def on_unraisable(u) -> None:
@@ -361,6 +389,7 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         if isinstance(u.exc_value, StartupInterrupted):
             exit_now(u.exc_value.sig)
         unraisable(u)
+
     sys.unraisablehook = on_unraisable
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, on_signal)
@@ -371,17 +400,19 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     if os.environ.get(PROFILE_ENV):
         # developer aid: NEEDLE_PROFILE=DIR writes DIR/<node>.prof (cProfile of the spin)
         import cProfile
+
         profile = cProfile.Profile()
     try:
         localhost_defaults()
         tune_malloc()
         from rclpy.signals import SignalHandlerOptions
+
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
         executor = make_executor()
         node = factory()
-        if state['interrupted']:      # the signal's exception was held on the way
+        if state['interrupted']:  # the signal's exception was held on the way
             raise StartupInterrupted(state['interrupted'])
-        state['phase'] = 'running'    # constructed: from now on a signal stops it cleanly
+        state['phase'] = 'running'  # constructed: from now on a signal stops it cleanly
         executor.add_node(node)
         if os.environ.get(GC_FREEZE_ENV, '1') != '0':
             # the objects of the start-up (modules, the node, its publishers) live as long
@@ -389,7 +420,7 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
             # objects, 35-65 ms measured in the running cell, at an unpredictable moment)
             gc.collect()
             gc.freeze()
-        gc_pauses().reset()          # ~/stats: the pauses of the run, not of the start
+        gc_pauses().reset()  # ~/stats: the pauses of the run, not of the start
         if profile is not None:
             profile.enable()
         while not state['signals'] and rclpy.ok():
@@ -407,7 +438,7 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
         code = 1
     finally:
         if state['phase'] == 'starting':
-            state['phase'] = 'interrupted'     # a refused or crashed start: a signal now exits
+            state['phase'] = 'interrupted'  # a refused or crashed start: a signal now exits
         if profile is not None:
             profile.disable()
             out = pathlib.Path(os.environ[PROFILE_ENV])

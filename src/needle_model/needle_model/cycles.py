@@ -9,6 +9,7 @@ rcl then skips the missed calls, and the device would lose cycles a real one kee
 simulation steps and publishes each of them at its grid time, like the buffered states
 of a real controller or the queued frames of a real camera.
 """
+
 from __future__ import annotations
 
 import math
@@ -33,7 +34,7 @@ class CycleGrid:
         self.next = float(start) + self.period
 
     @classmethod
-    def covering(cls, period: float, start: float, max_gap: float) -> 'CycleGrid':
+    def covering(cls, period: float, start: float, max_gap: float) -> CycleGrid:
         """A grid catching up gaps of up to ``max_gap`` seconds."""
         return cls(period, start, max(1, math.ceil(max_gap / period - 1e-9)))
 
@@ -43,8 +44,8 @@ class CycleGrid:
             return []
         lag = now - self.next
         n = int(min(max(1, math.floor(lag / P) + 1), self.max_cycles))
-        times = [self.next + k * P for k in range(n - 1)] + [now]   # missed ones on the grid
+        times = [self.next + k * P for k in range(n - 1)] + [now]  # missed ones on the grid
         self.next += n * P
-        if not (now - P < self.next <= now + P):       # clock jump, or a gap past the cap
+        if not (now - P < self.next <= now + P):  # clock jump, or a gap past the cap
             self.next = now + P
         return times

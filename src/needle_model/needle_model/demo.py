@@ -3,6 +3,7 @@
 Pushes the default 22G beveled needle straight 80 mm into a K_T = 2e4 N/m^2 phantom
 in 0.1 mm steps and prints the tip deflection towards the bevel side.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -18,8 +19,9 @@ def insert_straight(k_t=2e4, depth=0.08, step=1e-4, spacing=2.5e-3, needle=None)
     """Yield (depth, tip, model) while pushing the needle straight down +z."""
     needle = needle or Needle()
     L = needle.length
-    model = VirtualSpringsModel(needle, Tissue(k_t, np.array([0.0, 0.0, L]), np.array([0.0, 0.0, 1.0])),
-                                spacing=spacing)
+    model = VirtualSpringsModel(
+        needle, Tissue(k_t, np.array([0.0, 0.0, L]), np.array([0.0, 0.0, 1.0])), spacing=spacing
+    )
     for k in range(int(round(depth / step))):
         model.update(np.array([0.0, 0.0, (k + 1) * step]), np.eye(3))
         yield model.inserted, model.tip_position(), model
@@ -37,12 +39,15 @@ def main(argv=None):
     for D, tip, model in insert_straight(args.k_t, args.depth, spacing=args.spacing):
         if D >= next_print - 1e-9:
             lateral = float(np.hypot(tip[0], tip[1]))
-            print(f'{D * 1e3:9.1f} {lateral * 1e3:14.3f} {model.n_springs:8d} {model.mean_displacement() * 1e3:8.3f}')
+            d_m = model.mean_displacement()
+            print(f'{D * 1e3:9.1f} {lateral * 1e3:14.3f} {model.n_springs:8d} {d_m * 1e3:8.3f}')
             next_print += 0.01
     dt = time.perf_counter() - t0
     lateral = float(np.hypot(tip[0], tip[1]))
-    print(f'tip deflection after {D * 1e3:.1f} mm: {lateral * 1e3:.2f} mm towards the bevel side '
-          f'({model.n_springs} springs, {dt:.2f} s)')
+    print(
+        f'tip deflection after {D * 1e3:.1f} mm: {lateral * 1e3:.2f} mm towards the bevel side '
+        f'({model.n_springs} springs, {dt:.2f} s)'
+    )
     return 0
 
 

@@ -16,15 +16,16 @@ needing ROS to run (cores, scripts and tests use it without importing rclpy).
 
 ``common_node`` is the rclpy half (parameters, QoS, NodeStats, run_node, ...).
 """
+
 from __future__ import annotations
 
 import gc
 import math
 import os
-import time
 import pathlib
 import stat
 import struct
+import time
 
 import numpy as np
 
@@ -105,9 +106,13 @@ def quaternion_to_matrix(q) -> np.ndarray:
     if abs(nq - 1.0) > 1e-3:
         raise ValueError(f'quaternion norm {nq:.4f} is not 1')
     x, y, z, w = q / nq
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def quaternion_z_axes(q) -> np.ndarray:
@@ -128,8 +133,7 @@ def quaternion_z_axes(q) -> np.ndarray:
 def fill_pose(pose, p, R) -> None:
     """Write position p and rotation R into a geometry_msgs/Pose."""
     pose.position.x, pose.position.y, pose.position.z = (float(v) for v in p)
-    pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = \
-        matrix_to_quaternion(R)
+    pose.orientation.x, pose.orientation.y, pose.orientation.z, pose.orientation.w = matrix_to_quaternion(R)
 
 
 def matrix_to_quaternion(R) -> tuple[float, float, float, float]:
@@ -193,7 +197,7 @@ def pose_array_cdr(stamp, frame_id: str, positions, quaternions) -> bytes:
     fid = frame_id.encode() + b'\0'
     head = struct.pack('<4siII', b'\x00\x01\x00\x00', int(stamp.sec), int(stamp.nanosec), len(fid)) + fid
     n = len(positions)
-    body = len(head) - 4                      # CDR alignment counts from after the 4-byte header
+    body = len(head) - 4  # CDR alignment counts from after the 4-byte header
     head += b'\0' * (-body % 4)
     head += struct.pack('<I', n)
     if n == 0:
@@ -249,9 +253,9 @@ def image_cdr(stamp, frame_id: str, image: np.ndarray, encoding: str = 'mono8') 
     head += _cdr_string(frame_id, len(head) - 4)
     head += b'\0' * (-(len(head) - 4) % 4) + struct.pack('<II', h, w)
     head += _cdr_string(encoding, len(head) - 4)
-    head += b'\0'                                         # is_bigendian
+    head += b'\0'  # is_bigendian
     head += b'\0' * (-(len(head) - 4) % 4) + struct.pack('<II', step, a.size)
-    return b''.join((head, a.data))               # the pixels copied once
+    return b''.join((head, a.data))  # the pixels copied once
 
 
 class RawImage:
@@ -272,7 +276,7 @@ class RawImage:
 
         def u32():
             nonlocal off
-            off += -(off - 4) % 4                 # aligned from after the 4-byte header
+            off += -(off - 4) % 4  # aligned from after the 4-byte header
             if off + 4 > n:
                 raise ValueError('truncated Image')
             (v,) = struct.unpack_from('<I', buf, off)
@@ -284,9 +288,10 @@ class RawImage:
             ln = u32()
             if ln == 0 or off + ln > n:
                 raise ValueError('Image string past the end of the message')
-            v = bytes(buf[off:off + ln - 1]).decode(errors='replace')
+            v = bytes(buf[off : off + ln - 1]).decode(errors='replace')
             off += ln
             return v
+
         sec = struct.unpack_from('<i', buf, 4)[0]
         off = 8
         nsec = u32()
@@ -302,7 +307,7 @@ class RawImage:
         size = u32()
         if off + size > n:
             raise ValueError(f'Image data of {size} bytes past the end of the message')
-        self.data = buf[off:off + size]
+        self.data = buf[off : off + size]
 
 
 def last_pose_of_pose_array_cdr(raw: bytes) -> tuple[np.ndarray, np.ndarray]:
@@ -359,6 +364,7 @@ def fastdds_profile_file() -> str:
     needle_cell_<uid>``, mode 0700, checked) and return its path ('' if that is not
     possible: Fast DDS then keeps its defaults)."""
     import tempfile
+
     try:
         d = pathlib.Path(tempfile.gettempdir()) / f'needle_cell_{os.getuid()}'
         d.mkdir(mode=0o700, exist_ok=True)
@@ -394,8 +400,11 @@ def localhost_defaults(environ=None) -> None:
     env.setdefault(DISCOVERY_ENV, 'LOCALHOST')
     if any(env.get(k) for k in PROFILE_ENVS + (TRANSPORT_ENV,)):
         return
-    path = find_config('fastdds.xml') if not env.get(CONFIG_ENV) else \
-        str(pathlib.Path(env[CONFIG_ENV]) / 'fastdds.xml')
+    path = (
+        find_config('fastdds.xml')
+        if not env.get(CONFIG_ENV)
+        else str(pathlib.Path(env[CONFIG_ENV]) / 'fastdds.xml')
+    )
     if not (path and pathlib.Path(path).is_file()):
         path = fastdds_profile_file() if env[DISCOVERY_ENV] == 'LOCALHOST' else ''
     if path:
@@ -408,7 +417,7 @@ MALLOC_MMAP_THRESHOLD = 4 * 1024 * 1024
 MALLOC_TRIM_THRESHOLD = 32 * 1024 * 1024
 MALLOC_ENVS = ('MALLOC_MMAP_THRESHOLD_', 'MALLOC_TRIM_THRESHOLD_', 'GLIBC_TUNABLES')
 TUNE_MALLOC_ENV = 'NEEDLE_TUNE_MALLOC'
-_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3          # mallopt's parameter numbers
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3  # mallopt's parameter numbers
 
 
 def tune_malloc() -> bool:
@@ -427,12 +436,15 @@ def tune_malloc() -> bool:
     try:
         import ctypes
         import ctypes.util
+
         libc = ctypes.CDLL(ctypes.util.find_library('c') or 'libc.so.6')
         mallopt = libc.mallopt
     except (OSError, AttributeError):
         return False
-    return bool(mallopt(_M_MMAP_THRESHOLD, MALLOC_MMAP_THRESHOLD)
-                and mallopt(_M_TRIM_THRESHOLD, MALLOC_TRIM_THRESHOLD))
+    return bool(
+        mallopt(_M_MMAP_THRESHOLD, MALLOC_MMAP_THRESHOLD)
+        and mallopt(_M_TRIM_THRESHOLD, MALLOC_TRIM_THRESHOLD)
+    )
 
 
 def checked_file(name: str, path, suffixes=('.yaml', '.yml'), max_bytes: int = 1_000_000) -> str:
@@ -455,8 +467,7 @@ def checked_file(name: str, path, suffixes=('.yaml', '.yml'), max_bytes: int = 1
     if not stat.S_ISREG(st.st_mode):
         raise SetupError(f'parameter {name} = {path!r} is not a regular file')
     if st.st_size > max_bytes:
-        raise SetupError(f'parameter {name} = {path!r} is {st.st_size} bytes: allowed at most '
-                         f'{max_bytes}')
+        raise SetupError(f'parameter {name} = {path!r} is {st.st_size} bytes: allowed at most {max_bytes}')
     return str(p.resolve())
 
 
@@ -479,8 +490,12 @@ def ms_summary(values_s) -> dict:
     a = a[np.isfinite(a)]
     if not a.size:
         return {'n': 0, 'p50': None, 'p95': None, 'max': None}
-    return {'n': int(a.size), 'p50': round(float(np.percentile(a, 50)), 2),
-            'p95': round(float(np.percentile(a, 95)), 2), 'max': round(float(a.max()), 2)}
+    return {
+        'n': int(a.size),
+        'p50': round(float(np.percentile(a, 50)), 2),
+        'p95': round(float(np.percentile(a, 95)), 2),
+        'max': round(float(a.max()), 2),
+    }
 
 
 class DurationHistogram:
@@ -506,6 +521,7 @@ class DurationHistogram:
 
         def q(f):
             return round((int(np.searchsorted(c, f * n)) + 0.5) * self.bin_s * 1e3, 2)
+
         return {'n': n, 'p50': q(0.5), 'p95': q(0.95), 'max': round(float(self.max_s) * 1e3, 2)}
 
 
@@ -539,8 +555,14 @@ class GcPauses:
             self.max_s[g] = max(self.max_s[g], d)
 
     def summary(self) -> dict:
-        return {f'gen{g}': {'n': self.count[g], 'total_ms': round(self.total_s[g] * 1e3, 2),
-                            'max_ms': round(self.max_s[g] * 1e3, 3)} for g in range(3)}
+        return {
+            f'gen{g}': {
+                'n': self.count[g],
+                'total_ms': round(self.total_s[g] * 1e3, 2),
+                'max_ms': round(self.max_s[g] * 1e3, 3),
+            }
+            for g in range(3)
+        }
 
 
 _GC_PAUSES = None

@@ -31,4 +31,5 @@ class ConvergenceError(NeedleModelError, RuntimeError):
         self.tolerance = tolerance
         super().__init__(
             f'spring planes did not converge: change {residual:.3e} after '
-            f'{iterations} iterations (tolerance {tolerance:.1e})')
+            f'{iterations} iterations (tolerance {tolerance:.1e})'
+        )

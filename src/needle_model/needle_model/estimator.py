@@ -7,6 +7,7 @@ component along the needle removed (a point anywhere along the shaft constrains 
 the lateral shape). The sensitivity of the shape to K_T comes from the same banded
 factorisation as the solve: K_T enters the spring rows and the bevel load linearly.
 """
+
 from __future__ import annotations
 
 import math
@@ -21,9 +22,9 @@ from .errors import InvalidInput, InvalidParameter
 @dataclass
 class FitResult:
     k_t: float
-    std: float              # standard deviation of the estimate, N/m^2 (linearised)
-    std_log: float          # standard deviation of log K_T (the fitted parameter)
-    residual_rms: float     # RMS lateral residual, m
+    std: float  # standard deviation of the estimate, N/m^2 (linearised)
+    std_log: float  # standard deviation of log K_T (the fitted parameter)
+    residual_rms: float  # RMS lateral residual, m
     iterations: int
     converged: bool
     at_bound: bool
@@ -42,7 +43,7 @@ def _samples(model, step=2e-4):
 def _eval(coef, k, u):
     c = coef[k]
     uu = u[:, None]
-    return c[:, 0] + c[:, 1] * uu + c[:, 2] * uu ** 2 + c[:, 3] * uu ** 3
+    return c[:, 0] + c[:, 1] * uu + c[:, 2] * uu**2 + c[:, 3] * uu**3
 
 
 def _nearest(model, pts):
@@ -58,7 +59,7 @@ def _nearest(model, pts):
     idx = np.argmin(np.einsum('ijk,ijk->ij', d, d), axis=1)
     last = len(shape) - 2
     best = None
-    for a in (np.maximum(idx - 1, 0), np.minimum(idx, last)):   # the two chords at idx
+    for a in (np.maximum(idx - 1, 0), np.minimum(idx, last)):  # the two chords at idx
         s0 = shape[a]
         v = shape[a + 1] - s0
         vv = np.maximum(np.einsum('ij,ij->i', v, v), 1e-300)
@@ -83,19 +84,19 @@ def _shape_sensitivity(model):
     k = model.k_t
     if k <= 0:
         return np.zeros_like(model.coef)
-    x = model.coef.ravel()
     n = rhs.size
     r = np.zeros(n)
     if N:
         from .frames import plane_basis
+
         e1, e2 = plane_basis(model.normals)
-        kappa = k * model.weights() * model.H ** 3 / (6.0 * model.EI)
+        kappa = k * model.weights() * model.H**3 / (6.0 * model.EI)
         el = model.coef[1:, 0, :] - model.rest
         base = 6 + 12 * np.arange(N)
         r[base + 9] = kappa / k * np.einsum('ij,ij->i', e1, el)
         r[base + 10] = kappa / k * np.einsum('ij,ij->i', e2, el)
     # the bevel load is proportional to K_T: d rhs / dK = rhs_tip / K
-    r[n - 6:] = -rhs[n - 6:] / k
+    r[n - 6 :] = -rhs[n - 6 :] / k
     dx = banded.solve_banded(N, vals, -r)
     return dx.reshape(model.coef.shape)
 
@@ -109,10 +110,21 @@ def shape_sensitivity(model):
     """d coef / d K_T with the planes and lengths held (compiled ``_shape_sensitivity``)."""
     _, _, f, m = model.tip_load_vectors()
     dcoef, info = kernels.shape_sensitivity(
-        model.coef, model.seglen, np.ascontiguousarray(model.normals, dtype=float),
-        np.ascontiguousarray(model.rest, dtype=float), model.depth, model.spring_stiffness(),
-        float(model.k_t), model.p_base, model.R_base, np.ascontiguousarray(model.R_tip),
-        model.H, model.EI, float(f), float(m))
+        model.coef,
+        model.seglen,
+        np.ascontiguousarray(model.normals, dtype=float),
+        np.ascontiguousarray(model.rest, dtype=float),
+        model.depth,
+        model.spring_stiffness(),
+        float(model.k_t),
+        model.p_base,
+        model.R_base,
+        np.ascontiguousarray(model.R_tip),
+        model.H,
+        model.EI,
+        float(f),
+        float(m),
+    )
     if info:
         raise np.linalg.LinAlgError(f'singular virtual-springs matrix (zero pivot {info})')
     return dcoef
@@ -123,28 +135,43 @@ def residuals(model, pts, sigma, with_jacobian=True):
     derivative with respect to log K_T (M*3,). Compiled (``kernels.fit_residuals``);
     ``residuals_reference`` is the numpy / LAPACK reference."""
     dcoef = shape_sensitivity(model) if with_jacobian else np.zeros_like(model.coef)
-    return kernels.fit_residuals(model.coef, model.seglen, model.H, _samples_s(model),
-                                 np.ascontiguousarray(pts, dtype=float), float(sigma), dcoef,
-                                 float(model.k_t), bool(with_jacobian))
+    return kernels.fit_residuals(
+        model.coef,
+        model.seglen,
+        model.H,
+        _samples_s(model),
+        np.ascontiguousarray(pts, dtype=float),
+        float(sigma),
+        dcoef,
+        float(model.k_t),
+        bool(with_jacobian),
+    )
 
 
 def residuals_reference(model, pts, sigma, with_jacobian=True):
     """``residuals`` on numpy and LAPACK (the reference)."""
     (a, t, q, tg), (k, u) = _nearest(model, pts)
     lat = pts - q
-    lat -= np.einsum('ij,ij->i', lat, tg)[:, None] * tg          # (I - tg tg^T)(p - q)
+    lat -= np.einsum('ij,ij->i', lat, tg)[:, None] * tg  # (I - tg tg^T)(p - q)
     r = lat / sigma
     if not with_jacobian:
         return r.ravel(), np.zeros(r.size)
     dshape = _eval(_shape_sensitivity(model), k, u)
     dq = (1 - t)[:, None] * dshape[a] + t[:, None] * dshape[a + 1]
     dq -= np.einsum('ij,ij->i', dq, tg)[:, None] * tg
-    J = -dq * (model.k_t / sigma)                                  # d r / d log K_T
+    J = -dq * (model.k_t / sigma)  # d r / d log K_T
     return r.ravel(), J.ravel()
 
 
-def fit_stiffness(model, points, sigma: float, k0: float | None = None,
-                  bounds=(1.0, 1e9), max_iter: int = 30, step_tol: float = 1e-6) -> FitResult:
+def fit_stiffness(
+    model,
+    points,
+    sigma: float,
+    k0: float | None = None,
+    bounds=(1.0, 1e9),
+    max_iter: int = 30,
+    step_tol: float = 1e-6,
+) -> FitResult:
     """Fit K_T of ``model`` (a VirtualSpringsModel, left unchanged) to ``points`` (M, 3).
 
     ``sigma`` is the measurement noise (m). Returns the estimate, its standard deviation

@@ -4,6 +4,7 @@ Conventions: a rotation is a 3x3 matrix whose columns are the frame's x, y, z ax
 in the world frame. A twist is [v, w] (6,), linear first. Body-frame twists move a
 pose (p, R) as p += R v dt, R = R exp([w] dt).
 """
+
 from __future__ import annotations
 
 import math
@@ -112,9 +113,7 @@ def rotate_frame_to(R: np.ndarray, t_new: np.ndarray) -> np.ndarray:
     x0, x1, x2 = x0 - d * bx, x1 - d * by, x2 - d * bz
     nx = 1.0 / math.sqrt(x0 * x0 + x1 * x1 + x2 * x2)
     x0, x1, x2 = x0 * nx, x1 * nx, x2 * nx
-    return np.array([[x0, by * x2 - bz * x1, bx],
-                     [x1, bz * x0 - bx * x2, by],
-                     [x2, bx * x1 - by * x0, bz]])
+    return np.array([[x0, by * x2 - bz * x1, bx], [x1, bz * x0 - bx * x2, by], [x2, bx * x1 - by * x0, bz]])
 
 
 def orthonormalize(R: np.ndarray) -> np.ndarray:

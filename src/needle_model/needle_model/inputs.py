@@ -15,6 +15,7 @@ watches the run refuse the same junk with the same words.
 * ``header_frame_id``: the frame_id of a serialized stamped message (a raw
   subscription's bytes), for ``frame_problem``.
 """
+
 from __future__ import annotations
 
 import math
@@ -42,8 +43,10 @@ def point_problem(what: str, xyz) -> str:
     if len(v) != 3:
         return f'{what} has {len(v)} coordinates: allowed 3'
     if not all(math.isfinite(c) and abs(c) <= MAX_COORDINATE for c in v):
-        return (f'{what} ({", ".join(f"{c:g}" for c in v)}) m: allowed 3 finite coordinates '
-                f'within +-{MAX_COORDINATE:g} m')
+        return (
+            f'{what} ({", ".join(f"{c:g}" for c in v)}) m: allowed 3 finite coordinates '
+            f'within +-{MAX_COORDINATE:g} m'
+        )
     return ''
 
 
@@ -69,4 +72,4 @@ def header_frame_id(raw: bytes) -> str:
     (n,) = struct.unpack_from('<I', raw, 12)
     if n == 0 or 16 + n > len(raw):
         raise ValueError('header frame_id past the end of the message')
-    return bytes(raw[16:16 + n - 1]).decode(errors='replace')
+    return bytes(raw[16 : 16 + n - 1]).decode(errors='replace')

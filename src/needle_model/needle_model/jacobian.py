@@ -15,6 +15,7 @@ rows are the tip screw in the tip frame. Two methods:
 * ``fd``: every column by full re-solves of perturbed copies (central differences,
   insertion forwards, docs/model.md). The reference.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -76,7 +77,7 @@ def jacobian_fd(model, eps: float = 1e-6, eps_ins: float = 1e-6):
 def _tip_point(coef, lam_last):
     u = lam_last
     c = coef[-1]
-    return c[0] + c[1] * u + c[2] * u * u + c[3] * u ** 3
+    return c[0] + c[1] * u + c[2] * u * u + c[3] * u**3
 
 
 class _Linearisation:
@@ -95,34 +96,38 @@ class _Linearisation:
         self.lam = self.L / self.H
         w = model.weights()
         k_s = model.spring_stiffness()
-        self.kappa = k_s * w * self.H ** 3 / (6.0 * model.EI)
-        self.dkappa_dL = (k_s[-1] if k_s.size else model.k_t) * self.H ** 3 / (6.0 * model.EI)   # last spring only
+        self.kappa = k_s * w * self.H**3 / (6.0 * model.EI)
+        self.dkappa_dL = (
+            (k_s[-1] if k_s.size else model.k_t) * self.H**3 / (6.0 * model.EI)
+        )  # last spring only
         N = self.N
         c = self.c
         if N:
             self.n = model.normals
             from .frames import plane_basis
+
             self.e1, self.e2 = plane_basis(self.n)
-            self.el = c[1:, 0, :] - model.rest                       # c0_{i+1} - p0_i
+            self.el = c[1:, 0, :] - model.rest  # c0_{i+1} - p0_i
             q = (c[1:, 3, :] - c[:-1, 3, :]) + self.kappa[:, None] * self.el
             self.qn = np.einsum('ij,ij->i', q, self.n)
             c1 = c[1:, 1, :]
             self.c1norm = np.linalg.norm(c1, axis=1)
         from .model import _GL_W, _GL_X
+
         self.gx, self.gw = _GL_X, _GL_W
         u = self.lam[:, None] * self.gx[None, :]
         d = c[:, 1, None, :] + 2 * c[:, 2, None, :] * u[..., None] + 3 * c[:, 3, None, :] * (u * u)[..., None]
         self.u = u
-        self.sp = d                                                   # H S'(u), (S, 4, 3)
-        self.speed = np.linalg.norm(d, axis=2)                       # H |S'|
-        self.that = d / self.speed[..., None]                         # unit tangents at the nodes
+        self.sp = d  # H S'(u), (S, 4, 3)
+        self.speed = np.linalg.norm(d, axis=2)  # H |S'|
+        self.that = d / self.speed[..., None]  # unit tangents at the nodes
         Bm = np.empty(u.shape + (3,))
         Bm[..., 0] = 1.0
         Bm[..., 1] = 2.0 * u
         Bm[..., 2] = 3.0 * u * u
-        self.Bm = Bm                                                  # d(H S') / d(c1, c2, c3)
-        self.d2 = 2 * c[:, None, 2, :] + 6 * c[:, None, 3, :] * u[..., None]   # d(H S') / du
-        self.arc_rate = (self.speed / self.H) @ self.gw               # |S'| integrated, (S,)
+        self.Bm = Bm  # d(H S') / d(c1, c2, c3)
+        self.d2 = 2 * c[:, None, 2, :] + 6 * c[:, None, 3, :] * u[..., None]  # d(H S') / du
+        self.arc_rate = (self.speed / self.H) @ self.gw  # |S'| integrated, (S,)
 
     def residual_derivative(self, dn, dL):
         """d(A x - b) for plane and length changes at fixed x, (K, n)."""
@@ -135,8 +140,8 @@ class _Linearisation:
         if N:
             lam = self.lam[:N]
             ci = c[:N]
-            blk = out[:, 6:6 + 12 * N].reshape(K, N, 12)
-            dC0 = ci[:, 1] + 2 * lam[:, None] * ci[:, 2] + 3 * (lam ** 2)[:, None] * ci[:, 3]
+            blk = out[:, 6 : 6 + 12 * N].reshape(K, N, 12)
+            dC0 = ci[:, 1] + 2 * lam[:, None] * ci[:, 2] + 3 * (lam**2)[:, None] * ci[:, 3]
             dC1 = 2 * ci[:, 2] + 6 * lam[:, None] * ci[:, 3]
             dC2 = 6 * ci[:, 3]
             dl = dlam[:, :N, None]
@@ -153,7 +158,7 @@ class _Linearisation:
             # plane rows
             blk[:, :, 11] = np.einsum('kij,ij->ki', dn, self.el)
         # tip moment rows: 2 c2 + 6 lam c3
-        out[:, 12 * S - 3:] = 6.0 * dlam[:, N, None] * c[N, 3][None]
+        out[:, 12 * S - 3 :] = 6.0 * dlam[:, N, None] * c[N, 3][None]
         return out
 
     def normals_derivative(self, dc):
@@ -164,9 +169,9 @@ class _Linearisation:
 
     def arc_derivative(self, dc, dL):
         """d arc_i for coefficient and length changes, (K, S)."""
-        du = (dL / self.H)[:, :, None] * self.gx[None, None, :]                      # (K, S, 4)
-        dd = self.Bm[None] @ dc[:, :, 1:, :] + du[..., None] * self.d2[None]         # (K, S, 4, 3)
-        dspeed = np.einsum('ksqj,sqj->ksq', dd, self.that)                           # d(H |S'|)
+        du = (dL / self.H)[:, :, None] * self.gx[None, None, :]  # (K, S, 4)
+        dd = self.Bm[None] @ dc[:, :, 1:, :] + du[..., None] * self.d2[None]  # (K, S, 4, 3)
+        dspeed = np.einsum('ksqj,sqj->ksq', dd, self.that)  # d(H |S'|)
         return dL * self.arc_rate[None] + (dspeed @ self.gw) * (self.L / self.H)[None]
 
     def length_update(self, dc, dL):
@@ -191,11 +196,25 @@ def jacobian_fast(model, passes: int = 30, tol: float = 1e-4):
     _, _, f, mtip = model.tip_load_vectors()
     fw, iw = kernels.workspace(*kernels.jacobian_sizes(model.coef.size))
     J, g, npass = kernels.jacobian_fast(
-        model.coef, model.seglen, np.ascontiguousarray(model.normals, dtype=float),
-        np.ascontiguousarray(model.rest, dtype=float), model.depth, model.spring_stiffness(),
-        model.k_t, np.ascontiguousarray(model.R_base), np.ascontiguousarray(model.R_tip),
-        model.H, model.EI, float(f), float(mtip), model.plane_update == 'frozen', int(passes),
-        float(tol), fw, iw)
+        model.coef,
+        model.seglen,
+        np.ascontiguousarray(model.normals, dtype=float),
+        np.ascontiguousarray(model.rest, dtype=float),
+        model.depth,
+        model.spring_stiffness(),
+        model.k_t,
+        np.ascontiguousarray(model.R_base),
+        np.ascontiguousarray(model.R_tip),
+        model.H,
+        model.EI,
+        float(f),
+        float(mtip),
+        model.plane_update == 'frozen',
+        int(passes),
+        float(tol),
+        fw,
+        iw,
+    )
     if npass < 0:
         raise np.linalg.LinAlgError(f'singular virtual-springs matrix (zero pivot {-npass})')
     model._jacobian_passes = npass
@@ -232,9 +251,9 @@ def jacobian_fast_reference(model, passes: int = 30, tol: float = 1e-4):
         whose frame does not move while dc = 0, are skipped."""
         out = np.zeros((K, 3, 3))
         dlam = dL[:, N] / model.H
-        c = model.coef[None] + h * dc                                   # (K, S, 4, 3)
+        c = model.coef[None] + h * dc  # (K, S, 4, 3)
         lt = (lam_last + h * dlam)[:, None]
-        t_tip = c[:, -1, 1] + 2 * c[:, -1, 2] * lt + 3 * c[:, -1, 3] * lt ** 2
+        t_tip = c[:, -1, 1] + 2 * c[:, -1, 2] * lt + 3 * c[:, -1, 3] * lt**2
         tg = np.empty((K, N + 2, 3))
         tg[:, 1:-1] = c[:, 1:, 1, :]
         tg[:, -1] = t_tip
@@ -249,10 +268,11 @@ def jacobian_fast_reference(model, passes: int = 30, tol: float = 1e-4):
     def load_rhs(rates):
         # the bevel load turns with the tip frame (roll, and the frame carried along)
         Bt = B.copy()
-        dy = rates[:, :, 1].T                                           # (3, K)
-        Bt[n - 6:n - 3] = -f * dy * model.H ** 3 / (6.0 * model.EI)
-        Bt[n - 3:] = -mtip * dy * model.H ** 2 / model.EI
+        dy = rates[:, :, 1].T  # (3, K)
+        Bt[n - 6 : n - 3] = -f * dy * model.H**3 / (6.0 * model.EI)
+        Bt[n - 3 :] = -mtip * dy * model.H**2 / model.EI
         return Bt
+
     S = N + 1
     lin = _Linearisation(model)
     dc = np.zeros((K,) + shape)
@@ -273,8 +293,9 @@ def jacobian_fast_reference(model, passes: int = 30, tol: float = 1e-4):
         X = lu.solve(Bk - r.T)
         new = X.T.reshape((K,) + shape)
         flat_new = np.abs(new.reshape(K, -1))
-        delta = float((np.abs((new - dc).reshape(K, -1)).max(axis=1)
-                       / np.maximum(flat_new.max(axis=1), 1e-300)).max())   # worst column
+        delta = float(
+            (np.abs((new - dc).reshape(K, -1)).max(axis=1) / np.maximum(flat_new.max(axis=1), 1e-300)).max()
+        )  # worst column
         dc = new
         if delta < tol:
             break
@@ -290,12 +311,12 @@ def jacobian_fast_reference(model, passes: int = 30, tol: float = 1e-4):
     nrm = np.linalg.norm(el, axis=1)
     safe = np.where(nrm > 1e-300, nrm, 1.0)
     c_last = coef[-1]
-    tan_last = (c_last[1] + 2 * c_last[2] * lam_last + 3 * c_last[3] * lam_last ** 2) / model.H
+    tan_last = (c_last[1] + 2 * c_last[2] * lam_last + 3 * c_last[3] * lam_last**2) / model.H
     rates = frame_rates(dc, dL)
     for k, col in enumerate(RHS_COLS):
         dtip = _tip_point(dc[k], lam_last) + tan_last * dL[k, N]
         J[:3, col] = R_tip.T @ dtip
-        W = R_tip.T @ rates[k]                       # skew: the tip rotation rate, tip frame
+        W = R_tip.T @ rates[k]  # skew: the tip rotation rate, tip frame
         J[3:, col] = 0.5 * np.array([W[2, 1] - W[1, 2], W[0, 2] - W[2, 0], W[1, 0] - W[0, 1]])
         if w.size:
             de = dc[k, 1:, 0, :]
@@ -304,7 +325,7 @@ def jacobian_fast_reference(model, passes: int = 30, tol: float = 1e-4):
             num = float(w @ nrm)
             den = float(w.sum())
             dnum = float(w @ (np.einsum('ij,ij->i', el, de) / safe) + dw @ nrm)
-            g[col] = dnum / den - num * dw.sum() / den ** 2
+            g[col] = dnum / den - num * dw.sum() / den**2
     return J, g
 
 

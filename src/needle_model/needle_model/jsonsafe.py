@@ -7,6 +7,7 @@ None, recursively, and numpy scalars and arrays to Python numbers and lists; ``d
 writes that with ``allow_nan=False``, so a value it missed raises instead of being
 written as junk.
 """
+
 from __future__ import annotations
 
 import json

@@ -29,6 +29,7 @@ with. What is here, and why: at N = 32 one fixed-point pass is about 25 numpy ca
 Compiled once per machine into ``__pycache__`` beside this file (``cache=True``); a new
 process loads the machine code from there.
 """
+
 from __future__ import annotations
 
 import math
@@ -38,16 +39,16 @@ import numpy as np
 from numba import njit
 
 KL, KU = 7, 8
-KV = KL + KU                 # row of the diagonal in band storage
+KV = KL + KU  # row of the diagonal in band storage
 LDAB = 2 * KL + KU + 1
 
 _x, _w = np.polynomial.legendre.leggauss(4)
-GL_X = 0.5 * (_x + 1.0)      # 4-point Gauss-Legendre rule on [0, 1]
+GL_X = 0.5 * (_x + 1.0)  # 4-point Gauss-Legendre rule on [0, 1]
 GL_W = 0.5 * _w
 del _x, _w
 
 ST_OK, ST_CAP, ST_NONFINITE, ST_OPPOSITE, ST_SINGULAR = 0, 1, 2, 3, 4
-CHORD_SMALL = 1e-4           # plane (rad) / length (per spacing) change a chord step absorbs
+CHORD_SMALL = 1e-4  # plane (rad) / length (per spacing) change a chord step absorbs
 
 
 # ---------------------------------------------------------------------------- band LU
@@ -80,7 +81,7 @@ def gbtrf(ab, piv):
             for i in range(KL):
                 a[_U(j + KV) * LD + _U(i)] = 0.0
         km = min(KL, n - 1 - j)
-        cj = _U(j) * LD + _U(KV)             # flat index of the diagonal of column j
+        cj = _U(j) * LD + _U(KV)  # flat index of the diagonal of column j
         jp = 0
         amax = abs(a[cj])
         for i in range(1, km + 1):
@@ -103,7 +104,7 @@ def gbtrf(ab, piv):
                 for i in range(1, km + 1):
                     v = a[cj + _U(i)] * r
                     a[cj + _U(i)] = v
-                    if v != 0.0:           # the band is sparse: about 3 of 7 are not
+                    if v != 0.0:  # the band is sparse: about 3 of 7 are not
                         rows[cnt] = _U(i)
                         mult[cnt] = v
                         cnt += 1
@@ -196,13 +197,13 @@ def compress_lu(ab, fw=None, iw=None):
         iw = np.empty(ni, dtype=np.int64)
     if fw is None:
         fw = np.empty(nf)
-    lptr = iw[0:n + 1]
-    uptr = iw[n + 1:2 * n + 2]
-    lrow = iw[2 * n + 2:2 * n + 2 + n * KL]
-    urow = iw[2 * n + 2 + n * KL:ni]
-    lval = fw[0:n * KL]
-    uval = fw[n * KL:n * (KL + KV)]
-    diag = fw[n * (KL + KV):nf]
+    lptr = iw[0 : n + 1]
+    uptr = iw[n + 1 : 2 * n + 2]
+    lrow = iw[2 * n + 2 : 2 * n + 2 + n * KL]
+    urow = iw[2 * n + 2 + n * KL : ni]
+    lval = fw[0 : n * KL]
+    uval = fw[n * KL : n * (KL + KV)]
+    diag = fw[n * (KL + KV) : nf]
     lptr[0] = 0
     uptr[0] = 0
     nl = 0
@@ -326,38 +327,38 @@ def assemble_band(lam, kappa, e1, e2, nrm, ab):
         l2 = l * l
         l3 = l2 * l
         for j in range(3):
-            r = r0 + j                                  # C0
+            r = r0 + j  # C0
             ab[c0 + j, KV + r - c0 - j] = 1.0
             ab[c0 + 3 + j, KV + r - c0 - 3 - j] = l
             ab[c0 + 6 + j, KV + r - c0 - 6 - j] = l2
             ab[c0 + 9 + j, KV + r - c0 - 9 - j] = l3
             ab[c0 + 12 + j, KV + r - c0 - 12 - j] = -1.0
-            r = r0 + 3 + j                              # C1
+            r = r0 + 3 + j  # C1
             ab[c0 + 3 + j, KV + r - c0 - 3 - j] = 1.0
             ab[c0 + 6 + j, KV + r - c0 - 6 - j] = 2.0 * l
             ab[c0 + 9 + j, KV + r - c0 - 9 - j] = 3.0 * l2
             ab[c0 + 15 + j, KV + r - c0 - 15 - j] = -1.0
-            r = r0 + 6 + j                              # C2
+            r = r0 + 6 + j  # C2
             ab[c0 + 6 + j, KV + r - c0 - 6 - j] = 2.0
             ab[c0 + 9 + j, KV + r - c0 - 9 - j] = 6.0 * l
             ab[c0 + 18 + j, KV + r - c0 - 18 - j] = -2.0
         k = kappa[i]
         for j in range(3):
-            r = r0 + 9                                  # shear, e1
+            r = r0 + 9  # shear, e1
             ab[c0 + 9 + j, KV + r - c0 - 9 - j] = -e1[i, j]
             ab[c0 + 21 + j, KV + r - c0 - 21 - j] = e1[i, j]
             ab[c0 + 12 + j, KV + r - c0 - 12 - j] = k * e1[i, j]
-            r = r0 + 10                                 # shear, e2
+            r = r0 + 10  # shear, e2
             ab[c0 + 9 + j, KV + r - c0 - 9 - j] = -e2[i, j]
             ab[c0 + 21 + j, KV + r - c0 - 21 - j] = e2[i, j]
             ab[c0 + 12 + j, KV + r - c0 - 12 - j] = k * e2[i, j]
-            r = r0 + 11                                 # plane
+            r = r0 + 11  # plane
             ab[c0 + 12 + j, KV + r - c0 - 12 - j] = nrm[i, j]
     lt = 6.0 * lam[N]
     for j in range(3):
-        ab[n - 3 + j, KV - 3] = 1.0                     # row n-6+j, col n-3+j
-        ab[n - 6 + j, KV + 3] = 2.0                     # row n-3+j, col n-6+j
-        ab[n - 3 + j, KV] = lt                          # row n-3+j, col n-3+j
+        ab[n - 3 + j, KV - 3] = 1.0  # row n-6+j, col n-3+j
+        ab[n - 6 + j, KV + 3] = 2.0  # row n-3+j, col n-6+j
+        ab[n - 3 + j, KV] = lt  # row n-3+j, col n-3+j
 
 
 @njit(cache=True)
@@ -394,12 +395,15 @@ def residual(lam, kappa, e1, e2, nrm, rhs, x, out):
         l2 = l * l
         l3 = l2 * l
         for j in range(3):
-            out[r0 + j] = rhs[r0 + j] - (x[a + j] + l * x[a + 3 + j] + l2 * x[a + 6 + j]
-                                         + l3 * x[a + 9 + j] - x[b + j])
-            out[r0 + 3 + j] = rhs[r0 + 3 + j] - (x[a + 3 + j] + 2.0 * l * x[a + 6 + j]
-                                                 + 3.0 * l2 * x[a + 9 + j] - x[b + 3 + j])
-            out[r0 + 6 + j] = rhs[r0 + 6 + j] - (2.0 * x[a + 6 + j] + 6.0 * l * x[a + 9 + j]
-                                                 - 2.0 * x[b + 6 + j])
+            out[r0 + j] = rhs[r0 + j] - (
+                x[a + j] + l * x[a + 3 + j] + l2 * x[a + 6 + j] + l3 * x[a + 9 + j] - x[b + j]
+            )
+            out[r0 + 3 + j] = rhs[r0 + 3 + j] - (
+                x[a + 3 + j] + 2.0 * l * x[a + 6 + j] + 3.0 * l2 * x[a + 9 + j] - x[b + 3 + j]
+            )
+            out[r0 + 6 + j] = rhs[r0 + 6 + j] - (
+                2.0 * x[a + 6 + j] + 6.0 * l * x[a + 9 + j] - 2.0 * x[b + 6 + j]
+            )
         s1 = 0.0
         s2 = 0.0
         s3 = 0.0
@@ -555,8 +559,31 @@ def transport(R0, coef, lam_last, out):
 
 # ---------------------------------------------------------------------------- the solve
 @njit(cache=True)
-def _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H, cfac, sm, f, m,
-                 lam, kappa, e1, e2, rhs, ab, piv, x, chord, work):
+def _linear_pass(
+    seglen,
+    normals,
+    rest,
+    depth,
+    ks,
+    p_base,
+    R_base,
+    R_tip,
+    H,
+    cfac,
+    sm,
+    f,
+    m,
+    lam,
+    kappa,
+    e1,
+    e2,
+    rhs,
+    ab,
+    piv,
+    x,
+    chord,
+    work,
+):
     """Assemble and solve one linear system (factor, or a chord step with the LU in ab).
     Returns (info, step): info != 0 for a zero pivot; x is overwritten with the solution."""
     S = seglen.shape[0]
@@ -591,9 +618,32 @@ def _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H, cfa
 
 
 @njit(cache=True)
-def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, coef,
-                      H, EI, L, tol, f, m, cap, frozen, loaded, init_frame, final_linear,
-                      overrun, chord_geo=True, fw=None, iw=None):
+def solve_fixed_point(
+    seglen,
+    normals,
+    rest,
+    depth,
+    ks,
+    p_base,
+    R_base,
+    R_tip,
+    coef,
+    H,
+    EI,
+    L,
+    tol,
+    f,
+    m,
+    cap,
+    frozen,
+    loaded,
+    init_frame,
+    final_linear,
+    overrun,
+    chord_geo=True,
+    fw=None,
+    iw=None,
+):
     """The iteration of ``VirtualSpringsModel.solve`` (its docstring), in place on the
     arrays seglen (S,), normals (N, 3), R_tip (3, 3) and coef (S, 4, 3).
 
@@ -606,8 +656,8 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
     S = seglen.shape[0]
     N = S - 1
     n = 12 * S
-    cfac = H ** 3 / (6.0 * EI)
-    sm = H ** 2 / EI
+    cfac = H**3 / (6.0 * EI)
+    sm = H**2 / EI
     lam = np.empty(S)
     kappa = np.empty(N)
     e1 = np.empty((N, 3))
@@ -617,7 +667,7 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
         ab = np.empty((n, LDAB))
         piv = np.empty(n, dtype=np.int64)
     else:
-        ab = fw[0:n * LDAB].reshape(n, LDAB)
+        ab = fw[0 : n * LDAB].reshape(n, LDAB)
         piv = iw[0:n]
     x = np.empty(n)
     work = np.empty(n)
@@ -636,9 +686,31 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
     acc_geo = 0.0
     change = 0.0
     for it in range(1, cap + 1):
-        info, step = _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H,
-                                  cfac, sm, f, m, lam, kappa, e1, e2, rhs, ab, piv, x, chord,
-                                  work)
+        info, step = _linear_pass(
+            seglen,
+            normals,
+            rest,
+            depth,
+            ks,
+            p_base,
+            R_base,
+            R_tip,
+            H,
+            cfac,
+            sm,
+            f,
+            m,
+            lam,
+            kappa,
+            e1,
+            e2,
+            rhs,
+            ab,
+            piv,
+            x,
+            chord,
+            work,
+        )
         if info != 0:
             return ST_SINGULAR, it, change, overrun, transported, info
         cflat[:] = x
@@ -661,8 +733,9 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
                 t1 /= r
                 t2 /= r
                 if not frozen:
-                    change = max(change, abs(t0 - normals[i, 0]), abs(t1 - normals[i, 1]),
-                                 abs(t2 - normals[i, 2]))
+                    change = max(
+                        change, abs(t0 - normals[i, 0]), abs(t1 - normals[i, 1]), abs(t2 - normals[i, 2])
+                    )
                     normals[i, 0] = t0
                     normals[i, 1] = t1
                     normals[i, 2] = t2
@@ -691,8 +764,7 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
             # chord step is then exact to that order) and its corrections contract
             was_chord = chord
             acc_geo = acc_geo + geo if was_chord else geo
-            chord = N > 0 and (geo < 0.5 * prev_geo or (
-                acc_geo < CHORD_SMALL and step < 0.5 * prev_step))
+            chord = N > 0 and (geo < 0.5 * prev_geo or (acc_geo < CHORD_SMALL and step < 0.5 * prev_step))
             prev_step = step if was_chord else np.inf
         else:
             chord = N > 0 and change < 0.5 * prev_change
@@ -702,8 +774,9 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
             transport(R_base, coef, seglen[N] / H, Rt)
             transported = True
             if loaded:
-                dy = max(abs(Rt[0, 1] - R_tip[0, 1]), abs(Rt[1, 1] - R_tip[1, 1]),
-                         abs(Rt[2, 1] - R_tip[2, 1]))
+                dy = max(
+                    abs(Rt[0, 1] - R_tip[0, 1]), abs(Rt[1, 1] - R_tip[1, 1]), abs(Rt[2, 1] - R_tip[2, 1])
+                )
                 R_tip[:, :] = Rt
                 if dy >= tol:
                     change = dy
@@ -715,9 +788,31 @@ def solve_fixed_point(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, c
                 R_tip[:, :] = Rt
             return ST_OK, it, change, overrun, transported, 0
     if final_linear:
-        info, step = _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H,
-                                  cfac, sm, f, m, lam, kappa, e1, e2, rhs, ab, piv, x, False,
-                                  work)
+        info, step = _linear_pass(
+            seglen,
+            normals,
+            rest,
+            depth,
+            ks,
+            p_base,
+            R_base,
+            R_tip,
+            H,
+            cfac,
+            sm,
+            f,
+            m,
+            lam,
+            kappa,
+            e1,
+            e2,
+            rhs,
+            ab,
+            piv,
+            x,
+            False,
+            work,
+        )
         if info != 0:
             return ST_SINGULAR, cap, change, overrun, transported, info
         cflat[:] = x
@@ -734,10 +829,31 @@ def solve_linear_system(seglen, normals, rest, depth, ks, p_base, R_base, R_tip,
     N = S - 1
     n = 12 * S
     x = np.empty(n)
-    info, _ = _linear_pass(seglen, normals, rest, depth, ks, p_base, R_base, R_tip, H,
-                           H ** 3 / (6.0 * EI), H ** 2 / EI, f, m, np.empty(S), np.empty(N),
-                           np.empty((N, 3)), np.empty((N, 3)), np.empty(n), np.empty((n, LDAB)),
-                           np.empty(n, dtype=np.int64), x, False, np.empty(n))
+    info, _ = _linear_pass(
+        seglen,
+        normals,
+        rest,
+        depth,
+        ks,
+        p_base,
+        R_base,
+        R_tip,
+        H,
+        H**3 / (6.0 * EI),
+        H**2 / EI,
+        f,
+        m,
+        np.empty(S),
+        np.empty(N),
+        np.empty((N, 3)),
+        np.empty((N, 3)),
+        np.empty(n),
+        np.empty((n, LDAB)),
+        np.empty(n, dtype=np.int64),
+        x,
+        False,
+        np.empty(n),
+    )
     return x, info
 
 
@@ -829,7 +945,7 @@ def _frame_rates(coef, dc, dL, lam_last, H, rot_p, R_tip, h, only_rotations, out
             c1 = coef[N, 1, j] + h * dc[k, N, 1, j]
             c2 = coef[N, 2, j] + h * dc[k, N, 2, j]
             c3 = coef[N, 3, j] + h * dc[k, N, 3, j]
-            tg[S, j] = c1 + 2.0 * c2 * lt + 3.0 * c3 * lt ** 2
+            tg[S, j] = c1 + 2.0 * c2 * lt + 3.0 * c3 * lt**2
         r = math.sqrt(tg[S, 0] ** 2 + tg[S, 1] ** 2 + tg[S, 2] ** 2)
         for j in range(3):
             tg[S, j] /= r
@@ -847,8 +963,8 @@ def _load_rhs(B, rates, f, mtip, H, EI, out):
     for k in range(B.shape[1]):
         for j in range(3):
             dy = rates[k, j, 1]
-            out[n - 6 + j, k] = -f * dy * H ** 3 / (6.0 * EI)
-            out[n - 3 + j, k] = -mtip * dy * H ** 2 / EI
+            out[n - 6 + j, k] = -f * dy * H**3 / (6.0 * EI)
+            out[n - 3 + j, k] = -mtip * dy * H**2 / EI
 
 
 @njit(cache=True)
@@ -876,8 +992,9 @@ def workspace(nf, ni):
 
 
 @njit(cache=True)
-def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI, f, mtip,
-                  frozen, passes, tol, fw, iw):
+def jacobian_fast(
+    coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI, f, mtip, frozen, passes, tol, fw, iw
+):
     """``jacobian.jacobian_fast`` compiled: returns (J (6, 6), grad_dm (6,), passes).
 
     f, mtip: the (ramped) bevel load magnitudes. The linearisation is that of
@@ -894,11 +1011,11 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
         raise ValueError('jacobian_fast: work buffers too small')
     o = n * LDAB
     ab = fw[0:o].reshape(n, LDAB)
-    B = fw[o:o + n * K].reshape(n, K)
-    Bk = fw[o + n * K:o + 2 * n * K].reshape(n, K)
-    X = fw[o + 2 * n * K:o + 3 * n * K].reshape(n, K)
-    dc = fw[o + 3 * n * K:o + 4 * n * K].reshape(K, S, 4, 3)
-    fw_lu = fw[o + 4 * n * K:nf]
+    B = fw[o : o + n * K].reshape(n, K)
+    Bk = fw[o + n * K : o + 2 * n * K].reshape(n, K)
+    X = fw[o + 2 * n * K : o + 3 * n * K].reshape(n, K)
+    dc = fw[o + 3 * n * K : o + 4 * n * K].reshape(K, S, 4, 3)
+    fw_lu = fw[o + 4 * n * K : nf]
     piv = iw[0:n]
     iw_lu = iw[n:ni]
     h = 1e-8
@@ -907,7 +1024,7 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
     lam = np.empty(S)
     for s in range(S):
         lam[s] = seglen[s] / H
-    cfac = H ** 3 / (6.0 * EI)
+    cfac = H**3 / (6.0 * EI)
     kappa = np.empty(N)
     spring_kappa(ks, depth, seglen[N], cfac, kappa)
     e1 = np.empty((N, 3))
@@ -925,8 +1042,8 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
         for j in range(3):
             B[j, k] = Rb[j, k]
     for j in range(3):
-        B[3 + j, 3] = H * -Rb[j, 1]            # Rb (e_x x e_z)
-        B[3 + j, 4] = H * Rb[j, 0]             # Rb (e_y x e_z)
+        B[3 + j, 3] = H * -Rb[j, 1]  # Rb (e_x x e_z)
+        B[3 + j, 4] = H * Rb[j, 0]  # Rb (e_y x e_z)
     rot_p = np.empty((K, 3, 3))
     for k in range(K):
         if k < 3:
@@ -938,7 +1055,7 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
                     rot_p[k, i, j] = Rb[i, 0] * E[0, j] + Rb[i, 1] * E[1, j] + Rb[i, 2] * E[2, j]
     lam_last = seglen[N] / H
     # ---- the linearisation (jacobian._Linearisation.__init__)
-    dkappa = (ks[N - 1] if N else k_t) * H ** 3 / (6.0 * EI)
+    dkappa = (ks[N - 1] if N else k_t) * H**3 / (6.0 * EI)
     el = np.empty((N, 3))
     qn = np.empty(N)
     c1n = np.empty(N)
@@ -1025,7 +1142,7 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
     u = lam_last
     tan_last = np.empty(3)
     for j in range(3):
-        tan_last[j] = (coef[N, 1, j] + 2.0 * coef[N, 2, j] * u + 3.0 * coef[N, 3, j] * u ** 2) / H
+        tan_last[j] = (coef[N, 1, j] + 2.0 * coef[N, 2, j] * u + 3.0 * coef[N, 3, j] * u**2) / H
     w = np.empty(N)
     weights(depth, seglen[N], w)
     nrm = np.empty(N)
@@ -1039,13 +1156,15 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
     for k in range(K):
         dtip = np.empty(3)
         for j in range(3):
-            dtip[j] = (dc[k, N, 0, j] + dc[k, N, 1, j] * u + dc[k, N, 2, j] * u * u
-                       + dc[k, N, 3, j] * u ** 3) + tan_last[j] * dL[k, N]
+            dtip[j] = (
+                dc[k, N, 0, j] + dc[k, N, 1, j] * u + dc[k, N, 2, j] * u * u + dc[k, N, 3, j] * u**3
+            ) + tan_last[j] * dL[k, N]
         for i in range(3):
             J[i, k] = R_tip[0, i] * dtip[0] + R_tip[1, i] * dtip[1] + R_tip[2, i] * dtip[2]
             for j in range(3):
-                W[i, j] = R_tip[0, i] * rates[k, 0, j] + R_tip[1, i] * rates[k, 1, j] \
-                    + R_tip[2, i] * rates[k, 2, j]
+                W[i, j] = (
+                    R_tip[0, i] * rates[k, 0, j] + R_tip[1, i] * rates[k, 1, j] + R_tip[2, i] * rates[k, 2, j]
+                )
         J[3, k] = 0.5 * (W[2, 1] - W[1, 2])
         J[4, k] = 0.5 * (W[0, 2] - W[2, 0])
         J[5, k] = 0.5 * (W[1, 0] - W[0, 1])
@@ -1053,10 +1172,16 @@ def jacobian_fast(coef, seglen, normals, rest, depth, ks, k_t, Rb, R_tip, H, EI,
             dnum = 0.0
             for i in range(N):
                 safe = nrm[i] if nrm[i] > 1e-300 else 1.0
-                dnum += w[i] * ((el[i, 0] * dc[k, i + 1, 0, 0] + el[i, 1] * dc[k, i + 1, 0, 1]
-                                 + el[i, 2] * dc[k, i + 1, 0, 2]) / safe)
+                dnum += w[i] * (
+                    (
+                        el[i, 0] * dc[k, i + 1, 0, 0]
+                        + el[i, 1] * dc[k, i + 1, 0, 1]
+                        + el[i, 2] * dc[k, i + 1, 0, 2]
+                    )
+                    / safe
+                )
             dnum += dL[k, N] * nrm[N - 1]
-            g[k] = dnum / den - num * dL[k, N] / den ** 2
+            g[k] = dnum / den - num * dL[k, N] / den**2
     return J, g, npass
 
 
@@ -1087,8 +1212,11 @@ def _length_update(dc, dL, lam, H, W, wd, arc_rate, da):
         for s in range(S):
             acc = wd[s] * (dL[k, s] / H)
             for a in range(3):
-                acc += (W[s, a, 0] * dc[k, s, a + 1, 0] + W[s, a, 1] * dc[k, s, a + 1, 1]
-                        + W[s, a, 2] * dc[k, s, a + 1, 2])
+                acc += (
+                    W[s, a, 0] * dc[k, s, a + 1, 0]
+                    + W[s, a, 1] * dc[k, s, a + 1, 1]
+                    + W[s, a, 2] * dc[k, s, a + 1, 2]
+                )
             da[k, s] = dL[k, s] * arc_rate[s] + acc * lam[s]
         tot = 0.0
         for s in range(N):
@@ -1132,7 +1260,7 @@ def _sub_residual_derivative(coef, lam, dn, dL, H, qn, e1, e2, el, dkappa, X):
             c1 = coef[i, 1, j]
             c2 = coef[i, 2, j]
             c3 = coef[i, 3, j]
-            C0 = c1 + 2.0 * l * c2 + 3.0 * l ** 2 * c3
+            C0 = c1 + 2.0 * l * c2 + 3.0 * l**2 * c3
             C1 = 2.0 * c2 + 6.0 * l * c3
             C2 = 6.0 * c3
             for k in range(K):
@@ -1160,8 +1288,7 @@ def _sub_residual_derivative(coef, lam, dn, dL, H, qn, e1, e2, el, dkappa, X):
 
 # ---------------------------------------------------------------------------- K_T fit
 @njit(cache=True)
-def shape_sensitivity(coef, seglen, normals, rest, depth, ks, k_t, p_base, R_base, R_tip,
-                      H, EI, f, m):
+def shape_sensitivity(coef, seglen, normals, rest, depth, ks, k_t, p_base, R_base, R_tip, H, EI, f, m):
     """estimator._shape_sensitivity: d coef / d K_T with planes and lengths held, one
     factor + solve of the system at the current state. Returns (dcoef, info)."""
     S = seglen.shape[0]
@@ -1170,7 +1297,7 @@ def shape_sensitivity(coef, seglen, normals, rest, depth, ks, k_t, p_base, R_bas
     out = np.zeros((S, 4, 3))
     if k_t <= 0.0:
         return out, 0
-    cfac = H ** 3 / (6.0 * EI)
+    cfac = H**3 / (6.0 * EI)
     lam = np.empty(S)
     for s in range(S):
         lam[s] = seglen[s] / H
@@ -1189,7 +1316,7 @@ def shape_sensitivity(coef, seglen, normals, rest, depth, ks, k_t, p_base, R_bas
     weights(depth, seglen[N], w)
     x = out.reshape(n)
     for i in range(N):
-        kap = k_t * w[i] * H ** 3 / (6.0 * EI)
+        kap = k_t * w[i] * H**3 / (6.0 * EI)
         a = 0.0
         b = 0.0
         for j in range(3):
@@ -1200,8 +1327,8 @@ def shape_sensitivity(coef, seglen, normals, rest, depth, ks, k_t, p_base, R_bas
         x[6 + 12 * i + 10] = -(kap / k_t * b)
     # the bevel load is proportional to K_T: d rhs / dK = rhs_tip / K
     for j in range(3):
-        x[n - 6 + j] = -(-(-f * R_tip[j, 1] * H ** 3 / (6.0 * EI)) / k_t)
-        x[n - 3 + j] = -(-(-m * R_tip[j, 1] * H ** 2 / EI) / k_t)
+        x[n - 6 + j] = -(-(-f * R_tip[j, 1] * H**3 / (6.0 * EI)) / k_t)
+        x[n - 3 + j] = -(-(-m * R_tip[j, 1] * H**2 / EI) / k_t)
     gbtrs1(ab, piv, x)
     return out, 0
 
@@ -1227,8 +1354,7 @@ def fit_residuals(coef, seglen, H, s, pts, sigma, dcoef, k_t, with_jacobian):
         u = (s[p] - edges[k]) / H
         uu[p] = u
         for j in range(3):
-            shape[p, j] = (coef[k, 0, j] + coef[k, 1, j] * u + coef[k, 2, j] * u ** 2
-                           + coef[k, 3, j] * u ** 3)
+            shape[p, j] = coef[k, 0, j] + coef[k, 1, j] * u + coef[k, 2, j] * u**2 + coef[k, 3, j] * u**3
     r = np.zeros(M * 3)
     J = np.zeros(M * 3)
     last = P - 2
@@ -1255,8 +1381,11 @@ def fit_residuals(coef, seglen, H, s, pts, sigma, dcoef, k_t, with_jacobian):
             v1 = shape[a + 1, 1] - shape[a, 1]
             v2 = shape[a + 1, 2] - shape[a, 2]
             vv = max(v0 * v0 + v1 * v1 + v2 * v2, 1e-300)
-            t = ((pts[i, 0] - shape[a, 0]) * v0 + (pts[i, 1] - shape[a, 1]) * v1
-                 + (pts[i, 2] - shape[a, 2]) * v2) / vv
+            t = (
+                (pts[i, 0] - shape[a, 0]) * v0
+                + (pts[i, 1] - shape[a, 1]) * v1
+                + (pts[i, 2] - shape[a, 2]) * v2
+            ) / vv
             t = min(max(t, 0.0), 1.0)
             q[0] = shape[a, 0] + t * v0
             q[1] = shape[a, 1] + t * v1
@@ -1289,8 +1418,7 @@ def fit_residuals(coef, seglen, H, s, pts, sigma, dcoef, k_t, with_jacobian):
                     p = ba + side
                     k = kk[p]
                     u = uu[p]
-                    ds = (dcoef[k, 0, j] + dcoef[k, 1, j] * u + dcoef[k, 2, j] * u ** 2
-                          + dcoef[k, 3, j] * u ** 3)
+                    ds = dcoef[k, 0, j] + dcoef[k, 1, j] * u + dcoef[k, 2, j] * u**2 + dcoef[k, 3, j] * u**3
                     acc += ((1 - bt) if side == 0 else bt) * ds
                 dq[j] = acc
             pr = dq[0] * btg[0] + dq[1] * btg[1] + dq[2] * btg[2]
@@ -1376,5 +1504,5 @@ def tip_point(coef, u):
     S = coef.shape[0] - 1
     out = np.empty(3)
     for j in range(3):
-        out[j] = coef[S, 0, j] + coef[S, 1, j] * u + coef[S, 2, j] * u * u + coef[S, 3, j] * u ** 3
+        out[j] = coef[S, 0, j] + coef[S, 1, j] * u + coef[S, 2, j] * u * u + coef[S, 3, j] * u**3
     return out

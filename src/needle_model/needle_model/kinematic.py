@@ -6,6 +6,7 @@ tip at once (no torsion). Lateral base motion is ignored, so tissue displacement
 zero. Same interface as VirtualSpringsModel for what the controller needs:
 ``set_base_pose``/``update``, ``tip_pose``, ``jacobian``, ``mean_displacement``.
 """
+
 from __future__ import annotations
 
 import math
@@ -50,6 +51,7 @@ class KinematicModel:
         R = np.asarray(R, float)
         if not (np.all(np.isfinite(p)) and np.all(np.isfinite(R))):
             from .errors import InvalidInput
+
             raise InvalidInput('base pose contains NaN or infinite values')
         dR = self.R_base.T @ R
         dp = self.R_base.T @ (p - self.p_base)

@@ -34,6 +34,7 @@ Choices (docs/model.md, "Choices where the paper is vague"):
 * The bevel load is ramped in as (depth / bevel_ramp)^2 over the first ``bevel_ramp``
   (5 mm) and is off while the needle is withdrawn.
 """
+
 from __future__ import annotations
 
 import bisect
@@ -95,8 +96,9 @@ class Tissue:
         d = np.asarray(depth, dtype=float)
         if not self.layers:
             return np.full(d.shape, self.k_t)
-        return self._layer_k[np.searchsorted(self._layer_end, d, side='right').clip(
-            0, len(self._layer_k) - 1)]
+        return self._layer_k[
+            np.searchsorted(self._layer_end, d, side='right').clip(0, len(self._layer_k) - 1)
+        ]
 
     def __post_init__(self):
         try:
@@ -137,11 +139,20 @@ class VirtualSpringsModel:
     # False: the rule of ``_solve_reference`` (the tests compare the two pass by pass)
     _chord_on_geometry = True
 
-    def __init__(self, needle: Needle | None = None, tissue: Tissue | None = None, *,
-                 spacing: float = 2.5e-3, tol: float = 1e-6, max_iter: int = 60,
-                 cut_rule: str = 'sharp_edge', cut_baseline: float = 2e-3,
-                 bevel_ramp: float = 5e-3, plane_update: str = 'converged',
-                 straight: bool = True):
+    def __init__(
+        self,
+        needle: Needle | None = None,
+        tissue: Tissue | None = None,
+        *,
+        spacing: float = 2.5e-3,
+        tol: float = 1e-6,
+        max_iter: int = 60,
+        cut_rule: str = 'sharp_edge',
+        cut_baseline: float = 2e-3,
+        bevel_ramp: float = 5e-3,
+        plane_update: str = 'converged',
+        straight: bool = True,
+    ):
         """``straight``: solve the straight needle at once (the model is consistent from
         its construction). False for a caller that places its springs and calls ``solve``
         before reading anything (the controller's per-period rebuild, which saves the
@@ -169,22 +180,22 @@ class VirtualSpringsModel:
         self.cut_baseline = float(cut_baseline)
         self.bevel_ramp = float(bevel_ramp)
         self.plane_update = plane_update
-        self.H = self.spacing            # global length scale of the unknowns
+        self.H = self.spacing  # global length scale of the unknowns
         self.EI = self.needle.EI
         # base pose
         self.p_base = np.zeros(3)
         self.R_base = np.eye(3)
         # springs (tissue points) and segments
         self.rest = np.zeros((0, 3))
-        self.depth = np.zeros(0)          # depth of each spring along the cut path
-        self.offset = np.zeros(0)         # distance rest point - needle axis at creation
+        self.depth = np.zeros(0)  # depth of each spring along the cut path
+        self.offset = np.zeros(0)  # distance rest point - needle axis at creation
         self.normals = np.zeros((0, 3))
         self.seglen = np.array([self.needle.length])
         self.coef = np.zeros((1, 4, 3))
         # insertion bookkeeping
         self.in_tissue = False
         self.entry_point = None
-        self.inserted = 0.0               # inserted length D (depth of the tip)
+        self.inserted = 0.0  # inserted length D (depth of the tip)
         self.max_depth = 0.0
         self.inserting = True
         self.path_depth: list[float] = []
@@ -194,19 +205,18 @@ class VirtualSpringsModel:
         self.cut_angle = 0.0
         self.bevel_scale = 0.0
         self.R_tip = np.eye(3)
-        self.R_tip_base = np.eye(3)       # the base frame R_tip was carried from
+        self.R_tip_base = np.eye(3)  # the base frame R_tip was carried from
         self.last_info = SolveInfo(0, 0.0, True)
         self.overrun = False
-        self._pred = None                 # secant predictor state, see _predict
+        self._pred = None  # secant predictor state, see _predict
         if straight:
             self._solve_straight()
 
     # ------------------------------------------------------------------ set-up
-    def copy(self) -> 'VirtualSpringsModel':
+    def copy(self) -> VirtualSpringsModel:
         new = object.__new__(type(self))
         new.__dict__.update(self.__dict__)
-        for k in ('p_base', 'R_base', 'rest', 'depth', 'offset', 'normals', 'seglen', 'coef',
-                  'R_tip'):
+        for k in ('p_base', 'R_base', 'rest', 'depth', 'offset', 'normals', 'seglen', 'coef', 'R_tip'):
             setattr(new, k, getattr(self, k).copy())
         new.path_depth = list(self.path_depth)
         new.path_tip = list(self.path_tip)
@@ -278,8 +288,11 @@ class VirtualSpringsModel:
         self.inserted = float(inserted_length)
         self.max_depth = self.inserted
         self.in_tissue = inserted_length > 0
-        self.entry_point = (self.p_base + (L - inserted_length) * self.R_base[:, 2]
-                            if entry_point is None else np.asarray(entry_point, float))
+        self.entry_point = (
+            self.p_base + (L - inserted_length) * self.R_base[:, 2]
+            if entry_point is None
+            else np.asarray(entry_point, float)
+        )
         self.bevel_scale = 0.0
         self._pred = None
 
@@ -312,10 +325,11 @@ class VirtualSpringsModel:
     def _system(self):
         N = self.n_springs
         lam = self.seglen / self.H
-        kappa = self.spring_stiffness() * self.weights() * self.H ** 3 / (6.0 * self.EI)
+        kappa = self.spring_stiffness() * self.weights() * self.H**3 / (6.0 * self.EI)
         fv, mv, _, _ = self.tip_load_vectors()
-        vals, rhs, e1, e2 = banded.assemble_values(lam, kappa, self.normals, self.p_base,
-                                                   self.R_base[:, 2], self.H, self.EI, fv, mv)
+        vals, rhs, e1, e2 = banded.assemble_values(
+            lam, kappa, self.normals, self.p_base, self.R_base[:, 2], self.H, self.EI, fv, mv
+        )
         banded.spring_rhs(rhs, kappa, e1, e2, self.normals, self.rest)
         return N, vals, rhs
 
@@ -333,15 +347,16 @@ class VirtualSpringsModel:
         """
         N = self.n_springs
         lam = self.seglen / self.H
-        kappa = self.spring_stiffness() * self.weights() * (self.H ** 3 / (6.0 * self.EI))
+        kappa = self.spring_stiffness() * self.weights() * (self.H**3 / (6.0 * self.EI))
         fv, mv, _, _ = self.tip_load_vectors()
         if N:
             e1, e2 = plane_basis(self.normals)
         else:
             e1 = e2 = self.normals
         ab = banded.assemble_band(lam, kappa, e1, e2, self.normals)
-        rhs = banded.band_rhs(N, self.p_base, self.R_base[:, 2], self.H, self.EI, fv, mv,
-                              kappa, e1, e2, self.normals, self.rest)
+        rhs = banded.band_rhs(
+            N, self.p_base, self.R_base[:, 2], self.H, self.EI, fv, mv, kappa, e1, e2, self.normals, self.rest
+        )
         if chord is None:
             x, lu = banded.factor_solve(ab, rhs)
             step = 0.0
@@ -365,12 +380,12 @@ class VirtualSpringsModel:
     def arc_lengths(self) -> np.ndarray:
         """Arc length of every segment (4-point Gauss-Legendre on |S'|)."""
         lam = self.seglen / self.H
-        u = lam[:, None] * _GL_X[None, :]                        # (S, 4)
+        u = lam[:, None] * _GL_X[None, :]  # (S, 4)
         B = np.empty((lam.size, 4, 3))
         B[:, :, 0] = 1.0
         B[:, :, 1] = 2.0 * u
         B[:, :, 2] = 3.0 * u * u
-        d = B @ self.coef[:, 1:, :]                              # H * S'(l), (S, 4, 3)
+        d = B @ self.coef[:, 1:, :]  # H * S'(l), (S, 4, 3)
         speed = np.sqrt(np.einsum('sgj,sgj->sg', d, d))
         return (speed @ _GL_W) * lam
 
@@ -378,7 +393,7 @@ class VirtualSpringsModel:
         """Tip frame of shape ``coef`` (last segment of length lam_last * H), carried from
         base frame R_base along the junction tangents without torsion."""
         c = coef[-1]
-        t_tip = c[1] + 2 * c[2] * lam_last + 3 * c[3] * lam_last ** 2
+        t_tip = c[1] + 2 * c[2] * lam_last + 3 * c[3] * lam_last**2
         tangents = np.empty((coef.shape[0] + 1, 3))
         tangents[0] = R_base[:, 2]
         tangents[1:-1] = coef[1:, 1, :]
@@ -394,7 +409,7 @@ class VirtualSpringsModel:
 
     def _update_tip_frame(self):
         self.R_tip = self.tip_frame_for(self.coef, self.R_base, self.seglen[-1] / self.H)
-        self.R_tip_base = self.R_base.copy()   # the base frame R_tip was carried from
+        self.R_tip_base = self.R_base.copy()  # the base frame R_tip was carried from
 
     def solve(self) -> SolveInfo:
         """Equilibrium for the current springs and base pose (fixed-point iteration).
@@ -426,11 +441,30 @@ class VirtualSpringsModel:
         if coef.shape != (seglen.size, 4, 3):
             coef = np.zeros((seglen.size, 4, 3))
         status, it, change, overrun, transported, info = kernels.solve_fixed_point(
-            seglen, normals, np.ascontiguousarray(self.rest, dtype=float), self.depth,
-            self.spring_stiffness(), self.p_base, self.R_base, R_tip, coef, self.H, self.EI,
-            self.needle.length, self.tol, f, m, cap, mode == 'frozen', loaded, init,
-            mode != 'converged', self.overrun, self._chord_on_geometry,
-            *kernels.workspace(coef.size * kernels.LDAB, coef.size))
+            seglen,
+            normals,
+            np.ascontiguousarray(self.rest, dtype=float),
+            self.depth,
+            self.spring_stiffness(),
+            self.p_base,
+            self.R_base,
+            R_tip,
+            coef,
+            self.H,
+            self.EI,
+            self.needle.length,
+            self.tol,
+            f,
+            m,
+            cap,
+            mode == 'frozen',
+            loaded,
+            init,
+            mode != 'converged',
+            self.overrun,
+            self._chord_on_geometry,
+            *kernels.workspace(coef.size * kernels.LDAB, coef.size),
+        )
         self.seglen = seglen
         self.normals = normals
         self.R_tip = R_tip
@@ -461,7 +495,7 @@ class VirtualSpringsModel:
         change = 0.0
         loaded = self.bevel_scale != 0.0
         if loaded and not np.array_equal(self.R_base, self.R_tip_base):
-            self._update_tip_frame()          # the base has turned since the last solve
+            self._update_tip_frame()  # the base has turned since the last solve
         chord = None
         prev_change = math.inf
         for it in range(1, cap + 1):
@@ -491,8 +525,7 @@ class VirtualSpringsModel:
                 new_len[N] = self.seglen[N] * target / arc[N] if arc[N] > 1e-300 else target
             else:
                 new_len = np.array([self.seglen[0] * L / arc[0]])
-            change = max(change, float(np.abs(new_len - self.seglen).max()) / self.H,
-                         step / self.H)
+            change = max(change, float(np.abs(new_len - self.seglen).max()) / self.H, step / self.H)
             self.seglen = new_len
             # chord passes (old LU) while they contract well, else factor again
             chord = (lu, x) if N and change < 0.5 * prev_change else None
@@ -563,8 +596,7 @@ class VirtualSpringsModel:
         else:
             base = tip
         if self.cut_rule != 'axis' and self.needle.beveled:
-            cut = (base + self.needle.bevel_a * self.R_tip[:, 2]
-                   - 0.5 * self.needle.d_out * self.R_tip[:, 1])
+            cut = base + self.needle.bevel_a * self.R_tip[:, 2] - 0.5 * self.needle.d_out * self.R_tip[:, 1]
             dcut = D + self.needle.bevel_a
         else:
             cut = base.copy()
@@ -607,7 +639,7 @@ class VirtualSpringsModel:
         l_split = min(max(l_split, 0.0), L_last)
         c = self.coef[-1]
         u = l_split / self.H
-        pt = c[0] + c[1] * u + c[2] * u * u + c[3] * u ** 3
+        pt = c[0] + c[1] * u + c[2] * u * u + c[3] * u**3
         tg = c[1] + 2 * c[2] * u + 3 * c[3] * u * u
         tg = tg / np.linalg.norm(tg)
         if self.cut_rule == 'axis':
@@ -659,8 +691,7 @@ class VirtualSpringsModel:
         its solution (fewer passes at a steady insertion; the iteration still decides).
         Returns the state to difference against at the end of this update.
         """
-        rot = (_ZERO3 if np.array_equal(R0, self.R_base)
-               else log_so3(R0.T @ self.R_base) * self.needle.length)
+        rot = _ZERO3 if np.array_equal(R0, self.R_base) else log_so3(R0.T @ self.R_base) * self.needle.length
         motion = np.concatenate([self.p_base - p0, rot])
         # the state's arrays are replaced, never written in place: no copies needed
         start = (motion, self.normals, self.seglen)
@@ -668,8 +699,15 @@ class VirtualSpringsModel:
         if pred is not None and pred[0] == self.n_springs and self.n_springs:
             _, dn, dseg, prev = pred
             _, self.normals, self.seglen = kernels.predict(
-                np.ascontiguousarray(self.normals, dtype=float), self.seglen, dn, dseg, motion,
-                prev, self.needle.length, self.H)
+                np.ascontiguousarray(self.normals, dtype=float),
+                self.seglen,
+                dn,
+                dseg,
+                motion,
+                prev,
+                self.needle.length,
+                self.H,
+            )
         return start
 
     def _pred_added(self, pred, n_before):
@@ -693,8 +731,9 @@ class VirtualSpringsModel:
     def _update(self, p_base, R_base, measured_tip):
         p0, R0 = self.p_base, self.R_base
         if p_base is not None or R_base is not None:
-            self.set_base_pose(self.p_base if p_base is None else p_base,
-                               self.R_base if R_base is None else R_base)
+            self.set_base_pose(
+                self.p_base if p_base is None else p_base, self.R_base if R_base is None else R_base
+            )
         if measured_tip is not None:
             measured_tip = _finite_array('measured tip', measured_tip, (3,))
         motion, n_start, seg_start = self._predict(p0, R0)
@@ -768,8 +807,12 @@ class VirtualSpringsModel:
         c = self.coef
         frac = np.arange(per_segment) / per_segment
         u = (self.seglen / self.H)[:, None] * frac[None, :]
-        pts = (c[:, None, 0] + c[:, None, 1] * u[..., None] + c[:, None, 2] * (u ** 2)[..., None]
-               + c[:, None, 3] * (u ** 3)[..., None]).reshape(-1, 3)
+        pts = (
+            c[:, None, 0]
+            + c[:, None, 1] * u[..., None]
+            + c[:, None, 2] * (u**2)[..., None]
+            + c[:, None, 3] * (u**3)[..., None]
+        ).reshape(-1, 3)
         return np.vstack([pts, self.tip_position()])
 
     def point_at(self, s: np.ndarray) -> np.ndarray:
@@ -779,7 +822,7 @@ class VirtualSpringsModel:
         k = np.clip(np.searchsorted(edges, s, side='right') - 1, 0, self.seglen.size - 1)
         u = ((s - edges[k]) / self.H)[:, None]
         c = self.coef[k]
-        return c[:, 0] + c[:, 1] * u + c[:, 2] * u ** 2 + c[:, 3] * u ** 3
+        return c[:, 0] + c[:, 1] * u + c[:, 2] * u**2 + c[:, 3] * u**3
 
     def elongations(self) -> np.ndarray:
         """Spring elongation vectors p_n,i - p_0,i (N, 3)."""
@@ -817,8 +860,8 @@ class VirtualSpringsModel:
         Independent of ``base_reaction``: used to check equilibrium.
         """
         c = self.coef[0]
-        s3 = 6.0 * c[3] / self.H ** 3
-        s2 = 2.0 * c[2] / self.H ** 2
+        s3 = 6.0 * c[3] / self.H**3
+        s2 = 2.0 * c[2] / self.H**2
         t = self.R_base[:, 2]
         shear = self.EI * s3
         shear = shear - (shear @ t) * t
@@ -831,14 +874,18 @@ class VirtualSpringsModel:
     def curvature_at_tip(self) -> np.ndarray:
         c = self.coef[-1]
         u = self.seglen[-1] / self.H
-        return (2 * c[2] + 6 * c[3] * u) / self.H ** 2
+        return (2 * c[2] + 6 * c[3] * u) / self.H**2
 
     def state_dict(self) -> dict:
         tip, R = self.tip_pose()
         return {
-            'n_springs': self.n_springs, 'inserted': self.inserted, 'tip': tip.tolist(),
-            'bevel_dir': self.bevel_direction().tolist(), 'k_t': self.k_t,
-            'd_m': self.mean_displacement(), 'cut_angle': self.cut_angle,
+            'n_springs': self.n_springs,
+            'inserted': self.inserted,
+            'tip': tip.tolist(),
+            'bevel_dir': self.bevel_direction().tolist(),
+            'k_t': self.k_t,
+            'd_m': self.mean_displacement(),
+            'cut_angle': self.cut_angle,
             'iterations': self.last_info.iterations,
         }
 

@@ -13,14 +13,16 @@
    shape gives log K_T to about +-0.4 at 40 mm), so each accepted fit is a measurement
    of log K_T, with its variance from the Gauss-Newton normal equation (inflated
    when successive fits are less than ``corr_depth`` apart in depth: they share the
-   same model error), fused by a scalar Kalman filter whose random walk (``drift_per_m``, variance of log K_T per
-   metre inserted) lets the estimate follow layers. A fit that fails, hits a bound, or
-   lies further than ``max_jump_sigma`` standard deviations from the filter's
-   prediction (beyond what the data support) keeps the previous K_T and says so.
+   same model error), fused by a scalar Kalman filter whose random walk
+   (``drift_per_m``, variance of log K_T per metre inserted) lets the estimate follow
+   layers. A fit that fails, hits a bound, or lies further than ``max_jump_sigma``
+   standard deviations from the filter's prediction (beyond what the data support)
+   keeps the previous K_T and says so.
 
 Springs exist only along the inserted part; no fit is tried before ``min_fit_depth``
 is inserted (the shape says nothing about K_T outside the tissue).
 """
+
 from __future__ import annotations
 
 import math
@@ -36,26 +38,30 @@ from .needle import Needle
 
 @dataclass(frozen=True)
 class UpdaterConfig:
-    spacing: float = 2.5e-3          # tracked-tip advance between springs (m)
-    k0: float = 1e4                  # first K_T estimate (N/m^2)
-    sigma: float = 0.25e-3           # tracking noise of the shape points (m)
-    k_bounds: tuple = (1e2, 1e7)     # fit bounds (N/m^2)
-    min_fit_depth: float = 15e-3     # no fit before this depth (m): shallower fits are biased
-    max_jump_sigma: float = 5.0      # gate on a fit, in std devs of the innovation
-    fit_every: int = 1               # fit on every n-th shape
-    prior_std_log: float = 2.0       # std of log K_T around k0 before any data
-    drift_per_m: float = 1.0         # random-walk variance of log K_T per metre inserted
-    tip_smoothing: float = 0.25      # EMA weight of a new tracked tip in the cut path (1 = raw)
-    corr_depth: float = 0.5e-3       # fits closer than this in depth count as one measurement
+    spacing: float = 2.5e-3  # tracked-tip advance between springs (m)
+    k0: float = 1e4  # first K_T estimate (N/m^2)
+    sigma: float = 0.25e-3  # tracking noise of the shape points (m)
+    k_bounds: tuple = (1e2, 1e7)  # fit bounds (N/m^2)
+    min_fit_depth: float = 15e-3  # no fit before this depth (m): shallower fits are biased
+    max_jump_sigma: float = 5.0  # gate on a fit, in std devs of the innovation
+    fit_every: int = 1  # fit on every n-th shape
+    prior_std_log: float = 2.0  # std of log K_T around k0 before any data
+    drift_per_m: float = 1.0  # random-walk variance of log K_T per metre inserted
+    tip_smoothing: float = 0.25  # EMA weight of a new tracked tip in the cut path (1 = raw)
+    corr_depth: float = 0.5e-3  # fits closer than this in depth count as one measurement
 
     def __post_init__(self):
-        checks = [('spacing', self.spacing, 1e-4, 0.05), ('k0', self.k0, 1.0, 1e9),
-                  ('sigma', self.sigma, 1e-6, 0.01), ('min_fit_depth', self.min_fit_depth, 0.0, 0.1),
-                  ('max_jump_sigma', self.max_jump_sigma, 0.5, 100.0),
-                  ('prior_std_log', self.prior_std_log, 1e-3, 10.0),
-                  ('drift_per_m', self.drift_per_m, 0.0, 1e4),
-                  ('tip_smoothing', self.tip_smoothing, 0.01, 1.0),
-                  ('corr_depth', self.corr_depth, 0.0, 0.05)]
+        checks = [
+            ('spacing', self.spacing, 1e-4, 0.05),
+            ('k0', self.k0, 1.0, 1e9),
+            ('sigma', self.sigma, 1e-6, 0.01),
+            ('min_fit_depth', self.min_fit_depth, 0.0, 0.1),
+            ('max_jump_sigma', self.max_jump_sigma, 0.5, 100.0),
+            ('prior_std_log', self.prior_std_log, 1e-3, 10.0),
+            ('drift_per_m', self.drift_per_m, 0.0, 1e4),
+            ('tip_smoothing', self.tip_smoothing, 0.01, 1.0),
+            ('corr_depth', self.corr_depth, 0.0, 0.05),
+        ]
         for name, v, lo, hi in checks:
             if not (isinstance(v, (int, float)) and math.isfinite(v) and lo <= v <= hi):
                 raise InvalidParameter(name, v, f'{lo:g} <= {name} <= {hi:g}')
@@ -68,33 +74,35 @@ class UpdaterConfig:
 
 @dataclass
 class UpdateResult:
-    ok: bool                          # the model moved to this frame
-    k_t: float                        # the estimate in use after this frame
-    k_std: float                      # its standard deviation (inf before any fit)
-    fit: FitResult | None = None      # the fit tried on this frame, if any
+    ok: bool  # the model moved to this frame
+    k_t: float  # the estimate in use after this frame
+    k_std: float  # its standard deviation (inf before any fit)
+    fit: FitResult | None = None  # the fit tried on this frame, if any
     fit_accepted: bool = False
     springs_added: int = 0
     springs_removed: int = 0
-    reason: str = ''                  # why the frame or the fit was refused, '' if not
+    reason: str = ''  # why the frame or the fit was refused, '' if not
     messages: list = field(default_factory=list)
 
 
 class ModelUpdater:
     """The cell's model, updated from odometry and tracking (see the module docstring)."""
 
-    def __init__(self, needle: Needle, surface_point, insertion_direction,
-                 config: UpdaterConfig | None = None):
+    def __init__(
+        self, needle: Needle, surface_point, insertion_direction, config: UpdaterConfig | None = None
+    ):
         self.config = config or UpdaterConfig()
         c = self.config
-        self.model = VirtualSpringsModel(needle, Tissue(c.k0, surface_point, insertion_direction),
-                                         spacing=c.spacing, cut_rule='given')
-        self.k_var_log = c.prior_std_log ** 2       # filter variance of log K_T
-        self._fit_depth = 0.0                       # depth of the last filter step
-        self._tip_filt = None                       # smoothed tracked tip
+        self.model = VirtualSpringsModel(
+            needle, Tissue(c.k0, surface_point, insertion_direction), spacing=c.spacing, cut_rule='given'
+        )
+        self.k_var_log = c.prior_std_log**2  # filter variance of log K_T
+        self._fit_depth = 0.0  # depth of the last filter step
+        self._tip_filt = None  # smoothed tracked tip
         self.frames = 0
         self.fits_tried = 0
         self.fits_rejected = 0
-        self.history: list[tuple[float, float, float]] = []   # (depth, K_T, std)
+        self.history: list[tuple[float, float, float]] = []  # (depth, K_T, std)
 
     @property
     def k_t(self) -> float:
@@ -131,9 +139,13 @@ class ModelUpdater:
         except (ConvergenceError, InvalidInput, np.linalg.LinAlgError) as e:
             return UpdateResult(False, self.k_t, self.k_std, reason=f'model update refused: {e}')
         n_after = self.model.n_springs
-        res = UpdateResult(True, self.k_t, self.k_std,
-                           springs_added=max(n_after - n_before, 0),
-                           springs_removed=max(n_before - n_after, 0))
+        res = UpdateResult(
+            True,
+            self.k_t,
+            self.k_std,
+            springs_added=max(n_after - n_before, 0),
+            springs_removed=max(n_before - n_after, 0),
+        )
         if tracked_shape is not None and self.frames % self.config.fit_every == 0:
             self._fit(np.asarray(tracked_shape, dtype=float), res)
         res.k_t, res.k_std = self.k_t, self.k_std
@@ -153,7 +165,9 @@ class ModelUpdater:
         try:
             self.model.update(p, R)
         except (ConvergenceError, InvalidInput, np.linalg.LinAlgError) as e:
-            return UpdateResult(False, self.k_t, self.k_std, reason=f'entering the tissue: waiting for tracking ({e})')
+            return UpdateResult(
+                False, self.k_t, self.k_std, reason=f'entering the tissue: waiting for tracking ({e})'
+            )
         return UpdateResult(True, self.k_t, self.k_std)
 
     def _fit(self, pts: np.ndarray, res: UpdateResult) -> None:
@@ -161,7 +175,9 @@ class ModelUpdater:
         if self.model.inserted < c.min_fit_depth:
             return
         if pts.ndim != 2 or pts.shape[1] != 3 or len(pts) < 4 or not np.all(np.isfinite(pts)):
-            res.reason = f'tracked shape unusable ({pts.shape}, finite={bool(np.all(np.isfinite(pts)))}): K_T kept'
+            res.reason = (
+                f'tracked shape unusable ({pts.shape}, finite={bool(np.all(np.isfinite(pts)))}): K_T kept'
+            )
             return
         self.fits_tried += 1
         try:
@@ -179,7 +195,7 @@ class ModelUpdater:
         # fits of nearly the same needle share their model error: frames less than
         # corr_depth apart in depth together weigh as one measurement
         advance = max(depth - self._fit_depth, 1e-9)
-        Rz = fit.std_log ** 2 * max(1.0, c.corr_depth / advance)
+        Rz = fit.std_log**2 * max(1.0, c.corr_depth / advance)
         innov = z - th
         gate = c.max_jump_sigma * math.sqrt(P + Rz) if math.isfinite(Rz) else math.inf
         if not fit.converged:
@@ -189,8 +205,10 @@ class ModelUpdater:
         elif not math.isfinite(Rz) or Rz <= 0:
             why = 'has no information (flat residual)'
         elif abs(innov) > gate:
-            why = (f'gave {fit.k_t:.0f}, {math.exp(abs(innov)):.2f}x from the estimate: more than the '
-                   f'data support ({c.max_jump_sigma:g} sigma = {math.exp(gate):.2f}x)')
+            why = (
+                f'gave {fit.k_t:.0f}, {math.exp(abs(innov)):.2f}x from the estimate: more than the '
+                f'data support ({c.max_jump_sigma:g} sigma = {math.exp(gate):.2f}x)'
+            )
         else:
             why = ''
         if why:
@@ -205,7 +223,7 @@ class ModelUpdater:
         self.model.set_k_t(math.exp(th_new))
         try:
             self.model.solve()
-        except ConvergenceError as e:      # keep the old estimate if the new one cannot solve
+        except ConvergenceError as e:  # keep the old estimate if the new one cannot solve
             self.model.set_k_t(previous)
             self.model.solve()
             self.fits_rejected += 1

@@ -9,8 +9,8 @@ at depth (i + 0.5) * spacing along the cut path, orientation = the spring plane'
 normal), ``/needle/model/stiffness`` (std_msgs/Float64, K_T in N/m^2, latched),
 ``/needle/model/shape`` (PoseArray, base to tip, orientation = tangent),
 ``/needle/model/markers`` (visualization_msgs/MarkerArray for RViz: model, tracked
-shape, springs, target; at most ``markers_rate``, 5 Hz: a viewer needs no more) and ``/diagnostics`` (fit residual, K_T and its standard
-deviation, springs, the reason of any refusal).
+shape, springs, target; at most ``markers_rate``, 5 Hz: a viewer needs no more) and
+``/diagnostics`` (fit residual, K_T and its standard deviation, springs, the reason of any refusal).
 
 The core is ``needle_model.model_update.ModelUpdater``; this file only converts.
 
@@ -23,6 +23,7 @@ and counted, the node keeps running). Services ``~/reset`` (a new model at the s
 scripts/soak.py inserts again) and ``~/stats`` (published counts, JSON). A parameter
 this node does not declare stops the start (exit code 2).
 """
+
 from __future__ import annotations
 
 import math
@@ -35,12 +36,23 @@ from std_msgs.msg import ColorRGBA, Float64
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker, MarkerArray
 
-from .edge import (SetupError, pose_array_cdr, pose_to_matrix, stamp_to_sec, tangent_quaternions,
-                   vector3)
+from .common_node import (
+    ERROR,
+    LATCHED,
+    OK,
+    RELIABLE1,
+    WARN,
+    NodeStats,
+    declare,
+    declare_needle,
+    diagnostic,
+    guarded,
+    refuse_unknown_parameters,
+    run_node,
+)
+from .edge import SetupError, pose_array_cdr, pose_to_matrix, stamp_to_sec, tangent_quaternions, vector3
 from .model_update import ModelUpdater, UpdaterConfig
 from .needle import Needle
-from .common_node import (ERROR, LATCHED, OK, RELIABLE1, WARN, NodeStats, declare, declare_needle,
-                         diagnostic, guarded, refuse_unknown_parameters, run_node)
 from .warmup import warm as warm_kernels
 
 NODE_NAME = 'model_update'
@@ -61,41 +73,57 @@ class ModelUpdateNode(Node):
         sigma = D(self, 'shape_noise', 0.25e-3, 'tracking noise of shape points (m)', (1e-6, 0.01))
         min_depth = D(self, 'min_fit_depth', 15e-3, 'no K_T fit before this depth (m)', (0.0, 0.1))
         jump = D(self, 'max_jump_sigma', 5.0, 'gate on a K_T fit (std devs)', (0.5, 100.0))
-        self.pair_tol = D(self, 'pair_tolerance', 0.02, 'tip and shape stamps paired within (s)',
-                          (0.0, 1.0))
-        point = vector3('insertion_point', D(self, 'insertion_point', [0.45, 0.0, 0.22],
-                                             'tissue entry point, world (m)'))
-        direction = vector3('insertion_direction', D(self, 'insertion_direction', [0.0, 0.0, -1.0],
-                                                     'insertion direction into the tissue'))
+        self.pair_tol = D(self, 'pair_tolerance', 0.02, 'tip and shape stamps paired within (s)', (0.0, 1.0))
+        point = vector3(
+            'insertion_point', D(self, 'insertion_point', [0.45, 0.0, 0.22], 'tissue entry point, world (m)')
+        )
+        direction = vector3(
+            'insertion_direction',
+            D(self, 'insertion_direction', [0.0, 0.0, -1.0], 'insertion direction into the tissue'),
+        )
         if np.linalg.norm(direction) < 1e-9:
-            raise SetupError('parameter insertion_direction = [0, 0, 0] is invalid: allowed a non-zero vector')
+            raise SetupError(
+                'parameter insertion_direction = [0, 0, 0] is invalid: allowed a non-zero vector'
+            )
         needle_kw = declare_needle(self)
         self.frame_id = D(self, 'frame_id', 'world', 'frame of every pose')
-        self.max_frame_age = D(self, 'max_frame_age', 1.0, 'tracked frames older than this are '
-                               'refused (s)', (1e-3, 1e6))
-        self.max_future = D(self, 'max_future', 0.5, 'tracked frames stamped further ahead of '
-                            'the node clock are refused (s)', (1e-3, 1e6))
-        self.markers_rate = D(self, 'markers_rate', 5.0, 'RViz markers at most this often (Hz; '
-                              'the model topics follow every frame)', (0.1, 100.0))
+        self.max_frame_age = D(
+            self, 'max_frame_age', 1.0, 'tracked frames older than this are refused (s)', (1e-3, 1e6)
+        )
+        self.max_future = D(
+            self,
+            'max_future',
+            0.5,
+            'tracked frames stamped further ahead of the node clock are refused (s)',
+            (1e-3, 1e6),
+        )
+        self.markers_rate = D(
+            self,
+            'markers_rate',
+            5.0,
+            'RViz markers at most this often (Hz; the model topics follow every frame)',
+            (0.1, 100.0),
+        )
         refuse_unknown_parameters(self)
         try:
             needle = Needle(**needle_kw)
-            cfg = UpdaterConfig(spacing=spacing, k0=k0, sigma=sigma, min_fit_depth=min_depth,
-                                max_jump_sigma=jump)
+            cfg = UpdaterConfig(
+                spacing=spacing, k0=k0, sigma=sigma, min_fit_depth=min_depth, max_jump_sigma=jump
+            )
         except ValueError as e:
             raise SetupError(f'parameter {e}') from None
         self.updater = ModelUpdater(needle, point, direction, cfg)
         self._updater_args = (needle, point, direction, cfg)
         self.base = None
-        self.tip = None          # (stamp, p)
-        self.shape = None        # (stamp, points)
+        self.tip = None  # (stamp, p)
+        self.shape = None  # (stamp, points)
         self.target = None
         self.refused = 0
         self.last = None
-        self.last_frame = -math.inf          # stamp of the last tracked frame used (s)
-        self.last_publish = -math.inf        # stamp of the last model publication (s)
-        self.last_markers = -math.inf        # stamp of the last markers (s)
-        self._last_refusal = None            # (reason, time) of the last refusal diagnostic
+        self.last_frame = -math.inf  # stamp of the last tracked frame used (s)
+        self.last_publish = -math.inf  # stamp of the last model publication (s)
+        self.last_markers = -math.inf  # stamp of the last markers (s)
+        self._last_refusal = None  # (reason, time) of the last refusal diagnostic
 
         self.stats = NodeStats(self)
         st = self.stats
@@ -105,12 +133,15 @@ class ModelUpdateNode(Node):
         self.pub_markers = st.publisher(MarkerArray, '/needle/model/markers', 10)
         self.pub_diag = st.publisher(DiagnosticArray, '/diagnostics', 10)
         g = self._guard
-        self.create_subscription(PoseArray, '/needle/tracked/shape', g('tracked shape', self._on_shape),
-                                 RELIABLE1)
-        self.create_subscription(PoseStamped, '/needle/tracked/tip', g('tracked tip', self._on_tip),
-                                 RELIABLE1)
-        self.create_subscription(PoseStamped, '/viper/needle_base_pose',
-                                 g('base pose', self._on_base), RELIABLE1)
+        self.create_subscription(
+            PoseArray, '/needle/tracked/shape', g('tracked shape', self._on_shape), RELIABLE1
+        )
+        self.create_subscription(
+            PoseStamped, '/needle/tracked/tip', g('tracked tip', self._on_tip), RELIABLE1
+        )
+        self.create_subscription(
+            PoseStamped, '/viper/needle_base_pose', g('base pose', self._on_base), RELIABLE1
+        )
         self.create_subscription(PointStamped, '/needle/target', g('target', self._on_target), LATCHED)
         self.create_service(Trigger, '~/reset', self._on_reset)
         self._publish_model(self.get_clock().now().to_msg())
@@ -118,13 +149,16 @@ class ModelUpdateNode(Node):
         self.create_timer(1.0, self._heartbeat)
         # the model's compiled kernels loaded now, not on the first tracked frames
         t_warm = warm_kernels(('solve', 'fit'))
-        self.get_logger().info(f'model update ready: springs every {spacing * 1e3:g} mm, '
-                               f'K_T from {k0:g} N/m^2 (kernels loaded in {t_warm:.2f} s)')
+        self.get_logger().info(
+            f'model update ready: springs every {spacing * 1e3:g} mm, '
+            f'K_T from {k0:g} N/m^2 (kernels loaded in {t_warm:.2f} s)'
+        )
 
     # ------------------------------------------------------------------ inputs
     def _guard(self, what, fn):
-        return guarded(self, what, fn, lambda w, e: self._refuse(f'{w}: internal error '
-                                                                 f'{type(e).__name__}: {e}'))
+        return guarded(
+            self, what, fn, lambda w, e: self._refuse(f'{w}: internal error {type(e).__name__}: {e}')
+        )
 
     def _refuse(self, why: str, what: str = 'input'):
         self.refused += 1
@@ -167,8 +201,9 @@ class ModelUpdateNode(Node):
 
     def _on_base(self, msg: PoseStamped):
         if msg.header.frame_id != self.frame_id:
-            return self._refuse(f'base pose frame {msg.header.frame_id!r}, expected {self.frame_id!r}: ignored',
-                                'base pose')
+            return self._refuse(
+                f'base pose frame {msg.header.frame_id!r}, expected {self.frame_id!r}: ignored', 'base pose'
+            )
         try:
             self.base = pose_to_matrix(msg.pose)
         except ValueError as e:
@@ -212,9 +247,12 @@ class ModelUpdateNode(Node):
         if not np.all(np.isfinite(pts)) or len(pts) < 2:
             # the tip still updates the springs; the core refuses such a shape for the K_T
             # fit (K_T kept): say so here, at the edge
-            self._refuse(f'tracked shape of {len(pts)} pose(s)'
-                         f'{"" if np.all(np.isfinite(pts)) else " with NaN or infinite points"}: '
-                         'not used for the K_T fit', 'tracked shape')
+            self._refuse(
+                f'tracked shape of {len(pts)} pose(s)'
+                f'{"" if np.all(np.isfinite(pts)) else " with NaN or infinite points"}: '
+                'not used for the K_T fit',
+                'tracked shape',
+            )
         self.shape = (stamp_to_sec(msg.header.stamp), pts)
         self._try_frame()
 
@@ -225,7 +263,7 @@ class ModelUpdateNode(Node):
         t_tip, tip, stamp = self.tip
         t_shape, pts = self.shape
         if abs(t_tip - t_shape) > self.pair_tol:
-            return                          # wait for the matching half
+            return  # wait for the matching half
         self.tip = self.shape = None
         if self.base is None:
             return self._refuse('no base pose yet: frame skipped')
@@ -269,22 +307,30 @@ class ModelUpdateNode(Node):
             mk.color = color
             mk.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in pts]
             return mk
+
         arr.markers.append(line(0, 'model', model_pts, _rgba(0.1, 0.4, 1.0)))
         if self.updater.model.n_springs:
-            arr.markers.append(line(1, 'springs', self.updater.model.rest, _rgba(1.0, 0.6, 0.0),
-                                    0.001, Marker.SPHERE_LIST))
+            arr.markers.append(
+                line(1, 'springs', self.updater.model.rest, _rgba(1.0, 0.6, 0.0), 0.001, Marker.SPHERE_LIST)
+            )
         if self.target is not None:
-            arr.markers.append(line(2, 'target', [self.target], _rgba(1.0, 0.0, 0.0), 0.002,
-                                    Marker.SPHERE_LIST))
+            arr.markers.append(
+                line(2, 'target', [self.target], _rgba(1.0, 0.0, 0.0), 0.002, Marker.SPHERE_LIST)
+            )
         self.pub_markers.publish(arr)
 
     def _publish_diag(self, stamp, level, message, res=None):
         u = self.updater
-        values = {'k_t': f'{u.k_t:.1f}', 'k_t_std': f'{u.k_std:.1f}',
-                  'springs': u.model.n_springs, 'depth_mm': f'{u.model.inserted * 1e3:.2f}',
-                  'fits_tried': u.fits_tried, 'fits_rejected': u.fits_rejected,
-                  'frames_refused': self.refused,
-                  'callback_errors': self.stats.callback_errors}
+        values = {
+            'k_t': f'{u.k_t:.1f}',
+            'k_t_std': f'{u.k_std:.1f}',
+            'springs': u.model.n_springs,
+            'depth_mm': f'{u.model.inserted * 1e3:.2f}',
+            'fits_tried': u.fits_tried,
+            'fits_rejected': u.fits_rejected,
+            'frames_refused': self.refused,
+            'callback_errors': self.stats.callback_errors,
+        }
         if res is not None and res.fit is not None:
             values['fit_residual_mm'] = f'{res.fit.residual_rms * 1e3:.3f}'
             values['fit_k_t'] = f'{res.fit.k_t:.1f}'

@@ -18,6 +18,7 @@ were measured with. The sign convention is the paper's: the force vector is
 ``F_tip * y_tip`` and the moment enters eq. 11 as ``-M_tip * y_tip``; F_tip < 0 at small
 cut angles, so the tip is pushed towards ``-y_tip``, the *bevel direction* of eq. 14.
 """
+
 from __future__ import annotations
 
 import math
@@ -76,7 +77,7 @@ class Needle:
     @property
     def second_moment(self) -> float:
         """I = pi/64 (d_out^4 - d_in^4), eq. 10."""
-        return math.pi / 64.0 * (self.d_out ** 4 - self.d_in ** 4)
+        return math.pi / 64.0 * (self.d_out**4 - self.d_in**4)
 
     @property
     def EI(self) -> float:
@@ -106,8 +107,9 @@ class Needle:
         tb = math.tan(cut_angle)
         tab = math.tan(al - cut_angle)
         f = 0.5 * k_t * a * a * tb - 0.5 * k_t * b * b * tab * math.cos(al)
-        m = (-k_t * a ** 3 / 6.0 * tb
-             + 0.5 * k_t * b * b * tab * (a / 3.0 * math.cos(al) - b / 6.0 * math.sin(al) ** 2))
+        m = -k_t * a**3 / 6.0 * tb + 0.5 * k_t * b * b * tab * (
+            a / 3.0 * math.cos(al) - b / 6.0 * math.sin(al) ** 2
+        )
         return self.load_factor * f, self.load_factor * m
 
     def balance_angle(self) -> float:

@@ -29,19 +29,26 @@ cell's estimator fits one stiffness; with several layers the report says the cel
 fits one K_T, tracking the local one by its drift), and ``report``, the one-line choice
 to log at start. Without a tolerance the cell's defaults are kept (2.5 mm, converged).
 """
+
 from __future__ import annotations
 
 import json
 import pathlib
 from dataclasses import dataclass, field
 
-__all__ = ['SelectionError', 'load_table', 'choose_from_table', 'choose_model',
-           'build_cell_model', 'CellModelPlan', 'DEFAULT_TABLE']
+__all__ = [
+    'SelectionError',
+    'load_table',
+    'choose_from_table',
+    'choose_model',
+    'build_cell_model',
+    'CellModelPlan',
+    'DEFAULT_TABLE',
+]
 
 _HERE = pathlib.Path(__file__).resolve()
 DEFAULT_TABLE = _HERE.parents[3] / 'bench' / 'trade' / 'model_table.json'
-DEFAULT_CONFIG = {'kind': 'springs', 'spacing_mm': 2.5, 'rule': 'dual', 'plane': 'converged',
-                  'jac': 'fast'}
+DEFAULT_CONFIG = {'kind': 'springs', 'spacing_mm': 2.5, 'rule': 'dual', 'plane': 'converged', 'jac': 'fast'}
 
 
 class SelectionError(ValueError):
@@ -53,8 +60,10 @@ def load_table(path=None) -> list:
     try:
         data = json.loads(p.read_text())
     except OSError as e:
-        raise SelectionError(f'cannot read the model trade table {p}: {e} '
-                             '(run scripts/trade_study.py --out DIR and copy DIR/model_table.json)') from None
+        raise SelectionError(
+            f'cannot read the model trade table {p}: {e} '
+            '(run scripts/trade_study.py --out DIR and copy DIR/model_table.json)'
+        ) from None
     return data['rows'] if isinstance(data, dict) else data
 
 
@@ -77,7 +86,8 @@ def choose_from_table(table, tolerance_mm, allow_kinematic=False):
         raise SelectionError(
             f'no measured model configuration predicts the tip within {tolerance_mm:g} mm over '
             f'the next 5 mm: the best is {best["err_max_mm"]:.3f} mm ({best.get("label", best["config"])}, '
-            f'{best["cost_ms"]:.2f} ms per step); loosen model.tolerance_mm or extend the study')
+            f'{best["cost_ms"]:.2f} ms per step); loosen model.tolerance_mm or extend the study'
+        )
     r = min(ok, key=lambda r: (r['cost_ms'], r['err_max_mm']))
     return dict(r['config']), float(r['err_max_mm']), float(r['cost_ms'])
 
@@ -94,8 +104,8 @@ def choose_model(tolerance_mm, scene=None, table=None, allow_kinematic=False):
 
 @dataclass
 class CellModelPlan:
-    model: dict = field(default_factory=dict)       # VirtualSpringsModel keyword overrides
-    updater: dict = field(default_factory=dict)     # UpdaterConfig overrides
+    model: dict = field(default_factory=dict)  # VirtualSpringsModel keyword overrides
+    updater: dict = field(default_factory=dict)  # UpdaterConfig overrides
     jacobian: str = 'fast'
     build_tracker: bool = True
     homogeneous: bool = True
@@ -134,14 +144,18 @@ def build_cell_model(scene, table=None, truth_tracking=None) -> CellModelPlan:
     plan.homogeneous = int(c['layers']) <= 1
     tracking = ('truth' if truth_tracking else 'cameras') if truth_tracking is not None else c['tracking']
     plan.build_tracker = tracking != 'truth'
-    parts = [f"model: springs {cfg['spacing_mm']:g} mm, planes {cfg['plane']}, Jacobian {plan.jacobian}"]
+    parts = [f'model: springs {cfg["spacing_mm"]:g} mm, planes {cfg["plane"]}, Jacobian {plan.jacobian}']
     if tol is not None:
-        parts.append(f'chosen for tolerance {tol:g} mm (expected {plan.expected_err_mm:.3f} mm, '
-                     f'{plan.cost_ms:.2f} ms/step)')
+        parts.append(
+            f'chosen for tolerance {tol:g} mm (expected {plan.expected_err_mm:.3f} mm, '
+            f'{plan.cost_ms:.2f} ms/step)'
+        )
     else:
         parts.append('defaults (no model.tolerance_mm)')
     parts.append('bevel load' if plan.beveled else 'symmetric tip: no bevel load')
-    parts.append('one K_T' if plan.homogeneous else f"{c['layers']} layers: one K_T fitted, tracks the local one")
+    parts.append(
+        'one K_T' if plan.homogeneous else f'{c["layers"]} layers: one K_T fitted, tracks the local one'
+    )
     parts.append('tracker' if plan.build_tracker else 'tracker skipped (truth fed)')
     if c.get('tissue_motion'):
         parts.append('tissue motion declared: not modelled')

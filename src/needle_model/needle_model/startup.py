@@ -16,6 +16,7 @@ by name (where ``python -m MODULE [ARGS...]`` has Python's default handlers unti
 ``run_node``). Standard library only: this module is imported first, so it must be
 cheap, and it imports no ROS module itself.
 """
+
 from __future__ import annotations
 
 import importlib
@@ -42,7 +43,7 @@ def _exit_now(sig: int, _frame) -> None:
         sys.stdout.flush()
         sys.stderr.write(interrupted_message(_started['target'], sig) + '\n')
         sys.stderr.flush()
-    except (OSError, ValueError):      # a closed stream: the exit code still says it
+    except (OSError, ValueError):  # a closed stream: the exit code still says it
         pass
     os._exit(exit_code(sig))
 
@@ -94,8 +95,10 @@ def main(argv: list[str] | None = None) -> None:
     ``sys.argv`` = ``[MODULE, ARGS...]`` (rclpy reads ``--ros-args`` from it)."""
     argv = sys.argv[1:] if argv is None else list(argv)
     if not argv or argv[0].startswith('-'):
-        sys.stderr.write('usage: python -m needle_model.startup MODULE [ARGS...] '
-                         '(MODULE: a node module, e.g. sim_phantom.phantom_node)\n')
+        sys.stderr.write(
+            'usage: python -m needle_model.startup MODULE [ARGS...] '
+            '(MODULE: a node module, e.g. sim_phantom.phantom_node)\n'
+        )
         sys.exit(2)
     sys.argv = argv
     run(argv[0])

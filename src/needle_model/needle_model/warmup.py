@@ -7,10 +7,10 @@ node to solve the model after a fresh install (the model_update node, the contro
 would stall its first frame by the compile time. Runs every kernel the cell calls: the
 model solve, the fast Jacobian and the K_T fit, on a 20 mm insertion.
 """
+
 from __future__ import annotations
 
 import time
-
 
 PARTS = ('solve', 'jacobian', 'fit')
 
@@ -24,13 +24,16 @@ def warm(parts=PARTS) -> float:
     node's start rather than in the middle of an insertion."""
     t0 = time.perf_counter()
     from .demo import insert_straight
+
     for _, _, model in insert_straight(2e4, 0.02, step=1e-3):
         pass
     if 'jacobian' in parts:
         from .jacobian import jacobian
+
         jacobian(model, 'fast')
     if 'fit' in parts:
         from .estimator import fit_stiffness
+
         fit_stiffness(model, model.shape(), 1e-4)
     return time.perf_counter() - t0
 

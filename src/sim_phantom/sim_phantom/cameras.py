@@ -28,6 +28,7 @@ should be the world frame for both cameras.
 
 This module imports no rclpy.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -101,8 +102,13 @@ class PinholeCamera:
         (the image covers u in [-0.5, width - 0.5])."""
         uv = self.project(points_world)
         z = self.depth(points_world)
-        return ((z > 0) & (uv[:, 0] >= -0.5 + margin) & (uv[:, 0] <= self.width - 0.5 - margin)
-                & (uv[:, 1] >= -0.5 + margin) & (uv[:, 1] <= self.height - 0.5 - margin))
+        return (
+            (z > 0)
+            & (uv[:, 0] >= -0.5 + margin)
+            & (uv[:, 0] <= self.width - 0.5 - margin)
+            & (uv[:, 1] >= -0.5 + margin)
+            & (uv[:, 1] <= self.height - 0.5 - margin)
+        )
 
     def camera_info_dict(self) -> dict:
         """The sensor_msgs/CameraInfo fields (module docstring: unrectified, r = I,
@@ -118,8 +124,10 @@ class PinholeCamera:
         }
 
     def __repr__(self):
-        return (f'PinholeCamera({self.name!r}, {self.width}x{self.height}, '
-                f'f={self.K[0, 0]:g}/{self.K[1, 1]:g}, at {self.position.tolist()})')
+        return (
+            f'PinholeCamera({self.name!r}, {self.width}x{self.height}, '
+            f'f={self.K[0, 0]:g}/{self.K[1, 1]:g}, at {self.position.tolist()})'
+        )
 
 
 def stereo_pair(scene: Scene) -> tuple[PinholeCamera, PinholeCamera]:

@@ -29,6 +29,7 @@ Choices of this loop (``LoopSettings``), measured on the short and paper scenes:
 * ``roi_render``: only the pixels the tracker reads are rendered (:class:`_RoiRenderer`):
   5.3 -> ~1.5 ms per stereo pair, the same pixels there.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -50,28 +51,27 @@ from .physics import TruthPhysics
 from .render import StereoRenderer
 from .scene import Scene
 
-VISIBLE_ABOVE = 0.04      # m of shaft above the entry passed to the renderer (see _RoiRenderer)
-
+VISIBLE_ABOVE = 0.04  # m of shaft above the entry passed to the renderer (see _RoiRenderer)
 
 
 @dataclass
 class LoopSettings:
     strategy: str = 'fused'
     truth_tracking: bool = False
-    tracking_noise: float = 0.1e-3        # m, truth tracking only
-    control_rate: float | None = None     # Hz, default: the camera rate
-    camera_rate: float | None = None      # Hz, default: the scene's
-    max_time: float = 300.0               # s of simulated time
-    seed: int | None = None               # default: the scene's
-    controller: dict = field(default_factory=dict)   # ControllerConfig overrides
-    updater: dict = field(default_factory=dict)      # UpdaterConfig overrides
-    model: dict = field(default_factory=dict)        # VirtualSpringsModel overrides (spacing, ...)
-    tracker: dict = field(default_factory=dict)      # TrackerConfig overrides (entry_tolerance, ...)
-    fit_every: int = 3                    # K_T fit on every n-th tracked frame (updater.fit_every wins)
-    roi_render: bool = True               # render only the pixels the tracker reads (_RoiRenderer)
-    pre_insert: float = 5e-3              # m: straight insertion before the controller starts (paper IV-C)
-    wrist_guard: bool = True              # duty-cycle turns kept within J6's range (control.wrist_guard)
-    model_plan: bool = True               # the scene's model (needle_model.selection.build_cell_model)
+    tracking_noise: float = 0.1e-3  # m, truth tracking only
+    control_rate: float | None = None  # Hz, default: the camera rate
+    camera_rate: float | None = None  # Hz, default: the scene's
+    max_time: float = 300.0  # s of simulated time
+    seed: int | None = None  # default: the scene's
+    controller: dict = field(default_factory=dict)  # ControllerConfig overrides
+    updater: dict = field(default_factory=dict)  # UpdaterConfig overrides
+    model: dict = field(default_factory=dict)  # VirtualSpringsModel overrides (spacing, ...)
+    tracker: dict = field(default_factory=dict)  # TrackerConfig overrides (entry_tolerance, ...)
+    fit_every: int = 3  # K_T fit on every n-th tracked frame (updater.fit_every wins)
+    roi_render: bool = True  # render only the pixels the tracker reads (_RoiRenderer)
+    pre_insert: float = 5e-3  # m: straight insertion before the controller starts (paper IV-C)
+    wrist_guard: bool = True  # duty-cycle turns kept within J6's range (control.wrist_guard)
+    model_plan: bool = True  # the scene's model (needle_model.selection.build_cell_model)
 
 
 def lateral_axial(tip, tip_R, target):
@@ -85,18 +85,25 @@ def lateral_axial(tip, tip_R, target):
 def _driver_for(scene: Scene):
     from viper_driver.driver import SimulatedViper
     from viper_driver.kinematics import load_config, start_configuration, validate_start, with_overrides
+
     cfg = load_config(find_config('viper_s650.yaml'))
     ins = scene.insertion
-    start = validate_start(ins.point, ins.direction, math.radians(ins.roll_deg), ins.standoff,
-                           scene.needle.length)
-    cfg = with_overrides(cfg, start={'insertion_point': start.insertion_point,
-                                     'direction': start.direction, 'roll': start.roll,
-                                     'standoff': start.standoff, 'needle_length': start.needle_length})
+    start = validate_start(
+        ins.point, ins.direction, math.radians(ins.roll_deg), ins.standoff, scene.needle.length
+    )
+    cfg = with_overrides(
+        cfg,
+        start={
+            'insertion_point': start.insertion_point,
+            'direction': start.direction,
+            'roll': start.roll,
+            'standoff': start.standoff,
+            'needle_length': start.needle_length,
+        },
+    )
     viper = SimulatedViper(cfg, start_configuration(cfg))
     viper.enable()
     return viper
-
-
 
 
 class _RoiRenderer:
@@ -130,8 +137,9 @@ class _RoiRenderer:
                 x0, x1, y0, y1 = 0, W - 1, 0, H - 1
             self.rois.append((slice(y0, y1 + 1), slice(x0, x1 + 1)))
             self.out.append(np.clip(cr.static + 0.5, 0, 255).astype(np.uint8))
-        self.noise = [np.empty((r[0].stop - r[0].start, r[1].stop - r[1].start), np.float32)
-                      for r in self.rois]
+        self.noise = [
+            np.empty((r[0].stop - r[0].start, r[1].stop - r[1].start), np.float32) for r in self.rois
+        ]
 
     def _points(self, ph):
         m = ph.model
@@ -139,7 +147,7 @@ class _RoiRenderer:
         s = np.linspace(0.0, L, max(2, int(math.ceil(L / 5e-4)) + 1))
         k0 = int(np.searchsorted(s, L - max(ph.depth, 0.0) - VISIBLE_ABOVE))
         if k0 > 0:
-            p0 = m.point_at(s[k0:k0 + 1])
+            p0 = m.point_at(s[k0 : k0 + 1])
             for cr in self.cams:
                 H, W = cr.static.shape
                 z = cr.camera.depth(p0)[0]
@@ -155,7 +163,7 @@ class _RoiRenderer:
         for cr, roi, noise, out in zip(self.cams, self.rois, self.noise, self.out):
             f = cr._compose(pts)[roi]
             if cr.noise_std > 0.0:
-                cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
+                cv2.setRNGSeed(int(rng.integers(0, 2**31 - 1)))
                 cv2.randn(noise, 0.0, cr.noise_std)
                 f = f + noise
             else:
@@ -171,6 +179,7 @@ class ClosedLoop:
     def __init__(self, scene: Scene, settings: LoopSettings | None = None):
         from needle_controller.control import ControllerConfig, HybridController, wrist_guard
         from stereo_tracker.tracker import StereoTracker, TrackerConfig
+
         self.scene = scene
         s = self.settings = settings or LoopSettings()
         if s.model_plan and (scene.contains or {}).get('tracking') == 'truth' and not s.truth_tracking:
@@ -197,8 +206,9 @@ class ClosedLoop:
         upd.update(s.updater)
         mdl.update(s.model)
         ucfg = UpdaterConfig(**upd)
-        self.updater = ModelUpdater(scene.needle_model_needle(), scene.insertion.point,
-                                    scene.insertion.direction, ucfg)
+        self.updater = ModelUpdater(
+            scene.needle_model_needle(), scene.insertion.point, scene.insertion.direction, ucfg
+        )
         for k, v in mdl.items():
             setattr(self.updater.model, k, v)
         jac = None
@@ -213,22 +223,49 @@ class ClosedLoop:
             # the controller's accumulated roll starts at the wrist angle (J6 = the start
             # roll at the start pose), not at zero; see needle_controller.control.wrist_guard
             self.controller.roll_total = float(self.viper.q[5])
-            wrist_guard(self.controller, lambda: float(self.viper.q[5]),
-                         float(self.viper.cfg.joints.q_min[5]), float(self.viper.cfg.joints.q_max[5]))
+            wrist_guard(
+                self.controller,
+                lambda: float(self.viper.q[5]),
+                float(self.viper.cfg.joints.q_min[5]),
+                float(self.viper.cfg.joints.q_max[5]),
+            )
         if not s.truth_tracking:
             self.renderer = StereoRenderer(scene)
             ins = scene.insertion
-            self.tracker = StereoTracker(TrackerConfig(**{
-                'insertion_point': tuple(ins.point), 'insertion_direction': tuple(ins.direction),
-                'needle_diameter': scene.needle.d_out, **s.tracker}))
+            self.tracker = StereoTracker(
+                TrackerConfig(
+                    **{
+                        'insertion_point': tuple(ins.point),
+                        'insertion_direction': tuple(ins.direction),
+                        'needle_diameter': scene.needle.d_out,
+                        **s.tracker,
+                    }
+                )
+            )
             for side, cam in zip(('left', 'right'), self.renderer.cameras):
                 self.tracker.set_camera_info(side, cam.camera_info_dict())
             self.roi = _RoiRenderer(self.renderer, self.tracker) if s.roi_render else None
         self.twist = np.zeros(6)
         self.t = 0.0
-        self.log: dict[str, list] = {k: [] for k in (
-            't', 'lateral', 'axial', 'k_t', 'k_std', 'd_m', 'depth', 'phase', 'twist', 'tip_truth',
-            'tip_tracked', 'tip_model', 'track_status', 'j6')}
+        self.log: dict[str, list] = {
+            k: []
+            for k in (
+                't',
+                'lateral',
+                'axial',
+                'k_t',
+                'k_std',
+                'd_m',
+                'depth',
+                'phase',
+                'twist',
+                'tip_truth',
+                'tip_tracked',
+                'tip_model',
+                'track_status',
+                'j6',
+            )
+        }
         self.result = None
 
     # ------------------------------------------------------------------ one frame
@@ -241,9 +278,9 @@ class ClosedLoop:
             n = self.settings.tracking_noise
             tip, R = ph.tip_pose()
             pts = ph.inserted_points(2e-3)
-            return (tip + self.rng.normal(0, n, 3), R[:, 2],
-                    pts + self.rng.normal(0, n, pts.shape)), 'ok'
+            return (tip + self.rng.normal(0, n, 3), R[:, 2], pts + self.rng.normal(0, n, pts.shape)), 'ok'
         from stereo_tracker.pairing import Frame
+
         if self.roi is not None:
             left, right = self.roi.render(ph, self.rng)
         else:
@@ -320,8 +357,9 @@ class ClosedLoop:
         L['k_std'].append(self.updater.k_std)
         L['d_m'].append(self.updater.model.mean_displacement())
         L['depth'].append(self.truth.depth)
-        L['phase'].append(out.phase if out is not None else
-                          ('pre_insert' if getattr(self, '_pre', False) else 'hold'))
+        L['phase'].append(
+            out.phase if out is not None else ('pre_insert' if getattr(self, '_pre', False) else 'hold')
+        )
         L['twist'].append(self.twist.tolist())
         L['tip_truth'].append(tip.tolist())
         L['tip_tracked'].append(tracked[0].tolist() if tracked is not None else None)
@@ -344,22 +382,34 @@ class ClosedLoop:
         lat, ax = lateral_axial(tip, R, self.scene.target)
         statuses = self.log['track_status']
         self.result = {
-            'scene': self.scene.name, 'strategy': self.settings.strategy,
+            'scene': self.scene.name,
+            'strategy': self.settings.strategy,
             'truth_tracking': self.settings.truth_tracking,
-            'lateral_mm': lat * 1e3, 'axial_mm': ax * 1e3, 'exit_reason': reason,
+            'lateral_mm': lat * 1e3,
+            'axial_mm': ax * 1e3,
+            'exit_reason': reason,
             'model_plan': self.plan.report if self.plan is not None else 'off',
-            'sim_time_s': self.t, 'run_time_s': wall, 'realtime_factor': self.t / wall if wall > 0 else None,
-            'depth_mm': self.truth.depth * 1e3, 'k_t_final': self.updater.k_t,
+            'sim_time_s': self.t,
+            'run_time_s': wall,
+            'realtime_factor': self.t / wall if wall > 0 else None,
+            'depth_mm': self.truth.depth * 1e3,
+            'k_t_final': self.updater.k_t,
             'k_t_true': self.scene.phantom.layers[0].k_t,
             'tracking_ok_fraction': statuses.count('ok') / max(len(statuses), 1),
             'j6_range_deg': [math.degrees(min(self.log['j6'])), math.degrees(max(self.log['j6']))]
-            if self.log['j6'] else None,
+            if self.log['j6']
+            else None,
             'wrist_flips': getattr(self.controller, 'wrist_flips', 0),
-            'series': {'t': self.log['t'], 'lateral_mm': [v * 1e3 for v in self.log['lateral']],
-                       'axial_mm': [v * 1e3 for v in self.log['axial']], 'k_t': self.log['k_t'],
-                       'd_m_mm': [v * 1e3 for v in self.log['d_m']],
-                       'depth_mm': [v * 1e3 for v in self.log['depth']], 'phase': self.log['phase'],
-                       'j6_deg': [math.degrees(v) for v in self.log['j6']]},
+            'series': {
+                't': self.log['t'],
+                'lateral_mm': [v * 1e3 for v in self.log['lateral']],
+                'axial_mm': [v * 1e3 for v in self.log['axial']],
+                'k_t': self.log['k_t'],
+                'd_m_mm': [v * 1e3 for v in self.log['d_m']],
+                'depth_mm': [v * 1e3 for v in self.log['depth']],
+                'phase': self.log['phase'],
+                'j6_deg': [math.degrees(v) for v in self.log['j6']],
+            },
         }
         return self.result
 
@@ -368,14 +418,18 @@ def plot_result(result: dict, path) -> None:
     """A PNG in the style of the paper's Fig. 3: lateral distance between the target and
     the tip axis over time, with depth, K_T estimate and d_m."""
     import matplotlib
+
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
+
     s = result['series']
     fig, axs = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
     axs[0].plot(s['t'], s['lateral_mm'], label='lateral distance target - tip axis')
     axs[0].set_ylabel('mm')
-    axs[0].set_title(f'{result["scene"]}, {result["strategy"]}: final lateral '
-                     f'{result["lateral_mm"]:.2f} mm, axial {result["axial_mm"]:.2f} mm')
+    axs[0].set_title(
+        f'{result["scene"]}, {result["strategy"]}: final lateral '
+        f'{result["lateral_mm"]:.2f} mm, axial {result["axial_mm"]:.2f} mm'
+    )
     axs[0].legend(fontsize=8)
     axs[1].plot(s['t'], s['k_t'], label='K_T estimate')
     axs[1].axhline(result['k_t_true'], color='k', ls=':', label='true K_T')

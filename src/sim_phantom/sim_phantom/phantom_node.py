@@ -47,6 +47,7 @@ Services: ``~/reset`` (std_srvs/Trigger): reload the ``scene`` parameter's file 
 start again with the needle at its start pose (faults re-armed; the driver must be
 reset too), ``~/stats`` (published counts, JSON).
 """
+
 from __future__ import annotations
 
 import math
@@ -56,23 +57,45 @@ from collections import deque
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import CameraInfo, Image
-
-from rcl_interfaces.msg import SetParametersResult
 from std_srvs.srv import Trigger
 
+from needle_model.common_node import (
+    ERROR,
+    LATCHED,
+    OK,
+    RELIABLE1,
+    SENSOR,
+    WARN,
+    Deferred,
+    NodeStats,
+    declare,
+    diagnostic,
+    guarded,
+    refuse_unknown_parameters,
+    run_node,
+    sec_to_stamp,
+)
 from needle_model.cycles import CycleGrid
-from needle_model.edge import (SetupError, checked_file, find_config, image_cdr,
-                               matrix_to_quaternion, ms_summary, pose_array_cdr, pose_to_matrix,
-                               stamp_to_sec, stamped_cdr, tangent_quaternions)
+from needle_model.edge import (
+    SetupError,
+    checked_file,
+    find_config,
+    image_cdr,
+    matrix_to_quaternion,
+    ms_summary,
+    pose_array_cdr,
+    pose_to_matrix,
+    stamp_to_sec,
+    stamped_cdr,
+    tangent_quaternions,
+)
 from needle_model.frames import log_so3
-from needle_model.common_node import (Deferred, ERROR, LATCHED, OK, RELIABLE1, SENSOR, WARN, NodeStats,
-                                     declare, diagnostic, guarded, refuse_unknown_parameters,
-                                     run_node, sec_to_stamp)
 from needle_model.warmup import warm as warm_kernels
 
 from .physics import TruthPhysics, start_base_pose
@@ -102,71 +125,125 @@ def outlier_points(points: np.ndarray, entry, direction, offset: float) -> np.nd
     h = (pts - np.asarray(entry, float)) @ d
     h_tip = float(h[-1])
     if h_tip <= 0.0:
-        return pts + offset * side             # not inserted: the whole needle
+        return pts + offset * side  # not inserted: the whole needle
     return pts + np.outer(offset * np.clip(h / h_tip, 0.0, None), side)
 
 
 class PhantomNode(Node):
     def __init__(self, **kwargs):
         super().__init__(NODE_NAME, **kwargs)
-        path = declare(self, 'scene', find_config('scenes/default.yaml'),
-                       'scene file (YAML); a change applies at the next ~/reset', read_only=False)
+        path = declare(
+            self,
+            'scene',
+            find_config('scenes/default.yaml'),
+            'scene file (YAML); a change applies at the next ~/reset',
+            read_only=False,
+        )
         self.scene = self._load_scene(path)
         sc = self.scene
-        self.rate = declare(self, 'rate', float(sc.cameras.rate_hz), 'camera frame rate (Hz)',
-                            (1.0, 240.0))
-        self.catch_up = declare(self, 'catch_up', 0.0, 'longest stall of this process whose '
-                                'missed camera frames are still rendered, late, at their grid '
-                                'times (s; 0: a frame missed is skipped)', (0.0, 1.0))
-        self.noise_delay = declare(self, 'noise_delay', 0.5, 'when the next frame\'s sensor '
-                                   'noise is drawn, in frame periods after this frame (0: right '
-                                   'after publishing it; later leaves the CPU to the tracker '
-                                   'while it works on the frame)', (0.0, 0.9))
-        self.publish_clock = declare(self, 'publish_clock', False,
-                                     'publish /clock and run on simulated time')
-        self.speed = declare(self, 'speed', 1.0, 'simulated seconds per wall second (with '
-                             'publish_clock)', (0.05, 50.0))
-        self.clock_step = declare(self, 'clock_step', 0.01, 'simulated time between /clock '
-                                  'messages (s)', (1e-4, 0.1))
+        self.rate = declare(self, 'rate', float(sc.cameras.rate_hz), 'camera frame rate (Hz)', (1.0, 240.0))
+        self.catch_up = declare(
+            self,
+            'catch_up',
+            0.0,
+            'longest stall of this process whose '
+            'missed camera frames are still rendered, late, at their grid '
+            'times (s; 0: a frame missed is skipped)',
+            (0.0, 1.0),
+        )
+        self.noise_delay = declare(
+            self,
+            'noise_delay',
+            0.5,
+            "when the next frame's sensor "
+            'noise is drawn, in frame periods after this frame (0: right '
+            'after publishing it; later leaves the CPU to the tracker '
+            'while it works on the frame)',
+            (0.0, 0.9),
+        )
+        self.publish_clock = declare(self, 'publish_clock', False, 'publish /clock and run on simulated time')
+        self.speed = declare(
+            self, 'speed', 1.0, 'simulated seconds per wall second (with publish_clock)', (0.05, 50.0)
+        )
+        self.clock_step = declare(
+            self, 'clock_step', 0.01, 'simulated time between /clock messages (s)', (1e-4, 0.1)
+        )
         self.frame_id = declare(self, 'frame_id', 'world', 'frame of every published pose')
-        self.max_pose_age = declare(self, 'max_pose_age', 1.0, 'base poses stamped further than '
-                                    'this from the node clock are refused (s)', (1e-3, 1e6))
-        self.max_base_step = declare(self, 'max_base_step', 0.01, 'a base pose further than this '
-                                     'from the last accepted one is refused (m)', (1e-4, 10.0))
-        self.max_base_turn = declare(self, 'max_base_turn', 0.5, 'a base pose turned more than '
-                                     'this from the last accepted one is refused (rad)', (1e-3, 3.2))
+        self.max_pose_age = declare(
+            self,
+            'max_pose_age',
+            1.0,
+            'base poses stamped further than this from the node clock are refused (s)',
+            (1e-3, 1e6),
+        )
+        self.max_base_step = declare(
+            self,
+            'max_base_step',
+            0.01,
+            'a base pose further than this from the last accepted one is refused (m)',
+            (1e-4, 10.0),
+        )
+        self.max_base_turn = declare(
+            self,
+            'max_base_turn',
+            0.5,
+            'a base pose turned more than this from the last accepted one is refused (rad)',
+            (1e-3, 3.2),
+        )
         # fault injection, all off by default
-        self.drop_probability = declare(self, 'drop_probability', 0.0, 'fault injection: '
-                                        'probability that a camera frame is not published',
-                                        (0.0, 1.0))
-        self.blackout_depth = declare(self, 'blackout_depth', -1.0, 'fault injection: true depth '
-                                      'at which the cameras go dark (m); < 0: never', (-1.0, 1.0))
-        self.blackout_duration = declare(self, 'blackout_duration', 1.0, 'fault injection: '
-                                         'length of the blackout (s)', (0.0, 600.0))
-        self.outlier_depth = declare(self, 'outlier_depth', -1.0, 'fault injection: true depth '
-                                     'of the one frame with the tip off (m); < 0: never', (-1.0, 1.0))
-        self.outlier_offset = declare(self, 'outlier_offset', 5e-3, 'fault injection: tip offset '
-                                      'of the outlier frame (m)', (0.0, 0.05))
-        self.fault_seed = declare(self, 'fault_seed', 0, 'fault injection: seed of the drop '
-                                  'draws', (0, 2 ** 31 - 1))
+        self.drop_probability = declare(
+            self,
+            'drop_probability',
+            0.0,
+            'fault injection: probability that a camera frame is not published',
+            (0.0, 1.0),
+        )
+        self.blackout_depth = declare(
+            self,
+            'blackout_depth',
+            -1.0,
+            'fault injection: true depth at which the cameras go dark (m); < 0: never',
+            (-1.0, 1.0),
+        )
+        self.blackout_duration = declare(
+            self, 'blackout_duration', 1.0, 'fault injection: length of the blackout (s)', (0.0, 600.0)
+        )
+        self.outlier_depth = declare(
+            self,
+            'outlier_depth',
+            -1.0,
+            'fault injection: true depth of the one frame with the tip off (m); < 0: never',
+            (-1.0, 1.0),
+        )
+        self.outlier_offset = declare(
+            self, 'outlier_offset', 5e-3, 'fault injection: tip offset of the outlier frame (m)', (0.0, 0.05)
+        )
+        self.fault_seed = declare(
+            self, 'fault_seed', 0, 'fault injection: seed of the drop draws', (0, 2**31 - 1)
+        )
         if self.get_parameter('use_sim_time').value and self.publish_clock:
-            raise SetupError('parameters use_sim_time and publish_clock: the clock source '
-                             'cannot itself run on /clock; allowed one of them')
+            raise SetupError(
+                'parameters use_sim_time and publish_clock: the clock source '
+                'cannot itself run on /clock; allowed one of them'
+            )
         refuse_unknown_parameters(self)
 
         self.stats = NodeStats(self)
         # ms per frame of the last 300 frames: physics step, render of both images, the
         # publication of the images (their stamp is taken before the physics)
         self.frame_ms = {k: deque(maxlen=300) for k in ('physics', 'render', 'publish')}
-        self.stats.extra = lambda: {**{f'{k}_ms': ms_summary(v) for k, v in self.frame_ms.items()},
-                                    'frames': self.frames, 'frames_caught_up': self.frames_caught_up}
+        self.stats.extra = lambda: {
+            **{f'{k}_ms': ms_summary(v) for k, v in self.frame_ms.items()},
+            'frames': self.frames,
+            'frames_caught_up': self.frames_caught_up,
+        }
         self.fault_rng = np.random.default_rng(self.fault_seed)
         self.rng = np.random.default_rng(sc.seed)
         self.rejected_poses = 0
         self.failures = 0
         self.last_reason = ''
         self.frames = 0
-        self.frames_caught_up = 0    # frames rendered late, at their grid time, after a stall
+        self.frames_caught_up = 0  # frames rendered late, at their grid time, after a stall
         self.timing = {'physics_ms': 0.0, 'render_ms': 0.0}
         self.faults = {'frames_dropped': 0, 'blackout_frames': 0, 'outliers': 0}
         self._start_world(sc)
@@ -175,13 +252,18 @@ class PhantomNode(Node):
         self.pub_diag = st.publisher(DiagnosticArray, '/diagnostics', 10)
         self.pub_target = st.publisher(PointStamped, '/needle/target', LATCHED)
         self.pub_truth = st.publisher(PoseArray, '/phantom/needle_truth', 10)
-        self.pub_img = [st.publisher(Image, f'/stereo/{c.name}/image_raw', SENSOR)
-                        for c in self.renderer.cameras]
-        self.pub_info = [st.publisher(CameraInfo, f'/stereo/{c.name}/camera_info', SENSOR)
-                         for c in self.renderer.cameras]
-        self.create_subscription(PoseStamped, '/viper/needle_base_pose',
-                                 guarded(self, 'needle_base_pose', self._on_pose, self._on_error),
-                                 RELIABLE1)
+        self.pub_img = [
+            st.publisher(Image, f'/stereo/{c.name}/image_raw', SENSOR) for c in self.renderer.cameras
+        ]
+        self.pub_info = [
+            st.publisher(CameraInfo, f'/stereo/{c.name}/camera_info', SENSOR) for c in self.renderer.cameras
+        ]
+        self.create_subscription(
+            PoseStamped,
+            '/viper/needle_base_pose',
+            guarded(self, 'needle_base_pose', self._on_pose, self._on_error),
+            RELIABLE1,
+        )
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
@@ -191,13 +273,14 @@ class PhantomNode(Node):
             self.next_frame = self.sim_time
             self._wall_last = None
             wall = Clock(clock_type=ClockType.STEADY_TIME)
-            self.create_timer(self.clock_step / self.speed,
-                              guarded(self, 'clock tick', self._on_clock_tick, self._on_error),
-                              clock=wall)
+            self.create_timer(
+                self.clock_step / self.speed,
+                guarded(self, 'clock tick', self._on_clock_tick, self._on_error),
+                clock=wall,
+            )
         else:
             self._frames = CycleGrid.covering(1.0 / self.rate, self._now(), self.catch_up)
-            self.create_timer(1.0 / self.rate,
-                              guarded(self, 'frame', self._on_frame_timer, self._on_error))
+            self.create_timer(1.0 / self.rate, guarded(self, 'frame', self._on_frame_timer, self._on_error))
         # the next frame's sensor noise (about 2 ms of CPU an image) drawn noise_delay of a
         # frame period after this frame, once the tracker has worked on it; a frame due
         # before then draws its noise itself (the same draws, in the same order)
@@ -205,13 +288,20 @@ class PhantomNode(Node):
         if self.noise_delay > 0.0:
             wall_period = 1.0 / (self.rate * (self.speed if self.publish_clock else 1.0))
             self._noise_later = Deferred(
-                self, guarded(self, 'noise', lambda: self.renderer.draw_noise(self.rng),
-                              self._on_error), self.noise_delay * wall_period)
+                self,
+                guarded(self, 'noise', lambda: self.renderer.draw_noise(self.rng), self._on_error),
+                self.noise_delay * wall_period,
+            )
         self._publish_target()
-        faults = [f'{k} {v:g}' for k, v in (('drop_probability', self.drop_probability),
-                                             ('blackout_depth', self.blackout_depth),
-                                             ('outlier_depth', self.outlier_depth))
-                  if (v > 0 if k == 'drop_probability' else v >= 0)]
+        faults = [
+            f'{k} {v:g}'
+            for k, v in (
+                ('drop_probability', self.drop_probability),
+                ('blackout_depth', self.blackout_depth),
+                ('outlier_depth', self.outlier_depth),
+            )
+            if (v > 0 if k == 'drop_probability' else v >= 0)
+        ]
         # the compiled kernels (truth model, render) loaded now, not on the first frames
         t_warm = warm_kernels(('solve',)) + warm_render()
         self.get_logger().info(
@@ -219,7 +309,8 @@ class PhantomNode(Node):
             f'{self.rate:g} Hz cameras, spacing {sc.physics.spacing * 1e3:g} mm '
             f'(kernels loaded in {t_warm:.2f} s)'
             + (f', publishing /clock at x{self.speed:g}' if self.publish_clock else '')
-            + (f'; FAULT INJECTION: {", ".join(faults)}' if faults else ''))
+            + (f'; FAULT INJECTION: {", ".join(faults)}' if faults else '')
+        )
 
     def _load_scene(self, path):
         path = checked_file('scene', path)
@@ -235,10 +326,10 @@ class PhantomNode(Node):
         self.renderer = StereoRenderer(sc)
         self.base = start_base_pose(sc)
         self.base_stamp = None
-        self.base_history = deque(maxlen=BASE_HISTORY)   # (stamp, pose) accepted, in order
-        self.blackout_t0 = None          # phantom time the blackout began
+        self.base_history = deque(maxlen=BASE_HISTORY)  # (stamp, pose) accepted, in order
+        self.blackout_t0 = None  # phantom time the blackout began
         self.blackout_over = False
-        self.outlier_stamp = None        # stamp (s) of the outlier frame once shown
+        self.outlier_stamp = None  # stamp (s) of the outlier frame once shown
         self.infos = [self._camera_info(c) for c in self.renderer.cameras]
         # serialized once; each frame only its stamp is written in (stamped_cdr)
         self._info_cdr = [bytearray(serialize_message(m)) for m in self.infos]
@@ -280,15 +371,18 @@ class PhantomNode(Node):
         now = self._now()
         age = now - stamp_to_sec(msg.header.stamp)
         if now > 0 and not abs(age) <= self.max_pose_age:
-            return None, (f'stamp {age:.3f} s old' if age > 0 else f'stamp {-age:.3f} s in the '
-                          f'future') + f' (max_pose_age {self.max_pose_age:g} s)'
+            return None, (
+                f'stamp {age:.3f} s old' if age > 0 else f'stamp {-age:.3f} s in the future'
+            ) + f' (max_pose_age {self.max_pose_age:g} s)'
         p0, R0 = self.base
         step = float(np.linalg.norm(p - p0))
         turn = float(np.linalg.norm(log_so3(R0.T @ R)))
         if not step <= self.max_base_step or not turn <= self.max_base_turn:
-            return None, (f'jump of {step * 1e3:.1f} mm / {math.degrees(turn):.1f} deg from the '
-                          f'last pose (max_base_step {self.max_base_step:g} m, max_base_turn '
-                          f'{self.max_base_turn:g} rad)')
+            return None, (
+                f'jump of {step * 1e3:.1f} mm / {math.degrees(turn):.1f} deg from the '
+                f'last pose (max_base_step {self.max_base_step:g} m, max_base_turn '
+                f'{self.max_base_turn:g} rad)'
+            )
         return (p, R), None
 
     def _on_pose(self, msg: PoseStamped):
@@ -296,7 +390,7 @@ class PhantomNode(Node):
         if reason is None:
             self.base = pose
             self.base_stamp = stamp_to_sec(msg.header.stamp)
-            if self.catch_up > 0.0:     # only a caught-up frame looks a pose up
+            if self.catch_up > 0.0:  # only a caught-up frame looks a pose up
                 self.base_history.append((self.base_stamp, pose))
             return
         self.rejected_poses += 1
@@ -341,13 +435,18 @@ class PhantomNode(Node):
 
     def _camera_fault(self, now: float) -> str:
         """'' if this frame is published, else why not (blackout, dropped)."""
-        draw = self.fault_rng.random()          # one draw per frame: reproducible
-        if self.blackout_depth >= 0.0 and self.blackout_t0 is None and \
-                self.physics.depth >= self.blackout_depth:
+        draw = self.fault_rng.random()  # one draw per frame: reproducible
+        if (
+            self.blackout_depth >= 0.0
+            and self.blackout_t0 is None
+            and self.physics.depth >= self.blackout_depth
+        ):
             self.blackout_t0 = now
-            self.get_logger().warning(f'fault injection: camera blackout for '
-                                      f'{self.blackout_duration:g} s at depth '
-                                      f'{self.physics.depth * 1e3:.2f} mm')
+            self.get_logger().warning(
+                f'fault injection: camera blackout for '
+                f'{self.blackout_duration:g} s at depth '
+                f'{self.physics.depth * 1e3:.2f} mm'
+            )
         if self.blackout_t0 is not None and not self.blackout_over:
             if now < self.blackout_t0 + self.blackout_duration:
                 return 'blackout'
@@ -386,7 +485,7 @@ class PhantomNode(Node):
         due = self._frames.due(self._now())
         for t in due[:-1]:
             self.frames_caught_up += 1
-            self._on_frame(t, self._base_at(t))    # missed while stalled: at its grid time
+            self._on_frame(t, self._base_at(t))  # missed while stalled: at its grid time
         if due:
             self._on_frame(due[-1])
 
@@ -410,20 +509,24 @@ class PhantomNode(Node):
                 self._publish_diagnostics(stamp, info.ok)
             return
         points = self.physics.shape_points(5e-4)
-        if (self.outlier_depth >= 0.0 and self.outlier_stamp is None
-                and self.physics.depth >= self.outlier_depth):
+        if (
+            self.outlier_depth >= 0.0
+            and self.outlier_stamp is None
+            and self.physics.depth >= self.outlier_depth
+        ):
             ins = self.scene.insertion
             points = outlier_points(points, ins.point, ins.direction, self.outlier_offset)
             self.outlier_stamp = now
             self.faults['outliers'] += 1
-            self.get_logger().warning(f'fault injection: outlier frame, tip {self.outlier_offset * 1e3:g}'
-                                      f' mm off, stamp {now:.6f} at depth {self.physics.depth * 1e3:.2f} mm')
+            self.get_logger().warning(
+                f'fault injection: outlier frame, tip {self.outlier_offset * 1e3:g}'
+                f' mm off, stamp {now:.6f} at depth {self.physics.depth * 1e3:.2f} mm'
+            )
         # each camera's image published as soon as it is rendered (the left one travels
         # and is searched by the tracker while the right one renders), same stamp; the
         # camera_infos after both images, off the images' way
         render_s = publish_s = 0.0
-        for pub, info_msg, cam in zip(self.pub_img, self.infos,
-                                      (self.renderer.left, self.renderer.right)):
+        for pub, info_msg, cam in zip(self.pub_img, self.infos, (self.renderer.left, self.renderer.right)):
             ta = time.perf_counter()
             img = cam.render(points, self.rng)
             tb = time.perf_counter()
@@ -447,8 +550,7 @@ class PhantomNode(Node):
             self._noise_later.trigger()
         self._publish_truth(stamp)
         self.frames += 1
-        if (self.frames % max(1, int(self.rate)) == 0 or not info.ok
-                or self.outlier_stamp == now):
+        if self.frames % max(1, int(self.rate)) == 0 or not info.ok or self.outlier_stamp == now:
             self._publish_diagnostics(stamp, info.ok)
 
     def _publish_truth(self, stamp):
@@ -480,13 +582,19 @@ class PhantomNode(Node):
             'rejected_poses': self.rejected_poses,
             'solver_failures': self.failures,
             **self.faults,
-            'blackout': ('on' if self.blackout_t0 is not None and not self.blackout_over
-                         else 'done' if self.blackout_over else 'off'),
+            'blackout': (
+                'on'
+                if self.blackout_t0 is not None and not self.blackout_over
+                else 'done'
+                if self.blackout_over
+                else 'off'
+            ),
             'outlier_stamp': f'{self.outlier_stamp:.6f}' if self.outlier_stamp is not None else 'none',
             # the blackout's window on this node's clock (the frames' stamps), for replay
             'blackout_start': f'{self.blackout_t0:.6f}' if self.blackout_t0 is not None else 'none',
-            'blackout_end': (f'{self.blackout_t0 + self.blackout_duration:.6f}'
-                             if self.blackout_t0 is not None else 'none'),
+            'blackout_end': (
+                f'{self.blackout_t0 + self.blackout_duration:.6f}' if self.blackout_t0 is not None else 'none'
+            ),
             'callback_errors': self.stats.callback_errors,
         }
         msg = self.last_reason if level != OK else 'running'

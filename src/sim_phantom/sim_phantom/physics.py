@@ -12,6 +12,7 @@ Large base moves between two calls (a start-up jump, a slow caller) are split in
 sub-steps no longer than a quarter of the spring spacing (and 0.5 deg of rotation),
 so the cut path is sampled finely whatever the caller's rate.
 """
+
 from __future__ import annotations
 
 import math
@@ -55,18 +56,20 @@ class TruthPhysics:
         self.scene = scene
         ins = scene.insertion
         layers = tuple((l.thickness, l.k_t) for l in scene.phantom.layers)
-        tissue = Tissue(layers[0][1], ins.point, ins.direction,
-                        layers=layers if len(layers) > 1 else ())
+        tissue = Tissue(layers[0][1], ins.point, ins.direction, layers=layers if len(layers) > 1 else ())
         # (a symmetric tip cuts on its axis: the model applies the sharp edge only to a
         # beveled needle)
-        self.model = VirtualSpringsModel(scene.needle_model_needle(), tissue,
-                                         spacing=scene.physics.spacing,
-                                         cut_rule=scene.physics.cut_rule)
+        self.model = VirtualSpringsModel(
+            scene.needle_model_needle(),
+            tissue,
+            spacing=scene.physics.spacing,
+            cut_rule=scene.physics.cut_rule,
+        )
         if p_base is None or R_base is None:
             p_base, R_base = start_base_pose(scene)
         self.model.update(np.asarray(p_base, float), np.asarray(R_base, float))
         self.max_depth = scene.physics.max_depth
-        self.bevel_force_history: list[tuple[float, float]] = []   # (depth, F_tip)
+        self.bevel_force_history: list[tuple[float, float]] = []  # (depth, F_tip)
 
     # ------------------------------------------------------------------ stepping
     def step(self, p_base, R_base) -> StepInfo:
@@ -79,8 +82,14 @@ class TruthPhysics:
         m = self.model
         dp = p - m.p_base
         dw = log_so3(m.R_base.T @ R)
-        n = max(1, int(math.ceil(max(np.linalg.norm(dp) / (0.25 * m.spacing),
-                                     np.linalg.norm(dw) / MAX_ROTATION_STEP))))
+        n = max(
+            1,
+            int(
+                math.ceil(
+                    max(np.linalg.norm(dp) / (0.25 * m.spacing), np.linalg.norm(dw) / MAX_ROTATION_STEP)
+                )
+            ),
+        )
         if n > 10000:
             return StepInfo(False, 0, 0, f'base jumped {np.linalg.norm(dp) * 1e3:.1f} mm in one step')
         work = m.copy()

@@ -31,6 +31,7 @@ of reseeding ``cv2.theRNG()`` of the calling thread.
 
 This module imports no rclpy.
 """
+
 from __future__ import annotations
 
 import math
@@ -43,16 +44,24 @@ from numba import njit
 from .cameras import PinholeCamera, stereo_pair
 from .scene import Scene
 
-__all__ = ['StereoRenderer', 'CameraRenderer', 'render_checkerboard', 'bench_render',
-           'needle_coverage', 'needle_coverage_reference', 'warm']
+__all__ = [
+    'StereoRenderer',
+    'CameraRenderer',
+    'render_checkerboard',
+    'bench_render',
+    'needle_coverage',
+    'needle_coverage_reference',
+    'warm',
+]
 
-_Z_NEAR = 1e-3     # m; points nearer than this to the camera plane are skipped
-_SHIFT = 4         # fractional bits of cv2 line coordinates
+_Z_NEAR = 1e-3  # m; points nearer than this to the camera plane are skipped
+_SHIFT = 4  # fractional bits of cv2 line coordinates
 _SIMPLIFY_TOL = 0.01  # px
 
 
 # --------------------------------------------------------------------------------------
 # geometry helpers
+
 
 def _clip_segment_near(a, b, z_near=_Z_NEAR):
     """Clip a camera-frame segment to z >= z_near; None if wholly behind."""
@@ -73,8 +82,7 @@ def _clip_segment_rect(p, q, xmin, ymin, xmax, ymax):
     """Liang-Barsky clip of a 2D segment to a rectangle; None if outside."""
     d = q - p
     t0, t1 = 0.0, 1.0
-    for pk, qk in ((-d[0], p[0] - xmin), (d[0], xmax - p[0]),
-                   (-d[1], p[1] - ymin), (d[1], ymax - p[1])):
+    for pk, qk in ((-d[0], p[0] - xmin), (d[0], xmax - p[0]), (-d[1], p[1] - ymin), (d[1], ymax - p[1])):
         if pk == 0.0:
             if qk < 0.0:
                 return None
@@ -118,8 +126,12 @@ def _visible_pieces(uv, w, width, height):
     r = 0.5 * float(np.max(w)) + 2.0
     a, b = uv[:-1], uv[1:]
     lo, hi = np.minimum(a, b), np.maximum(a, b)
-    near = ((hi[:, 0] >= -0.5 - r) & (lo[:, 0] <= width - 0.5 + r)
-            & (hi[:, 1] >= -0.5 - r) & (lo[:, 1] <= height - 0.5 + r))
+    near = (
+        (hi[:, 0] >= -0.5 - r)
+        & (lo[:, 0] <= width - 0.5 + r)
+        & (hi[:, 1] >= -0.5 - r)
+        & (lo[:, 1] <= height - 0.5 + r)
+    )
     seg = np.flatnonzero(near)
     if len(seg) == 0:
         return []
@@ -193,8 +205,7 @@ def _coverage_kernel(cover, uv, w, flat_start, flat_end, x_off, y_off):
                     dist = math.hypot(px, py)
                 if not cut_end and along > L:
                     dist = math.hypot(along - L, perp)
-                cov = min(max(_cdf_scalar(dist + half, fa, fb) - _cdf_scalar(dist - half, fa, fb),
-                              0.0), 1.0)
+                cov = min(max(_cdf_scalar(dist + half, fa, fb) - _cdf_scalar(dist - half, fa, fb), 0.0), 1.0)
                 if cut_start:
                     cov *= _cdf_scalar(along, fa, fb)
                 if cut_end:
@@ -210,9 +221,15 @@ def needle_coverage(cover, uv, w, flat_start=True, flat_end=True, x_off=0, y_off
     :func:`needle_coverage_reference`, pixel by pixel in a compiled loop: equal to it
     bit for bit in the tests, 30x faster; the numpy version spent 0.9 ms an image, a
     quarter of the phantom's frame)."""
-    _coverage_kernel(cover, np.ascontiguousarray(uv, dtype=np.float64),
-                     np.ascontiguousarray(w, dtype=np.float64), bool(flat_start),
-                     bool(flat_end), int(x_off), int(y_off))
+    _coverage_kernel(
+        cover,
+        np.ascontiguousarray(uv, dtype=np.float64),
+        np.ascontiguousarray(w, dtype=np.float64),
+        bool(flat_start),
+        bool(flat_end),
+        int(x_off),
+        int(y_off),
+    )
 
 
 def needle_coverage_reference(cover, uv, w, flat_start=True, flat_end=True, x_off=0, y_off=0):
@@ -265,11 +282,12 @@ def needle_coverage_reference(cover, uv, w, flat_start=True, flat_end=True, x_of
             cov = cov * _footprint_cdf(along, fa, fb)
         if last and flat_end:
             cov = cov * _footprint_cdf(L - along, fa, fb)
-        sub = cover[y0:y1 + 1, x0:x1 + 1]
+        sub = cover[y0 : y1 + 1, x0 : x1 + 1]
         np.maximum(sub, cov.astype(np.float32), out=sub)
 
 
 # --------------------------------------------------------------------------------------
+
 
 class CameraRenderer:
     """Renderer of one camera: static background (with the box edges) precomputed."""
@@ -289,7 +307,7 @@ class CameraRenderer:
         self.static = bg.astype(np.float32)
         self._work = np.empty((H, W), np.float32)
         self._noise = np.empty((H, W), np.float32)
-        self._noise_ready = False       # _noise holds the next render's noise (draw_noise)
+        self._noise_ready = False  # _noise holds the next render's noise (draw_noise)
         # the next render's image without the needle (static + noise, rounded, uint8),
         # made with the noise: a render then only redoes the needle's box
         self._base_u8 = None if self.noise_std > 0.0 else self._to_u8(self.static.copy())
@@ -348,8 +366,9 @@ class CameraRenderer:
         the box rows a:b and columns c:d of the image, or None if no part of it is in the
         image."""
         H, W = self.static.shape
-        pieces = [(uv[k], w[k]) for uv, w in self.needle_runs(points_world)
-                  for k in _visible_pieces(uv, w, W, H)]
+        pieces = [
+            (uv[k], w[k]) for uv, w in self.needle_runs(points_world) for k in _visible_pieces(uv, w, W, H)
+        ]
         if not pieces:
             return None
         pieces = [(uv[k], w[k]) for uv, w in pieces for k in (_simplify(uv, w),)]
@@ -363,7 +382,7 @@ class CameraRenderer:
         if x0 > x1 or y0 > y1:
             return None
         cover = np.zeros((y1 - y0 + 1, x1 - x0 + 1), np.float32)
-        for uv, w in pieces:   # max-combined: overlapping pieces do not darken twice
+        for uv, w in pieces:  # max-combined: overlapping pieces do not darken twice
             needle_coverage(cover, uv, w, x_off=x0, y_off=y0)
         return cover, (y0, y1 + 1, x0, x1 + 1)
 
@@ -384,7 +403,7 @@ class CameraRenderer:
         publishing a frame, out of the next frame's latency). The same draws from ``rng``
         as drawing it in ``render``."""
         if self.noise_std > 0.0 and not self._noise_ready:
-            cv2.setRNGSeed(int(rng.integers(0, 2 ** 31 - 1)))
+            cv2.setRNGSeed(int(rng.integers(0, 2**31 - 1)))
             cv2.randn(self._noise, 0.0, self.noise_std)
             self._base_u8 = self._to_u8(self.static + self._noise)
             self._noise_ready = True
@@ -434,8 +453,7 @@ class StereoRenderer:
         return self.left_camera, self.right_camera
 
     def render(self, needle_points_world, rng: np.random.Generator):
-        return (self.left.render(needle_points_world, rng),
-                self.right.render(needle_points_world, rng))
+        return (self.left.render(needle_points_world, rng), self.right.render(needle_points_world, rng))
 
     def draw_noise(self, rng: np.random.Generator) -> None:
         """The next ``render``'s noise of both cameras, drawn now (same draws, same
@@ -447,9 +465,20 @@ class StereoRenderer:
 # --------------------------------------------------------------------------------------
 # calibration target
 
-def render_checkerboard(camera: PinholeCamera, board_pose, squares=(9, 6), square=0.01,
-                        rng=None, background=200, dark=30, light=230, noise_std=2.0,
-                        margin=1.0, supersample=8):
+
+def render_checkerboard(
+    camera: PinholeCamera,
+    board_pose,
+    squares=(9, 6),
+    square=0.01,
+    rng=None,
+    background=200,
+    dark=30,
+    light=230,
+    noise_std=2.0,
+    margin=1.0,
+    supersample=8,
+):
     """Image (uint8 HxW) of a planar checkerboard seen by ``camera``.
 
     The board has ``squares = (nx, ny)`` squares of side ``square`` (m), so
@@ -504,8 +533,9 @@ def render_checkerboard(camera: PinholeCamera, board_pose, squares=(9, 6), squar
                 cv2.fillPoly(hi, [fine(border)], int(light), cv2.LINE_8, _SHIFT)
             if darks:
                 cv2.fillPoly(hi, [fine(p) for p in darks], int(dark), cv2.LINE_8, _SHIFT)
-            img[y0:y1 + 1, x0:x1 + 1] = cv2.resize(hi, (x1 - x0 + 1, y1 - y0 + 1),
-                                                   interpolation=cv2.INTER_AREA)
+            img[y0 : y1 + 1, x0 : x1 + 1] = cv2.resize(
+                hi, (x1 - x0 + 1, y1 - y0 + 1), interpolation=cv2.INTER_AREA
+            )
     if rng is not None and noise_std > 0:
         f = img.astype(np.float32) + rng.standard_normal(img.shape, dtype=np.float32) * noise_std
         img = np.clip(f + 0.5, 0, 255).astype(np.uint8)
@@ -515,13 +545,13 @@ def render_checkerboard(camera: PinholeCamera, board_pose, squares=(9, 6), squar
 def checkerboard_corners(board_pose, squares=(9, 6), square=0.01) -> np.ndarray:
     """World positions ((nx-1)(ny-1), 3) of the inner corners, OpenCV order."""
     nx, ny = int(squares[0]), int(squares[1])
-    jj, ii = np.mgrid[0:ny - 1, 0:nx - 1]
-    pb = np.column_stack([ii.ravel() * square, jj.ravel() * square,
-                          np.zeros(ii.size), np.ones(ii.size)])
+    jj, ii = np.mgrid[0 : ny - 1, 0 : nx - 1]
+    pb = np.column_stack([ii.ravel() * square, jj.ravel() * square, np.zeros(ii.size), np.ones(ii.size)])
     return (pb @ np.asarray(board_pose, float).T)[:, :3]
 
 
 # --------------------------------------------------------------------------------------
+
 
 def _straight_needle(scene: Scene, depth: float, n: int | None = None) -> np.ndarray:
     """Points (base to tip) of a straight needle along the insertion axis with its tip
@@ -541,6 +571,7 @@ def bench_render(n: int = 50, scene: Scene | None = None) -> float:
         from needle_model.edge import find_config
 
         from .scene import load_scene
+
         path = find_config('scenes/default.yaml')
         if not path:
             raise FileNotFoundError('scenes/default.yaml not found in the cell config')
@@ -548,7 +579,7 @@ def bench_render(n: int = 50, scene: Scene | None = None) -> float:
     r = StereoRenderer(scene)
     pts = _straight_needle(scene, 0.06)
     s = np.linspace(0.0, 1.0, len(pts))
-    pts = pts + np.outer(0.005 * s ** 2, [1.0, 0.0, 0.0])
+    pts = pts + np.outer(0.005 * s**2, [1.0, 0.0, 0.0])
     rng = np.random.default_rng(0)
     r.render(pts, rng)
     times = []

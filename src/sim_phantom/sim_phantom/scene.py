@@ -23,6 +23,7 @@ Conventions checked here (others rely on them):
 
 This module imports no rclpy.
 """
+
 from __future__ import annotations
 
 import copy
@@ -34,9 +35,20 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-__all__ = ['SceneError', 'Scene', 'Phantom', 'Layer', 'NeedleSpec', 'Insertion',
-           'Cameras', 'CameraSpec', 'Physics', 'load_scene', 'scene_from_dict',
-           'CUT_RULES']
+__all__ = [
+    'SceneError',
+    'Scene',
+    'Phantom',
+    'Layer',
+    'NeedleSpec',
+    'Insertion',
+    'Cameras',
+    'CameraSpec',
+    'Physics',
+    'load_scene',
+    'scene_from_dict',
+    'CUT_RULES',
+]
 
 #: cut rules of needle_model.model.VirtualSpringsModel
 CUT_RULES = ('sharp_edge', 'given', 'axis')
@@ -61,6 +73,7 @@ class SceneError(ValueError):
 
 # --------------------------------------------------------------------------------------
 # dataclasses (frozen; vectors are read-only float numpy arrays)
+
 
 def _ro(a) -> np.ndarray:
     arr = np.array(a, dtype=float)
@@ -101,8 +114,9 @@ class Phantom:
     def corners(self) -> np.ndarray:
         """The 8 box corners (8, 3); corner i has x from bit 0, y bit 1, z bit 2."""
         lo, hi = self.box_min, self.box_max
-        return np.array([[(hi if i & 1 else lo)[0], (hi if i & 2 else lo)[1],
-                          (hi if i & 4 else lo)[2]] for i in range(8)])
+        return np.array(
+            [[(hi if i & 1 else lo)[0], (hi if i & 2 else lo)[1], (hi if i & 4 else lo)[2]] for i in range(8)]
+        )
 
     def edges(self) -> np.ndarray:
         """The 12 box edges as (12, 2, 3) end points."""
@@ -129,8 +143,15 @@ class NeedleSpec:
     def to_needle(self):
         """The needle_model Needle (bevel angle converted to radians)."""
         from needle_model.needle import Needle
-        return Needle(length=self.length, d_out=self.d_out, d_in=self.d_in, young=self.young,
-                      bevel_angle=math.radians(self.bevel_angle_deg), beveled=self.beveled)
+
+        return Needle(
+            length=self.length,
+            d_out=self.d_out,
+            d_in=self.d_in,
+            young=self.young,
+            bevel_angle=math.radians(self.bevel_angle_deg),
+            beveled=self.beveled,
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -245,15 +266,19 @@ class Scene:
 # --------------------------------------------------------------------------------------
 # YAML loading (with YAML 1.2 floats)
 
+
 class _Loader(yaml.SafeLoader):
     pass
 
 
-_FLOAT_RE = re.compile(r'''^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+_FLOAT_RE = re.compile(
+    r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
     |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
     |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
     |[-+]?\.(?:inf|Inf|INF)
-    |\.(?:nan|NaN|NAN))$''', re.X)
+    |\.(?:nan|NaN|NAN))$""",
+    re.X,
+)
 _Loader.add_implicit_resolver('tag:yaml.org,2002:float', _FLOAT_RE, list('-+0123456789.'))
 
 
@@ -280,6 +305,7 @@ def scene_from_dict(d, source: str = '<dict>') -> Scene:
 # --------------------------------------------------------------------------------------
 # validation helpers; every check names the dotted key
 
+
 def _typename(v) -> str:
     return 'null' if v is None else type(v).__name__
 
@@ -298,27 +324,26 @@ class _Builder:
         allowed = list(required) + list(optional)
         for k in d:
             if k not in allowed:
-                raise self.err(_join(key, k), f'unknown key {k!r}; allowed keys'
-                               f'{" of " + key if key else ""}: {", ".join(allowed)}')
+                raise self.err(
+                    _join(key, k),
+                    f'unknown key {k!r}; allowed keys{" of " + key if key else ""}: {", ".join(allowed)}',
+                )
         for k in required:
             if k not in d:
-                raise self.err(_join(key, k), f'missing required key {k!r}'
-                               f'{" in " + key if key else ""}')
+                raise self.err(_join(key, k), f'missing required key {k!r}{" in " + key if key else ""}')
         return d
 
-    def number(self, key, v, lo=None, hi=None, lo_open=False, hi_open=False,
-               integer=False):
+    def number(self, key, v, lo=None, hi=None, lo_open=False, hi_open=False, integer=False):
         rng = _range_text(key, lo, hi, lo_open, hi_open)
         kind = 'an integer' if integer else 'a finite number'
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or (
-                integer and not isinstance(v, int)):
-            raise self.err(key, f'must be {kind}{" with " + rng if rng else ""}, '
-                                f'got {_typename(v)} {v!r}')
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or (integer and not isinstance(v, int)):
+            raise self.err(key, f'must be {kind}{" with " + rng if rng else ""}, got {_typename(v)} {v!r}')
         x = int(v) if integer else float(v)
         if not math.isfinite(x):
             raise self.err(key, f'must be {kind}, got {v!r}')
-        bad = ((lo is not None and (x <= lo if lo_open else x < lo))
-               or (hi is not None and (x >= hi if hi_open else x > hi)))
+        bad = (lo is not None and (x <= lo if lo_open else x < lo)) or (
+            hi is not None and (x >= hi if hi_open else x > hi)
+        )
         if bad:
             raise self.err(key, f'{v!r} is out of range: allowed {rng}')
         return x
@@ -342,17 +367,24 @@ class _Builder:
 
     # sections --------------------------------------------------------------
     def scene(self, d) -> Scene:
-        d = self.mapping('', d, ('name', 'seed', 'phantom', 'insertion', 'target', 'cameras'),
-                         ('needle', 'physics', 'controller', 'contains', 'model'))
+        d = self.mapping(
+            '',
+            d,
+            ('name', 'seed', 'phantom', 'insertion', 'target', 'cameras'),
+            ('needle', 'physics', 'controller', 'contains', 'model'),
+        )
         name = self.string('name', d['name'])
-        seed = self.number('seed', d['seed'], 0, 2 ** 32 - 1, integer=True)
+        seed = self.number('seed', d['seed'], 0, 2**32 - 1, integer=True)
         phantom = self.phantom(d['phantom'])
         needle = self.needle(_or_empty(d.get('needle')))
         insertion = self.insertion(d['insertion'], phantom, needle)
         target = self.vector('target', d['target'])
         if not phantom.contains(target):
-            raise self.err('target', f'{target.tolist()} is outside the phantom box '
-                           f'{phantom.box_min.tolist()} .. {phantom.box_max.tolist()}')
+            raise self.err(
+                'target',
+                f'{target.tolist()} is outside the phantom box '
+                f'{phantom.box_min.tolist()} .. {phantom.box_max.tolist()}',
+            )
         cameras = self.cameras(d['cameras'])
         physics = self.physics(_or_empty(d.get('physics')), needle)
         controller = d.get('controller', {})
@@ -362,19 +394,31 @@ class _Builder:
             raise self.err('controller', f'must be a mapping, got {_typename(controller)}')
         contains = self.contains(_or_empty(d.get('contains')), phantom, needle)
         model_request = self.model_request(_or_empty(d.get('model')))
-        return Scene(name=name, seed=seed, phantom=phantom, needle=needle,
-                     insertion=insertion, target=target, cameras=cameras, physics=physics,
-                     controller=copy.deepcopy(controller), raw=copy.deepcopy(d),
-                     contains=contains, model_request=model_request)
+        return Scene(
+            name=name,
+            seed=seed,
+            phantom=phantom,
+            needle=needle,
+            insertion=insertion,
+            target=target,
+            cameras=cameras,
+            physics=physics,
+            controller=copy.deepcopy(controller),
+            raw=copy.deepcopy(d),
+            contains=contains,
+            model_request=model_request,
+        )
 
     def contains(self, d, phantom: Phantom, needle: NeedleSpec) -> dict:
         """Optional ``contains``: what the scene holds; must agree with the scene."""
         d = self.mapping('contains', d, (), ('tip', 'layers', 'tracking', 'tissue_motion'))
-        tip = self.string('contains.tip', d.get('tip', 'bevel' if needle.beveled else 'symmetric'),
-                          ('bevel', 'symmetric'))
+        tip = self.string(
+            'contains.tip', d.get('tip', 'bevel' if needle.beveled else 'symmetric'), ('bevel', 'symmetric')
+        )
         if (tip == 'bevel') != needle.beveled:
-            raise self.err('contains.tip', f'{tip!r} contradicts needle.beveled = '
-                           f'{str(needle.beveled).lower()}')
+            raise self.err(
+                'contains.tip', f'{tip!r} contradicts needle.beveled = {str(needle.beveled).lower()}'
+            )
         n = len(phantom.layers)
         layers = self.number('contains.layers', d.get('layers', n), 1, 1000, integer=True)
         if layers != n:
@@ -388,8 +432,9 @@ class _Builder:
         d = self.mapping('model', d, (), ('tolerance_mm',))
         if 'tolerance_mm' not in d:
             return {}
-        return {'tolerance_mm': self.number('model.tolerance_mm', d['tolerance_mm'], 0.0, 100.0,
-                                            lo_open=True)}
+        return {
+            'tolerance_mm': self.number('model.tolerance_mm', d['tolerance_mm'], 0.0, 100.0, lo_open=True)
+        }
 
     def phantom(self, d) -> Phantom:
         d = self.mapping('phantom', d, ('box_min', 'box_max', 'layers'), ())
@@ -397,12 +442,15 @@ class _Builder:
         hi = self.vector('phantom.box_max', d['box_max'])
         for i in range(3):
             if not hi[i] > lo[i]:
-                raise self.err(f'phantom.box_max[{i}]', f'must be > phantom.box_min[{i}] '
-                               f'= {lo[i]!r}, got {hi[i]!r}')
+                raise self.err(
+                    f'phantom.box_max[{i}]', f'must be > phantom.box_min[{i}] = {lo[i]!r}, got {hi[i]!r}'
+                )
         layers = d['layers']
         if not isinstance(layers, list) or not layers:
-            raise self.err('phantom.layers', 'must be a non-empty list of '
-                           '{thickness, k_t} mappings (the first at the surface)')
+            raise self.err(
+                'phantom.layers',
+                'must be a non-empty list of {thickness, k_t} mappings (the first at the surface)',
+            )
         out = []
         for i, ly in enumerate(layers):
             key = f'phantom.layers[{i}]'
@@ -413,18 +461,19 @@ class _Builder:
         return Phantom(box_min=lo, box_max=hi, layers=tuple(out))
 
     def needle(self, d) -> NeedleSpec:
-        d = self.mapping('needle', d, (), ('length', 'd_out', 'd_in', 'young',
-                                           'bevel_angle_deg', 'beveled'))
+        d = self.mapping('needle', d, (), ('length', 'd_out', 'd_in', 'young', 'bevel_angle_deg', 'beveled'))
         dflt = NeedleSpec()
         length = self.number('needle.length', d.get('length', dflt.length), 0.0, 10.0, lo_open=True)
         d_out = self.number('needle.d_out', d.get('d_out', dflt.d_out), 0.0, 0.05, lo_open=True)
         d_in = self.number('needle.d_in', d.get('d_in', dflt.d_in), 0.0, d_out, hi_open=True)
         young = self.number('needle.young', d.get('young', dflt.young), 0.0, 1e13, lo_open=True)
-        bevel = self.number('needle.bevel_angle_deg', d.get('bevel_angle_deg', dflt.bevel_angle_deg),
-                            0.0, 89.0, lo_open=True)
+        bevel = self.number(
+            'needle.bevel_angle_deg', d.get('bevel_angle_deg', dflt.bevel_angle_deg), 0.0, 89.0, lo_open=True
+        )
         beveled = self.boolean('needle.beveled', d.get('beveled', dflt.beveled))
-        spec = NeedleSpec(length=length, d_out=d_out, d_in=d_in, young=young,
-                          bevel_angle_deg=bevel, beveled=beveled)
+        spec = NeedleSpec(
+            length=length, d_out=d_out, d_in=d_in, young=young, bevel_angle_deg=bevel, beveled=beveled
+        )
         try:
             spec.to_needle()
         except ValueError as e:  # needle_model's own checks, should they be stricter
@@ -441,8 +490,11 @@ class _Builder:
         v = v / n
         lo, hi = phantom.box_min, phantom.box_max
         if not phantom.contains(p):
-            raise self.err('insertion.point', f'{p.tolist()} is not on the phantom surface: '
-                           f'it is outside the box {lo.tolist()} .. {hi.tolist()}')
+            raise self.err(
+                'insertion.point',
+                f'{p.tolist()} is not on the phantom surface: '
+                f'it is outside the box {lo.tolist()} .. {hi.tolist()}',
+            )
         faces = []  # (axis, outward sign) of every face the point lies on
         for i in range(3):
             if abs(p[i] - lo[i]) <= _TOL:
@@ -451,22 +503,29 @@ class _Builder:
                 faces.append((i, 1.0))
         if not faces:
             gap = float(min(np.min(p - lo), np.min(hi - p)))
-            raise self.err('insertion.point', f'{p.tolist()} is not on the phantom surface: '
-                           f'it is {gap:.3g} m inside the box (allowed distance to a face '
-                           f'<= {_TOL:g} m)')
+            raise self.err(
+                'insertion.point',
+                f'{p.tolist()} is not on the phantom surface: '
+                f'it is {gap:.3g} m inside the box (allowed distance to a face '
+                f'<= {_TOL:g} m)',
+            )
         for i, s in faces:
             if not s * v[i] < -1e-9:
                 face = ('box_max' if s > 0 else 'box_min') + f'[{i}]'
-                raise self.err('insertion.direction', f'{v.tolist()} does not enter the '
-                               f'phantom through the face {face} the insertion point lies '
-                               f'on (need direction[{i}] {"<" if s > 0 else ">"} 0)')
+                raise self.err(
+                    'insertion.direction',
+                    f'{v.tolist()} does not enter the '
+                    f'phantom through the face {face} the insertion point lies '
+                    f'on (need direction[{i}] {"<" if s > 0 else ">"} 0)',
+                )
         roll = self.number('insertion.roll_deg', d.get('roll_deg', 0.0), -360.0, 360.0)
         standoff = self.number('insertion.standoff', d.get('standoff', 0.002), 0.0, needle.length)
         return Insertion(point=p, direction=v, roll_deg=roll, standoff=standoff)
 
     def camera(self, key, d, default_name) -> CameraSpec:
-        d = self.mapping(key, d, ('position', 'look_at'),
-                         ('name', 'width', 'height', 'fx', 'fy', 'cx', 'cy', 'up'))
+        d = self.mapping(
+            key, d, ('position', 'look_at'), ('name', 'width', 'height', 'fx', 'fy', 'cx', 'cy', 'up')
+        )
         name = self.string(f'{key}.name', d.get('name', default_name))
         w = self.number(f'{key}.width', d.get('width', 640), 1, 20000, integer=True)
         h = self.number(f'{key}.height', d.get('height', 480), 1, 20000, integer=True)
@@ -482,31 +541,39 @@ class _Builder:
             raise self.err(f'{key}.look_at', 'must differ from the camera position')
         z = z / np.linalg.norm(z)
         if np.linalg.norm(up) < 1e-9 or np.linalg.norm(np.cross(z, up / np.linalg.norm(up))) < 1e-6:
-            raise self.err(f'{key}.up', f'{up.tolist()} must be non-zero and not parallel '
-                           'to the viewing direction (look_at - position)')
-        return CameraSpec(name=name, width=w, height=h, fx=fx, fy=fy, cx=cx, cy=cy,
-                          position=pos, look_at=look, up=up)
+            raise self.err(
+                f'{key}.up',
+                f'{up.tolist()} must be non-zero and not parallel '
+                'to the viewing direction (look_at - position)',
+            )
+        return CameraSpec(
+            name=name, width=w, height=h, fx=fx, fy=fy, cx=cx, cy=cy, position=pos, look_at=look, up=up
+        )
 
     def cameras(self, d) -> Cameras:
-        d = self.mapping('cameras', d, ('left', 'right'),
-                         ('rate_hz', 'noise_std', 'background', 'needle_grey', 'edge_grey'))
+        d = self.mapping(
+            'cameras',
+            d,
+            ('left', 'right'),
+            ('rate_hz', 'noise_std', 'background', 'needle_grey', 'edge_grey'),
+        )
         rate = self.number('cameras.rate_hz', d.get('rate_hz', 30.0), 0.0, 1000.0, lo_open=True)
         noise = self.number('cameras.noise_std', d.get('noise_std', 2.0), 0.0, 100.0)
-        greys = {k: self.number(f'cameras.{k}', d.get(k, dv), 0, 255, integer=True)
-                 for k, dv in (('background', 200), ('needle_grey', 40), ('edge_grey', 150))}
+        greys = {
+            k: self.number(f'cameras.{k}', d.get(k, dv), 0, 255, integer=True)
+            for k, dv in (('background', 200), ('needle_grey', 40), ('edge_grey', 150))
+        }
         left = self.camera('cameras.left', d['left'], 'left')
         right = self.camera('cameras.right', d['right'], 'right')
         if left.name == right.name:
-            raise self.err('cameras.right.name', f'{right.name!r} must differ from '
-                           'cameras.left.name')
+            raise self.err('cameras.right.name', f'{right.name!r} must differ from cameras.left.name')
         return Cameras(rate_hz=rate, noise_std=noise, left=left, right=right, **greys)
 
     def physics(self, d, needle: NeedleSpec) -> Physics:
         d = self.mapping('physics', d, (), ('spacing', 'cut_rule', 'max_depth'))
         sp = self.number('physics.spacing', d.get('spacing', 0.5e-3), 0.0, 0.05, lo_open=True)
         rule = self.string('physics.cut_rule', d.get('cut_rule', 'sharp_edge'), CUT_RULES)
-        md = self.number('physics.max_depth', d.get('max_depth', 0.09), 0.0, needle.length,
-                         lo_open=True)
+        md = self.number('physics.max_depth', d.get('max_depth', 0.09), 0.0, needle.length, lo_open=True)
         return Physics(spacing=sp, cut_rule=rule, max_depth=md)
 
 

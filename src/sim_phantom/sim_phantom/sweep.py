@@ -29,6 +29,7 @@ passed explicitly instead.
 Progress: a one-line bar on stderr (done/total, cached count, elapsed, ETA); no
 dependency.
 """
+
 from __future__ import annotations
 
 import concurrent.futures as cf
@@ -53,6 +54,7 @@ def code_version(extra_files=()) -> str:
     if key in _VERSION_CACHE:
         return _VERSION_CACHE[key]
     import importlib
+
     h = hashlib.sha256()
     files = []
     for pkg in _PACKAGES:
@@ -107,8 +109,10 @@ class _Bar:
         eta = el / computed * left if computed else 0.0
         w = 30
         fill = int(w * self.done / max(self.total, 1))
-        sys.stderr.write(f'\r{self.label} [{"#" * fill}{"." * (w - fill)}] {self.done}/{self.total}'
-                         f' ({self.cached} cached) {el:6.1f}s eta {eta:6.1f}s')
+        sys.stderr.write(
+            f'\r{self.label} [{"#" * fill}{"." * (w - fill)}] {self.done}/{self.total}'
+            f' ({self.cached} cached) {el:6.1f}s eta {eta:6.1f}s'
+        )
         if self.done >= self.total:
             sys.stderr.write('\n')
         sys.stderr.flush()
@@ -118,21 +122,32 @@ def _executor(workers, scheduler):
     """(executor, closer) for the local pool or a Dask cluster."""
     if scheduler is not None:
         from distributed import Client
+
         client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
         ex = client.get_executor(pure=False)
 
         def close():
             if client is not scheduler:
                 client.close()
+
         return ex, close
     n = workers or os.cpu_count() or 1
     import multiprocessing as mp
+
     ex = cf.ProcessPoolExecutor(max_workers=n, mp_context=mp.get_context('spawn'))
     return ex, lambda: ex.shutdown(wait=True, cancel_futures=True)
 
 
-def run_sweep(fn, list_of_kwargs, workers=None, scheduler=None, cache_dir=None,
-              progress=True, code_version_str=None, label='sweep'):
+def run_sweep(
+    fn,
+    list_of_kwargs,
+    workers=None,
+    scheduler=None,
+    cache_dir=None,
+    progress=True,
+    code_version_str=None,
+    label='sweep',
+):
     """Run ``fn(**kw)`` for each kw; results in input order (see the module docstring)."""
     kws = [dict(k) for k in list_of_kwargs]
     results = [None] * len(kws)

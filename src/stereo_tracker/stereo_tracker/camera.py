@@ -22,6 +22,7 @@ A world point X is seen in the raw image at ``project(K, d, r^T (R_p X + t_p))``
 
 Errors are :class:`CameraInfoError` with a message naming the field.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -30,8 +31,7 @@ import cv2
 import numpy as np
 import scipy.linalg
 
-__all__ = ['CameraInfoError', 'CameraModel', 'camera_info_to_dict', 'fundamental_matrix',
-           'DISTORTION_MODELS']
+__all__ = ['CameraInfoError', 'CameraModel', 'camera_info_to_dict', 'fundamental_matrix', 'DISTORTION_MODELS']
 
 #: accepted ``distortion_model`` names and the coefficient counts OpenCV takes
 DISTORTION_MODELS = {'plumb_bob': (0, 4, 5), 'rational_polynomial': (0, 4, 5, 8, 12, 14), '': (0,)}
@@ -44,7 +44,8 @@ class CameraInfoError(ValueError):
 def camera_info_to_dict(msg) -> dict:
     """The fields of a CameraInfo-like object (message or namespace) as a dict."""
     return {
-        'width': int(msg.width), 'height': int(msg.height),
+        'width': int(msg.width),
+        'height': int(msg.height),
         'distortion_model': str(msg.distortion_model),
         'd': np.asarray(msg.d, dtype=float).tolist(),
         'k': np.asarray(msg.k, dtype=float).tolist(),
@@ -104,21 +105,26 @@ class CameraModel:
             raise CameraInfoError('camera_info.k: need fx > 0, fy > 0 and k[8] = 1')
         allowed = DISTORTION_MODELS.get(self.distortion_model)
         if allowed is None:
-            raise CameraInfoError(f'camera_info.distortion_model: {self.distortion_model!r} is '
-                                  f'not supported (one of {", ".join(map(repr, DISTORTION_MODELS))})')
+            raise CameraInfoError(
+                f'camera_info.distortion_model: {self.distortion_model!r} is '
+                f'not supported (one of {", ".join(map(repr, DISTORTION_MODELS))})'
+            )
         if self.D.size not in allowed:
-            raise CameraInfoError(f'camera_info.d: {self.D.size} coefficients for '
-                                  f'{self.distortion_model!r}, allowed {allowed}')
+            raise CameraInfoError(
+                f'camera_info.d: {self.D.size} coefficients for {self.distortion_model!r}, allowed {allowed}'
+            )
         if np.all(self.R == 0):
-            self.R = np.eye(3)     # an unset CameraInfo.r (all zeros) means "no rectification"
+            self.R = np.eye(3)  # an unset CameraInfo.r (all zeros) means "no rectification"
         if abs(np.linalg.det(self.R) - 1.0) > 1e-3 or np.abs(self.R @ self.R.T - np.eye(3)).max() > 1e-3:
             raise CameraInfoError('camera_info.r: not a rotation matrix')
         M = self.P[:, :3]
         if abs(np.linalg.det(M)) < 1e-12 * max(1.0, np.abs(M).max()) ** 3:
-            raise CameraInfoError('camera_info.p: the left 3x3 block is singular (need a full '
-                                  'world -> pixel projection, see docs/perception.md)')
+            raise CameraInfoError(
+                'camera_info.p: the left 3x3 block is singular (need a full '
+                'world -> pixel projection, see docs/perception.md)'
+            )
         K_p, R_p = _rq3(M)
-        if np.linalg.det(R_p) < 0:      # P defined up to scale: take the sign with det R = +1
+        if np.linalg.det(R_p) < 0:  # P defined up to scale: take the sign with det R = +1
             self.P = -self.P
             K_p, R_p = _rq3(self.P[:, :3])
         scale = K_p[2, 2]
@@ -127,12 +133,15 @@ class CameraModel:
         self.t_p = np.linalg.solve(self.K_p, self.P[:, 3] / scale)
         self.center = -self.R_p.T @ self.t_p
         self.has_distortion = bool(np.any(self.D != 0.0))
-        self._identity = (not self.has_distortion and np.allclose(self.R, np.eye(3), atol=1e-12)
-                          and np.allclose(self.K, self.K_p, rtol=1e-12, atol=1e-9))
+        self._identity = (
+            not self.has_distortion
+            and np.allclose(self.R, np.eye(3), atol=1e-12)
+            and np.allclose(self.K, self.K_p, rtol=1e-12, atol=1e-9)
+        )
         self._dist = self.D if self.D.size else np.zeros(5)
 
     @classmethod
-    def from_camera_info(cls, info: dict) -> 'CameraModel':
+    def from_camera_info(cls, info: dict) -> CameraModel:
         """From the CameraInfo fields as a dict (``camera_info_to_dict``); raises
         :class:`CameraInfoError`."""
         if not isinstance(info, dict):
@@ -155,7 +164,7 @@ class CameraModel:
     def to_camera(self, X) -> np.ndarray:
         """World points (n, 3) -> raw camera frame (n, 3) (z = depth)."""
         X = np.asarray(X, float).reshape(-1, 3)
-        return (X @ self.R_p.T + self.t_p) @ self.R     # r^T applied to row vectors
+        return (X @ self.R_p.T + self.t_p) @ self.R  # r^T applied to row vectors
 
     def depth(self, X) -> np.ndarray:
         return self.to_camera(X)[:, 2]
@@ -194,10 +203,16 @@ class CameraModel:
     def f(self) -> float:
         return float(np.sqrt(self.K[0, 0] * self.K[1, 1]))
 
-    def same_as(self, other: 'CameraModel | None') -> bool:
-        return (other is not None and self.width == other.width and self.height == other.height
-                and np.array_equal(self.K, other.K) and np.array_equal(self.D, other.D)
-                and np.array_equal(self.R, other.R) and np.array_equal(self.P, other.P))
+    def same_as(self, other: CameraModel | None) -> bool:
+        return (
+            other is not None
+            and self.width == other.width
+            and self.height == other.height
+            and np.array_equal(self.K, other.K)
+            and np.array_equal(self.D, other.D)
+            and np.array_equal(self.R, other.R)
+            and np.array_equal(self.P, other.P)
+        )
 
 
 def fundamental_matrix(left: CameraModel, right: CameraModel) -> np.ndarray:

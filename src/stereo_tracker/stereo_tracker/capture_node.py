@@ -16,6 +16,7 @@ Parameters: ``left_source``, ``right_source`` (a device index such as ``0`` or
 A missing device or file, an unreadable calibration or an image size differing from
 the calibration stops the start with a message naming it (exit code 2).
 """
+
 from __future__ import annotations
 
 import os
@@ -79,21 +80,26 @@ def camera_info_msg(info: dict, frame_id: str) -> CameraInfo:
 class StereoCaptureNode(Node):
     def __init__(self, **kwargs):
         super().__init__(NODE_NAME, **kwargs)
-        S, D, B, I = (ParameterType.PARAMETER_STRING, ParameterType.PARAMETER_DOUBLE,
-                      ParameterType.PARAMETER_BOOL, ParameterType.PARAMETER_INTEGER)
+        S, D, B, I = (
+            ParameterType.PARAMETER_STRING,
+            ParameterType.PARAMETER_DOUBLE,
+            ParameterType.PARAMETER_BOOL,
+            ParameterType.PARAMETER_INTEGER,
+        )
 
         def declare(name, default, text, ptype, rng=None):
             desc = ParameterDescriptor(name=name, type=ptype, description=text, read_only=True)
             if rng:
-                desc.floating_point_range = [FloatingPointRange(from_value=rng[0], to_value=rng[1],
-                                                                step=0.0)]
+                desc.floating_point_range = [FloatingPointRange(from_value=rng[0], to_value=rng[1], step=0.0)]
             try:
                 return self.declare_parameter(name, default, desc).value
-            except Exception as e:   # rclpy raises several types for a bad override
+            except Exception as e:  # rclpy raises several types for a bad override
                 raise SetupError(f'parameter {name}: invalid value ({e})') from None
 
-        sources = {s: declare(f'{s}_source', '', f'{s} camera: device index, /dev/videoN or '
-                              'video file', S) for s in SIDES}
+        sources = {
+            s: declare(f'{s}_source', '', f'{s} camera: device index, /dev/videoN or video file', S)
+            for s in SIDES
+        }
         calib = declare('calibration', '', 'stereo calibration YAML (left: and right:)', S)
         per = {s: declare(f'{s}_calibration', '', f'{s} camera calibration YAML', S) for s in SIDES}
         self.rate = declare('rate', 30.0, 'publishing rate (Hz) [0.1, 200]', D, (0.1, 200.0))
@@ -117,18 +123,23 @@ class StereoCaptureNode(Node):
                     raise SetupError(f'parameter {s}_source: {sources[s]} gives no image')
                 hh, ww = img.shape[:2]
                 if (ww, hh) != (infos[s]['width'], infos[s]['height']):
-                    raise SetupError(f'{s} images are {ww}x{hh} but the {s} calibration says '
-                                     f'{infos[s]["width"]}x{infos[s]["height"]}')
+                    raise SetupError(
+                        f'{s} images are {ww}x{hh} but the {s} calibration says '
+                        f'{infos[s]["width"]}x{infos[s]["height"]}'
+                    )
                 first[s] = img
         except SetupError:
             self.release()
             raise
-        self._pending = first                       # publish the frames already read
+        self._pending = first  # publish the frames already read
         self.infos = {s: camera_info_msg(infos[s], self.frame_id) for s in SIDES}
-        self.pub_img = {s: self.create_publisher(Image, f'/stereo/{s}/image_raw',
-                                                 qos_profile_sensor_data) for s in SIDES}
-        self.pub_info = {s: self.create_publisher(CameraInfo, f'/stereo/{s}/camera_info',
-                                                  qos_profile_sensor_data) for s in SIDES}
+        self.pub_img = {
+            s: self.create_publisher(Image, f'/stereo/{s}/image_raw', qos_profile_sensor_data) for s in SIDES
+        }
+        self.pub_info = {
+            s: self.create_publisher(CameraInfo, f'/stereo/{s}/camera_info', qos_profile_sensor_data)
+            for s in SIDES
+        }
         self.done = False
         self.frames = 0
         self.create_timer(1.0 / self.rate, self._on_timer)
@@ -139,15 +150,18 @@ class StereoCaptureNode(Node):
                 infos = load_calibration(calib)
                 missing = [s for s in SIDES if s not in infos]
                 if missing:
-                    raise SetupError(f'parameter calibration: {calib} has no {missing[0]!r} camera '
-                                     '(need left: and right:, or left_calibration/right_calibration)')
+                    raise SetupError(
+                        f'parameter calibration: {calib} has no {missing[0]!r} camera '
+                        '(need left: and right:, or left_calibration/right_calibration)'
+                    )
                 return infos
             if per['left'] and per['right']:
                 return {s: load_calibration(per[s], side=s) for s in SIDES}
         except CalibrationError as e:
             raise SetupError(f'calibration: {e}') from None
-        raise SetupError('no calibration: set calibration (one stereo file) or both '
-                         'left_calibration and right_calibration')
+        raise SetupError(
+            'no calibration: set calibration (one stereo file) or both left_calibration and right_calibration'
+        )
 
     def release(self) -> None:
         for cap in getattr(self, 'caps', {}).values():
@@ -177,8 +191,11 @@ class StereoCaptureNode(Node):
             return
         imgs = self._grab()
         if imgs is None:
-            self.get_logger().info(f'end of the video after {self.frames} frames' if
-                                   all(self.is_file.values()) else 'a camera stopped delivering')
+            self.get_logger().info(
+                f'end of the video after {self.frames} frames'
+                if all(self.is_file.values())
+                else 'a camera stopped delivering'
+            )
             self.done = True
             return
         stamp = self.get_clock().now().to_msg()

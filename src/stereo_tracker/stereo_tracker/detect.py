@@ -35,6 +35,7 @@ vertical line in the strip whatever its direction in the image.
 Every failure is a :class:`Detection2D` with ``ok = False``, a ``status``
 (``not_found`` or ``ambiguous``) and a ``reason``; nothing raises on bad pixels.
 """
+
 from __future__ import annotations
 
 import math
@@ -47,8 +48,15 @@ from numba import njit
 from .camera import CameraModel
 from .shape import median
 
-__all__ = ['ImageError', 'to_mono', 'SUPPORTED_ENCODINGS', 'DetectorSettings', 'ViewGeometry',
-           'Detection2D', 'detect_needle']
+__all__ = [
+    'ImageError',
+    'to_mono',
+    'SUPPORTED_ENCODINGS',
+    'DetectorSettings',
+    'ViewGeometry',
+    'Detection2D',
+    'detect_needle',
+]
 
 #: encodings accepted by :func:`to_mono`
 SUPPORTED_ENCODINGS = ('mono8', '8UC1', 'mono16', '16UC1', 'rgb8', 'bgr8', 'rgba8', 'bgra8')
@@ -63,8 +71,7 @@ def to_mono(image: np.ndarray, encoding: str) -> np.ndarray:
     of the given ROS encoding (HxW or HxWxC). Raises :class:`ImageError`."""
     enc = (encoding or '').strip()
     if enc not in SUPPORTED_ENCODINGS:
-        raise ImageError(f'unsupported encoding {encoding!r} (supported: '
-                         f'{", ".join(SUPPORTED_ENCODINGS)})')
+        raise ImageError(f'unsupported encoding {encoding!r} (supported: {", ".join(SUPPORTED_ENCODINGS)})')
     a = np.asarray(image)
     if a.size == 0 or a.ndim < 2 or a.shape[0] == 0 or a.shape[1] == 0:
         raise ImageError(f'empty image (shape {a.shape})')
@@ -84,8 +91,12 @@ def to_mono(image: np.ndarray, encoding: str) -> np.ndarray:
         raise ImageError(f'{enc} image must be uint8, got {a.dtype}')
     if channels == 1:
         return a
-    code = {'rgb8': cv2.COLOR_RGB2GRAY, 'bgr8': cv2.COLOR_BGR2GRAY,
-            'rgba8': cv2.COLOR_RGBA2GRAY, 'bgra8': cv2.COLOR_BGRA2GRAY}[enc]
+    code = {
+        'rgb8': cv2.COLOR_RGB2GRAY,
+        'bgr8': cv2.COLOR_BGR2GRAY,
+        'rgba8': cv2.COLOR_RGBA2GRAY,
+        'bgra8': cv2.COLOR_BGRA2GRAY,
+    }[enc]
     return cv2.cvtColor(np.ascontiguousarray(a), code)
 
 
@@ -93,14 +104,14 @@ def to_mono(image: np.ndarray, encoding: str) -> np.ndarray:
 class DetectorSettings:
     """Detection settings in world units (converted to pixels per camera)."""
 
-    needle_diameter: float = 0.7e-3      # m
-    search_half_width: float = 0.012     # m, lateral search range around the axis
-    above_entry: float = 0.008           # m of shaft above the entry to follow
-    entry_tolerance: float = 0.006       # m, needle distance from the entry pixel
-    min_contrast: float = 20.0           # grey levels
-    min_snr: float = 6.0                 # ridge response / its noise
-    max_gap: int = 2                     # missing rows tolerated while tracking
-    ambiguous_fraction: float = 0.2      # of the tracked rows with a second ridge
+    needle_diameter: float = 0.7e-3  # m
+    search_half_width: float = 0.012  # m, lateral search range around the axis
+    above_entry: float = 0.008  # m of shaft above the entry to follow
+    entry_tolerance: float = 0.006  # m, needle distance from the entry pixel
+    min_contrast: float = 20.0  # grey levels
+    min_snr: float = 6.0  # ridge response / its noise
+    max_gap: int = 2  # missing rows tolerated while tracking
+    ambiguous_fraction: float = 0.2  # of the tracked rows with a second ridge
 
 
 @dataclass
@@ -151,8 +162,10 @@ class ViewGeometry:
         self.entry = e
         W, H = camera.width, camera.height
         if not (0.0 <= e[0] <= W - 1 and 0.0 <= e[1] <= H - 1):
-            self.ok, self.reason = False, (f'the insertion point projects outside the image '
-                                           f'at ({e[0]:.1f}, {e[1]:.1f})')
+            self.ok, self.reason = (
+                False,
+                (f'the insertion point projects outside the image at ({e[0]:.1f}, {e[1]:.1f})'),
+            )
             return
         ax = e2 - e
         px_per_m_axis = np.linalg.norm(ax) / step
@@ -167,12 +180,12 @@ class ViewGeometry:
         self.px_per_m_lateral = float(lateral_px_per_m)
         self.width_px = float(settings.needle_diameter * lateral_px_per_m)
         w = self.width_px
-        self.k = max(2, int(math.ceil(w)))                 # ridge flank offset
-        self.h = max(2, int(math.ceil(0.5 * w + 1.5)))     # centre window half-width
-        self.f = 3                                          # background flank width
+        self.k = max(2, int(math.ceil(w)))  # ridge flank offset
+        self.h = max(2, int(math.ceil(0.5 * w + 1.5)))  # centre window half-width
+        self.f = 3  # background flank width
         self.search = max(3, int(math.ceil(settings.search_half_width * lateral_px_per_m)))
         self.entry_tol = max(2.0, settings.entry_tolerance * lateral_px_per_m)
-        self.half = self.search + self.h + self.f + 1       # strip half-width (cols)
+        self.half = self.search + self.h + self.f + 1  # strip half-width (cols)
         # rows: from above_entry up the shaft to where the axis leaves the image
         margin = 1.0
         t_lo, t_hi = -1e9, 1e9
@@ -216,9 +229,8 @@ class ViewGeometry:
 
     def strip(self, mono: np.ndarray) -> np.ndarray:
         x0, x1, y0, y1 = self.roi
-        roi = np.ascontiguousarray(mono[y0:y1 + 1, x0:x1 + 1], dtype=np.float32)
-        return cv2.remap(roi, self.map_x, self.map_y, cv2.INTER_LINEAR,
-                         borderMode=cv2.BORDER_REPLICATE)
+        roi = np.ascontiguousarray(mono[y0 : y1 + 1, x0 : x1 + 1], dtype=np.float32)
+        return cv2.remap(roi, self.map_x, self.map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
 
 
 def _window_sums(S, rows, centres, h, f):
@@ -233,7 +245,7 @@ def _window_sums(S, rows, centres, h, f):
 
 
 @njit(cache=True)
-def _window_kernel(S, rows, centres, h, f, area, cen):                  # pragma: no cover
+def _window_kernel(S, rows, centres, h, f, area, cen):  # pragma: no cover
     w = 2 * h + 1
     G = np.empty(w, np.float32)
     for r in range(len(rows)):
@@ -281,11 +293,11 @@ def window_sums_reference(S, rows, centres, h, f):
     vals = S[rows[:, None], cols]
     flank = np.concatenate([vals[:, :f], vals[:, -f:]], axis=1)
     bg = flank.mean(axis=1)
-    dark = bg[:, None] - vals[:, f:f + 2 * h + 1]
+    dark = bg[:, None] - vals[:, f : f + 2 * h + 1]
     area = dark.sum(axis=1)
-    G = np.cumsum(dark, axis=1)                       # at boundaries j - h + 1/2
+    G = np.cumsum(dark, axis=1)  # at boundaries j - h + 1/2
     half = 0.5 * area
-    idx = np.argmax(G >= half[:, None], axis=1)       # first boundary at or past half
+    idx = np.argmax(G >= half[:, None], axis=1)  # first boundary at or past half
     r = np.arange(len(rows))
     G_hi = G[r, idx]
     G_lo = np.where(idx > 0, G[r, np.maximum(idx - 1, 0)], 0.0)
@@ -303,29 +315,29 @@ def ridge_reference(S, k: int, c_lo: int, c_hi: int):
     each row's strongest column (the first of equal maxima) and its response."""
     T, N = S.shape
     R = np.full_like(S, -np.inf)
-    R[:, k:N - k] = 0.5 * (S[:, :N - 2 * k] + S[:, 2 * k:]) - S[:, k:N - k]
-    core = R[:, k:N - k]
+    R[:, k : N - k] = 0.5 * (S[:, : N - 2 * k] + S[:, 2 * k :]) - S[:, k : N - k]
+    core = R[:, k : N - k]
     core[:] = cv2.blur(np.ascontiguousarray(core), (1, 3), borderType=cv2.BORDER_REPLICATE)
-    Rs = R[:, c_lo:c_hi + 1]
+    Rs = R[:, c_lo : c_hi + 1]
     best = Rs.argmax(axis=1)
     return Rs, best, Rs[np.arange(T), best]
 
 
 @njit(cache=True)
-def _ridge_kernel(S, k, c_lo, c_hi, Rs, best, rmax):                   # pragma: no cover
+def _ridge_kernel(S, k, c_lo, c_hi, Rs, best, rmax):  # pragma: no cover
     # row slices indexed from 0: no negative-index checks in the inner loops (2.5x)
     T, N = S.shape
     nc = c_hi - c_lo + 1
-    j0 = min(max(k - c_lo, 0), nc)             # columns with both flanks in the strip
+    j0 = min(max(k - c_lo, 0), nc)  # columns with both flanks in the strip
     j1 = max(min(N - k - c_lo, nc), j0)
     w = j1 - j0
     half = np.float32(0.5)
     ninf = np.float32(-np.inf)
     raw = np.empty((T, w), np.float32)
     for i in range(T):
-        a = S[i, c_lo + j0 - k:c_lo + j1 - k]
-        m = S[i, c_lo + j0:c_lo + j1]
-        b = S[i, c_lo + j0 + k:c_lo + j1 + k]
+        a = S[i, c_lo + j0 - k : c_lo + j1 - k]
+        m = S[i, c_lo + j0 : c_lo + j1]
+        b = S[i, c_lo + j0 + k : c_lo + j1 + k]
         r = raw[i]
         for j in range(w):
             r[j] = half * (a[j] + b[j]) - m[j]
@@ -336,7 +348,7 @@ def _ridge_kernel(S, k, c_lo, c_hi, Rs, best, rmax):                   # pragma:
         for j in range(j0):
             out[j] = ninf
         o = out[j0:j1]
-        for j in range(w):          # OpenCV's box filter: a float64 sum, scaled, to float32
+        for j in range(w):  # OpenCV's box filter: a float64 sum, scaled, to float32
             o[j] = np.float32((np.float64(ra[j]) + np.float64(rm[j]) + np.float64(rb[j])) * third)
         for j in range(j1, nc):
             out[j] = ninf
@@ -370,7 +382,7 @@ def second_ridge_rows_reference(Rs, rows, cols, sep: int, thr: float) -> int:
 
 
 @njit(cache=True)
-def _second_kernel(Rs, rows, cols, sep, thr):                          # pragma: no cover
+def _second_kernel(Rs, rows, cols, sep, thr):  # pragma: no cover
     n = 0
     nc = Rs.shape[1]
     for r in range(len(rows)):
@@ -385,8 +397,15 @@ def _second_kernel(Rs, rows, cols, sep, thr):                          # pragma:
 
 def second_ridge_rows(Rs, rows, cols, sep: int, thr: float) -> int:
     """:func:`second_ridge_rows_reference` compiled (numba; equal, tested)."""
-    return int(_second_kernel(Rs, np.ascontiguousarray(rows, np.intp),
-                              np.ascontiguousarray(cols, np.intp), int(sep), np.float32(thr)))
+    return int(
+        _second_kernel(
+            Rs,
+            np.ascontiguousarray(rows, np.intp),
+            np.ascontiguousarray(cols, np.intp),
+            int(sep),
+            np.float32(thr),
+        )
+    )
 
 
 def follow_ridge_reference(R, start: int, col: int, step: int, thr: float, max_gap: int):
@@ -417,13 +436,13 @@ def follow_ridge_reference(R, start: int, col: int, step: int, thr: float, max_g
 
 
 @njit(cache=True)
-def _follow_kernel(R, start, col, step, thr, max_gap, rows, cols):    # pragma: no cover
+def _follow_kernel(R, start, col, step, thr, max_gap, rows, cols):  # pragma: no cover
     T, ncols = R.shape
     n, prev, i, gap = 0, col, start + step, 0
     while 0 <= i < T:
         lo, hi = max(prev - 2 - gap, 0), min(prev + 3 + gap, ncols)
         j, v = lo, R[i, lo]
-        for c in range(lo + 1, hi):          # the first of equal maxima, as argmax
+        for c in range(lo + 1, hi):  # the first of equal maxima, as argmax
             if R[i, c] > v:
                 j, v = c, R[i, c]
         if v > thr:
@@ -445,19 +464,19 @@ def follow_ridge(R, start: int, col: int, step: int, thr: float, max_gap: int):
     T = R.shape[0]
     rows = np.empty(T, np.intp)
     cols = np.empty(T, np.intp)
-    n = _follow_kernel(R, int(start), int(col), int(step), R.dtype.type(thr), int(max_gap),
-                       rows, cols)
+    n = _follow_kernel(R, int(start), int(col), int(step), R.dtype.type(thr), int(max_gap), rows, cols)
     return rows[:n], cols[:n]
 
 
 def warm() -> float:
     """Compile (or load from the cache) the detection kernels: seconds it took."""
     import time
+
     t0 = time.perf_counter()
     R = np.zeros((8, 5), np.float32)
     R[:, 2] = 1.0
     follow_ridge(R, 0, 2, 1, 0.5, 1)
-    follow_ridge(R[:, 1:4], 7, 1, -1, 0.5, 1)      # a strided view
+    follow_ridge(R[:, 1:4], 7, 1, -1, 0.5, 1)  # a strided view
     follow_ridge(R.astype(float), 0, 2, 1, 0.5, 1)
     S = np.full((9, 12), 100.0, np.float32)
     S[:, 6] = 10.0
@@ -496,7 +515,7 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
 
     # 2. follow the line from the entry, both ways
     i0 = geom.entry_row
-    centre_col = geom.search            # column of the axis in Rs
+    centre_col = geom.search  # column of the axis in Rs
     start = None
     g = st.max_gap + 1
     for di in sorted(range(-g, g + 1), key=abs):
@@ -505,29 +524,39 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
             start = i
             break
     if start is None:
-        return _fail('not_found', 'no dark line at the insertion point (needle not inserted, '
-                     'or not where the insertion point says)', noise=noise)
+        return _fail(
+            'not_found',
+            'no dark line at the insertion point (needle not inserted, '
+            'or not where the insertion point says)',
+            noise=noise,
+        )
     up_r, up_c = follow_ridge(Rs, start, int(best[start]), -1, thr, st.max_gap)
     dn_r, dn_c = follow_ridge(Rs, start, int(best[start]), +1, thr, st.max_gap)
     rows = np.concatenate([up_r[::-1], [start], dn_r]).astype(np.intp)
     cols = np.concatenate([up_c[::-1], [int(best[start])], dn_c]).astype(np.intp)
     i_end = int(rows[-1])
     if i_end >= T - 1 - (h + 1):
-        return _fail('not_found', 'the needle reaches the image border: tip out of view',
-                     noise=noise)
+        return _fail('not_found', 'the needle reaches the image border: tip out of view', noise=noise)
     if i_end - i0 < 2:
-        return _fail('not_found', 'no needle below the insertion point (not inserted yet?)',
-                     noise=noise)
+        return _fail('not_found', 'no needle below the insertion point (not inserted yet?)', noise=noise)
 
     # 5. ambiguity: a second ridge beside the tracked one, or a line past the tip
     n_second = second_ridge_rows(Rs, rows, cols, k + h, thr)
     if n_second > max(8, st.ambiguous_fraction * len(rows)):
-        return _fail('ambiguous', f'two dark curves: a second ridge beside the needle in '
-                     f'{n_second} of {len(rows)} rows', noise=noise, second_ridge_rows=n_second)
-    beyond = det[i_end + st.max_gap + 2: i_end + st.max_gap + 42]
+        return _fail(
+            'ambiguous',
+            f'two dark curves: a second ridge beside the needle in {n_second} of {len(rows)} rows',
+            noise=noise,
+            second_ridge_rows=n_second,
+        )
+    beyond = det[i_end + st.max_gap + 2 : i_end + st.max_gap + 42]
     if np.count_nonzero(beyond) >= 10:
-        return _fail('ambiguous', f'a dark line continues {np.count_nonzero(beyond)} rows past '
-                     'the tip after a gap (two curves or an occluded needle)', noise=noise)
+        return _fail(
+            'ambiguous',
+            f'a dark line continues {np.count_nonzero(beyond)} rows past '
+            'the tip after a gap (two curves or an occluded needle)',
+            noise=noise,
+        )
 
     # 3. sub-pixel centres (strip column = cols + c_lo)
     scol = cols + c_lo
@@ -563,8 +592,18 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     tail_area, _ = _window_sums(S, tail_rows, tail_c, h, f)
     tip_t = float(geom.t[ia] - 0.5 + tail_area.sum() / C)
     tip_n = float(icpt + slope * (tip_t - fit_t.mean()))
-    keep = t < tip_t - 0.5        # rows wholly on the needle
+    keep = t < tip_t - 0.5  # rows wholly on the needle
     tip_uv = geom.to_image([tip_t], [tip_n])[0]
     uv = geom.to_image(t[keep], n[keep])
-    return Detection2D(ok=True, t=t[keep], n=n[keep], uv=uv, area=area[keep], tip_t=tip_t,
-                       tip_uv=tip_uv, contrast=C, noise=noise, second_ridge_rows=n_second)
+    return Detection2D(
+        ok=True,
+        t=t[keep],
+        n=n[keep],
+        uv=uv,
+        area=area[keep],
+        tip_t=tip_t,
+        tip_uv=tip_uv,
+        contrast=C,
+        noise=noise,
+        second_ridge_rows=n_second,
+    )

@@ -10,6 +10,7 @@ that can no longer pair are dropped and reported (with the reason), never silent
 * on the other side and older than the new frame minus the tolerance (stamps of a side
   are assumed to increase, so nothing newer can match them).
 """
+
 from __future__ import annotations
 
 import math
@@ -53,8 +54,14 @@ class StereoPairer:
         other = 'right' if side == 'left' else 'left'
         dropped = []
         if frame.stamp <= self.last_pair_stamp:
-            dropped.append((side, frame.stamp, f'{side} frame stamp {frame.stamp:.6f} is not after '
-                            f'the last pair ({self.last_pair_stamp:.6f}): out of order'))
+            dropped.append(
+                (
+                    side,
+                    frame.stamp,
+                    f'{side} frame stamp {frame.stamp:.6f} is not after '
+                    f'the last pair ({self.last_pair_stamp:.6f}): out of order',
+                )
+            )
             return [], dropped
         buf = self.buffers[other]
         best, best_dt = None, math.inf
@@ -73,8 +80,14 @@ class StereoPairer:
                     if g is partner:
                         continue
                     if g.stamp <= stamp:
-                        dropped.append((s, g.stamp, f'{s} frame {g.stamp:.6f} never paired '
-                                        f'(no partner within {self.tolerance:g} s)'))
+                        dropped.append(
+                            (
+                                s,
+                                g.stamp,
+                                f'{s} frame {g.stamp:.6f} never paired '
+                                f'(no partner within {self.tolerance:g} s)',
+                            )
+                        )
                     else:
                         keep.append(g)
                 self.buffers[s] = keep
@@ -83,8 +96,13 @@ class StereoPairer:
         keep = deque()
         for g in buf:
             if g.stamp < frame.stamp - self.tolerance:
-                dropped.append((other, g.stamp, f'{other} frame {g.stamp:.6f} never paired '
-                                f'(no partner within {self.tolerance:g} s)'))
+                dropped.append(
+                    (
+                        other,
+                        g.stamp,
+                        f'{other} frame {g.stamp:.6f} never paired (no partner within {self.tolerance:g} s)',
+                    )
+                )
             else:
                 keep.append(g)
         self.buffers[other] = keep
@@ -94,8 +112,14 @@ class StereoPairer:
             self.buffers[side] = own = deque(sorted(own, key=lambda g: g.stamp))
         while len(own) > self.size:
             g = own.popleft()
-            dropped.append((side, g.stamp, f'{side} frame {g.stamp:.6f} pushed out of the '
-                            f'{self.size}-frame buffer without a partner'))
+            dropped.append(
+                (
+                    side,
+                    g.stamp,
+                    f'{side} frame {g.stamp:.6f} pushed out of the '
+                    f'{self.size}-frame buffer without a partner',
+                )
+            )
         return [], dropped
 
     def clear(self) -> None:

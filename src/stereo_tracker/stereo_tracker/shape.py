@@ -27,18 +27,30 @@ chi-square quantile ``gate_probability``; a rejected frame leaves the estimate a
 predicted and is counted; after ``max_rejections`` rejections in a row, or when the last
 accepted frame is older than ``stale_after`` s, the filter restarts from the measurement.
 """
+
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 from filterpy.kalman import KalmanFilter
+from numba import njit
 from scipy.stats import chi2
 
-__all__ = ['NODES', 'lagrange_basis', 'lagrange_derivative', 'CubicCurve', 'FitResult',
-           'fit_curve', 'cut_at_plane', 'resample_matrix', 'ShapeFilter', 'FilterOutcome', 'FilterSettings']
+__all__ = [
+    'NODES',
+    'lagrange_basis',
+    'lagrange_derivative',
+    'CubicCurve',
+    'FitResult',
+    'fit_curve',
+    'cut_at_plane',
+    'resample_matrix',
+    'ShapeFilter',
+    'FilterOutcome',
+    'FilterSettings',
+]
 
 NODES = np.array([0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0])
 _EYE3 = np.eye(3)
@@ -49,7 +61,7 @@ def white_noise_q2(dt: float, var: float) -> np.ndarray:
     acceleration noise of variance ``var`` over ``dt``: filterpy's
     ``Q_discrete_white_noise(2, dt, var)`` written out (equal, tested; ~2 us a call
     instead of ~100 us)."""
-    return var * np.array([[0.25 * dt ** 4, 0.5 * dt ** 3], [0.5 * dt ** 3, dt * dt]])
+    return var * np.array([[0.25 * dt**4, 0.5 * dt**3], [0.5 * dt**3, dt * dt]])
 
 
 def median(a) -> float:
@@ -58,7 +70,7 @@ def median(a) -> float:
     ~50 us a call, ten calls a stereo pair, against ~5 us for the partition."""
     a = np.ravel(a)
     if a.dtype.kind in 'biu':
-        a = a.astype(np.float64)         # as np.median: no integer overflow in the mean
+        a = a.astype(np.float64)  # as np.median: no integer overflow in the mean
     n = a.size
     if n == 0:
         return float('nan')
@@ -66,7 +78,7 @@ def median(a) -> float:
     if n % 2:
         return float(np.partition(a, k)[k])
     part = np.partition(a, (k - 1, k))
-    return float((part[k - 1] + part[k]) / 2)      # np.mean of the two, in their dtype
+    return float((part[k - 1] + part[k]) / 2)  # np.mean of the two, in their dtype
 
 
 def kron_eye3(M: np.ndarray) -> np.ndarray:
@@ -78,7 +90,7 @@ def kron_eye3(M: np.ndarray) -> np.ndarray:
 
 # monomial coefficients (columns: 1, u, u^2, u^3) of the Lagrange basis on NODES
 _V = np.vander(NODES, 4, increasing=True)
-_LAGRANGE = np.linalg.inv(_V)            # l_k(u) = [1 u u^2 u^3] @ _LAGRANGE[:, k]
+_LAGRANGE = np.linalg.inv(_V)  # l_k(u) = [1 u u^2 u^3] @ _LAGRANGE[:, k]
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(16)
 
 
@@ -135,7 +147,7 @@ class CubicCurve:
         u = 0.5 * (_GL_X + 1.0)
         return float(0.5 * np.sum(_GL_W * np.linalg.norm(self.derivative(u), axis=1)))
 
-    def resampled(self, new_length: float) -> 'CubicCurve':
+    def resampled(self, new_length: float) -> CubicCurve:
         """The same curve cut (or extrapolated) to ``new_length`` of parameter."""
         ratio = new_length / self.length if self.length > 0 else 1.0
         return CubicCurve(resample_matrix(ratio) @ self.C, float(new_length))
@@ -144,7 +156,7 @@ class CubicCurve:
 @dataclass
 class FitResult:
     curve: CubicCurve | None
-    rms: float = math.nan        # m, residual distance of the kept points
+    rms: float = math.nan  # m, residual distance of the kept points
     n_points: int = 0
     n_dropped: int = 0
     degree: int = 3
@@ -178,18 +190,18 @@ def closest_params_reference(curve_pts, s_cum, X):
 
 
 @njit(cache=True)
-def _closest_kernel(P, s_cum, X, out_s, out_d):                      # pragma: no cover
+def _closest_kernel(P, s_cum, X, out_s, out_d):  # pragma: no cover
     n, m = X.shape[0], P.shape[0]
     for i in range(n):
         x0, x1, x2 = X[i, 0], X[i, 1], X[i, 2]
         j, best = 0, np.inf
-        for k in range(m):                       # nearest sample (first of equals)
+        for k in range(m):  # nearest sample (first of equals)
             d0, d1, d2 = x0 - P[k, 0], x1 - P[k, 1], x2 - P[k, 2]
             v = d0 * d0 + d1 * d1 + d2 * d2
             if v < best:
                 j, best = k, v
         bd, bs = np.inf, 0.0
-        for a_off in (-1, 0):                    # both neighbouring segments, the nearer
+        for a_off in (-1, 0):  # both neighbouring segments, the nearer
             a = min(max(j + a_off, 0), m - 2)
             s0, s1, s2 = P[a + 1, 0] - P[a, 0], P[a + 1, 1] - P[a, 1], P[a + 1, 2] - P[a, 2]
             L2 = max(s0 * s0 + s1 * s1 + s2 * s2, 1e-30)
@@ -228,7 +240,7 @@ def solve_reference(u, X, w, degree):
 
 
 @njit(cache=True)
-def _wls_kernel(u, X, w, degree, C):                                   # pragma: no cover
+def _wls_kernel(u, X, w, degree, C):  # pragma: no cover
     """Normal equations in powers of (u - 1/2) (condition number below 300 for a cubic
     on [0, 1], against 1.5e4 for powers of u), Cholesky; False if not positive definite
     (fewer distinct parameters than coefficients)."""
@@ -259,7 +271,7 @@ def _wls_kernel(u, X, w, degree, C):                                   # pragma:
                 L[r, r] = math.sqrt(acc)
             else:
                 L[r, c] = acc / L[c, c]
-    for d in range(3):                 # L L^T coef = b
+    for d in range(3):  # L L^T coef = b
         y = np.empty(m)
         for r in range(m):
             acc = b[r, d]
@@ -271,7 +283,7 @@ def _wls_kernel(u, X, w, degree, C):                                   # pragma:
             for k in range(r + 1, m):
                 acc -= L[k, r] * y[k]
             y[r] = acc / L[r, r]
-        for j in range(4):             # the polynomial at the nodes 0, 1/3, 2/3, 1
+        for j in range(4):  # the polynomial at the nodes 0, 1/3, 2/3, 1
             x = j / 3.0 - 0.5
             acc, p = 0.0, 1.0
             for k in range(m):
@@ -286,15 +298,25 @@ def _solve(u, X, w, degree):
     a pair cost ~0.2 ms through ``lstsq``. A rank-deficient system (fewer distinct
     parameters than coefficients) goes to the reference's minimum-norm solution."""
     C = np.empty((4, 3))
-    if _wls_kernel(np.ascontiguousarray(u, np.float64), np.ascontiguousarray(X, np.float64),
-                   np.ascontiguousarray(w, np.float64), int(degree), C):
+    if _wls_kernel(
+        np.ascontiguousarray(u, np.float64),
+        np.ascontiguousarray(X, np.float64),
+        np.ascontiguousarray(w, np.float64),
+        int(degree),
+        C,
+    ):
         return C
     return solve_reference(u, X, w, degree)
 
 
-def fit_curve(points: np.ndarray, weights: np.ndarray | None = None, direction=None,
-              iterations: int = 2, outlier_sigma: float = 4.0,
-              min_outlier_distance: float = 5e-5) -> FitResult:
+def fit_curve(
+    points: np.ndarray,
+    weights: np.ndarray | None = None,
+    direction=None,
+    iterations: int = 2,
+    outlier_sigma: float = 4.0,
+    min_outlier_distance: float = 5e-5,
+) -> FitResult:
     """Least-squares cubic (4 control points) through ordered points (n, 3) from the
     entry (first) to the tip (last); ``direction`` (3,) gives the first parameters."""
     X = np.asarray(points, float)
@@ -328,7 +350,7 @@ def fit_curve(points: np.ndarray, weights: np.ndarray | None = None, direction=N
         if s_cum[-1] <= 0:
             return FitResult(None, reason='degenerate fit (zero length)')
         u = s / s_cum[-1]
-        u[0], u[-1] = 0.0, 1.0          # the entry and tip samples define the ends
+        u[0], u[-1] = 0.0, 1.0  # the entry and tip samples define the ends
         if it == iterations - 1 and outlier_sigma > 0:
             sig = 1.4826 * median(dist[keep])
             lim = max(outlier_sigma * sig, min_outlier_distance)
@@ -369,22 +391,22 @@ def cut_at_plane(curve: CubicCurve, point, normal, u_min: float = -0.5):
 
 @dataclass(frozen=True)
 class FilterSettings:
-    process_noise: float = 3e-4            # m / sqrt(s), control points (random walk)
-    measurement_noise: float = 1e-4        # m, control points
-    length_process_noise: float = 0.02     # m / s^2, white acceleration of the length
+    process_noise: float = 3e-4  # m / sqrt(s), control points (random walk)
+    measurement_noise: float = 1e-4  # m, control points
+    length_process_noise: float = 0.02  # m / s^2, white acceleration of the length
     length_measurement_noise: float = 1e-4  # m
-    growth_noise: float = 0.3              # m of lateral uncertainty per m of extension
-    gate_probability: float = 0.999        # chi-square quantile of the Mahalanobis gates
-    max_rejections: int = 5                # in a row, then restart from the measurement
-    stale_after: float = 1.0               # s without an accepted frame: restart
-    initial_speed_sigma: float = 0.005     # m/s, the length rate's initial uncertainty
+    growth_noise: float = 0.3  # m of lateral uncertainty per m of extension
+    gate_probability: float = 0.999  # chi-square quantile of the Mahalanobis gates
+    max_rejections: int = 5  # in a row, then restart from the measurement
+    stale_after: float = 1.0  # s without an accepted frame: restart
+    initial_speed_sigma: float = 0.005  # m/s, the length rate's initial uncertainty
 
 
 @dataclass
 class FilterOutcome:
     accepted: bool
     reason: str = ''
-    curve: CubicCurve | None = None        # the estimate after this frame
+    curve: CubicCurve | None = None  # the estimate after this frame
     d2_shape: float = math.nan
     d2_length: float = math.nan
     restarted: bool = False
@@ -401,11 +423,11 @@ class ShapeFilter:
         self.kf = KalmanFilter(dim_x=12, dim_z=12)
         self.kf.F = np.eye(12)
         self.kf.H = np.eye(12)
-        self.kf.R = np.eye(12) * s.measurement_noise ** 2
+        self.kf.R = np.eye(12) * s.measurement_noise**2
         self.kf_len = KalmanFilter(dim_x=2, dim_z=1)
         self.kf_len.H = np.array([[1.0, 0.0]])
-        self.kf_len.R = np.array([[s.length_measurement_noise ** 2]])
-        self.length = math.nan          # the parameter length of the shape state
+        self.kf_len.R = np.array([[s.length_measurement_noise**2]])
+        self.length = math.nan  # the parameter length of the shape state
         self.initialised = False
         self.last_stamp = -math.inf
         self.last_accept = -math.inf
@@ -426,9 +448,9 @@ class ShapeFilter:
     def _start(self, meas: CubicCurve, stamp: float) -> None:
         s = self.settings
         self.kf.x = meas.C.reshape(12, 1).copy()
-        self.kf.P = np.eye(12) * s.measurement_noise ** 2
+        self.kf.P = np.eye(12) * s.measurement_noise**2
         self.kf_len.x = np.array([[meas.length], [0.0]])
-        self.kf_len.P = np.diag([s.length_measurement_noise ** 2, s.initial_speed_sigma ** 2])
+        self.kf_len.P = np.diag([s.length_measurement_noise**2, s.initial_speed_sigma**2])
         self.length = float(meas.length)
         self.initialised = True
         self.last_stamp = self.last_accept = stamp
@@ -442,7 +464,7 @@ class ShapeFilter:
         big = kron_eye3(M)
         self.kf.x = big @ self.kf.x
         P = big @ self.kf.P @ big.T
-        ext = np.maximum(NODES * new_length - self.length, 0.0)   # beyond the old tip
+        ext = np.maximum(NODES * new_length - self.length, 0.0)  # beyond the old tip
         infl = (self.settings.growth_noise * ext) ** 2
         P += np.diag(np.repeat(infl, 3))
         self.kf.P = 0.5 * (P + P.T)
@@ -456,22 +478,27 @@ class ShapeFilter:
             self._start(meas, stamp)
             if restarted:
                 self.restarts += 1
-            return FilterOutcome(True, 'started' if not restarted else
-                                 f'restarted: no accepted frame for more than {s.stale_after:g} s',
-                                 self.curve, restarted=restarted)
+            return FilterOutcome(
+                True,
+                'started'
+                if not restarted
+                else f'restarted: no accepted frame for more than {s.stale_after:g} s',
+                self.curve,
+                restarted=restarted,
+            )
         dt = stamp - self.last_stamp
         if not dt > 0:
             return FilterOutcome(False, 'stamp not after the previous frame', self.curve)
         self.last_stamp = stamp
         # --- predict
         self.kf_len.F = np.array([[1.0, dt], [0.0, 1.0]])
-        self.kf_len.Q = white_noise_q2(dt, s.length_process_noise ** 2)
+        self.kf_len.Q = white_noise_q2(dt, s.length_process_noise**2)
         self.kf_len.predict()
         L_pred = float(self.kf_len.x[0, 0])
         if not L_pred > 0:
             L_pred = self.length
         self._resample_state(L_pred)
-        self.kf.Q = np.eye(12) * s.process_noise ** 2 * dt
+        self.kf.Q = np.eye(12) * s.process_noise**2 * dt
         self.kf.predict()
         # --- gates
         y_len = meas.length - L_pred
@@ -486,17 +513,21 @@ class ShapeFilter:
             self.consecutive_rejections += 1
             what = []
             if d2_len > self.gate_length:
-                what.append(f'length innovation {y_len * 1e3:+.2f} mm (d2 {d2_len:.0f} > '
-                            f'{self.gate_length:.1f})')
+                what.append(
+                    f'length innovation {y_len * 1e3:+.2f} mm (d2 {d2_len:.0f} > {self.gate_length:.1f})'
+                )
             if d2 > self.gate_shape:
-                what.append(f'shape innovation up to {np.abs(y).max() * 1e3:.2f} mm (d2 {d2:.0f} > '
-                            f'{self.gate_shape:.1f})')
+                what.append(
+                    f'shape innovation up to {np.abs(y).max() * 1e3:.2f} mm (d2 {d2:.0f} > '
+                    f'{self.gate_shape:.1f})'
+                )
             if self.consecutive_rejections >= s.max_rejections:
                 n = self.consecutive_rejections
                 self._start(meas, stamp)
                 self.restarts += 1
-                return FilterOutcome(True, f'restarted after {n} rejections in a row', self.curve,
-                                     d2, d2_len, restarted=True)
+                return FilterOutcome(
+                    True, f'restarted after {n} rejections in a row', self.curve, d2, d2_len, restarted=True
+                )
             # keep the prediction (constant position: the previous estimate, its
             # covariance grown by Q; the length moves on at its filtered rate)
             return FilterOutcome(False, 'outlier rejected: ' + '; '.join(what), self.curve, d2, d2_len)

@@ -12,6 +12,7 @@ the angle between line and curve; a needle running along the epipolar lines cann
 matched that way). Outliers: points whose reprojection error in either view exceeds
 ``max_error`` px are dropped.
 """
+
 from __future__ import annotations
 
 import cv2
@@ -20,9 +21,14 @@ import numpy as np
 __all__ = ['epipolar_matches', 'triangulate', 'reprojection_errors']
 
 
-def epipolar_matches(F: np.ndarray, x_left: np.ndarray, x_right: np.ndarray,
-                     right_rows: np.ndarray | None = None, min_sin: float = 0.2,
-                     max_row_gap: float = 3.0):
+def epipolar_matches(
+    F: np.ndarray,
+    x_left: np.ndarray,
+    x_right: np.ndarray,
+    right_rows: np.ndarray | None = None,
+    min_sin: float = 0.2,
+    max_row_gap: float = 3.0,
+):
     """Match left points (n, 2) to the right polyline (m, 2) (ordered along the needle).
 
     ``right_rows`` (m,) are the strip rows of the right points: segments between rows
@@ -33,10 +39,10 @@ def epipolar_matches(F: np.ndarray, x_left: np.ndarray, x_right: np.ndarray,
     xr = np.asarray(x_right, float)
     if len(xl) == 0 or len(xr) < 2:
         return np.zeros(0, np.intp), np.zeros((0, 2))
-    lines = np.column_stack([xl, np.ones(len(xl))]) @ F.T           # (n, 3)
+    lines = np.column_stack([xl, np.ones(len(xl))]) @ F.T  # (n, 3)
     norm = np.hypot(lines[:, 0], lines[:, 1])
     lines = lines / norm[:, None]
-    D = lines[:, :2] @ xr.T + lines[:, 2:3]                          # (n, m) signed distances
+    D = lines[:, :2] @ xr.T + lines[:, 2:3]  # (n, m) signed distances
     cross = (D[:, :-1] * D[:, 1:]) <= 0.0
     seg_ok = np.ones(len(xr) - 1, bool)
     if right_rows is not None:
@@ -59,8 +65,9 @@ def epipolar_matches(F: np.ndarray, x_left: np.ndarray, x_right: np.ndarray,
     return sel[good], pts[good]
 
 
-def triangulate(P_left: np.ndarray, P_right: np.ndarray, x_left: np.ndarray,
-                x_right: np.ndarray) -> np.ndarray:
+def triangulate(
+    P_left: np.ndarray, P_right: np.ndarray, x_left: np.ndarray, x_right: np.ndarray
+) -> np.ndarray:
     """World points (n, 3) from ideal pixel pairs (n, 2): the linear (DLT) triangulation
     of ``cv2.triangulatePoints``, batched in numpy.
 
@@ -90,8 +97,7 @@ def triangulate_opencv(P_left, P_right, x_left, x_right) -> np.ndarray:
     xr = np.ascontiguousarray(np.asarray(x_right, np.float64).reshape(-1, 2).T)
     if xl.shape[1] == 0:
         return np.zeros((0, 3))
-    Xh = cv2.triangulatePoints(np.asarray(P_left, np.float64), np.asarray(P_right, np.float64),
-                               xl, xr)
+    Xh = cv2.triangulatePoints(np.asarray(P_left, np.float64), np.asarray(P_right, np.float64), xl, xr)
     with np.errstate(divide='ignore', invalid='ignore'):
         return (Xh[:3] / Xh[3]).T
 

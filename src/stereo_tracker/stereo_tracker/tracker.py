@@ -25,6 +25,7 @@ It never raises on a frame: every call returns a :class:`TrackResult` with a
 Counters (``StereoTracker.counters``): pairs, ok, dropped (unpaired frames), rejected,
 not_found, ambiguous, skipped, errors, restarts.
 """
+
 from __future__ import annotations
 
 import math
@@ -39,11 +40,19 @@ from .pairing import SIDES, Frame, StereoPairer
 from .shape import CubicCurve, FilterSettings, ShapeFilter, cut_at_plane, fit_curve
 from .stereo import epipolar_matches, reprojection_errors, triangulate
 
-__all__ = ['ConfigError', 'TrackerConfig', 'PARAMETERS', 'TrackResult', 'StereoTracker',
-           'Frame', 'orientations', 'STATUSES']
+__all__ = [
+    'ConfigError',
+    'TrackerConfig',
+    'PARAMETERS',
+    'TrackResult',
+    'StereoTracker',
+    'Frame',
+    'orientations',
+    'STATUSES',
+]
 
-MAX_STEREO_POINTS = 40     # left needle points triangulated per pair (block means)
-ABOVE_SURFACE_FIT = 3e-3   # m of shaft above the surface included in the fit, then cut
+MAX_STEREO_POINTS = 40  # left needle points triangulated per pair (block means)
+ABOVE_SURFACE_FIT = 3e-3  # m of shaft above the surface included in the fit, then cut
 STATUSES = ('ok', 'rejected', 'not_found', 'ambiguous', 'skipped', 'error')
 
 
@@ -108,10 +117,15 @@ class TrackerConfig:
     def __post_init__(self):
         for name, (kind, lo, hi, _) in PARAMETERS.items():
             v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or (
-                    kind == 'int' and not float(v).is_integer()):
-                raise ConfigError(f'{name}: need a{"n integer" if kind == "int" else " number"} '
-                                  f'in [{lo:g}, {hi:g}], got {v!r}')
+            if (
+                isinstance(v, bool)
+                or not isinstance(v, (int, float))
+                or (kind == 'int' and not float(v).is_integer())
+            ):
+                raise ConfigError(
+                    f'{name}: need a{"n integer" if kind == "int" else " number"} '
+                    f'in [{lo:g}, {hi:g}], got {v!r}'
+                )
             if not (lo <= v <= hi) or not math.isfinite(v):
                 raise ConfigError(f'{name}: {v!r} is out of range [{lo:g}, {hi:g}]')
         for name in ('insertion_point', 'insertion_direction'):
@@ -120,38 +134,42 @@ class TrackerConfig:
                 raise ConfigError(f'{name}: need 3 finite numbers, got {getattr(self, name)!r}')
             object.__setattr__(self, name, tuple(float(x) for x in v))
         if np.any(np.abs(self.insertion_point) > 10.0):
-            raise ConfigError(f'insertion_point: {self.insertion_point} has a coordinate '
-                              'outside [-10, 10] m')
+            raise ConfigError(f'insertion_point: {self.insertion_point} has a coordinate outside [-10, 10] m')
         n = float(np.linalg.norm(self.insertion_direction))
         if n < 1e-9:
             raise ConfigError('insertion_direction: must not be zero')
-        object.__setattr__(self, 'insertion_direction',
-                           tuple(float(x) / n for x in self.insertion_direction))
+        object.__setattr__(self, 'insertion_direction', tuple(float(x) / n for x in self.insertion_direction))
 
     @classmethod
-    def from_dict(cls, d: dict) -> 'TrackerConfig':
+    def from_dict(cls, d: dict) -> TrackerConfig:
         names = {f.name for f in fields(cls)}
         unknown = sorted(set(d) - names)
         if unknown:
-            raise ConfigError(f'unknown setting(s) {", ".join(unknown)}; allowed: '
-                              f'{", ".join(sorted(names))}')
+            raise ConfigError(f'unknown setting(s) {", ".join(unknown)}; allowed: {", ".join(sorted(names))}')
         return cls(**d)
 
     def detector(self) -> DetectorSettings:
-        return DetectorSettings(needle_diameter=self.needle_diameter,
-                                search_half_width=self.search_half_width,
-                                above_entry=self.above_entry, entry_tolerance=self.entry_tolerance,
-                                min_contrast=self.min_contrast, min_snr=self.min_snr,
-                                max_gap=int(self.max_gap))
+        return DetectorSettings(
+            needle_diameter=self.needle_diameter,
+            search_half_width=self.search_half_width,
+            above_entry=self.above_entry,
+            entry_tolerance=self.entry_tolerance,
+            min_contrast=self.min_contrast,
+            min_snr=self.min_snr,
+            max_gap=int(self.max_gap),
+        )
 
     def filter(self) -> FilterSettings:
-        return FilterSettings(process_noise=self.process_noise,
-                              measurement_noise=self.measurement_noise,
-                              length_process_noise=self.length_process_noise,
-                              length_measurement_noise=self.length_measurement_noise,
-                              growth_noise=self.growth_noise,
-                              gate_probability=self.gate_probability,
-                              max_rejections=int(self.max_rejections), stale_after=self.stale_after)
+        return FilterSettings(
+            process_noise=self.process_noise,
+            measurement_noise=self.measurement_noise,
+            length_process_noise=self.length_process_noise,
+            length_measurement_noise=self.length_measurement_noise,
+            growth_noise=self.growth_noise,
+            gate_probability=self.gate_probability,
+            max_rejections=int(self.max_rejections),
+            stale_after=self.stale_after,
+        )
 
 
 @dataclass
@@ -190,8 +208,7 @@ def _cross(a, b) -> np.ndarray:
     a, b = np.asarray(a, float), np.asarray(b, float)
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
     b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack(np.broadcast_arrays(a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0),
-                    axis=-1)
+    return np.stack(np.broadcast_arrays(a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
 
 
 def _minimal_rotations(a, B) -> np.ndarray:
@@ -276,17 +293,28 @@ def tip_orientation(tangent, frame: tuple) -> tuple:
     n = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
     qx, qy, qz, qw = qx / n, qy / n, qz / n, qw / n
     # then the fixed rotation z -> reference (Hamilton product q b)
-    return (qw * bx + bw * qx + (qy * bz - qz * by),
-            qw * by + bw * qy + (qz * bx - qx * bz),
-            qw * bz + bw * qz + (qx * by - qy * bx),
-            qw * bw - (qx * bx + qy * by + qz * bz))
+    return (
+        qw * bx + bw * qx + (qy * bz - qz * by),
+        qw * by + bw * qy + (qz * bx - qx * bz),
+        qw * bz + bw * qz + (qx * by - qy * bx),
+        qw * bw - (qx * bx + qy * by + qz * bz),
+    )
 
 
 class StereoTracker:
     """Camera models, pairing, per-pair measurement and the filter (module docstring)."""
 
-    COUNTERS = ('pairs', 'ok', 'dropped', 'rejected', 'not_found', 'ambiguous', 'skipped',
-                'errors', 'restarts')
+    COUNTERS = (
+        'pairs',
+        'ok',
+        'dropped',
+        'rejected',
+        'not_found',
+        'ambiguous',
+        'skipped',
+        'errors',
+        'restarts',
+    )
 
     def __init__(self, config: TrackerConfig | None = None):
         self.config = config or TrackerConfig()
@@ -332,8 +360,9 @@ class StereoTracker:
     def _geometry(self, side):
         if self._geom[side] is None:
             c = self.config
-            self._geom[side] = ViewGeometry(self.cameras[side], c.insertion_point,
-                                            c.insertion_direction, c.detector())
+            self._geom[side] = ViewGeometry(
+                self.cameras[side], c.insertion_point, c.insertion_direction, c.detector()
+            )
         return self._geom[side]
 
     # ------------------------------------------------------------------ frames
@@ -358,11 +387,17 @@ class StereoTracker:
         stamp = float(max(left.stamp, right.stamp))
         try:
             res = self._process(left, right, stamp)
-        except Exception as e:   # last line of defence: a frame never kills the caller
+        except Exception as e:  # last line of defence: a frame never kills the caller
             res = TrackResult('error', f'internal error: {type(e).__name__}: {e}', stamp)
         res.timings_ms['total'] = (time.perf_counter() - t0) * 1e3
-        key = {'ok': 'ok', 'rejected': 'rejected', 'not_found': 'not_found',
-               'ambiguous': 'ambiguous', 'skipped': 'skipped', 'error': 'errors'}[res.status]
+        key = {
+            'ok': 'ok',
+            'rejected': 'rejected',
+            'not_found': 'not_found',
+            'ambiguous': 'ambiguous',
+            'skipped': 'skipped',
+            'error': 'errors',
+        }[res.status]
         self.counters[key] += 1
         self.counters['restarts'] = self.filter.restarts
         self.last = res
@@ -380,8 +415,10 @@ class StereoTracker:
         except ImageError as e:
             return f'{side} image: {e}'
         if mono.shape != (cam.height, cam.width):
-            return (f'{side} image is {mono.shape[1]}x{mono.shape[0]} but its camera_info '
-                    f'says {cam.width}x{cam.height}')
+            return (
+                f'{side} image is {mono.shape[1]}x{mono.shape[0]} but its camera_info '
+                f'says {cam.width}x{cam.height}'
+            )
         return mono
 
     def predetect(self, side: str, frame: Frame) -> bool:
@@ -406,8 +443,9 @@ class StereoTracker:
         if not math.isfinite(stamp):
             return TrackResult('skipped', 'non-finite stamp', stamp)
         if stamp <= self.last_stamp:
-            return TrackResult('skipped', f'stamp {stamp:.6f} out of order (last processed '
-                               f'{self.last_stamp:.6f})', stamp)
+            return TrackResult(
+                'skipped', f'stamp {stamp:.6f} out of order (last processed {self.last_stamp:.6f})', stamp
+            )
         monos = {}
         for side, fr in (('left', left), ('right', right)):
             mono = self._mono(side, fr)
@@ -420,13 +458,18 @@ class StereoTracker:
         for side, fr in (('left', left), ('right', right)):
             g = self._geometry(side)
             if fr.detection is not None and fr.detection[0] is g:
-                d = fr.detection[1]          # detected before the pair was complete
+                d = fr.detection[1]  # detected before the pair was complete
             else:
                 d = detect_needle(monos[side], g)
             if not d.ok:
                 status = 'ambiguous' if d.status == 'ambiguous' else 'not_found'
-                return TrackResult(status, f'{side}: {d.reason}', stamp, curve=self.filter.curve,
-                                   detections=(dets.get('left'), d))
+                return TrackResult(
+                    status,
+                    f'{side}: {d.reason}',
+                    stamp,
+                    curve=self.filter.curve,
+                    detections=(dets.get('left'), d),
+                )
             dets[side] = d
         t1 = time.perf_counter()
         res = self._measure(dets['left'], dets['right'], stamp)
@@ -461,8 +504,12 @@ class StereoTracker:
         xr = cr.ideal_from_raw(dr.uv)
         il, xr_m = epipolar_matches(self._F, xl, xr, dr.t)
         if len(il) < 4:
-            return TrackResult('not_found', f'only {len(il)} stereo correspondences along the '
-                               'needle (epipolar lines along the needle, or views disagree)', stamp)
+            return TrackResult(
+                'not_found',
+                f'only {len(il)} stereo correspondences along the '
+                'needle (epipolar lines along the needle, or views disagree)',
+                stamp,
+            )
         # the two tips triangulated in the same batch, last (each point its own solve)
         pl = np.vstack([xl[il], cl.ideal_from_raw(dl.tip_uv[None])])
         pr = np.vstack([xr_m, cr.ideal_from_raw(dr.tip_uv[None])])
@@ -470,9 +517,13 @@ class StereoTracker:
         err = reprojection_errors(cl.P, cr.P, X, pl, pr)
         etip = float(err[-1])
         if not etip <= cfg.max_tip_reprojection_error:
-            return TrackResult('not_found', f'the tips seen in the two views do not correspond '
-                               f'(reprojection error {etip:.2f} px > '
-                               f'{cfg.max_tip_reprojection_error:g})', stamp)
+            return TrackResult(
+                'not_found',
+                f'the tips seen in the two views do not correspond '
+                f'(reprojection error {etip:.2f} px > '
+                f'{cfg.max_tip_reprojection_error:g})',
+                stamp,
+            )
         Xtip = X[-1]
         X = X[:-1][err[:-1] <= cfg.max_reprojection_error]
         p = np.asarray(cfg.insertion_point)
@@ -480,23 +531,31 @@ class StereoTracker:
         h = (X - p) @ d
         h_tip = float((Xtip - p) @ d)
         if h_tip < cfg.min_visible_length:
-            return TrackResult('not_found', f'tip only {h_tip * 1e3:.2f} mm past the surface '
-                               f'(min_visible_length {cfg.min_visible_length * 1e3:g} mm)', stamp,
-                               measured_tip=Xtip)
+            return TrackResult(
+                'not_found',
+                f'tip only {h_tip * 1e3:.2f} mm past the surface '
+                f'(min_visible_length {cfg.min_visible_length * 1e3:g} mm)',
+                stamp,
+                measured_tip=Xtip,
+            )
         use = (h >= -ABOVE_SURFACE_FIT) & (h < h_tip)
         pts = np.vstack([X[use], Xtip])
         w = np.ones(len(pts))
         w[-1] = cfg.end_weight
         fit = fit_curve(pts, w, direction=d)
         if fit.curve is None:
-            return TrackResult('not_found', f'shape fit failed: {fit.reason}', stamp,
-                               measured_tip=Xtip)
+            return TrackResult('not_found', f'shape fit failed: {fit.reason}', stamp, measured_tip=Xtip)
         curve = cut_at_plane(fit.curve, p, d)
         if curve is None:
-            return TrackResult('not_found', 'the fitted needle does not cross the surface near '
-                               'the insertion point', stamp, measured_tip=Xtip)
-        return TrackResult('measured', '', stamp, measured=curve, measured_tip=Xtip,
-                           fit_rms=fit.rms, n_points=fit.n_points)
+            return TrackResult(
+                'not_found',
+                'the fitted needle does not cross the surface near the insertion point',
+                stamp,
+                measured_tip=Xtip,
+            )
+        return TrackResult(
+            'measured', '', stamp, measured=curve, measured_tip=Xtip, fit_rms=fit.rms, n_points=fit.n_points
+        )
 
 
 def _block_means(x, t, max_points):
@@ -510,4 +569,3 @@ def _block_means(x, t, max_points):
     starts = np.arange(0, n, b)
     counts = np.diff(np.append(starts, n))[:, None]
     return np.add.reduceat(x, starts, axis=0) / counts
-

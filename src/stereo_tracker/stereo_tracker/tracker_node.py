@@ -62,6 +62,7 @@ default ``config/scenes/default.yaml`` found above the package or in
 needle diameter, Kalman noises, gates...), which can also be changed at run time. A
 parameter this node does not declare stops the start too.
 """
+
 from __future__ import annotations
 
 import math
@@ -77,37 +78,67 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseArray, PoseStamped
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
-from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
-                       qos_profile_sensor_data)
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 from sensor_msgs.msg import CameraInfo, Image
 from std_srvs.srv import Trigger
 
+from needle_model.common_node import (
+    Deferred,
+    NodeStats,
+    declare,
+    guarded,
+    refuse_unknown_parameters,
+    run_node,
+)
+from needle_model.edge import (
+    RawImage,
+    checked_file,
+    find_config,
+    ms_summary,
+    pose_array_cdr,
+    pose_stamped_cdr,
+)
 from needle_model.edge import SetupError as CommonSetupError
-from needle_model.edge import (RawImage, checked_file, find_config, ms_summary, pose_array_cdr,
-                               pose_stamped_cdr)
-from needle_model.common_node import (Deferred, NodeStats, declare, guarded,
-                                     refuse_unknown_parameters, run_node)
 
 from .camera import camera_info_to_dict
 from .pairing import SIDES, Frame
 from .shape import ShapeFilter
-from .tracker import (PARAMETERS, ConfigError, StereoTracker, TrackerConfig, orientation_frame,
-                      orientations, tip_orientation)
+from .tracker import (
+    PARAMETERS,
+    ConfigError,
+    StereoTracker,
+    TrackerConfig,
+    orientation_frame,
+    orientations,
+    tip_orientation,
+)
 from .warmup import warm as warm_kernels
 
 NODE_NAME = 'stereo_tracker'
 LOG_THROTTLE_S = 2.0
 DRAINS = ('all', 'newest')
-_BYTES = {'mono8': (1, np.uint8), '8UC1': (1, np.uint8), 'mono16': (1, np.uint16),
-          '16UC1': (1, np.uint16), 'rgb8': (3, np.uint8), 'bgr8': (3, np.uint8),
-          'rgba8': (4, np.uint8), 'bgra8': (4, np.uint8)}
-_LEVEL = {'ok': DiagnosticStatus.OK, 'rejected': DiagnosticStatus.WARN,
-          'not_found': DiagnosticStatus.WARN, 'ambiguous': DiagnosticStatus.WARN,
-          'skipped': DiagnosticStatus.WARN, 'error': DiagnosticStatus.ERROR}
+_BYTES = {
+    'mono8': (1, np.uint8),
+    '8UC1': (1, np.uint8),
+    'mono16': (1, np.uint16),
+    '16UC1': (1, np.uint16),
+    'rgb8': (3, np.uint8),
+    'bgr8': (3, np.uint8),
+    'rgba8': (4, np.uint8),
+    'bgra8': (4, np.uint8),
+}
+_LEVEL = {
+    'ok': DiagnosticStatus.OK,
+    'rejected': DiagnosticStatus.WARN,
+    'not_found': DiagnosticStatus.WARN,
+    'ambiguous': DiagnosticStatus.WARN,
+    'skipped': DiagnosticStatus.WARN,
+    'error': DiagnosticStatus.ERROR,
+}
 
 
-SetupError = CommonSetupError      # the node cannot start (the message names the parameter)
-LATENCY_WINDOW = 300               # frames in the latency statistics
+SetupError = CommonSetupError  # the node cannot start (the message names the parameter)
+LATENCY_WINDOW = 300  # frames in the latency statistics
 
 
 def default_scene_path() -> str:
@@ -121,8 +152,10 @@ def scene_defaults(path: str) -> dict:
     try:
         d = yaml.safe_load(pathlib.Path(path).read_text())
         ins = d['insertion']
-        out = {'insertion_point': [float(v) for v in ins['point']],
-               'insertion_direction': [float(v) for v in ins['direction']]}
+        out = {
+            'insertion_point': [float(v) for v in ins['point']],
+            'insertion_direction': [float(v) for v in ins['direction']],
+        }
         needle = d.get('needle') or {}
         if 'd_out' in needle:
             out['needle_diameter'] = float(needle['d_out'])
@@ -137,17 +170,22 @@ def image_to_frame(msg: RawImage) -> Frame:
     stamp = msg.stamp[0] + msg.stamp[1] * 1e-9
     enc = msg.encoding
     if enc not in _BYTES:
-        return Frame(None, enc, stamp)      # the core names the unsupported encoding
+        return Frame(None, enc, stamp)  # the core names the unsupported encoding
     ch, dtype = _BYTES[enc]
     item = np.dtype(dtype).itemsize
     h, w, step = int(msg.height), int(msg.width), int(msg.step)
     if h == 0 or w == 0:
         return Frame(None, enc, stamp, error=f'empty image ({w}x{h})')
     if step < w * ch * item or len(msg.data) < step * h:
-        return Frame(None, enc, stamp, error=f'{enc} {w}x{h}: {len(msg.data)} bytes with step '
-                     f'{step}, need step >= {w * ch * item} and {step * h} bytes')
+        return Frame(
+            None,
+            enc,
+            stamp,
+            error=f'{enc} {w}x{h}: {len(msg.data)} bytes with step '
+            f'{step}, need step >= {w * ch * item} and {step * h} bytes',
+        )
     buf = np.frombuffer(msg.data, np.uint8, count=step * h).reshape(h, step)
-    buf = buf[:, :w * ch * item]
+    buf = buf[:, : w * ch * item]
     if item == 2:
         arr = buf.copy().view('>u2' if msg.is_bigendian else '<u2').astype(np.uint16)
     else:
@@ -167,19 +205,19 @@ class StereoTrackerNode(Node):
         self.queue_size = int(self.get_parameter('queue_size').value)
         self.drain_newest = self.get_parameter('drain').value == 'newest'
         self.max_future = float(self.get_parameter('max_future').value)
-        self.queue_max = 0          # largest queue depth seen
-        self.latencies = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> tip published
-        self.arrivals = deque(maxlen=LATENCY_WINDOW)    # s, image stamp -> image callback
+        self.queue_max = 0  # largest queue depth seen
+        self.latencies = deque(maxlen=LATENCY_WINDOW)  # s, image stamp -> tip published
+        self.arrivals = deque(maxlen=LATENCY_WINDOW)  # s, image stamp -> image callback
         self.pair_arrivals = deque(maxlen=LATENCY_WINDOW)  # s, stamp -> the pair's second image
-        self.waits = deque(maxlen=LATENCY_WINDOW)       # s, pair complete -> its processing
+        self.waits = deque(maxlen=LATENCY_WINDOW)  # s, pair complete -> its processing
         self.predetections = deque(maxlen=LATENCY_WINDOW)  # s, one view detected early
         self.processing = deque(maxlen=LATENCY_WINDOW)  # s, one pair through the core
-        self.processed = deque(maxlen=LATENCY_WINDOW)   # s, image stamp -> core done
-        self.tip_out = deque(maxlen=LATENCY_WINDOW)     # s, image stamp -> tip published
+        self.processed = deque(maxlen=LATENCY_WINDOW)  # s, image stamp -> core done
+        self.tip_out = deque(maxlen=LATENCY_WINDOW)  # s, image stamp -> tip published
         self.tip_publish = deque(maxlen=LATENCY_WINDOW)  # s, the tip's publish call
-        self._orientation_frame = (None, None)   # (insertion direction, orientation_frame)
+        self._orientation_frame = (None, None)  # (insertion direction, orientation_frame)
         self.future_skipped = 0
-        self._stamps = {}           # float stamp -> header stamp of recent left frames
+        self._stamps = {}  # float stamp -> header stamp of recent left frames
         self._info_keys = {s: None for s in SIDES}
         # one logger per camera: rclpy throttles per logger and call site, and the left
         # camera's lines must not silence the right one's
@@ -190,68 +228,104 @@ class StereoTrackerNode(Node):
         self.pub_shape = self.stats.publisher(PoseArray, '/needle/tracked/shape', reliable1)
         self.pub_tip = self.stats.publisher(PoseStamped, '/needle/tracked/tip', reliable1)
         self.pub_diag = self.stats.publisher(DiagnosticArray, '/diagnostics', 10)
-        images = QoSProfile(depth=int(self.get_parameter('image_depth').value),
-                            history=HistoryPolicy.KEEP_LAST,
-                            reliability=ReliabilityPolicy.BEST_EFFORT,
-                            durability=DurabilityPolicy.VOLATILE)
+        images = QoSProfile(
+            depth=int(self.get_parameter('image_depth').value),
+            history=HistoryPolicy.KEEP_LAST,
+            reliability=ReliabilityPolicy.BEST_EFFORT,
+            durability=DurabilityPolicy.VOLATILE,
+        )
         for side in SIDES:
             self.create_subscription(
-                Image, f'/stereo/{side}/image_raw',
-                guarded(self, f'{side} image', lambda m, s=side: self._on_image(s, m),
-                        self._on_error), images, raw=True)
+                Image,
+                f'/stereo/{side}/image_raw',
+                guarded(self, f'{side} image', lambda m, s=side: self._on_image(s, m), self._on_error),
+                images,
+                raw=True,
+            )
             self.create_subscription(
-                CameraInfo, f'/stereo/{side}/camera_info',
-                guarded(self, f'{side} camera_info', lambda m, s=side: self._on_info(s, m),
-                        self._on_error), qos_profile_sensor_data)
+                CameraInfo,
+                f'/stereo/{side}/camera_info',
+                guarded(self, f'{side} camera_info', lambda m, s=side: self._on_info(s, m), self._on_error),
+                qos_profile_sensor_data,
+            )
         self._work = Deferred(self, guarded(self, 'processing', self._drain, self._on_error))
         self._last_key = None
-        self.create_timer(float(self.get_parameter('diagnostics_period').value),
-                          guarded(self, 'diagnostics', lambda: self._publish_diagnostics(force=True)))
+        self.create_timer(
+            float(self.get_parameter('diagnostics_period').value),
+            guarded(self, 'diagnostics', lambda: self._publish_diagnostics(force=True)),
+        )
         self.create_service(Trigger, '~/reset', self._on_reset)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         c = self.tracker.config
-        t_warm = warm_kernels()      # loaded now, not on the first frames
+        t_warm = warm_kernels()  # loaded now, not on the first frames
         self.get_logger().info(
             f'tracking the needle from {np.round(c.insertion_point, 4).tolist()} along '
             f'{np.round(c.insertion_direction, 4).tolist()} (world frame {self.frame_id!r}); '
             f'kernels loaded in {t_warm:.2f} s; '
-            'waiting for /stereo/{left,right}/image_raw and camera_info')
+            'waiting for /stereo/{left,right}/image_raw and camera_info'
+        )
         self._publish_diagnostics(force=True)
 
     # ------------------------------------------------------------------ parameters
 
     def _load_parameters(self) -> TrackerConfig:
-        scene = declare(self, 'scene', default_scene_path(),
-                        'scene YAML giving the default insertion and needle diameter')
+        scene = declare(
+            self, 'scene', default_scene_path(), 'scene YAML giving the default insertion and needle diameter'
+        )
         dflt = TrackerConfig()
         sd = scene_defaults(checked_file('scene', scene)) if scene else {}
         values = {}
         values['insertion_point'] = declare(
-            self, 'insertion_point', [float(v) for v in sd.get('insertion_point', dflt.insertion_point)],
-            'insertion point on the phantom surface, world frame (m) [3 values]')
+            self,
+            'insertion_point',
+            [float(v) for v in sd.get('insertion_point', dflt.insertion_point)],
+            'insertion point on the phantom surface, world frame (m) [3 values]',
+        )
         values['insertion_direction'] = declare(
-            self, 'insertion_direction',
+            self,
+            'insertion_direction',
             [float(v) for v in sd.get('insertion_direction', dflt.insertion_direction)],
-            'insertion direction into the tissue, world frame (normalised) [3 values]')
+            'insertion direction into the tissue, world frame (normalised) [3 values]',
+        )
         for name, (kind, lo, hi, text) in PARAMETERS.items():
             default = sd.get(name, getattr(dflt, name))
             # reconfigurable at run time (``_on_set_parameters``)
-            values[name] = declare(self, name, int(default) if kind == 'int' else float(default),
-                                   text, (lo, hi), read_only=False)
+            values[name] = declare(
+                self, name, int(default) if kind == 'int' else float(default), text, (lo, hi), read_only=False
+            )
         frame = declare(self, 'world_frame', 'world', 'frame of the published shape and tip')
         if not frame:
             raise SetupError('parameter world_frame: empty; allowed a non-empty frame name')
         declare(self, 'queue_size', 2, 'stereo pairs waiting for processing (drop-oldest)', (1, 100))
-        declare(self, 'image_depth', 1, 'images kept per camera while waiting for a callback '
-                '(newest first)', (1, 100))
-        declare(self, 'drain', 'newest', 'which waiting pairs are processed: newest (older '
-                'ones dropped) or all (oldest first)', choices=DRAINS)
-        declare(self, 'max_future', 0.5, 'images stamped further ahead of the node clock are '
-                'skipped (s)', (1e-3, 1e6))
+        declare(
+            self,
+            'image_depth',
+            1,
+            'images kept per camera while waiting for a callback (newest first)',
+            (1, 100),
+        )
+        declare(
+            self,
+            'drain',
+            'newest',
+            'which waiting pairs are processed: newest (older ones dropped) or all (oldest first)',
+            choices=DRAINS,
+        )
+        declare(
+            self,
+            'max_future',
+            0.5,
+            'images stamped further ahead of the node clock are skipped (s)',
+            (1e-3, 1e6),
+        )
         declare(self, 'diagnostics_period', 1.0, 'period of the /diagnostics status (s)', (0.05, 60.0))
         try:
-            return TrackerConfig(**{k: (tuple(v) if isinstance(v, (list, tuple)) or
-                                        hasattr(v, 'tolist') else v) for k, v in values.items()})
+            return TrackerConfig(
+                **{
+                    k: (tuple(v) if isinstance(v, (list, tuple)) or hasattr(v, 'tolist') else v)
+                    for k, v in values.items()
+                }
+            )
         except ConfigError as e:
             raise SetupError(f'parameter {e}') from None
 
@@ -273,8 +347,15 @@ class StereoTrackerNode(Node):
     # ------------------------------------------------------------------ callbacks
 
     def _on_info(self, side: str, msg: CameraInfo) -> None:
-        key = (msg.width, msg.height, msg.distortion_model, tuple(msg.d), tuple(msg.k),
-               tuple(msg.r), tuple(msg.p))
+        key = (
+            msg.width,
+            msg.height,
+            msg.distortion_model,
+            tuple(msg.d),
+            tuple(msg.k),
+            tuple(msg.r),
+            tuple(msg.p),
+        )
         if key == self._info_keys[side]:
             return
         self._info_keys[side] = key
@@ -304,17 +385,21 @@ class StereoTrackerNode(Node):
 
     def _stats_extra(self) -> dict:
         summary = ms_summary
-        return {'counters': dict(self.tracker.counters), 'queue_max': self.queue_max,
-                'queue_size': self.queue_size, 'future_skipped': self.future_skipped,
-                'latency_ms': summary(self.latencies),          # image stamp -> tip published
-                'arrival_ms': summary(self.arrivals),           # image stamp -> its callback
-                'pair_arrival_ms': summary(self.pair_arrivals),  # stamp -> the pair complete
-                'wait_ms': summary(self.waits),                 # pair complete -> processed
-                'predetect_ms': summary(self.predetections),    # first view, before its pair
-                'processing_ms': summary(self.processing),      # the core, per pair
-                'processed_ms': summary(self.processed),        # stamp -> the core done
-                'tip_ms': summary(self.tip_out),                # stamp -> tip published
-                'tip_publish_ms': summary(self.tip_publish)}    # the tip's publish call
+        return {
+            'counters': dict(self.tracker.counters),
+            'queue_max': self.queue_max,
+            'queue_size': self.queue_size,
+            'future_skipped': self.future_skipped,
+            'latency_ms': summary(self.latencies),  # image stamp -> tip published
+            'arrival_ms': summary(self.arrivals),  # image stamp -> its callback
+            'pair_arrival_ms': summary(self.pair_arrivals),  # stamp -> the pair complete
+            'wait_ms': summary(self.waits),  # pair complete -> processed
+            'predetect_ms': summary(self.predetections),  # first view, before its pair
+            'processing_ms': summary(self.processing),  # the core, per pair
+            'processed_ms': summary(self.processed),  # stamp -> the core done
+            'tip_ms': summary(self.tip_out),  # stamp -> tip published
+            'tip_publish_ms': summary(self.tip_publish),
+        }  # the tip's publish call
 
     def _skip_image(self, side: str, reason: str) -> None:
         """An image refused at the edge: counted as skipped and refused, and said on
@@ -337,8 +422,10 @@ class StereoTrackerNode(Node):
             self.arrivals.append(now - frame.stamp)
         if now > 0 and frame.stamp > now + self.max_future:
             self.future_skipped += 1
-            reason = (f'{side} image stamped {frame.stamp - now:.3f} s in the future (max_future '
-                      f'{self.max_future:g} s): skipped')
+            reason = (
+                f'{side} image stamped {frame.stamp - now:.3f} s in the future (max_future '
+                f'{self.max_future:g} s): skipped'
+            )
             self.get_logger().warning(reason, throttle_duration_sec=LOG_THROTTLE_S)
             return self._skip_image(side, reason)
         if side == 'left':
@@ -386,8 +473,7 @@ class StereoTrackerNode(Node):
                 if now > 0:
                     self.latencies.append(now - stamp)
             else:
-                self.get_logger().warning(f'{res.status}: {res.reason}',
-                                          throttle_duration_sec=LOG_THROTTLE_S)
+                self.get_logger().warning(f'{res.status}: {res.reason}', throttle_duration_sec=LOG_THROTTLE_S)
             self._publish_diagnostics()
 
     # ------------------------------------------------------------------ output
@@ -395,13 +481,14 @@ class StereoTrackerNode(Node):
     def _publish(self, res, stamp_msg, stamp: float, pair_stamp: float) -> None:
         if stamp_msg is None:
             from rclpy.time import Time
+
             stamp_msg = Time(nanoseconds=int(round(stamp * 1e9))).to_msg()
         # the tip first, its orientation alone (in floats: the shape's last to rounding):
         # the controller computes on it (latency); then the shape. Both serialized from
         # the arrays (message objects cost ~3 us a field to build and convert)
         ref = self.tracker.config.insertion_direction
         key = tuple(float(v) for v in ref)
-        if self._orientation_frame[0] != key:      # once per insertion direction
+        if self._orientation_frame[0] != key:  # once per insertion direction
             self._orientation_frame = (key, orientation_frame(ref))
         q_tip = tip_orientation(res.tangents[-1], self._orientation_frame[1])
         raw = pose_stamped_cdr(stamp_msg, self.frame_id, res.points[-1], q_tip)
@@ -431,9 +518,12 @@ class StereoTrackerNode(Node):
         if not force and key == self._last_key:
             return
         self._last_key = key
-        st = DiagnosticStatus(level=level, name=NODE_NAME,
-                              message=f'{status}: {reason}' if reason else status,
-                              hardware_id='stereo_cameras')
+        st = DiagnosticStatus(
+            level=level,
+            name=NODE_NAME,
+            message=f'{status}: {reason}' if reason else status,
+            hardware_id='stereo_cameras',
+        )
         vals = [('status', status), ('reason', reason)]
         vals += [(k, str(v)) for k, v in tr.counters.items()]
         vals.append(('last_drop_reason', tr.last_drop_reason))
@@ -447,9 +537,12 @@ class StereoTrackerNode(Node):
             lat = np.asarray(self.latencies)
             vals.append(('latency_ms', f'{lat[-1] * 1e3:.1f}'))
             vals.append(('latency_p95_ms', f'{np.percentile(lat, 95) * 1e3:.1f}'))
-        vals += [('queue_max', str(self.queue_max)), ('queue_size', str(self.queue_size)),
-                 ('future_skipped', str(self.future_skipped)),
-                 ('callback_errors', str(self.stats.callback_errors))]
+        vals += [
+            ('queue_max', str(self.queue_max)),
+            ('queue_size', str(self.queue_size)),
+            ('future_skipped', str(self.future_skipped)),
+            ('callback_errors', str(self.stats.callback_errors)),
+        ]
         st.values = [KeyValue(key=k, value=v) for k, v in vals]
         msg = DiagnosticArray()
         msg.header.stamp = self.get_clock().now().to_msg()

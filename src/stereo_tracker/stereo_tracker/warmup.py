@@ -1,8 +1,9 @@
 """Compile the tracker's numba kernels once, at set-up (``make warm`` runs this, with the
 other packages' warm-ups): the ridge, line following and window sums of ``detect`` and
-the closest-point search and least-squares solve of ``shape`` are ``cache=True``, so a new tracker process loads the machine code instead
-of compiling it on its first image. The tracker node calls ``warm`` at start, so that the
-loading does not fall on its first frames either."""
+the closest-point search and least-squares solve of ``shape`` are ``cache=True``, so a
+new tracker process loads the machine code instead of compiling it on its first image.
+The tracker node calls ``warm`` at start, so that the loading does not fall on its first frames either."""
+
 from __future__ import annotations
 
 
@@ -14,6 +15,7 @@ def warm() -> float:
 
     from .detect import warm as warm_detect
     from .shape import _closest_params, _solve
+
     t0 = time.perf_counter()
     warm_detect()
     pts = np.linspace(0.0, 1.0, 12).reshape(4, 3)

@@ -19,6 +19,7 @@ Safety behaviour, all numbers from the robot config:
   checked, then ignored; :meth:`stop` disables and halts, :meth:`enable` re-enables
   (a fresh command is needed to move).
 """
+
 from __future__ import annotations
 
 import enum
@@ -27,8 +28,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kinematics import (N_JOINTS, RobotConfig, Status, VelocityResult,
-                         base_twist_to_joint_velocity, forward_kinematics, integrate)
+from .kinematics import (
+    N_JOINTS,
+    RobotConfig,
+    Status,
+    VelocityResult,
+    base_twist_to_joint_velocity,
+    forward_kinematics,
+    integrate,
+)
 
 #: the longest stall of the driver process whose controller cycles are caught up (s):
 #: this machine stalls up to ~130 ms (a 50 ms cap lost 2.5 % of the 100 Hz cycles); a
@@ -38,6 +46,7 @@ MAX_CATCH_UP_S = 0.25
 
 class Level(enum.IntEnum):
     """Diagnostic level (same values as diagnostic_msgs/DiagnosticStatus)."""
+
     OK = 0
     WARN = 1
     ERROR = 2
@@ -49,6 +58,7 @@ class DriverState:
     ``status`` (a kinematics Status value, or ``idle``, ``disabled``, ``rejected``),
     ``enabled`` and ``command_age`` (s since the last accepted command's stamp, inf if
     none)."""
+
     level: Level
     message: str
     status: str
@@ -79,16 +89,18 @@ class SimulatedViper:
         lo, hi = cfg.joints.q_min, cfg.joints.q_max
         if np.any(q < lo) or np.any(q > hi):
             i = int(np.flatnonzero((q < lo) | (q > hi))[0])
-            raise ValueError(f'q0[{i}] = {math.degrees(q[i]):.2f} deg is outside the limits '
-                             f'[{math.degrees(lo[i]):g}, {math.degrees(hi[i]):g}] deg')
+            raise ValueError(
+                f'q0[{i}] = {math.degrees(q[i]):.2f} deg is outside the limits '
+                f'[{math.degrees(lo[i]):g}, {math.degrees(hi[i]):g}] deg'
+            )
         self.q = q
         self.q_dot = np.zeros(N_JOINTS)
         self.enabled = bool(cfg.driver.start_enabled)
         self.command_timeout = cfg.command.timeout
-        self._twist: np.ndarray | None = None       # last accepted twist (6,)
-        self._stamp = -math.inf                     # its stamp (s)
-        self._rejection: str | None = None          # reason of the last rejection, until a good command
-        self._ignored = False                       # a valid command arrived while disabled
+        self._twist: np.ndarray | None = None  # last accepted twist (6,)
+        self._stamp = -math.inf  # its stamp (s)
+        self._rejection: str | None = None  # reason of the last rejection, until a good command
+        self._ignored = False  # a valid command arrived while disabled
         self._result: VelocityResult | None = None  # last conversion while moving
         self._now = -math.inf
 
@@ -107,8 +119,10 @@ class SimulatedViper:
         if not math.isfinite(stamp):
             return 'non-finite stamp'
         if stamp > now + c.future_tolerance:
-            return (f'stamp {stamp - now:.3f} s in the future '
-                    f'(tolerance {c.future_tolerance:g} s; clocks out of sync?)')
+            return (
+                f'stamp {stamp - now:.3f} s in the future '
+                f'(tolerance {c.future_tolerance:g} s; clocks out of sync?)'
+            )
         if now - stamp > self.command_timeout:
             hint = ' (header.stamp unset?)' if stamp == 0.0 else ''
             return f'stale: stamp {now - stamp:.3f} s old, timeout {self.command_timeout:g} s{hint}'
@@ -171,7 +185,7 @@ class SimulatedViper:
             raise ValueError(f'dt = {dt!r} must be a finite number >= 0 s')
         self._now = max(self._now, now)
         if self._twist is not None and now - self._stamp > self.command_timeout:
-            self._hold()                            # watchdog
+            self._hold()  # watchdog
         if not self.enabled or self._twist is None:
             self.q_dot = np.zeros(N_JOINTS)
             return self.q_dot
@@ -197,16 +211,19 @@ class SimulatedViper:
         now = self._now if now is None else now
         age = self.command_age(now)
         if self._rejection is not None:
-            return DriverState(Level.ERROR, 'command rejected, holding: ' + self._rejection,
-                               'rejected', self.enabled, age)
+            return DriverState(
+                Level.ERROR, 'command rejected, holding: ' + self._rejection, 'rejected', self.enabled, age
+            )
         if not self.enabled:
             if self._ignored:
-                return DriverState(Level.WARN, 'disabled: command ignored (call ~/enable)',
-                                   'disabled', False, age)
+                return DriverState(
+                    Level.WARN, 'disabled: command ignored (call ~/enable)', 'disabled', False, age
+                )
             return DriverState(Level.OK, 'disabled', 'disabled', False, age)
         if self._twist is None:
-            return DriverState(Level.OK, f'idle: no command within {self.command_timeout:g} s',
-                               'idle', True, age)
+            return DriverState(
+                Level.OK, f'idle: no command within {self.command_timeout:g} s', 'idle', True, age
+            )
         if self._result is None:
             return DriverState(Level.OK, 'command accepted', Status.OK.value, True, age)
         r = self._result

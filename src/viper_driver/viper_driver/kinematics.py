@@ -16,14 +16,16 @@ Conventions
 Everything numeric comes from the robot config (``config/viper_s650.yaml``), loaded and
 validated by :func:`load_config`.
 """
+
 from __future__ import annotations
 
 import dataclasses
 import enum
 import math
 import os
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -33,6 +35,7 @@ N_JOINTS = 6
 
 
 # --------------------------------------------------------------------------- errors
+
 
 class ViperError(Exception):
     """Base class of the errors raised by viper_driver."""
@@ -57,9 +60,11 @@ class UnreachableError(ViperError, RuntimeError):
 
 # --------------------------------------------------------------------------- config
 
+
 @dataclass(frozen=True)
 class DH:
     """Classic DH table (6 rows) and flange offset; lengths in m, angles in rad."""
+
     a: np.ndarray
     d: np.ndarray
     alpha: np.ndarray
@@ -70,22 +75,23 @@ class DH:
 @dataclass(frozen=True)
 class Joints:
     names: tuple[str, ...]
-    q_min: np.ndarray          # rad, (6,)
-    q_max: np.ndarray          # rad, (6,)
-    q_dot_max: np.ndarray      # rad/s, (6,), > 0
+    q_min: np.ndarray  # rad, (6,)
+    q_max: np.ndarray  # rad, (6,)
+    q_dot_max: np.ndarray  # rad/s, (6,), > 0
 
 
 @dataclass(frozen=True)
 class Motion:
     """Twist saturation, singularity scaling and DLS settings."""
-    max_linear: float          # m/s
-    max_angular: float         # rad/s
+
+    max_linear: float  # m/s
+    max_angular: float  # rad/s
     slowdown_condition: float  # condition number where slowing starts
-    stop_condition: float      # condition number of the hard stop (approaching)
+    stop_condition: float  # condition number of the hard stop (approaching)
     leaving_multiplier: float  # >= 1: hard stop when leaving = lower + m (stop - lower)
-    probe_step: float          # rad
-    damping_max: float         # DLS lambda at sigma_min = 0
-    sigma_threshold: float     # DLS damping is 0 for sigma_min >= this
+    probe_step: float  # rad
+    damping_max: float  # DLS lambda at sigma_min = 0
+    sigma_threshold: float  # DLS damping is 0 for sigma_min >= this
 
 
 @dataclass(frozen=True)
@@ -94,41 +100,41 @@ class IKSettings:
     tolerance_rotation: float  # rad
     max_iterations: int
     damping: float
-    max_step: float            # rad
+    max_step: float  # rad
 
 
 @dataclass(frozen=True)
 class CommandSettings:
     frame_id: str
-    timeout: float             # s
-    future_tolerance: float    # s
-    reject_linear: float       # m/s
-    reject_angular: float      # rad/s
+    timeout: float  # s
+    future_tolerance: float  # s
+    reject_linear: float  # m/s
+    reject_angular: float  # rad/s
 
 
 @dataclass(frozen=True)
 class DriverSettings:
-    rate: float                # Hz
-    diagnostics_rate: float    # Hz
+    rate: float  # Hz
+    diagnostics_rate: float  # Hz
     start_enabled: bool
     world_frame: str
-    rest_pose: np.ndarray      # rad, (6,)
+    rest_pose: np.ndarray  # rad, (6,)
 
 
 @dataclass(frozen=True)
 class StartSettings:
     insertion_point: np.ndarray  # m, (3,), world
-    direction: np.ndarray        # unit (3,), world, into the tissue
-    roll: float                  # rad
-    standoff: float              # m
-    needle_length: float         # m
+    direction: np.ndarray  # unit (3,), world, into the tissue
+    roll: float  # rad
+    standoff: float  # m
+    needle_length: float  # m
 
 
 @dataclass(frozen=True)
 class RobotConfig:
     dh: DH
     joints: Joints
-    tool: np.ndarray             # 4x4 flange -> needle base
+    tool: np.ndarray  # 4x4 flange -> needle base
     motion: Motion
     ik: IKSettings
     command: CommandSettings
@@ -156,7 +162,7 @@ class _Section:
         self.used.add(name)
         return self.data[name]
 
-    def section(self, name: str) -> '_Section':
+    def section(self, name: str) -> _Section:
         return _Section(self._raw(name), self._key(name))
 
     def number(self, name: str, lo: float, hi: float, *, lo_open=False, hi_open=False) -> float:
@@ -180,8 +186,14 @@ class _Section:
         if not isinstance(v, (list, tuple)) or len(v) != n:
             raise ConfigError(self._key(name), v, allowed)
         for i, x in enumerate(v):
-            if (isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x)
-                    or x < lo or x > hi or (lo_open and x == lo)):
+            if (
+                isinstance(x, bool)
+                or not isinstance(x, (int, float))
+                or not math.isfinite(x)
+                or x < lo
+                or x > hi
+                or (lo_open and x == lo)
+            ):
                 raise ConfigError(f'{self._key(name)}[{i}]', x, allowed)
         return np.array(v, dtype=float)
 
@@ -199,16 +211,23 @@ class _Section:
 
     def names(self, name: str, n: int) -> tuple[str, ...]:
         v = self._raw(name)
-        if (not isinstance(v, (list, tuple)) or len(v) != n or len(set(v)) != n
-                or not all(isinstance(s, str) and s for s in v)):
+        if (
+            not isinstance(v, (list, tuple))
+            or len(v) != n
+            or len(set(v)) != n
+            or not all(isinstance(s, str) and s for s in v)
+        ):
             raise ConfigError(self._key(name), v, f'a list of {n} distinct non-empty strings')
         return tuple(v)
 
     def finish(self) -> None:
         unknown = sorted(set(self.data) - self.used)
         if unknown:
-            raise ConfigError(self._key(unknown[0]), self.data[unknown[0]],
-                              'no such key here (known: ' + ', '.join(sorted(self.used)) + ')')
+            raise ConfigError(
+                self._key(unknown[0]),
+                self.data[unknown[0]],
+                'no such key here (known: ' + ', '.join(sorted(self.used)) + ')',
+            )
 
 
 def _range_text(lo, hi, lo_open, hi_open) -> str:
@@ -223,11 +242,13 @@ def config_from_dict(data: Mapping[str, Any], source: str = '<dict>') -> RobotCo
     root = _Section(data, '')
 
     s = root.section('dh')
-    dh = DH(a=s.vector('a', N_JOINTS, -2.0, 2.0),
-            d=s.vector('d', N_JOINTS, -2.0, 2.0),
-            alpha=np.radians(s.vector('alpha_deg', N_JOINTS, -180.0, 180.0)),
-            theta_offset=np.radians(s.vector('theta_offset_deg', N_JOINTS, -360.0, 360.0)),
-            flange_d=s.number('flange_d', -1.0, 1.0))
+    dh = DH(
+        a=s.vector('a', N_JOINTS, -2.0, 2.0),
+        d=s.vector('d', N_JOINTS, -2.0, 2.0),
+        alpha=np.radians(s.vector('alpha_deg', N_JOINTS, -180.0, 180.0)),
+        theta_offset=np.radians(s.vector('theta_offset_deg', N_JOINTS, -360.0, 360.0)),
+        flange_d=s.number('flange_d', -1.0, 1.0),
+    )
     s.finish()
 
     s = root.section('joints')
@@ -236,10 +257,17 @@ def config_from_dict(data: Mapping[str, Any], source: str = '<dict>') -> RobotCo
     q_max = s.vector('position_max_deg', N_JOINTS, -720.0, 720.0)
     for i in range(N_JOINTS):
         if q_max[i] <= q_min[i]:
-            raise ConfigError(f'joints.position_max_deg[{i}]', float(q_max[i]),
-                              f'> joints.position_min_deg[{i}] = {q_min[i]:g}')
-    joints = Joints(names=names, q_min=np.radians(q_min), q_max=np.radians(q_max),
-                    q_dot_max=s.vector('velocity_max', N_JOINTS, 0.0, 50.0, lo_open=True))
+            raise ConfigError(
+                f'joints.position_max_deg[{i}]',
+                float(q_max[i]),
+                f'> joints.position_min_deg[{i}] = {q_min[i]:g}',
+            )
+    joints = Joints(
+        names=names,
+        q_min=np.radians(q_min),
+        q_max=np.radians(q_max),
+        q_dot_max=s.vector('velocity_max', N_JOINTS, 0.0, 50.0, lo_open=True),
+    )
     s.finish()
 
     s = root.section('tool')
@@ -254,73 +282,102 @@ def config_from_dict(data: Mapping[str, Any], source: str = '<dict>') -> RobotCo
     lower = sing.number('slowdown_condition', 1.0, 1e8, lo_open=True)
     upper = sing.number('stop_condition', 1.0, 1e8, lo_open=True)
     if upper <= lower:
-        raise ConfigError('singularity.stop_condition', upper,
-                          f'> singularity.slowdown_condition = {lower:g}')
-    motion = Motion(max_linear=sat.number('linear', 0.0, 10.0, lo_open=True),
-                    max_angular=sat.number('angular', 0.0, 50.0, lo_open=True),
-                    slowdown_condition=lower, stop_condition=upper,
-                    leaving_multiplier=sing.number('leaving_multiplier', 1.0, 100.0),
-                    probe_step=sing.number('probe_step', 0.0, 0.1, lo_open=True),
-                    damping_max=dls.number('damping_max', 0.0, 1.0),
-                    sigma_threshold=dls.number('sigma_threshold', 0.0, 10.0, lo_open=True))
+        raise ConfigError(
+            'singularity.stop_condition', upper, f'> singularity.slowdown_condition = {lower:g}'
+        )
+    motion = Motion(
+        max_linear=sat.number('linear', 0.0, 10.0, lo_open=True),
+        max_angular=sat.number('angular', 0.0, 50.0, lo_open=True),
+        slowdown_condition=lower,
+        stop_condition=upper,
+        leaving_multiplier=sing.number('leaving_multiplier', 1.0, 100.0),
+        probe_step=sing.number('probe_step', 0.0, 0.1, lo_open=True),
+        damping_max=dls.number('damping_max', 0.0, 1.0),
+        sigma_threshold=dls.number('sigma_threshold', 0.0, 10.0, lo_open=True),
+    )
     for sec in (sat, sing, dls):
         sec.finish()
 
     s = root.section('ik')
-    ik = IKSettings(tolerance_position=s.number('tolerance_position', 0.0, 1e-2, lo_open=True),
-                    tolerance_rotation=s.number('tolerance_rotation', 0.0, 1e-1, lo_open=True),
-                    max_iterations=s.integer('max_iterations', 1, 100000),
-                    damping=s.number('damping', 0.0, 1.0),
-                    max_step=s.number('max_step', 0.0, math.pi, lo_open=True))
+    ik = IKSettings(
+        tolerance_position=s.number('tolerance_position', 0.0, 1e-2, lo_open=True),
+        tolerance_rotation=s.number('tolerance_rotation', 0.0, 1e-1, lo_open=True),
+        max_iterations=s.integer('max_iterations', 1, 100000),
+        damping=s.number('damping', 0.0, 1.0),
+        max_step=s.number('max_step', 0.0, math.pi, lo_open=True),
+    )
     s.finish()
 
     s = root.section('command')
-    command = CommandSettings(frame_id=s.string('frame_id'),
-                              timeout=s.number('timeout', 0.0, 10.0, lo_open=True),
-                              future_tolerance=s.number('future_tolerance', 0.0, 10.0),
-                              reject_linear=s.number('reject_linear', 0.0, 100.0, lo_open=True),
-                              reject_angular=s.number('reject_angular', 0.0, 1000.0, lo_open=True))
+    command = CommandSettings(
+        frame_id=s.string('frame_id'),
+        timeout=s.number('timeout', 0.0, 10.0, lo_open=True),
+        future_tolerance=s.number('future_tolerance', 0.0, 10.0),
+        reject_linear=s.number('reject_linear', 0.0, 100.0, lo_open=True),
+        reject_angular=s.number('reject_angular', 0.0, 1000.0, lo_open=True),
+    )
     s.finish()
     if command.reject_linear < motion.max_linear:
-        raise ConfigError('command.reject_linear', command.reject_linear,
-                          f'>= twist_saturation.linear = {motion.max_linear:g}')
+        raise ConfigError(
+            'command.reject_linear',
+            command.reject_linear,
+            f'>= twist_saturation.linear = {motion.max_linear:g}',
+        )
     if command.reject_angular < motion.max_angular:
-        raise ConfigError('command.reject_angular', command.reject_angular,
-                          f'>= twist_saturation.angular = {motion.max_angular:g}')
+        raise ConfigError(
+            'command.reject_angular',
+            command.reject_angular,
+            f'>= twist_saturation.angular = {motion.max_angular:g}',
+        )
 
     s = root.section('driver')
     rate = s.number('rate', 0.0, 1000.0, lo_open=True)
-    driver = DriverSettings(rate=rate,
-                            diagnostics_rate=s.number('diagnostics_rate', 0.0, rate, lo_open=True),
-                            start_enabled=s.boolean('start_enabled'),
-                            world_frame=s.string('world_frame'),
-                            rest_pose=np.radians(s.vector('rest_pose_deg', N_JOINTS, -720.0, 720.0)))
+    driver = DriverSettings(
+        rate=rate,
+        diagnostics_rate=s.number('diagnostics_rate', 0.0, rate, lo_open=True),
+        start_enabled=s.boolean('start_enabled'),
+        world_frame=s.string('world_frame'),
+        rest_pose=np.radians(s.vector('rest_pose_deg', N_JOINTS, -720.0, 720.0)),
+    )
     s.finish()
     outside = np.flatnonzero((driver.rest_pose < joints.q_min) | (driver.rest_pose > joints.q_max))
     if outside.size:
         i = int(outside[0])
-        raise ConfigError(f'driver.rest_pose_deg[{i}]', float(np.degrees(driver.rest_pose[i])),
-                          f'within the joint limits [{np.degrees(joints.q_min[i]):g}, '
-                          f'{np.degrees(joints.q_max[i]):g}]')
+        raise ConfigError(
+            f'driver.rest_pose_deg[{i}]',
+            float(np.degrees(driver.rest_pose[i])),
+            f'within the joint limits [{np.degrees(joints.q_min[i]):g}, {np.degrees(joints.q_max[i]):g}]',
+        )
 
     s = root.section('start')
-    start = validate_start(s.vector('insertion_point', 3, -5.0, 5.0),
-                           s.vector('direction', 3, -1e6, 1e6),
-                           s.number('roll', -2 * math.pi, 2 * math.pi),
-                           s.number('standoff', 0.0, 1.0),
-                           s.number('needle_length', 0.0, 1.0, lo_open=True))
+    start = validate_start(
+        s.vector('insertion_point', 3, -5.0, 5.0),
+        s.vector('direction', 3, -1e6, 1e6),
+        s.number('roll', -2 * math.pi, 2 * math.pi),
+        s.number('standoff', 0.0, 1.0),
+        s.number('needle_length', 0.0, 1.0, lo_open=True),
+    )
     s.finish()
     root.finish()
-    return RobotConfig(dh=dh, joints=joints, tool=tool, motion=motion, ik=ik,
-                       command=command, driver=driver, start=start, source=source)
+    return RobotConfig(
+        dh=dh,
+        joints=joints,
+        tool=tool,
+        motion=motion,
+        ik=ik,
+        command=command,
+        driver=driver,
+        start=start,
+        source=source,
+    )
 
 
-START_KEYS = {f: 'start.' + f for f in ('insertion_point', 'direction', 'roll', 'standoff',
-                                           'needle_length')}
+START_KEYS = {f: 'start.' + f for f in ('insertion_point', 'direction', 'roll', 'standoff', 'needle_length')}
 
 
-def validate_start(insertion_point, direction, roll, standoff, needle_length,
-                   keys: Mapping[str, str] = START_KEYS) -> StartSettings:
+def validate_start(
+    insertion_point, direction, roll, standoff, needle_length, keys: Mapping[str, str] = START_KEYS
+) -> StartSettings:
     """Check a start-pose request (m, rad); errors name ``keys[field]``
     (default the config keys ``start.<field>``). The direction is normalised."""
     p = np.asarray(insertion_point, dtype=float).reshape(-1)
@@ -330,19 +387,31 @@ def validate_start(insertion_point, direction, roll, standoff, needle_length,
     n = float(np.linalg.norm(d)) if d.shape == (3,) and np.all(np.isfinite(d)) else 0.0
     if n < 1e-9:
         raise ConfigError(keys['direction'], d.tolist(), '3 finite numbers, not all zero')
-    for name, v, lo, hi in (('roll', roll, -2 * math.pi, 2 * math.pi),
-                            ('standoff', standoff, 0.0, 1.0),
-                            ('needle_length', needle_length, 1e-6, 1.0)):
-        if (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
-                or not lo <= v <= hi):
+    for name, v, lo, hi in (
+        ('roll', roll, -2 * math.pi, 2 * math.pi),
+        ('standoff', standoff, 0.0, 1.0),
+        ('needle_length', needle_length, 1e-6, 1.0),
+    ):
+        if (
+            isinstance(v, bool)
+            or not isinstance(v, (int, float))
+            or not math.isfinite(v)
+            or not lo <= v <= hi
+        ):
             raise ConfigError(keys[name], v, f'[{lo:g}, {hi:g}]')
-    return StartSettings(insertion_point=p, direction=d / n, roll=float(roll),
-                         standoff=float(standoff), needle_length=float(needle_length))
+    return StartSettings(
+        insertion_point=p,
+        direction=d / n,
+        roll=float(roll),
+        standoff=float(standoff),
+        needle_length=float(needle_length),
+    )
 
 
 def load_config(path: str | os.PathLike) -> RobotConfig:
     """Read and validate a robot config YAML file (see ``config/viper_s650.yaml``)."""
     import yaml
+
     try:
         with open(path, encoding='utf-8') as f:
             data = yaml.safe_load(f)
@@ -356,8 +425,7 @@ def load_config(path: str | os.PathLike) -> RobotConfig:
 def with_overrides(cfg: RobotConfig, **sections: Mapping[str, Any]) -> RobotConfig:
     """A copy of ``cfg`` with fields of its sections replaced, e.g.
     ``with_overrides(cfg, command={'timeout': 0.2})`` (no re-validation)."""
-    changes = {name: dataclasses.replace(getattr(cfg, name), **values)
-               for name, values in sections.items()}
+    changes = {name: dataclasses.replace(getattr(cfg, name), **values) for name, values in sections.items()}
     return dataclasses.replace(cfg, **changes)
 
 
@@ -379,13 +447,18 @@ def pose_error(T_target: np.ndarray, T: np.ndarray) -> np.ndarray:
 
 # --------------------------------------------------------------------------- kinematics
 
+
 def dh_transform(a: float, d: float, alpha: float, theta: float) -> np.ndarray:
     """Classic DH link transform ``Rz(theta) Tz(d) Tx(a) Rx(alpha)`` (4x4)."""
     ct, st, ca, sa = math.cos(theta), math.sin(theta), math.cos(alpha), math.sin(alpha)
-    return np.array([[ct, -st * ca, st * sa, a * ct],
-                     [st, ct * ca, -ct * sa, a * st],
-                     [0.0, sa, ca, d],
-                     [0.0, 0.0, 0.0, 1.0]])
+    return np.array(
+        [
+            [ct, -st * ca, st * sa, a * ct],
+            [st, ct * ca, -ct * sa, a * st],
+            [0.0, sa, ca, d],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
 
 
 @dataclass(frozen=True)
@@ -396,6 +469,7 @@ class FK:
     ViSP F_w); joint i (1-based) turns about ``frames[i-1]``'s z axis.
     ``flange``, ``needle_base``: world poses (4x4).
     """
+
     frames: np.ndarray
     flange: np.ndarray
     needle_base: np.ndarray
@@ -408,8 +482,7 @@ def forward_kinematics(cfg: RobotConfig, q: np.ndarray) -> FK:
     frames = np.empty((N_JOINTS + 1, 4, 4))
     frames[0] = np.eye(4)
     for i in range(N_JOINTS):
-        frames[i + 1] = frames[i] @ dh_transform(dh.a[i], dh.d[i], dh.alpha[i],
-                                                 q[i] + dh.theta_offset[i])
+        frames[i + 1] = frames[i] @ dh_transform(dh.a[i], dh.d[i], dh.alpha[i], q[i] + dh.theta_offset[i])
     flange = frames[-1].copy()
     flange[:3, 3] += dh.flange_d * flange[:3, 2]
     return FK(frames=frames, flange=flange, needle_base=flange @ cfg.tool)
@@ -428,7 +501,7 @@ def jacobian(cfg: RobotConfig, q: np.ndarray, fk: FK | None = None) -> np.ndarra
     """
     fk = fk or forward_kinematics(cfg, q)
     p = fk.needle_base[:3, 3]
-    z = fk.frames[:N_JOINTS, :3, 2]             # (6, 3)
+    z = fk.frames[:N_JOINTS, :3, 2]  # (6, 3)
     o = fk.frames[:N_JOINTS, :3, 3]
     return np.vstack([np.cross(z, p - o).T, z.T])
 
@@ -445,7 +518,7 @@ def dls_solve(J: np.ndarray, x: np.ndarray, damping_max: float, sigma_threshold:
     below the threshold, else 0 (plain inverse)."""
     U, s, Vt = np.linalg.svd(J)
     smin = s[-1]
-    lam2 = damping_max ** 2 * (1.0 - (smin / sigma_threshold) ** 2) if smin < sigma_threshold else 0.0
+    lam2 = damping_max**2 * (1.0 - (smin / sigma_threshold) ** 2) if smin < sigma_threshold else 0.0
     denom = s * s + lam2
     with np.errstate(divide='ignore', invalid='ignore'):
         gain = np.where(denom > 0.0, s / denom, 0.0)
@@ -454,8 +527,10 @@ def dls_solve(J: np.ndarray, x: np.ndarray, damping_max: float, sigma_threshold:
 
 # --------------------------------------------------------------------------- twist -> q_dot
 
-class Status(str, enum.Enum):
+
+class Status(str, enum.Enum):  # noqa: UP042  (StrEnum would change what str() of a status gives)
     """Outcome of a twist-to-joint-velocity conversion, most severe last."""
+
     OK = 'ok'
     SATURATED = 'saturated'
     SINGULAR_SLOWDOWN = 'singular-slowdown'
@@ -475,6 +550,7 @@ class VelocityResult:
     the uniform factors applied (1 = none). ``condition``: sigma_max/sigma_min of J.
     ``flags``: every condition met (subset of Status, without OK).
     """
+
     q_dot: np.ndarray
     status: Status
     joint: str | None = None
@@ -490,8 +566,10 @@ class VelocityResult:
         if self.status is Status.JOINT_LIMIT:
             return f'joint-limit: {self.joint} at its limit, command pushes further'
         if self.status in (Status.SINGULAR_STOP, Status.SINGULAR_SLOWDOWN):
-            return (f'{self.status.value}: condition number {self.condition:.1f}, '
-                    f'speed x{self.singularity_scale:.2f}')
+            return (
+                f'{self.status.value}: condition number {self.condition:.1f}, '
+                f'speed x{self.singularity_scale:.2f}'
+            )
         if self.status is Status.SATURATED:
             return f'saturated: twist x{self.twist_scale:.2f}, joints x{self.joint_scale:.2f}'
         return 'ok'
@@ -521,8 +599,9 @@ def singularity_scale(kappa: float, lower: float, upper: float) -> float:
     return 1.0 - (kappa - lower) / (upper - lower)
 
 
-def base_twist_to_joint_velocity(cfg: RobotConfig, q: np.ndarray,
-                                 twist_in_needle_base_frame: np.ndarray) -> VelocityResult:
+def base_twist_to_joint_velocity(
+    cfg: RobotConfig, q: np.ndarray, twist_in_needle_base_frame: np.ndarray
+) -> VelocityResult:
     """Joint velocity (rad/s) executing a needle-base twist ``[v, w]`` (m/s, rad/s, in
     needle-base axes) at ``q``, as the simulated Viper does:
 
@@ -555,8 +634,11 @@ def base_twist_to_joint_velocity(cfg: RobotConfig, q: np.ndarray,
     if kappa > m.slowdown_condition and np.any(q_dot):
         probe = q + m.probe_step * q_dot / np.linalg.norm(q_dot)
         leaving = condition_number(jacobian(cfg, probe)) < kappa
-        upper = (m.slowdown_condition + m.leaving_multiplier * (m.stop_condition - m.slowdown_condition)
-                 if leaving else m.stop_condition)
+        upper = (
+            m.slowdown_condition + m.leaving_multiplier * (m.stop_condition - m.slowdown_condition)
+            if leaving
+            else m.stop_condition
+        )
         s_sing = singularity_scale(kappa, m.slowdown_condition, upper)
         flags.append(Status.SINGULAR_STOP if s_sing == 0.0 else Status.SINGULAR_SLOWDOWN)
     q_dot = q_dot * s_sing
@@ -567,8 +649,9 @@ def base_twist_to_joint_velocity(cfg: RobotConfig, q: np.ndarray,
     if s_twist < 1.0 or s_joint < 1.0:
         flags.append(Status.SATURATED)
 
-    blocked = np.flatnonzero(((q >= cfg.joints.q_max) & (q_dot > 0.0))
-                             | ((q <= cfg.joints.q_min) & (q_dot < 0.0)))
+    blocked = np.flatnonzero(
+        ((q >= cfg.joints.q_max) & (q_dot > 0.0)) | ((q <= cfg.joints.q_min) & (q_dot < 0.0))
+    )
     joint = None
     if blocked.size:
         joint = cfg.joints.names[int(blocked[0])]
@@ -576,9 +659,16 @@ def base_twist_to_joint_velocity(cfg: RobotConfig, q: np.ndarray,
         q_dot = np.zeros(N_JOINTS)
 
     status = max(flags, key=_SEVERITY.__getitem__) if flags else Status.OK
-    return VelocityResult(q_dot=q_dot, status=status, joint=joint, twist_scale=s_twist,
-                          joint_scale=s_joint, singularity_scale=s_sing, condition=kappa,
-                          flags=tuple(sorted(set(flags), key=_SEVERITY.__getitem__)))
+    return VelocityResult(
+        q_dot=q_dot,
+        status=status,
+        joint=joint,
+        twist_scale=s_twist,
+        joint_scale=s_joint,
+        singularity_scale=s_sing,
+        condition=kappa,
+        flags=tuple(sorted(set(flags), key=_SEVERITY.__getitem__)),
+    )
 
 
 def integrate(cfg: RobotConfig, q: np.ndarray, q_dot: np.ndarray, dt: float) -> tuple[np.ndarray, str | None]:
@@ -606,6 +696,7 @@ def integrate(cfg: RobotConfig, q: np.ndarray, q_dot: np.ndarray, dt: float) -> 
 
 # --------------------------------------------------------------------------- IK, start pose
 
+
 def solve_ik(cfg: RobotConfig, T_target: np.ndarray, q0: np.ndarray) -> np.ndarray:
     """Joint vector (rad) within the limits putting the needle base at ``T_target``
     (4x4, world), by damped Newton iterations from ``q0`` (the solution found is the
@@ -621,25 +712,27 @@ def solve_ik(cfg: RobotConfig, T_target: np.ndarray, q0: np.ndarray) -> np.ndarr
     q = np.clip(np.asarray(q0, dtype=float).copy(), cfg.joints.q_min, cfg.joints.q_max)
     err = pose_error(T_target, needle_base_pose(cfg, q))
     for _ in range(s.max_iterations):
-        if (np.linalg.norm(err[:3]) <= s.tolerance_position
-                and np.linalg.norm(err[3:]) <= s.tolerance_rotation):
+        if (
+            np.linalg.norm(err[:3]) <= s.tolerance_position
+            and np.linalg.norm(err[3:]) <= s.tolerance_rotation
+        ):
             return q
         J = jacobian(cfg, q)
-        dq = J.T @ np.linalg.solve(J @ J.T + s.damping ** 2 * np.eye(6), err)
+        dq = J.T @ np.linalg.solve(J @ J.T + s.damping**2 * np.eye(6), err)
         big = float(np.abs(dq).max())
         if big > s.max_step:
             dq *= s.max_step / big
         q = np.clip(q + dq, cfg.joints.q_min, cfg.joints.q_max)
         err = pose_error(T_target, needle_base_pose(cfg, q))
-    if (np.linalg.norm(err[:3]) <= s.tolerance_position
-            and np.linalg.norm(err[3:]) <= s.tolerance_rotation):
+    if np.linalg.norm(err[:3]) <= s.tolerance_position and np.linalg.norm(err[3:]) <= s.tolerance_rotation:
         return q
     p = T_target[:3, 3]
     raise UnreachableError(
         f'needle-base pose at ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m is unreachable from '
         f'q0 = {np.round(np.degrees(q0), 1).tolist()} deg within the joint limits: after '
         f'{s.max_iterations} iterations the error is {np.linalg.norm(err[:3]) * 1e3:.3f} mm, '
-        f'{math.degrees(np.linalg.norm(err[3:])):.3f} deg')
+        f'{math.degrees(np.linalg.norm(err[3:])):.3f} deg'
+    )
 
 
 def needle_frame(direction: np.ndarray, roll: float = 0.0) -> np.ndarray:
@@ -663,8 +756,13 @@ def needle_frame(direction: np.ndarray, roll: float = 0.0) -> np.ndarray:
     return R0 @ exp_so3([0.0, 0.0, roll])
 
 
-def start_pose(insertion_point: np.ndarray, direction: np.ndarray = (0.0, 0.0, -1.0),
-               roll: float = 0.0, standoff: float = 0.002, needle_length: float = 0.126) -> np.ndarray:
+def start_pose(
+    insertion_point: np.ndarray,
+    direction: np.ndarray = (0.0, 0.0, -1.0),
+    roll: float = 0.0,
+    standoff: float = 0.002,
+    needle_length: float = 0.126,
+) -> np.ndarray:
     """Needle-base target pose (4x4, world) before an insertion.
 
     The needle axis (needle-base z) is along ``direction`` (into the tissue); the tip is
