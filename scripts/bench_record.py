@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the recorder's compression and image decimation: prints a table and
-writes JSON.
+"""Benchmark of the recorder's compression and image decimation (a table and JSON).
 
     scripts/bench_record.py [--duration S] [--repeat N] [--every N] [--configs C ...]
                             [--json FILE]

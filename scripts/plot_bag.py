@@ -794,7 +794,7 @@ def main(argv=None) -> int:
     if not (bag / 'metadata.yaml').is_file():
         print(
             f'plot_bag.py: {bag} is not a closed rosbag2 bag (no metadata.yaml; a killed recording '
-            'is recovered with scripts/record.py --recover)',
+            f'is recovered with scripts/record.py {bag} --recover NEW_BAG)',
             file=sys.stderr,
         )
         return 2

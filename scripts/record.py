@@ -2,7 +2,7 @@
 """Record cell topics to a real rosbag2 bag (rosbags writer, serialized messages).
 
     scripts/record.py [--topics T ...] [--storage mcap|sqlite3] [--compression none|zstd|lz4]
-                      [--image-every N] [--summary FILE] BAG
+                      [--image-every N] [--duration S] [--flush S] [--summary FILE] BAG
 
 A recorder node subscribes raw (serialized CDR, no deserialisation) to every requested
 topic as soon as it appears on the graph, with a QoS that matches its publishers
@@ -11,7 +11,7 @@ message with its receive time. ``BAG`` must not exist (nothing is overwritten). 
 bag is closed in every exit path (end of --duration, SIGINT, SIGTERM, an error), so
 ``metadata.yaml`` is written and ``ros2 bag info`` / rosbags' AnyReader read it. With
 mcap, the pending chunk is also written out every ``--flush`` seconds, so a recorder
-killed with SIGKILL leaves a file readable up to its last chunk (see README).
+killed with SIGKILL leaves a file readable up to its last chunk (docs/graph.md, recovering a bag).
 
 QoS: each topic's ``offered_qos_profiles`` are those its publishers offer on the graph
 when the recorder subscribes (``get_publishers_info_by_topic``, one profile per
@@ -30,7 +30,7 @@ decompresses it); the bag stays a plain ``.mcap`` file, every flushed chunk read
 ``--recover`` unchanged. With sqlite3, zstd compresses each message (rosbag2's
 ``compression_mode: message``, read by ``ros2 bag`` with its zstd plugin); lz4 is
 refused there (rosbag2 has no lz4 compressor). zstd is the one to take: on the cell's
-images it halves the bag for about a tenth of a core (scripts/bench_record.py).
+images it makes the bag 0.44 of its size for 3.6 % of a core more (bench/record.json).
 
 Decimation (``--image-every N``): of the camera topics (sensor_msgs Image,
 CompressedImage, CameraInfo) only every Nth frame is written, the frame decided by the
