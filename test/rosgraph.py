@@ -505,3 +505,26 @@ class TrackerRig:
         from std_srvs.srv import Trigger
 
         return json.loads(self.probe.call(Trigger, f'/{name}/stats', timeout=30.0).message)
+
+
+def camera_info_message(cam, stamp, frame_id: str, **change):
+    """A CameraInfo of camera model ``cam`` (its ``camera_info_dict``), with the fields
+    in ``change`` replaced (junk for the tests of refused inputs)."""
+    from sensor_msgs.msg import CameraInfo
+
+    d = {**cam.camera_info_dict(), **change}
+    m = CameraInfo()
+    m.header.stamp, m.header.frame_id = stamp, frame_id
+    m.width, m.height, m.distortion_model = int(d['width']), int(d['height']), d['distortion_model']
+    m.d, m.k, m.r, m.p = ([float(v) for v in d[key]] for key in ('d', 'k', 'r', 'p'))
+    return m
+
+
+def signal_caught(pid: int, sig: int) -> bool:
+    """Whether process ``pid`` has a handler for ``sig`` (the SigCgt mask of /proc)."""
+    try:
+        status = pathlib.Path(f'/proc/{pid}/status').read_text()
+    except OSError:
+        return False
+    mask = next(int(line.split()[1], 16) for line in status.splitlines() if line.startswith('SigCgt:'))
+    return bool(mask >> (sig - 1) & 1)

@@ -18,7 +18,7 @@ import sys
 import time
 
 import pytest
-from rosgraph import Probe, domain_id
+from rosgraph import Probe, domain_id, signal_caught
 from std_srvs.srv import Trigger
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -230,16 +230,6 @@ def test_the_kernels_are_compiled_at_build_time_into_the_install(workspace, tmp_
         assert k['misses'] == 0 and k['hits'] >= 1, f'{name} was compiled, not loaded from the cache: {k}'
 
 
-def _signal_caught(pid: int, sig: int) -> bool:
-    """Whether process ``pid`` has a handler for ``sig`` (the SigCgt mask of /proc)."""
-    try:
-        status = pathlib.Path(f'/proc/{pid}/status').read_text()
-    except OSError:
-        return False
-    mask = next(int(line.split()[1], 16) for line in status.splitlines() if line.startswith('SigCgt:'))
-    return bool(mask >> (sig - 1) & 1)
-
-
 def _start_installed(workspace, tmp_path, pkg: str, exe: str, *args: str):
     log = open(tmp_path / f'{exe}.log', 'wb')
     proc = subprocess.Popen(
@@ -321,7 +311,7 @@ def test_an_installed_executable_ends_cleanly_on_sigint_during_its_imports(works
     one-line message and no traceback."""
     proc, log = _start_installed(workspace, tmp_path, 'sim_phantom', 'sim_phantom')
     try:
-        _wait_for(lambda: _signal_caught(proc.pid, signal.SIGTERM), 60, 'the start-up guard', proc)
+        _wait_for(lambda: signal_caught(proc.pid, signal.SIGTERM), 60, 'the start-up guard', proc)
     finally:
         os.killpg(proc.pid, signal.SIGINT)
         code = _finish(proc, log)

@@ -31,7 +31,7 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, Pose, PoseArray, PoseStamped, TwistStamped
 from rclpy.qos import QoSProfile, ReliabilityPolicy
-from rosgraph import springs_message
+from rosgraph import camera_info_message, springs_message
 from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
@@ -307,16 +307,7 @@ def camera_info_cases(cam):
 
     def make(**change):
         def build(now):
-            d = {**good, **change}
-            m = _header(CameraInfo(), now, frame='left_camera')
-            m.width, m.height, m.distortion_model = int(d['width']), int(d['height']), d['distortion_model']
-            m.d, m.k, m.r, m.p = (
-                [float(v) for v in d['d']],
-                [float(v) for v in d['k']],
-                [float(v) for v in d['r']],
-                [float(v) for v in d['p']],
-            )
-            return m
+            return camera_info_message(cam, _stamp(now), 'left_camera', **change)
 
         return build
 

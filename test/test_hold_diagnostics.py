@@ -23,7 +23,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PointStamped, PoseArray, PoseStamped, TwistStamped
 from rclpy.qos import qos_profile_sensor_data
 from rclpy.time import Time
-from rosgraph import pose_message, springs_message
+from rosgraph import camera_info_message, pose_message, springs_message
 from sensor_msgs.msg import CameraInfo
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
@@ -207,20 +207,6 @@ def test_the_driver_names_its_command_topic_when_it_holds(ros_graph):
 # --------------------------------------------------------------------------- tracker
 
 
-def _info(cam, stamp, **change):
-    d = {**cam.camera_info_dict(), **change}
-    m = CameraInfo()
-    m.header.stamp, m.header.frame_id = stamp, f'{cam.name}_camera'
-    m.width, m.height, m.distortion_model = int(d['width']), int(d['height']), d['distortion_model']
-    m.d, m.k, m.r, m.p = (
-        [float(v) for v in d['d']],
-        [float(v) for v in d['k']],
-        [float(v) for v in d['r']],
-        [float(v) for v in d['p']],
-    )
-    return m
-
-
 JUNK_S = 10.0
 THROTTLE_S = 2.0  # stereo_tracker.tracker_node.LOG_THROTTLE_S
 
@@ -251,7 +237,7 @@ def test_junk_camera_info_gives_a_bounded_number_of_log_lines(ros_graph):
         for side, cam in cams.items():
             # junk, then the good one again: each good one after a junk one is a change
             junk = {'p': [NAN] + list(cam.camera_info_dict()['p'])[1:]} if k % 2 == 0 else {}
-            pubs[side].publish(_info(cam, probe.stamp(), **junk))
+            pubs[side].publish(camera_info_message(cam, probe.stamp(), f'{cam.name}_camera', **junk))
             sent += 1
         k += 1
         probe.spin_for(1 / 60)

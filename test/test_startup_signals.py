@@ -19,7 +19,7 @@ import time
 from importlib.metadata import EntryPoint
 
 import pytest
-from rosgraph import RosGraph
+from rosgraph import RosGraph, signal_caught
 from std_srvs.srv import Trigger
 
 from needle_model.startup import NodeEntry, exit_code, node
@@ -33,16 +33,6 @@ NODE_MODULES = (
     'viper_driver.driver_node',
     'sim_phantom.phantom_node',
 )
-
-
-def _signal_caught(pid: int, sig: int) -> bool:
-    """Whether process ``pid`` has a handler for ``sig`` (the SigCgt mask of /proc)."""
-    try:
-        status = pathlib.Path(f'/proc/{pid}/status').read_text()
-    except OSError:
-        return False
-    mask = next(int(line.split()[1], 16) for line in status.splitlines() if line.startswith('SigCgt:'))
-    return bool(mask >> (sig - 1) & 1)
 
 
 def _wait_for(predicate, timeout: float, what: str, process) -> None:
@@ -95,7 +85,7 @@ def test_a_signal_during_the_imports_ends_the_start(ros_graph, sig):  # noqa: F8
     traceback."""
     argv = [sys.executable, '-m', 'needle_model.startup', 'stereo_tracker.tracker_node']
     p = ros_graph.start('tracker', argv)
-    _wait_for(lambda: _signal_caught(p.pid, signal.SIGTERM), 60, 'the start-up guard', p)
+    _wait_for(lambda: signal_caught(p.pid, signal.SIGTERM), 60, 'the start-up guard', p)
     code = _signal_and_wait(p, sig, 60)
     out = p.log()
     assert code == exit_code(sig), out
