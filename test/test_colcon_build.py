@@ -21,6 +21,8 @@ import pytest
 from rosgraph import Probe, domain_id, signal_caught
 from std_srvs.srv import Trigger
 
+pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
+
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 VENV = pathlib.Path(sys.executable).parents[1]
 EXECUTABLES = {
