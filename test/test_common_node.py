@@ -386,3 +386,25 @@ def test_the_stats_service_answers_strict_json_when_a_value_is_not_finite():
         stats.extra = lambda: {'step_ms': float('nan'), 'peak': float('inf'), 'n': 3}
         answer = json.loads(stats._on_stats(None, Response()).message, parse_constant=strict)
     assert answer['step_ms'] is None and answer['peak'] is None and answer['n'] == 3
+
+
+def test_a_refused_start_exits_with_its_code_even_if_the_shutdown_hangs(tmp_path):
+    """The exit code 2 is how start_cell learns of a refusal: a shutdown that hangs
+    (rclpy's, made to sleep a minute here) may not hold it back past the watchdog."""
+    import subprocess
+    import sys
+
+    script = tmp_path / 'refused.py'
+    script.write_text(
+        'import time\n'
+        'from needle_model import common_node\n'
+        'from needle_model.edge import SetupError\n'
+        'common_node.rclpy.try_shutdown = lambda: time.sleep(60)\n'
+        'def factory():\n'
+        "    raise SetupError('parameter x = 1: allowed 2')\n"
+        "common_node.run_node(factory, 'refused_node')\n"
+    )
+    env = {**os.environ, 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST'}
+    run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=40, env=env)
+    assert run.returncode == 2, run.stdout + run.stderr
+    assert 'cannot start: parameter x = 1: allowed 2' in run.stdout + run.stderr

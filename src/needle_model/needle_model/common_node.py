@@ -28,6 +28,7 @@ import os
 import pathlib
 import signal
 import sys
+import threading
 import time
 import traceback
 
@@ -345,6 +346,10 @@ class StartupInterrupted(BaseException):
         self.sig = int(sig)
 
 
+#: s a refused or crashed start may take to shut down before the process exits anyway
+SHUTDOWN_WATCHDOG_S = 5.0
+
+
 def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     """init, construct (``factory()``), spin, shut down; exit 2 if the start is refused.
 
@@ -439,6 +444,13 @@ def run_node(factory, name: str, args=None, setup_errors=(SetupError,)) -> None:
     finally:
         if state['phase'] == 'starting':
             state['phase'] = 'interrupted'  # a refused or crashed start: a signal now exits
+        if code in (1, 2):
+            # the exit code is how a supervisor learns of the refusal, so the clean-up
+            # may not hold it back (a refused node's DDS shutdown has been seen to hang
+            # under load, its cause unknown)
+            watchdog = threading.Timer(SHUTDOWN_WATCHDOG_S, os._exit, args=(code,))
+            watchdog.daemon = True
+            watchdog.start()
         if profile is not None:
             profile.disable()
             out = pathlib.Path(os.environ[PROFILE_ENV])
