@@ -11,22 +11,40 @@ driver (sim_phantom.closed_loop). Deterministic for a seed. Writes DIR/result.js
 between the tip axis and the target over time, the K_T estimate and d_m over time, run
 time) and DIR/result.png in the style of the paper's Fig. 3. ``--truth-tracking``
 feeds the true tip and shape with Gaussian noise instead of images (fast sweeps).
-``--pre-insert`` (m, default 0.005): straight insertion before the controller starts,
-the paper's protocol (section IV-C).
+``--pre-insert`` (m; default: the controller's, from the scene's ``controller`` block or
+its 5 mm): straight insertion before the controller starts, the paper's protocol
+(section IV-C). ``--json FILE`` writes the result there too.
+
+The result carries the run's outcome (sim_phantom.outcome, judged on the true tip
+against the scene's ``target_tolerance``, default 0.5 mm lateral, 0.2 mm axial):
+``outcome``, ``exit_code``, ``exit_reason`` (the controller's words, or what else ended
+the run), ``outcome_detail`` (why, with the errors), ``lateral_mm``, ``axial_mm``. JSON
+never holds NaN or Infinity (null). The script exits with the outcome's code.
+
+Exit codes:
+  2   bad arguments or scene
+{codes}
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import pathlib
 import sys
 
+from sim_phantom.outcome import exit_codes_text
+
+__doc__ = __doc__.replace('{codes}', exit_codes_text())
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+EXIT_CONFIG = 2
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=__doc__[__doc__.index('The result carries') :],
+    )
     ap.add_argument('--scene', default=str(ROOT / 'config' / 'scenes' / 'default.yaml'))
     ap.add_argument('--strategy', choices=('none', 'tip', 'base', 'fused'), default=None)
     ap.add_argument('--out', default='')
@@ -36,7 +54,8 @@ def main(argv=None) -> int:
     ap.add_argument('--camera-rate', type=float, default=None)
     ap.add_argument('--control-rate', type=float, default=None)
     ap.add_argument('--max-time', type=float, default=300.0)
-    ap.add_argument('--pre-insert', type=float, default=5e-3)
+    ap.add_argument('--pre-insert', type=float, default=None)
+    ap.add_argument('--json', default='', help='write the result (with its time series) here')
     ap.add_argument('--quiet', action='store_true')
     args = ap.parse_args(argv)
 
@@ -47,7 +66,7 @@ def main(argv=None) -> int:
         scene = load_scene(args.scene)
     except (SceneError, OSError) as e:
         print(f'run_experiment: {e}', file=sys.stderr)
-        return 2
+        return EXIT_CONFIG
     strategy = args.strategy or scene.controller.get('strategy', 'fused')
     settings = LoopSettings(
         strategy=strategy,
@@ -57,23 +76,37 @@ def main(argv=None) -> int:
         camera_rate=args.camera_rate,
         max_time=args.max_time,
         seed=args.seed,
-        pre_insert=args.pre_insert,
+        # unset: LoopSettings' own (the controller's pre_insert)
+        **({'pre_insert': args.pre_insert} if args.pre_insert is not None else {}),
     )
-    loop = ClosedLoop(scene, settings)
-    res = loop.run()
+    from needle_model import jsonsafe
+
+    try:
+        loop = ClosedLoop(scene, settings)
+    except ValueError as e:  # a controller / updater setting refused (ConfigError, ...)
+        print(f'run_experiment: {e}', file=sys.stderr)
+        return EXIT_CONFIG
+    res = jsonsafe.finite_or_none(loop.run())
     if not args.quiet:
         print(
             f'{scene.name} / {strategy}{" (truth tracking)" if args.truth_tracking else ""}: '
-            f'lateral {res["lateral_mm"]:.2f} mm, axial {res["axial_mm"]:.2f} mm, '
-            f'depth {res["depth_mm"]:.1f} mm, K_T {res["k_t_final"]:.0f} (true {res["k_t_true"]:.0f}), '
-            f'{res["exit_reason"]}; {res["sim_time_s"]:.1f} s simulated in {res["run_time_s"]:.1f} s'
+            f'{res["outcome"]} (exit code {res["exit_code"]}): {res["outcome_detail"]}; '
+            f'depth {_num(res["depth_mm"], ".1f")} mm, K_T {_num(res["k_t_final"], ".0f")} '
+            f'(true {res["k_t_true"]:.0f}); controller: {res["exit_reason"]}; '
+            f'{res["sim_time_s"]:.1f} s simulated in {res["run_time_s"]:.1f} s'
         )
     if args.out:
         out = pathlib.Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
-        (out / 'result.json').write_text(json.dumps(res, indent=1))
+        (out / 'result.json').write_text(jsonsafe.dumps(res, indent=1))
         plot_result(res, out / 'result.png')
-    return 0
+    if args.json:
+        pathlib.Path(args.json).write_text(jsonsafe.dumps(res, indent=1))
+    return int(res['exit_code'])
+
+
+def _num(v, fmt: str) -> str:
+    return format(v, fmt) if v is not None else 'n/a'
 
 
 if __name__ == '__main__':

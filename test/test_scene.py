@@ -419,9 +419,45 @@ def test_contains_and_model_are_read_and_checked(raw):
     fails(d, 'model.tolerance', 'unknown key', 'tolerance_mm')
 
 
-def test_issue8_scene_files_load():
+def test_the_model_selection_scene_files_load():
     s = load_scene(SCENES / 'symmetric_layers.yaml')
     assert s.contains['tip'] == 'symmetric' and s.contains['layers'] == 2
     assert s.model_request['tolerance_mm'] > 0
     for name in ('tolerance_loose.yaml', 'tolerance_tight.yaml'):
         assert load_scene(SCENES / name).model_request['tolerance_mm'] > 0
+
+
+# optional `target_tolerance` (how close the true tip must end: sim_phantom.outcome)
+
+
+def test_target_tolerance_defaults_to_the_outcome_rule_and_is_read(raw):
+    from sim_phantom.outcome import DEFAULT_TOLERANCE
+
+    assert scene_from_dict(raw).target_tolerance == {'lateral_mm': 0.5, 'axial_mm': 0.2}
+    assert DEFAULT_TOLERANCE.as_dict() == {'lateral_mm': 0.5, 'axial_mm': 0.2}
+    d = copy.deepcopy(raw)
+    d['target_tolerance'] = {'lateral_mm': 1.5}
+    assert scene_from_dict(d).target_tolerance == {'lateral_mm': 1.5, 'axial_mm': 0.2}
+    d['target_tolerance'] = {'lateral_mm': 0.25, 'axial_mm': 0.1}
+    assert scene_from_dict(d).target_tolerance == {'lateral_mm': 0.25, 'axial_mm': 0.1}
+    d['target_tolerance'] = None  # an empty key: the defaults
+    assert scene_from_dict(d).target_tolerance == {'lateral_mm': 0.5, 'axial_mm': 0.2}
+
+
+@pytest.mark.parametrize(
+    'value, key, words',
+    [
+        ({'lateral_mm': 0}, 'target_tolerance.lateral_mm', ('out of range', '0 < lateral_mm <= 100')),
+        ({'axial_mm': -0.1}, 'target_tolerance.axial_mm', ('out of range', '0 < axial_mm <= 100')),
+        ({'axial_mm': 101}, 'target_tolerance.axial_mm', ('out of range',)),
+        ({'lateral_mm': float('nan')}, 'target_tolerance.lateral_mm', ('finite number',)),
+        ({'lateral_mm': '0.5'}, 'target_tolerance.lateral_mm', ('finite number', 'str')),
+        ({'lateral_mm': True}, 'target_tolerance.lateral_mm', ('finite number', 'bool')),
+        ({'radial_mm': 1}, 'target_tolerance.radial_mm', ('unknown key', 'lateral_mm, axial_mm')),
+        (0.5, 'target_tolerance', ('must be a mapping',)),
+    ],
+)
+def test_bad_target_tolerance_is_named_with_its_range(raw, value, key, words):
+    d = copy.deepcopy(raw)
+    d['target_tolerance'] = value
+    fails(d, key, *words)

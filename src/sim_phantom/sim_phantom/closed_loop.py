@@ -303,7 +303,9 @@ class ClosedLoop:
         T = self.viper.needle_base_pose()
         info = self.truth.step(T[:3, 3], T[:3, :3])
         if not info.ok:
-            raise RuntimeError(f'truth physics failed: {info.reason}')
+            from .outcome import WorldFailure  # a RuntimeError: run() ends as 'world failure'
+
+            raise WorldFailure(f'truth physics failed: {info.reason}')
         tracked, status = self._track()
         m = self.updater.model
         if tracked is not None:
@@ -369,17 +371,29 @@ class ClosedLoop:
 
     # ------------------------------------------------------------------ run
     def run(self) -> dict:
+        """Steps frames until the controller ends the run, the physics fails or
+        ``max_time`` runs out; the result dict, with its outcome (sim_phantom.outcome:
+        ``outcome``, ``exit_code``, ``outcome_detail``, ``target_tolerance``) judged on
+        the true tip. A physics failure ends the run as ``world failure`` (no raise)."""
+        from .outcome import Tolerance, WorldFailure, classify
+
         wall = time.perf_counter()
         reason = f'max time {self.settings.max_time:g} s'
-        while self.t < self.settings.max_time:
-            self.step_frame()
-            out = getattr(self, 'last_out', None)
-            if out is not None and out.done:
-                reason = out.reason or 'done'
-                break
+        ended_by = 'timeout'
+        try:
+            while self.t < self.settings.max_time:
+                self.step_frame()
+                out = getattr(self, 'last_out', None)
+                if out is not None and out.done:
+                    reason, ended_by = out.reason or 'done', 'controller'
+                    break
+        except WorldFailure as e:
+            reason, ended_by = str(e), 'world'
         wall = time.perf_counter() - wall
         tip, R = self.truth.tip_pose()
         lat, ax = lateral_axial(tip, R, self.scene.target)
+        tol = Tolerance(**self.scene.target_tolerance)
+        outcome = classify(reason, lat * 1e3, ax * 1e3, tol, ended_by)
         statuses = self.log['track_status']
         self.result = {
             'scene': self.scene.name,
@@ -388,6 +402,8 @@ class ClosedLoop:
             'lateral_mm': lat * 1e3,
             'axial_mm': ax * 1e3,
             'exit_reason': reason,
+            **outcome.as_dict(),
+            'target_tolerance': tol.as_dict(),
             'model_plan': self.plan.report if self.plan is not None else 'off',
             'sim_time_s': self.t,
             'run_time_s': wall,

@@ -35,6 +35,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from .outcome import DEFAULT_TOLERANCE
+
 __all__ = [
     'SceneError',
     'Scene',
@@ -234,6 +236,10 @@ class Scene:
     #: optional ``model:`` section, the accuracy the scene needs: {tolerance_mm: ...}
     #: (tip prediction tolerance over the next 5 mm, mm); {} = the cell's defaults.
     model_request: dict = field(default_factory=dict)
+    #: optional ``target_tolerance:`` section, how close the true tip must end to the
+    #: target for the run to count as reached (sim_phantom.outcome):
+    #: {lateral_mm, axial_mm}, each filled with its default when not given
+    target_tolerance: dict = field(default_factory=lambda: DEFAULT_TOLERANCE.as_dict())
 
     def __post_init__(self):
         _freeze_vectors(self, ('target',))
@@ -371,7 +377,7 @@ class _Builder:
             '',
             d,
             ('name', 'seed', 'phantom', 'insertion', 'target', 'cameras'),
-            ('needle', 'physics', 'controller', 'contains', 'model'),
+            ('needle', 'physics', 'controller', 'contains', 'model', 'target_tolerance'),
         )
         name = self.string('name', d['name'])
         seed = self.number('seed', d['seed'], 0, 2**32 - 1, integer=True)
@@ -394,6 +400,7 @@ class _Builder:
             raise self.err('controller', f'must be a mapping, got {_typename(controller)}')
         contains = self.contains(_or_empty(d.get('contains')), phantom, needle)
         model_request = self.model_request(_or_empty(d.get('model')))
+        target_tolerance = self.target_tolerance(_or_empty(d.get('target_tolerance')))
         return Scene(
             name=name,
             seed=seed,
@@ -407,6 +414,7 @@ class _Builder:
             raw=copy.deepcopy(d),
             contains=contains,
             model_request=model_request,
+            target_tolerance=target_tolerance,
         )
 
     def contains(self, d, phantom: Phantom, needle: NeedleSpec) -> dict:
@@ -435,6 +443,16 @@ class _Builder:
         return {
             'tolerance_mm': self.number('model.tolerance_mm', d['tolerance_mm'], 0.0, 100.0, lo_open=True)
         }
+
+    def target_tolerance(self, d) -> dict:
+        """Optional ``target_tolerance``: lateral and |axial| error (mm) of the true tip
+        within which a run that passed the target plane counts as reached."""
+        d = self.mapping('target_tolerance', d, (), ('lateral_mm', 'axial_mm'))
+        out = DEFAULT_TOLERANCE.as_dict()
+        for k in ('lateral_mm', 'axial_mm'):
+            if k in d:
+                out[k] = self.number(f'target_tolerance.{k}', d[k], 0.0, 100.0, lo_open=True)
+        return out
 
     def phantom(self, d) -> Phantom:
         d = self.mapping('phantom', d, ('box_min', 'box_max', 'layers'), ())
