@@ -25,20 +25,29 @@ Writes DIR/table.md (Table I: final lateral and axial error in mm, the paper's v
 beside), DIR/results.json (``{scene: {strategy: {"lateral_mm", "axial_mm", ...}}}``),
 DIR/<scene>_<strategy>.png (Fig. 3 style, ``plot_result``) and DIR/<scene>_<strategy>.json
 (the whole result with its time series). Errors are those of the true tip against the
-target when the run stopped (the tip passed the target plane, or the depth cap):
-lateral = distance from the target to the tip axis, axial = along the tip axis
-(> 0: target still ahead).
+target when the run stopped: lateral = distance from the target to the tip axis, axial =
+along the tip axis (> 0: target still ahead). Each run carries its outcome
+(sim_phantom.outcome, the rule of run_experiment and start_cell): ``outcome`` (reached
+only when the controller passed the target plane with the true tip within the scene's
+``target_tolerance``, default 0.5 mm lateral and 0.2 mm axial; missed, world failure,
+tracking lost, timeout, ... otherwise), its ``exit_code`` (the code run_experiment would
+exit with), ``exit_reason`` (the controller's words) and ``outcome_detail``; the table
+lists them. JSON never holds NaN or Infinity (null).
+
+Exit code: 0 when the table is written (the uncontrolled runs are meant to miss: each
+run's outcome is in the table, not in this code), 2 for bad arguments.
 """
 
 from __future__ import annotations
 
 import argparse
 import concurrent.futures as cf
-import json
 import os
 import pathlib
 import sys
 import time
+
+from needle_model import jsonsafe
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SCENES = ('paper_aligned', 'paper_shifted')
@@ -97,10 +106,16 @@ def run_one(
     ser = res['series']
     res['peak_lateral_mm'] = max(ser['lateral_mm']) if ser['lateral_mm'] else None
     res['peak_d_m_mm'] = max(ser['d_m_mm']) if ser['d_m_mm'] else None
+    res = jsonsafe.finite_or_none(res)
     outp = pathlib.Path(out)
     plot_result(res, outp / f'{name}_{strategy}.png')
-    (outp / f'{name}_{strategy}.json').write_text(json.dumps(res, indent=1))
+    (outp / f'{name}_{strategy}.json').write_text(jsonsafe.dumps(res, indent=1))
     return res
+
+
+def _f(v, fmt: str) -> str:
+    """A number of the table, or n/a (a value not known: null in the JSON)."""
+    return format(v, fmt) if v is not None else 'n/a'
 
 
 def table_md(
@@ -127,27 +142,34 @@ def table_md(
         r = results[name]
         cells = []
         for st in STRATEGIES:
-            cells.append(f'{r[st]["lateral_mm"]:.2f} ({PAPER_LATERAL_MM[(name, st)]:g})')
-            cells.append(f'{r[st]["axial_mm"]:.2f} (< {PAPER_AXIAL_MM:g})')
+            cells.append(f'{_f(r[st]["lateral_mm"], ".2f")} ({PAPER_LATERAL_MM[(name, st)]:g})')
+            cells.append(f'{_f(r[st]["axial_mm"], ".2f")} (< {PAPER_AXIAL_MM:g})')
         lines.append(f'| {label} | ' + ' | '.join(cells) + ' |')
     lines += [
         '',
-        '| run | roll deg | exit | depth mm | sim s | wall s | K_T final | peak d_m mm | tracking ok |',
-        '| --- | --- | --- | --- | --- | --- | --- | --- | --- |',
+        '| run | roll deg | outcome (code) | controller | depth mm | sim s | wall s | K_T final | '
+        'peak d_m mm | tracking ok |',
+        '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |',
     ]
     for name in SCENES:
         for st in STRATEGIES:
             r = results[name][st]
             lines.append(
-                f'| {name} / {st} | {r["roll_deg"]:g} | {r["exit_reason"]} | {r["depth_mm"]:.1f} | '
-                f'{r["sim_time_s"]:.1f} | {r["run_time_s"]:.1f} | {r["k_t_final"]:.0f} | '
-                f'{r["peak_d_m_mm"]:.2f} | {100 * r["tracking_ok_fraction"]:.0f} % |'
+                f'| {name} / {st} | {r["roll_deg"]:g} | {r["outcome"]} ({r["exit_code"]}) | '
+                f'{r["exit_reason"]} | {_f(r["depth_mm"], ".1f")} | '
+                f'{r["sim_time_s"]:.1f} | {r["run_time_s"]:.1f} | {_f(r["k_t_final"], ".0f")} | '
+                f'{_f(r["peak_d_m_mm"], ".2f")} | {100 * r["tracking_ok_fraction"]:.0f} % |'
             )
     met = check_goals(results)
     lines += (
         [
             '',
             'Goals: ' + '; '.join(f'{k} {"met" if v else "NOT met"}' for k, v in met.items()),
+            '',
+            "Outcomes (sim_phantom.outcome, the true tip against the scene's target_tolerance): "
+            + '; '.join(
+                f'{n} / {st}: {results[n][st]["outcome_detail"]}' for n in SCENES for st in STRATEGIES
+            ),
             '',
             f'Total wall time {wall:.0f} s (2 workers, shared machine). Plots: '
             '`<scene>_<strategy>.png` (Fig. 3 style).',
@@ -159,21 +181,32 @@ def table_md(
 
 
 def check_goals(results: dict) -> dict:
+    """The table's goals; an error not known (null) meets none of them."""
+
+    def known(n, st, key):
+        v = results[n][st][key]
+        return v if v is not None else float('nan')
+
     return {
         f'fused lateral <= {GOALS["fused_lateral_mm"]:g} mm': all(
-            results[n]['fused']['lateral_mm'] <= GOALS['fused_lateral_mm'] for n in SCENES
+            known(n, 'fused', 'lateral_mm') <= GOALS['fused_lateral_mm'] for n in SCENES
         ),
         f'fused |axial| <= {GOALS["fused_axial_mm"]:g} mm': all(
-            abs(results[n]['fused']['axial_mm']) <= GOALS['fused_axial_mm'] for n in SCENES
+            abs(known(n, 'fused', 'axial_mm')) <= GOALS['fused_axial_mm'] for n in SCENES
         ),
         f'none lateral > {GOALS["none_lateral_min_mm"]:g} mm': all(
-            results[n]['none']['lateral_mm'] > GOALS['none_lateral_min_mm'] for n in SCENES
+            known(n, 'none', 'lateral_mm') > GOALS['none_lateral_min_mm'] for n in SCENES
         ),
+        'fused runs reached (outcome)': all(results[n]['fused']['outcome'] == 'reached' for n in SCENES),
     }
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=__doc__[__doc__.index('Each run carries') :],
+    )
     ap.add_argument('--out', required=True)
     ap.add_argument('--truth-tracking', action='store_true')
     ap.add_argument('--workers', type=int, default=2)
@@ -209,9 +242,10 @@ def main(argv=None) -> int:
             r = f.result()
             results[n][s] = r
             print(
-                f'{n} / {s}: lateral {r["lateral_mm"]:.2f} mm (paper {PAPER_LATERAL_MM[(n, s)]:g}), '
-                f'axial {r["axial_mm"]:.2f} mm, {r["exit_reason"]}, {r["sim_time_s"]:.0f} s simulated '
-                f'in {r["run_time_s"]:.0f} s',
+                f'{n} / {s}: {r["outcome"]} (exit code {r["exit_code"]}): lateral '
+                f'{_f(r["lateral_mm"], ".2f")} mm (paper {PAPER_LATERAL_MM[(n, s)]:g}), '
+                f'axial {_f(r["axial_mm"], ".2f")} mm; controller: {r["exit_reason"]}; '
+                f'{r["sim_time_s"]:.0f} s simulated in {r["run_time_s"]:.0f} s',
                 flush=True,
             )
     wall = time.perf_counter() - t0
@@ -222,7 +256,11 @@ def main(argv=None) -> int:
                 for k in (
                     'lateral_mm',
                     'axial_mm',
+                    'outcome',
+                    'exit_code',
                     'exit_reason',
+                    'outcome_detail',
+                    'target_tolerance',
                     'depth_mm',
                     'k_t_final',
                     'peak_d_m_mm',
@@ -245,7 +283,7 @@ def main(argv=None) -> int:
         'workers': args.workers,
         'wall_s': wall,
     }
-    (out / 'results.json').write_text(json.dumps(summary, indent=1) + '\n')
+    (out / 'results.json').write_text(jsonsafe.dumps(summary, indent=1) + '\n')
     cmd = 'scripts/paper_table.py ' + ' '.join(sys.argv[1:] if argv is None else argv)
     md = table_md(results, args.truth_tracking, wall, tracker, cmd)
     (out / 'table.md').write_text(md)

@@ -211,3 +211,48 @@ def test_run_experiment_bad_scene_exits_2(tmp_path):
     run, _ = run_experiment(tmp_path, '--scene', str(bad))
     assert run.returncode == 2 and 'target_tolerance.lateral_mm' in run.stderr, run.stderr
     assert 'Traceback' not in run.stderr
+
+
+# ------------------------------------------------------------------------------ paper_table
+
+
+def test_paper_table_lists_each_run_outcome_and_writes_null_for_an_unknown_number():
+    """The table of constructed results (no run: the four take many minutes): the outcome
+    and its code per run, the controller's words beside; a value not known prints n/a."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location('paper_table', ROOT / 'scripts' / 'paper_table.py')
+    pt = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(pt)
+
+    def result(lat, ax, reason=PLANE, ended_by='controller'):
+        o = classify(reason, lat, ax, ended_by=ended_by)
+        return {
+            'lateral_mm': lat,
+            'axial_mm': ax,
+            'exit_reason': reason,
+            **o.as_dict(),
+            'roll_deg': 0.0,
+            'depth_mm': 80.0,
+            'sim_time_s': 90.0,
+            'run_time_s': 60.0,
+            'k_t_final': 19000.0,
+            'peak_d_m_mm': None,
+            'tracking_ok_fraction': 1.0,
+        }
+
+    results = {
+        'paper_aligned': {'none': result(7.2, 0.1), 'fused': result(0.3, -0.1)},
+        'paper_shifted': {
+            'none': result(None, None, 'truth physics failed: x', 'world'),
+            'fused': result(0.9, -0.1),
+        },
+    }
+    md = pt.table_md(results, truth_tracking=True, wall=1.0)
+    assert '| paper_aligned / fused | 0 | reached (0) | ' + PLANE in md
+    assert '| paper_shifted / fused | 0 | missed (10) | ' + PLANE in md
+    assert '| paper_shifted / none | 0 | world failure (13) | truth physics failed: x' in md
+    assert '| n/a (4.9) | n/a (< 0.2) |' in md  # the world failure's errors not known
+    goals = pt.check_goals(results)
+    assert goals['fused runs reached (outcome)'] is False
+    assert goals['none lateral > 2 mm'] is False  # an unknown error meets no goal
