@@ -55,6 +55,7 @@ __all__ = [
     'DetectorSettings',
     'ViewGeometry',
     'Detection2D',
+    'SearchWindow',
     'detect_needle',
 ]
 
@@ -133,6 +134,24 @@ class Detection2D:
     contrast: float = math.nan
     noise: float = math.nan
     second_ridge_rows: int = 0
+    entry_t: float = 0.0  # strip row (px along the axis) where the following started
+
+
+@dataclass(frozen=True)
+class SearchWindow:
+    """Where one detection looks in the strip of a :class:`ViewGeometry`: the strip
+    columns ``col_lo``..``col_hi`` searched for the ridge (the lateral band), the row
+    ``start_row`` near which the needle crosses the surface and the strip column
+    ``start_col`` it crosses at, within ``start_tol`` px. The strip is resampled only
+    over the band (plus the window and flank columns), so a narrow band costs what the
+    band is wide. ``ViewGeometry.nominal_window`` is the band of ``search_half_width``
+    around the axis, starting at the projected entry within ``entry_tolerance``."""
+
+    col_lo: int
+    col_hi: int
+    start_row: int
+    start_col: float
+    start_tol: float
 
 
 def _fail(status, reason, **kw) -> Detection2D:
@@ -146,7 +165,14 @@ class ViewGeometry:
     it, outside the image, or the axis seen end-on).
     """
 
-    def __init__(self, camera: CameraModel, point, direction, settings: DetectorSettings):
+    def __init__(
+        self,
+        camera: CameraModel,
+        point,
+        direction,
+        settings: DetectorSettings,
+        region_half_width: float = 0.0,
+    ):
         self.camera = camera
         self.settings = settings
         self.ok, self.reason = True, ''
@@ -184,8 +210,11 @@ class ViewGeometry:
         self.h = max(2, int(math.ceil(0.5 * w + 1.5)))  # centre window half-width
         self.f = 3  # background flank width
         self.search = max(3, int(math.ceil(settings.search_half_width * lateral_px_per_m)))
+        # the whole region a detection may search (the strip's extent): the larger of
+        # the nominal band and the region searched without a track
+        self.region = max(self.search, int(math.ceil(region_half_width * lateral_px_per_m)))
         self.entry_tol = max(2.0, settings.entry_tolerance * lateral_px_per_m)
-        self.half = self.search + self.h + self.f + 1  # strip half-width (cols)
+        self.half = self.region + self.h + self.f + 1  # strip half-width (cols)
         # rows: from above_entry up the shaft to where the axis leaves the image
         margin = 1.0
         t_lo, t_hi = -1e9, 1e9
@@ -220,6 +249,41 @@ class ViewGeometry:
         self.roi = (x0, x1, y0, y1)
         self.map_x = (mx - x0).astype(np.float32)
         self.map_y = (my - y0).astype(np.float32)
+        self._mx, self._my = mx, my
+        self._maps: dict = {}
+        self.nominal_window = SearchWindow(
+            self.half - self.search, self.half + self.search, self.entry_row, float(self.half), self.entry_tol
+        )
+        self.region_window = SearchWindow(
+            self.half - self.region, self.half + self.region, self.entry_row, float(self.half), self.entry_tol
+        )
+
+    def strip_columns(self, window: SearchWindow) -> tuple:
+        """The strip columns (first, last) a detection with ``window`` reads: the band
+        plus the ridge flanks and the centre window with its background flanks."""
+        pad = max(self.k, self.h + self.f) + 1
+        return max(window.col_lo - pad, 0), min(window.col_hi + pad, len(self.n) - 1)
+
+    def window_maps(self, window: SearchWindow) -> tuple:
+        """(roi (x0, x1, y0, y1), map_x, map_y) of the strip columns ``window`` reads:
+        the image box they sample (what a renderer must draw for this detection) and
+        the remap tables into it. Cached per column range (the tracker quantises its
+        bands to 8 columns, so frames reuse them)."""
+        a, b = self.strip_columns(window)
+        key = (a, b)
+        got = self._maps.get(key)
+        if got is None:
+            W, H = self.camera.width, self.camera.height
+            mx, my = self._mx[:, a : b + 1], self._my[:, a : b + 1]
+            x0 = max(int(np.floor(mx.min())) - 1, 0)
+            x1 = min(int(np.ceil(mx.max())) + 1, W - 1)
+            y0 = max(int(np.floor(my.min())) - 1, 0)
+            y1 = min(int(np.ceil(my.max())) + 1, H - 1)
+            got = ((x0, x1, y0, y1), (mx - x0).astype(np.float32), (my - y0).astype(np.float32))
+            if len(self._maps) > 64:
+                self._maps.clear()
+            self._maps[key] = got
+        return got
 
     def to_image(self, t, n) -> np.ndarray:
         """Strip coordinates -> raw image pixels (m, 2)."""
@@ -227,10 +291,15 @@ class ViewGeometry:
         n = np.asarray(n, float)
         return self.entry + t[:, None] * self.axis + n[:, None] * self.perp
 
-    def strip(self, mono: np.ndarray) -> np.ndarray:
-        x0, x1, y0, y1 = self.roi
+    def strip(self, mono: np.ndarray, window: SearchWindow | None = None) -> np.ndarray:
+        """The strip resampled from ``mono``: whole, or the columns ``window`` reads
+        (:meth:`strip_columns`)."""
+        if window is None:
+            (x0, x1, y0, y1), map_x, map_y = self.roi, self.map_x, self.map_y
+        else:
+            (x0, x1, y0, y1), map_x, map_y = self.window_maps(window)
         roi = np.ascontiguousarray(mono[y0 : y1 + 1, x0 : x1 + 1], dtype=np.float32)
-        return cv2.remap(roi, self.map_x, self.map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        return cv2.remap(roi, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
 
 
 def _window_sums(S, rows, centres, h, f):
@@ -487,12 +556,17 @@ def warm() -> float:
     return time.perf_counter() - t0
 
 
-def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
-    """Detect the needle in a grey image with the strip geometry of its camera."""
+def detect_needle(mono: np.ndarray, geom: ViewGeometry, window: SearchWindow | None = None) -> Detection2D:
+    """Detect the needle in a grey image with the strip geometry of its camera, in the
+    band and from the surface crossing of ``window`` (default: the geometry's nominal
+    window, ``search_half_width`` around the axis from the projected entry)."""
     if not geom.ok:
         return _fail('not_found', geom.reason)
     st = geom.settings
-    S = geom.strip(mono)
+    if window is None:
+        window = geom.nominal_window
+    s0, _ = geom.strip_columns(window)
+    S = geom.strip(mono, window)
     T, N = S.shape
     k, h, f = geom.k, geom.h, geom.f
     bg_level = median(S[::4, ::4])
@@ -500,7 +574,7 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
         return _fail('not_found', f'image too dark around the needle (median grey {bg_level:.0f})')
 
     # 1. ridge response, smoothed over 3 rows, and each row's strongest
-    c_lo, c_hi = geom.half - geom.search, geom.half + geom.search
+    c_lo, c_hi = window.col_lo - s0, window.col_hi - s0
     Rs, best, rmax = ridge(S, k, c_lo, c_hi)
     sub = Rs[::2, ::3]
     med = median(sub)
@@ -514,13 +588,13 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
         return _fail('not_found', 'no dark line near the insertion axis', noise=noise)
 
     # 2. follow the line from the entry, both ways
-    i0 = geom.entry_row
-    centre_col = geom.search  # column of the axis in Rs
+    i0 = min(max(int(window.start_row), 0), T - 1)
+    centre_col = window.start_col - window.col_lo  # column of the crossing in Rs
     start = None
     g = st.max_gap + 1
     for di in sorted(range(-g, g + 1), key=abs):
         i = i0 + di
-        if 0 <= i < T and det[i] and abs(best[i] - centre_col) <= geom.entry_tol:
+        if 0 <= i < T and det[i] and abs(best[i] - centre_col) <= window.start_tol:
             start = i
             break
     if start is None:
@@ -568,7 +642,8 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     if len(rows_ok) < 5:
         return _fail('not_found', 'too few needle rows', noise=noise)
     t = geom.t[rows_ok]
-    n = geom.n[scol_ok] + cen
+    n_sub = geom.n[s0 : s0 + N]
+    n = n_sub[scol_ok] + cen
 
     # 4. tip along the axis
     last = np.flatnonzero(rows_ok <= i_end - 4)[-12:]
@@ -586,7 +661,7 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
     tail_rows = np.arange(ia, min(i_end + 4, T))
     tail_t = geom.t[tail_rows]
     tail_n = icpt + slope * (tail_t - fit_t.mean())
-    tail_c = np.rint(tail_n - geom.n[0]).astype(np.intp)
+    tail_c = np.rint(tail_n - n_sub[0]).astype(np.intp)
     if np.any(tail_c - h - f < 0) or np.any(tail_c + h + f >= N):
         return _fail('not_found', 'tip at the edge of the search strip', noise=noise)
     tail_area, _ = _window_sums(S, tail_rows, tail_c, h, f)
@@ -606,4 +681,5 @@ def detect_needle(mono: np.ndarray, geom: ViewGeometry) -> Detection2D:
         contrast=C,
         noise=noise,
         second_ridge_rows=n_second,
+        entry_t=float(geom.t[start]),
     )

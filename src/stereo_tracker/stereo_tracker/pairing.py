@@ -28,8 +28,9 @@ SIDES = ('left', 'right')
 class Frame:
     """One camera image: array (HxW or HxWxC), ROS encoding, stamp (s). ``error``
     non-empty: the message could not be turned into an array (the reason).
-    ``detection``: (view geometry, Detection2D) when the tracker detected the needle in
-    it before its pair was complete (``StereoTracker.predetect``)."""
+    ``detection``: ((view geometry, search mode, search window), Detection2D) when the
+    tracker detected the needle in it before its pair was complete
+    (``StereoTracker.predetect``)."""
 
     image: np.ndarray | None
     encoding: str

@@ -35,9 +35,17 @@ from dataclasses import dataclass, field, fields, replace
 import numpy as np
 
 from .camera import CameraInfoError, CameraModel, fundamental_matrix
-from .detect import DetectorSettings, ImageError, ViewGeometry, detect_needle, to_mono
+from .detect import DetectorSettings, ImageError, SearchWindow, ViewGeometry, detect_needle, to_mono
 from .pairing import SIDES, Frame, StereoPairer
-from .shape import CubicCurve, FilterSettings, ShapeFilter, cut_at_plane, fit_curve
+from .shape import (
+    CubicCurve,
+    FilterSettings,
+    ShapeFilter,
+    cut_at_plane,
+    fit_curve,
+    lagrange_basis,
+    lagrange_derivative,
+)
 from .stereo import epipolar_matches, reprojection_errors, triangulate
 
 __all__ = [
@@ -52,6 +60,10 @@ __all__ = [
 ]
 
 MAX_STEREO_POINTS = 40  # left needle points triangulated per pair (block means)
+BAND_QUANTUM = 8  # strip columns: follow bands are rounded out to multiples (cached remap tables)
+FOLLOW_U = np.linspace(0.0, 1.0, 17)  # samples of the predicted needle projected into each view
+SEARCHES = ('nominal', 'follow', 'region')
+_D0 = lagrange_derivative(np.zeros(1))[0]  # d l_k / du at the entry
 ABOVE_SURFACE_FIT = 3e-3  # m of shaft above the surface included in the fit, then cut
 STATUSES = ('ok', 'rejected', 'not_found', 'ambiguous', 'skipped', 'error')
 
@@ -83,6 +95,19 @@ PARAMETERS = {
     'max_rejections': ('int', 1, 1000, 'rejections in a row before the filter restarts'),
     'stale_after': ('double', 0.01, 60.0, 'restart the filter after this long without a good frame (s)'),
     'shape_points': ('int', 2, 500, 'poses in the published shape (entry to tip)'),
+    'follow_margin': (
+        'double',
+        1e-4,
+        0.05,
+        'lateral margin around the predicted needle searched while tracking (m; grows with each miss)',
+    ),
+    'reacquire_half_width': (
+        'double',
+        1e-4,
+        0.1,
+        'half-width around the insertion axis searched to re-acquire a lost needle (m)',
+    ),
+    'reacquire_after': ('int', 1, 1000, 'frames without the needle before the whole region is searched'),
 }
 
 
@@ -113,6 +138,9 @@ class TrackerConfig:
     max_rejections: int = 5
     stale_after: float = 1.0
     shape_points: int = 21
+    follow_margin: float = 0.006
+    reacquire_half_width: float = 0.03
+    reacquire_after: int = 3
 
     def __post_init__(self):
         for name, (kind, lo, hi, _) in PARAMETERS.items():
@@ -195,6 +223,7 @@ class TrackResult:
     d2_length: float = math.nan
     detections: tuple = ()
     timings_ms: dict = field(default_factory=dict)
+    search: str = ''  # where the views were searched: nominal, follow or region (SEARCHES)
 
     @property
     def ok(self) -> bool:
@@ -323,6 +352,11 @@ class StereoTracker:
         self.cameras: dict = {s: None for s in SIDES}
         self.camera_errors: dict = {s: 'no camera_info received yet' for s in SIDES}
         self._geom: dict = {s: None for s in SIDES}
+        self._windows: dict = {s: None for s in SIDES}
+        self._version = 0  # bumped by every processed pair: the search windows follow it
+        self.misses = 0  # processed pairs in a row without an accepted needle
+        self._frame_dt = 0.0  # s between the last two processed pairs
+        self._predicted = None  # (version, the needle predicted for the next frame)
         self._F = None
         self.counters = {k: 0 for k in self.COUNTERS}
         self.last_stamp = -math.inf
@@ -361,9 +395,117 @@ class StereoTracker:
         if self._geom[side] is None:
             c = self.config
             self._geom[side] = ViewGeometry(
-                self.cameras[side], c.insertion_point, c.insertion_direction, c.detector()
+                self.cameras[side],
+                c.insertion_point,
+                c.insertion_direction,
+                c.detector(),
+                region_half_width=c.reacquire_half_width,
             )
+            self._windows[side] = None
         return self._geom[side]
+
+    def _mode(self, stamp: float) -> str:
+        """Where the next frame is searched (``SEARCHES``): around the filter's
+        prediction while tracking; without a track the nominal band around the
+        insertion axis, or after ``reacquire_after`` frames in a row without the needle
+        the whole region (``reacquire_half_width``)."""
+        cfg, f = self.config, self.filter
+        if self.misses >= cfg.reacquire_after:
+            return 'region'
+        if f.initialised and stamp - f.last_accept <= cfg.stale_after:
+            return 'follow'
+        return 'nominal'
+
+    def search_window(self, side: str, stamp: float) -> tuple:
+        """(mode, :class:`~stereo_tracker.detect.SearchWindow`) of ``side``'s view for a
+        frame at ``stamp``, from the tracker's state after the last processed pair
+        (cached until the next one)."""
+        g = self._geometry(side)
+        mode = self._mode(stamp)
+        key = (self._version, mode)
+        got = self._windows[side]
+        if got is not None and got[0] == key:
+            return got[1]
+        if not g.ok or mode == 'nominal':
+            w = g.nominal_window if g.ok else None
+        elif mode == 'follow':
+            w = self._follow_window(g)
+        else:
+            w = self._region_window(g)
+        self._windows[side] = (key, (mode, w))
+        return mode, w
+
+    def read_roi(self, side: str, stamp: float) -> tuple | None:
+        """The image box (x0, x1, y0, y1), inclusive, that a frame of ``side`` at
+        ``stamp`` is read in (what a renderer drawing only the read pixels must draw);
+        None when the view is not usable. ``_geometry(side).roi`` is the union over
+        every search (the whole region strip)."""
+        g = self._geometry(side)
+        if not g.ok:
+            return None
+        return g.window_maps(self.search_window(side, stamp)[1])[0]
+
+    def _project_strip(self, g: ViewGeometry, X) -> tuple:
+        """World points -> strip (row coordinate t, column coordinate) of ``g``."""
+        d = g.camera.project(np.asarray(X, float).reshape(-1, 3)) - g.entry
+        return d @ g.axis, d @ g.perp - g.n[0]
+
+    def _band(self, g: ViewGeometry, cols, margin: float) -> tuple:
+        """Strip columns [lo, hi] covering ``cols`` +- ``margin`` px, rounded out to
+        ``BAND_QUANTUM`` and kept within the region."""
+        lo = int(math.floor((float(cols.min()) - margin) / BAND_QUANTUM) * BAND_QUANTUM)
+        hi = int(math.ceil((float(cols.max()) + margin) / BAND_QUANTUM) * BAND_QUANTUM)
+        lo = min(max(lo, g.half - g.region), g.half + g.region)
+        hi = max(min(hi, g.half + g.region), lo)
+        return lo, hi
+
+    def _prediction(self) -> tuple:
+        """(world points, margin m, crossing tolerance m) of the needle predicted for the
+        next frame, computed once per processed pair for both views (:meth:`_follow_window`)."""
+        if self._predicted is not None and self._predicted[0] == self._version:
+            return self._predicted[1]
+        cfg, f = self.config, self.filter
+        C = f.kf.x.reshape(4, 3)
+        L = max(float(f.length), 1e-6)
+        rate = max(float(f.kf_len.x[1, 0]), 0.0)
+        ratio = (L + rate * self._frame_dt + cfg.follow_margin) / L
+        tan0 = _D0 @ C
+        tan0 = tan0 / max(float(np.linalg.norm(tan0)), 1e-12)
+        X = np.empty((len(FOLLOW_U) + 3, 3))
+        X[0] = C[0]
+        X[1 : len(FOLLOW_U) + 1] = lagrange_basis(FOLLOW_U * ratio) @ C
+        X[-2] = C[0] - (0.5 * cfg.above_entry) * tan0
+        X[-1] = C[0] - cfg.above_entry * tan0
+        sigma = math.sqrt(max(float(f.kf.P.diagonal().max()), 0.0))
+        tol = cfg.follow_margin + 3.0 * sigma
+        out = (X, tol + cfg.follow_margin * self.misses, tol)
+        self._predicted = (self._version, out)
+        return out
+
+    def _follow_window(self, g: ViewGeometry) -> SearchWindow:
+        """The band around the filter's needle predicted for the next frame: the
+        estimate extended by the length's rate over the last frame interval plus
+        ``follow_margin``, with the shaft ``above_entry`` back along its entry tangent,
+        projected into the view, with a margin of ``follow_margin`` plus 3 sigma of the
+        control points, widened by ``follow_margin`` per frame missed in a row. The
+        surface crossing is searched within the margin (not widened: the crossing moves
+        with the gel, slowly) of the predicted one, not of the nominal entry."""
+        X, margin, tol = self._prediction()
+        t, cols = self._project_strip(g, X)
+        lo, hi = self._band(g, cols, margin * g.px_per_m_lateral)
+        row = int(round(float(t[0]) - g.t[0]))
+        return SearchWindow(lo, hi, row, float(cols[0]), max(tol * g.px_per_m_lateral, 2.0))
+
+    def _region_window(self, g: ViewGeometry) -> SearchWindow:
+        """The whole region (``reacquire_half_width`` around the insertion axis), the
+        crossing searched within ``entry_tolerance`` of the last estimate's crossing
+        (of the projected entry without one)."""
+        w = g.region_window
+        if self.filter.initialised:
+            t, cols = self._project_strip(g, self.filter.kf.x.reshape(4, 3)[0])
+            row = int(round(float(t[0]) - g.t[0]))
+            return SearchWindow(w.col_lo, w.col_hi, row, float(cols[0]), w.start_tol)
+        return w
 
     # ------------------------------------------------------------------ frames
 
@@ -400,6 +542,11 @@ class StereoTracker:
         }[res.status]
         self.counters[key] += 1
         self.counters['restarts'] = self.filter.restarts
+        if res.status == 'ok':
+            self.misses = 0
+        elif res.status != 'skipped':
+            self.misses += 1
+        self._version += 1
         self.last = res
         return res
 
@@ -432,7 +579,8 @@ class StereoTracker:
             if isinstance(mono, str):
                 return False
             g = self._geometry(side)
-            frame.detection = (g, detect_needle(mono, g))
+            mode, w = self.search_window(side, float(frame.stamp))
+            frame.detection = ((g, mode, w), detect_needle(mono, g, w))
             return True
         except Exception:  # noqa: BLE001 - process() detects again and reports
             frame.detection = None
@@ -452,15 +600,20 @@ class StereoTracker:
             if isinstance(mono, str):
                 return TrackResult('skipped', mono, stamp)
             monos[side] = mono
+        if math.isfinite(self.last_stamp):
+            self._frame_dt = min(max(stamp - self.last_stamp, 0.0), 0.2)
         self.last_stamp = stamp
         t0 = time.perf_counter()
         dets = {}
+        mode = ''
         for side, fr in (('left', left), ('right', right)):
             g = self._geometry(side)
-            if fr.detection is not None and fr.detection[0] is g:
+            mode, w = self.search_window(side, stamp)
+            key = fr.detection[0] if fr.detection is not None else None
+            if key is not None and key[0] is g and key[1] == mode and key[2] == w:
                 d = fr.detection[1]  # detected before the pair was complete
             else:
-                d = detect_needle(monos[side], g)
+                d = detect_needle(monos[side], g, w)
             if not d.ok:
                 status = 'ambiguous' if d.status == 'ambiguous' else 'not_found'
                 return TrackResult(
@@ -469,6 +622,7 @@ class StereoTracker:
                     stamp,
                     curve=self.filter.curve,
                     detections=(dets.get('left'), d),
+                    search=mode,
                 )
             dets[side] = d
         t1 = time.perf_counter()
@@ -476,6 +630,7 @@ class StereoTracker:
         t2 = time.perf_counter()
         res.timings_ms.update(detect=(t1 - t0) * 1e3, stereo_fit=(t2 - t1) * 1e3)
         res.detections = (dets['left'], dets['right'])
+        res.search = mode
         if res.status != 'measured':
             res.curve = self.filter.curve
             return res
@@ -499,7 +654,7 @@ class StereoTracker:
         if self._F is None:
             self._F = fundamental_matrix(cl, cr)
         top = -ABOVE_SURFACE_FIT * self._geometry('left').px_per_m_axis - 2.0
-        sel = dl.t >= top
+        sel = dl.t >= dl.entry_t + top
         xl = _block_means(cl.ideal_from_raw(dl.uv[sel]), dl.t[sel], MAX_STEREO_POINTS)
         xr = cr.ideal_from_raw(dr.uv)
         il, xr_m = epipolar_matches(self._F, xl, xr, dr.t)
