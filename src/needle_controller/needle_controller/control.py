@@ -88,6 +88,8 @@ RANGES = {
     'max_linear': _range(0.0, 1.0, lo_open=True),
     'max_angular': _range(0.0, 3.5, lo_open=True),
     'max_depth': _range(0.0, 0.2, lo_open=True),
+    'pre_insert': _range(0.0, 0.03),
+    'tracking_timeout': _range(0.0, 60.0, lo_open=True),
 }
 UNITS = {
     'speed': 'm/s',
@@ -101,6 +103,8 @@ UNITS = {
     'max_linear': 'm/s',
     'max_angular': 'rad/s',
     'max_depth': 'm',
+    'pre_insert': 'm',
+    'tracking_timeout': 's',
 }
 
 
@@ -156,6 +160,13 @@ class ControllerConfig:
     max_angular: float = 1.0
     #: stop when the tip is this deep (model insertion depth)
     max_depth: float = 0.09
+    #: the paper's protocol (IV-C): the needle is inserted straight at ``insertion_speed``
+    #: while the model's inserted depth is below this, then steered. Steering from the
+    #: surface swings the tip axis (the lateral singular value of tJb is ~0.003 there)
+    pre_insert: float = 5e-3
+    #: in the tissue without a tracked tip the robot holds; after this long without one
+    #: the run ends (``done``, reason ``tracking lost: ...``) with the robot halted
+    tracking_timeout: float = 3.0
 
     def __post_init__(self):
         if self.strategy not in STRATEGIES:
@@ -462,7 +473,7 @@ class ControlOutput:
     """One step of the controller. Angles in rad, lengths in m."""
 
     twist: np.ndarray  # (6,) base screw, needle-base frame
-    phase: str  # steer | dc_rotate | dc_insert | insert | done | hold | wrist_unwind
+    phase: str  # pre_insert | steer | dc_rotate | dc_insert | insert | done | hold | wrist_unwind
     sigma: float = float('nan')  # eq. 14
     theta_d: float = float('nan')  # eq. 22
     d_m: float = float('nan')  # eq. 16
@@ -515,8 +526,15 @@ def _finite(name, a, shape):
 class HybridController:
     """The hybrid base-manipulation / duty-cycling controller (paper section III).
 
-    Stateful: the duty cycle in progress and the latched ``done``. ``step`` never raises
-    on bad data: it returns a zero twist with the reason. ``reset()`` starts over.
+    Stateful: the duty cycle in progress, the latched ``done`` and the time without a
+    tracked tip. ``step`` never raises on bad data: it returns a zero twist with the
+    reason. ``reset()`` starts over.
+
+    The protocol, for every strategy and every caller (the controller node, the
+    in-process loop): ``pre_insert`` (straight insertion while the model's depth is below
+    ``pre_insert``), then the strategy's phases, then ``done``. A step without a tracked
+    tip in the tissue is ``no_tip``: a hold, and after ``tracking_timeout`` of them in a
+    row the latched ``done`` (reason ``tracking lost: ...``).
     """
 
     def __init__(self, config: ControllerConfig | None = None, jacobian=None):
@@ -534,6 +552,7 @@ class HybridController:
         self.last: ControlOutput | None = None
         self._base = None  # base pose (p, R) at the previous step
         self.roll_total = 0.0  # base roll accumulated since the reset (rad)
+        self.tip_lost = 0.0  # time in the tissue without a tracked tip, in a row (s)
 
     @property
     def inserting(self) -> bool:
@@ -600,6 +619,33 @@ class HybridController:
         model that could not be built); the base motion bookkeeping restarts after it."""
         self._base = None
         return self._hold(ControlOutput(twist=np.zeros(6), phase='hold'), reason)
+
+    def no_tip(self, dt: float, reason: str, in_tissue: bool = True) -> ControlOutput:
+        """A step without a tracked tip (none, stale or unusable; ``reason`` says which),
+        ``dt`` (s) after the previous step. Out of the tissue (``in_tissue`` False: no
+        spring yet, nothing to track) a plain hold. In the tissue a hold, and once the
+        tip has been missing for ``tracking_timeout`` in a row (the sum of the ``dt`` since
+        the last ``step``, which a tracked tip resets) the run ends: latched ``done``, zero
+        twist, reason ``tracking lost: ...``; the holds before keep ``reason`` as given
+        (the time lost so far is ``tip_lost``). Without it a tracker that never finds the
+        needle again holds the robot, and the run, forever."""
+        self._base = None
+        out = ControlOutput(twist=np.zeros(6), phase='hold')
+        if self.done:
+            return self._finish(out, self.done_reason)
+        if not in_tissue:
+            self.tip_lost = 0.0
+            return self._hold(out, reason)
+        if isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0:
+            self.tip_lost += float(dt)
+        timeout = self.config.tracking_timeout
+        if self.tip_lost >= timeout - 1e-9:
+            return self._finish(
+                out,
+                f'tracking lost: {reason}; no tracked tip for {self.tip_lost:.2f} s in the tissue '
+                f'(tracking_timeout {timeout:g} s): the robot halted',
+            )
+        return self._hold(out, reason)
 
     def _hold(self, out: ControlOutput, reason: str) -> ControlOutput:
         out.twist = np.zeros(6)
@@ -675,6 +721,7 @@ class HybridController:
             return self._hold(out, why)
         if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
             return self._hold(out, f'non-finite input: dt = {dt!r} (must be > 0)')
+        self.tip_lost = 0.0  # a tracked tip: the tracking is back
         try:
             ins, roll = self._measure_motion(model)
             self.roll_total += roll
@@ -711,6 +758,12 @@ class HybridController:
             return self._finish(out, f'maximum depth {cfg.max_depth * 1e3:.1f} mm reached')
         if not moving:
             return self._hold(out, 'zero desired velocity')
+        if depth < cfg.pre_insert:
+            # the paper's protocol (IV-C): a few mm inserted straight before steering
+            self.cycle = None
+            out.twist = np.array([0.0, 0.0, cfg.insertion_speed, 0.0, 0.0, 0.0])
+            out.phase = 'pre_insert'
+            return self._limited(out)
         # ---- the strategies
         strategy = cfg.strategy
         mask = STRATEGY_MASK[strategy]
@@ -758,7 +811,11 @@ class HybridController:
         out.phase = phase
         if self.cycle is not None:
             out.dc = self.cycle.dc
-        # ---- safety on the result
+        return self._limited(out)
+
+    def _limited(self, out: ControlOutput) -> ControlOutput:
+        """The safety checks on a step's twist: a hold if it is not finite or over a limit."""
+        cfg = self.config
         if not np.isfinite(out.twist).all():
             return self._hold(out, 'twist not finite')
         v, w = out.twist[:3], out.twist[3:]

@@ -24,7 +24,12 @@ watchdog that holds on stale inputs); ``trigger: timer`` runs on the timer only.
 latency image stamp -> twist published of the tip-triggered periods (the last 300) is
 in ``~/stats`` (``latency_ms``) and ``/diagnostics`` (``latency_ms``). A tracked tip,
 base pose or springs message older than ``timeout`` (by its stamp, on this node's
-clock), or none yet, gives a zero twist and the reason. Service ``~/reset``
+clock), or none yet, gives a zero twist and the reason. In the tissue (the model has
+springs) a missing, stale or refused tracked tip is ``HybridController.no_tip``: a hold,
+and after ``tracking_timeout`` without a tip the run ends: ``done`` true, reason
+``tracking lost: ...``, zero twist (start_cell ends the run on it). The insertion starts
+with the controller's ``pre_insert`` phase (straight, up to ``pre_insert`` deep) as in
+every caller of the controller. Service ``~/reset``
 (std_srvs/Trigger) clears a finished run; a new target (moved > 1 um) does too.
 
 Parameters: the ``ControllerConfig`` fields (same names, ranges in the descriptors;
@@ -139,6 +144,8 @@ DESCRIPTIONS = {
     'max_linear': 'a twist faster than this is refused (m/s)',
     'max_angular': 'a twist turning faster than this is refused (rad/s)',
     'max_depth': 'stop at this insertion depth (m)',
+    'pre_insert': 'straight insertion up to this model depth before steering, the paper protocol (m)',
+    'tracking_timeout': 'in the tissue without a tracked tip this long: the run ends, robot halted (s)',
 }
 
 
@@ -243,6 +250,8 @@ class ControllerNode(Node):
         self._unusable: dict[str, str] = {}
         self._error = ''  # the last callback exception, for the next period
         self.last_period = -math.inf  # monotonic time of the last period
+        self.last_period_now = None  # node-clock time of the last period (s)
+        self._stale_what = ''  # the input _stale named ('' if none)
         self.latencies = deque(maxlen=300)  # image stamp -> twist, tip-triggered periods (s)
         self.tip_arrivals = deque(maxlen=300)  # image stamp -> tracked tip callback (s)
         self.steps = deque(maxlen=300)  # the tip-triggered periods' computation (s)
@@ -460,6 +469,7 @@ class ControllerNode(Node):
     def _stale(self, now: float) -> str:
         """Why the inputs do not make a period ('' if they do), naming the input's topic."""
         t = self.topics
+        self._stale_what = ''
         for what, value in (
             ('tracked tip', self.tip),
             ('base pose', self.base),
@@ -468,6 +478,7 @@ class ControllerNode(Node):
             ('target', self.target),
         ):
             if value is None:
+                self._stale_what = what
                 return f'no {"model " if what in ("springs", "stiffness") else ""}{what} yet on {t[what]}'
         for what, stamp in (
             ('tracked tip', self.tip[2]),
@@ -477,6 +488,7 @@ class ControllerNode(Node):
             age = now - stamp
             name = 'model springs' if what == 'springs' else what
             if not abs(age) <= self.timeout:
+                self._stale_what = what
                 return (
                     f'{name} stale: the last on {t[what]} is {age:.3f} s old (timeout {self.timeout:g} s)'
                     if age > 0
@@ -492,6 +504,8 @@ class ControllerNode(Node):
         self.last_period = time.monotonic()
         self.periods[source] += 1
         now = self._now()
+        prev, self.last_period_now = self.last_period_now, now
+        dt = max(now - prev, 0.0) if prev is not None else 1.0 / self.rate
         t0, c0 = time.perf_counter(), time.thread_time()
         why = self._stale(now)
         level = WARN
@@ -503,10 +517,15 @@ class ControllerNode(Node):
             # barely in): the model's tip, from odometry, is exact; there is nothing the
             # cameras can track yet
             out, level = self._control(approach=True)
+        elif why and self._stale_what == 'tracked tip' and self._in_tissue():
+            # in the tissue without a (fresh) tracked tip: a hold, and after
+            # tracking_timeout of them the run ends (the controller's done)
+            out = self.ctrl.no_tip(dt, why)
+            level = ERROR if out.done else WARN
         elif why:
             out = self.ctrl.hold(why)
         else:
-            out, level = self._control()
+            out, level = self._control(dt=dt)
         self.step_ms = (time.perf_counter() - t0) * 1e3
         step_cpu = time.thread_time() - c0
         self._publish_twist(now, out)
@@ -534,7 +553,11 @@ class ControllerNode(Node):
             return False
         return all(abs(now - stamp) <= self.timeout for stamp in (self.base[2], self.springs[2]))
 
-    def _control(self, approach: bool = False):
+    def _in_tissue(self) -> bool:
+        """The model has springs: the needle is in the tissue, where the tip is tracked."""
+        return self.springs is not None and self.springs[0].shape[0] > 0
+
+    def _control(self, approach: bool = False, dt: float = 0.0):
         rest, normals, _ = self.springs
         p_base, R_base, _ = self.base
         if approach:
@@ -545,7 +568,10 @@ class ControllerNode(Node):
         self.n_springs = rest.shape[0]
         for what in ('springs',) if approach else ('springs', 'tracked tip'):
             if what in self._unusable:
-                return self.ctrl.hold(f'input {self.topics[what]} refused: {self._unusable[what]}'), ERROR
+                why = f'input {self.topics[what]} refused: {self._unusable[what]}'
+                if what == 'tracked tip' and rest.shape[0] > 0:
+                    return self.ctrl.no_tip(dt, why), ERROR  # an unusable tip is no tip
+                return self.ctrl.hold(why), ERROR
         try:
             model = self.builder.build(rest, normals, self.k_t, p_base, R_base, tip_p)
         except (ModelStateError, NeedleModelError, ValueError) as e:
@@ -562,7 +588,7 @@ class ControllerNode(Node):
                 f'(max_axis_mismatch_deg {math.degrees(self.max_mismatch):g})'
             ), ERROR
         out = self.ctrl.step(model, tip_p, tip_frame(R_model, axis), self.target, 1.0 / self.rate)
-        if out.phase == 'hold':
+        if out.phase == 'hold' or out.reason.startswith('tracking lost'):
             return out, ERROR
         return out, OK
 
@@ -623,6 +649,7 @@ class ControllerNode(Node):
             'last_refused': refused or (self._last_refusal[0] if self._last_refusal else ''),
             'refused_input': self._refused_topic,
             'callback_errors': str(self.stats.callback_errors),
+            'tip_lost_s': f(self.ctrl.tip_lost, fmt='.2f'),
         }
         message = (
             (f'input {self._refused_topic} refused: {refused}' if refused else '') or out.reason or out.phase

@@ -13,14 +13,18 @@ the air, or less than the tracker's ``min_visible_length`` in): as in the contro
 node, the rigid needle's tip from odometry (base + L z) stands in for it. The tracked
 tip gives the tip's position and tangent; the roll of the tip frame (the bevel
 direction) is the model's, turned onto the tracked tangent (the cameras cannot see the
-bevel). In the tissue without tracking the controller holds.
+bevel). In the tissue without tracking the controller holds
+(``HybridController.no_tip``, as in the controller node), and after the controller's
+``tracking_timeout`` without a tracked tip the run ends (``tracking lost: ...``).
+
+The insertion protocol is the controller's, as in the graph: its ``pre_insert`` phase
+(5 mm straight, the paper's IV-C: without it eq. 17 swings the tip axis 25-45 deg at 3-7
+mm depth, base up to 20 mm/s sideways, the lateral singular value of tJb being ~0.003
+there), then the strategy. ``LoopSettings.pre_insert`` (None: the controller's setting,
+the scene's ``controller`` block or its default) sets it for a run.
 
 Choices of this loop (``LoopSettings``), measured on the short and paper scenes:
 
-* ``pre_insert`` (5 mm): the paper's protocol, a few mm inserted straight before the
-  controller starts. Without it eq. 17 swings the tip axis 25-45 deg at 3-7 mm depth
-  (base up to 20 mm/s sideways: the lateral singular value of tJb is ~0.003 there), and
-  for a target 10 mm off at 60 mm the truth solver failed (planes did not converge).
 * ``wrist_guard``: duty-cycle turns kept within J6's +-360 deg
   (:func:`needle_controller.control.wrist_guard`, as the controller node does).
 * ``fit_every`` (3): the K_T fit on every third tracked frame (10 Hz). The updater
@@ -69,7 +73,7 @@ class LoopSettings:
     tracker: dict = field(default_factory=dict)  # TrackerConfig overrides (entry_tolerance, ...)
     fit_every: int = 3  # K_T fit on every n-th tracked frame (updater.fit_every wins)
     roi_render: bool = True  # render only the pixels the tracker reads (_RoiRenderer)
-    pre_insert: float = 5e-3  # m: straight insertion before the controller starts (paper IV-C)
+    pre_insert: float | None = None  # m: the controller's pre_insert (None: the scene's or its default)
     wrist_guard: bool = True  # duty-cycle turns kept within J6's range (control.wrist_guard)
     model_plan: bool = True  # the scene's model (needle_model.selection.build_cell_model)
 
@@ -215,6 +219,8 @@ class ClosedLoop:
         if self.plan is not None and self.plan.jacobian != 'fast':
             jac = functools.partial(jacobian, method=self.plan.jacobian)
         ccfg = dict(scene.controller)
+        if s.pre_insert is not None:
+            ccfg['pre_insert'] = s.pre_insert
         ccfg.update(s.controller)
         ccfg['strategy'] = s.strategy
         ccfg.setdefault('max_depth', scene.physics.max_depth)
@@ -264,6 +270,7 @@ class ClosedLoop:
                 'tip_model',
                 'track_status',
                 'j6',
+                'base',
             )
         }
         self.result = None
@@ -323,6 +330,7 @@ class ClosedLoop:
         else:
             # in the tissue without tracking: the controller holds
             tip, tip_R = None, None
+        self._status = status
         self._control(tip, tip_R)
         self._record(tracked, status)
 
@@ -332,17 +340,13 @@ class ClosedLoop:
             return
         self._next_control = self.t + dt_ctrl
         if tip is None:
-            self.twist = np.zeros(6)
-            self.last_out = None
+            # in the tissue without a tracked tip: the controller's hold, its end after
+            # tracking_timeout
+            why = f'no tracked tip (tracker: {getattr(self, "_status", "not_found")})'
+            out = self.controller.no_tip(dt_ctrl, why, in_tissue=self.updater.model.n_springs > 0)
+            self.twist = out.twist
+            self.last_out = out
             return
-        if self.updater.model.inserted < self.settings.pre_insert and not self.controller.done:
-            # the paper's protocol: a few mm inserted straight (there: to initialise the
-            # tracker by hand) before the controller starts
-            self.twist = np.array([0.0, 0.0, self.controller.config.insertion_speed, 0.0, 0.0, 0.0])
-            self.last_out = None
-            self._pre = True
-            return
-        self._pre = False
         out = self.controller.step(self.updater.model, tip, tip_R, self.scene.target, dt_ctrl)
         self.twist = out.twist
         self.last_out = out
@@ -359,15 +363,14 @@ class ClosedLoop:
         L['k_std'].append(self.updater.k_std)
         L['d_m'].append(self.updater.model.mean_displacement())
         L['depth'].append(self.truth.depth)
-        L['phase'].append(
-            out.phase if out is not None else ('pre_insert' if getattr(self, '_pre', False) else 'hold')
-        )
+        L['phase'].append(out.phase if out is not None else 'hold')
         L['twist'].append(self.twist.tolist())
         L['tip_truth'].append(tip.tolist())
         L['tip_tracked'].append(tracked[0].tolist() if tracked is not None else None)
         L['tip_model'].append(self.updater.model.tip_position().tolist())
         L['track_status'].append(status)
         L['j6'].append(float(self.viper.q[5]))
+        L['base'].append(self.viper.needle_base_pose()[:3, 3].tolist())
 
     # ------------------------------------------------------------------ run
     def run(self) -> dict:
