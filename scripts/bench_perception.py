@@ -5,7 +5,9 @@ Median milliseconds per stereo pair for the tracker (detection, triangulation, f
 filter) on rendered 640x480 images of the default scene, and per model update with
 the K_T fit at 80 mm inserted (the cell's 2.5 mm model, a tracked frame from the
 phantom truth with 0.1 mm noise). Targets: tracker <= 10 ms, model update <= 5 ms.
-JSON keys: tracker_pair_ms, model_update_ms (+ details).
+The tracker is also timed on a needle bent 25 mm off the insertion axis at 60 mm (its
+views searched in a band around the predicted needle, past the nominal 12 mm band).
+JSON keys: tracker_pair_ms, tracker_far_pair_ms, model_update_ms (+ details).
 
 The rendered images come from sim_phantom (renderer and scene), which is why this bench
 lives here and not in stereo_tracker: the perception core never imports the simulator.
@@ -33,18 +35,25 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 TARGETS = {'tracker_pair_ms': 10.0, 'model_update_ms': 5.0}
 
 
-def tracker_pair_ms(scene: Scene, reps: int = 30) -> tuple[float, dict]:
+def tracker_pair_ms(scene: Scene, reps: int = 30, tip_offset: float | None = None) -> tuple[float, dict]:
     """Median wall time (ms) of ``StereoTracker.process`` per stereo pair (detection,
     triangulation, fit and filter) at the scene's cameras (640x480 in the default
     scene), for a needle 60 mm in and bent 3 mm, with image noise (4 different noisy
     pairs cycled; the first call, which builds the tracker's caches, not timed), and the
     timed pairs' statuses (a bench of frames the tracker failed on would time the wrong
-    path: ``ok`` should equal ``pairs``)."""
+    path: ``ok`` should equal ``pairs``). ``tip_offset`` (m): instead, the inserted part
+    bent as (depth / 60 mm)^2 so that the tip is that far off the insertion axis (the
+    first 5 pairs, which find it, not timed)."""
     r = StereoRenderer(scene)
     ins, L = scene.insertion, scene.needle.length
     s = np.linspace(0.0, L, 600)
     pts = ins.point + 0.06 * ins.direction - (L - s)[:, None] * ins.direction
-    pts = pts + np.outer(0.003 * (s / L) ** 2, [1.0, 0.0, 0.0])
+    if tip_offset is None:
+        pts = pts + np.outer(0.003 * (s / L) ** 2, [1.0, 0.0, 0.0])
+    else:
+        h = np.maximum(s - (L - 0.06), 0.0) / 0.06
+        pts = pts + np.outer(tip_offset * h**2, [1.0, 0.0, 0.0])
+    warm = 1 if tip_offset is None else 5
     rng = np.random.default_rng(0)
     images = [r.render(pts, rng) for _ in range(4)]
     cfg = TrackerConfig(
@@ -57,12 +66,12 @@ def tracker_pair_ms(scene: Scene, reps: int = 30) -> tuple[float, dict]:
         tr.set_camera_info(side, cam.camera_info_dict())
     times = []
     statuses: dict[str, int] = {}
-    for i in range(int(reps) + 1):
+    for i in range(int(reps) + warm):
         a, b = images[i % len(images)]
         t = (i + 1) / 30.0
         t0 = time.perf_counter()
         res = tr.process(Frame(a, 'mono8', t), Frame(b, 'mono8', t))
-        if i:
+        if i >= warm:
             times.append(time.perf_counter() - t0)
             statuses[res.status] = statuses.get(res.status, 0) + 1
     return statistics.median(times) * 1e3, {
@@ -122,18 +131,26 @@ def main(argv=None) -> int:
         print(f'bench_perception.py: --scene: {e}', file=sys.stderr)
         return 2
     tracker, tracked = tracker_pair_ms(scene, args.reps)
+    far, far_tracked = tracker_pair_ms(scene, args.reps, tip_offset=0.025)
     update, details = model_update_ms(scene, args.reps)
     res = {
         'tracker_pair_ms': tracker,
+        'tracker_far_pair_ms': far,
         'model_update_ms': update,
-        'details': {**details, 'tracker_statuses': tracked['statuses']},
+        'details': {
+            **details,
+            'tracker_statuses': tracked['statuses'],
+            'tracker_far_statuses': far_tracked['statuses'],
+        },
         'targets_ms': TARGETS,
     }
     res['met'] = {k: res[k] <= v for k, v in TARGETS.items()}
     print(f'{"item":<18} {"median ms":>10} {"target ms":>10} {"met":>5}')
     for key, target in TARGETS.items():
         print(f'{key:<18} {res[key]:10.2f} {target:10.1f} {"yes" if res["met"][key] else "NO":>5}')
+    print(f'{"tracker_far_pair_ms":<18} {far:10.2f} {"":>10} {"":>5}  (tip 25 mm off the axis)')
     print(f'(tracker: {tracked["ok"]} of {tracked["pairs"]} timed pairs tracked ok)')
+    print(f'(tracker, tip 25 mm off: {far_tracked["ok"]} of {far_tracked["pairs"]} timed pairs tracked ok)')
     print(
         f'(model update at 80 mm: {details["springs"]} springs, K_T estimate '
         f'{details["k_t_estimate"]:.0f} vs true {details["k_t_true"]:.0f})'

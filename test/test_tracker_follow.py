@@ -249,3 +249,16 @@ def test_the_new_settings_are_declared_with_ranges():
         assert lo < getattr(TrackerConfig(), name) <= hi and text
         with pytest.raises(ValueError, match=name):
             TrackerConfig(**{name: hi * 2})
+
+
+def test_the_perception_bench_times_the_far_needle_on_tracked_pairs(scene):
+    """scripts/bench_perception.py's far case (tip 25 mm off the axis): every timed pair
+    tracked ``ok`` (a bench of failing frames would time the wrong path)."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / 'scripts'))
+    import bench_perception
+
+    ms, tracked = bench_perception.tracker_pair_ms(scene, 3, tip_offset=0.025)
+    assert np.isfinite(ms) and ms > 0
+    assert tracked['pairs'] == 3 and tracked['ok'] == 3, tracked

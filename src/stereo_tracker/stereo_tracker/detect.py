@@ -6,7 +6,10 @@ the needle runs near that axis, from a little above the entry (the shaft) down t
 tip. Detection works in a *strip* resampled along the axis (``cv2.remap``, bilinear):
 strip row i is the image line ``e + t_i a + n b`` (``t_i`` = i px along the axis,
 ``b`` = a turned by +90 deg, n in [-Ws, Ws] px), so the needle is a dark, nearly
-vertical line in the strip whatever its direction in the image.
+vertical line in the strip whatever its direction in the image. A detection searches
+a band of the strip's columns (a :class:`SearchWindow`: ``search_half_width`` around
+the axis by default; the tracker moves and sizes it to the needle it predicts, up to
+the strip's ``region_half_width``), and only that band is resampled.
 
 1. **Ridge response** across the axis: ``R = (S[n-k] + S[n+k]) / 2 - S[n]`` with k
    about the needle width, averaged over 3 rows. A dark line gives its contrast; a
@@ -14,8 +17,10 @@ vertical line in the strip whatever its direction in the image.
    near the entry) gives about 0. Threshold: the larger of ``min_snr`` times the
    noise of R (MAD), ``min_contrast`` grey levels and 35 % of the needle's median
    response.
-2. **Tracking from the entry**: the first detected row within ``entry_tolerance`` of
-   the entry pixel, then row by row away from it in both directions (down to the tip,
+2. **Tracking from the entry**: the first detected row within the window's start
+   tolerance of its surface crossing (:class:`SearchWindow`; by default within
+   ``entry_tolerance`` of the entry pixel, the tracker moves it to the predicted
+   crossing), then row by row away from it in both directions (down to the tip,
    up the shaft for ``above_entry``), the best response within 2 px of the previous
    column, tolerating ``max_gap`` missing rows. Rows above the entry are used by the
    stereo step to locate the surface crossing; the shape uses only the part past it.

@@ -4,8 +4,13 @@ Pipeline per stereo pair (:meth:`StereoTracker.process`):
 
 1. grey images (``detect.to_mono``: mono8/16, rgb8, bgr8, rgba8, bgra8), checked
    against their cameras' CameraInfo sizes;
-2. the needle in each view (``detect.detect_needle``), from the projected insertion
-   point towards the tip, shaft above the entry included;
+2. the needle in each view (``detect.detect_needle``), from the surface crossing
+   towards the tip, shaft above the entry included, in a search window
+   (:meth:`StereoTracker.search_window`): while tracking, a band around the filter's
+   needle predicted for this frame, the crossing searched near the predicted one (the
+   gel drags it); without a track the nominal band around the projected insertion
+   axis, and after ``reacquire_after`` frames without the needle the whole region
+   ``reacquire_half_width`` around it (the tracker does not know the phantom box);
 3. epipolar correspondences and triangulation (``stereo``), points with a reprojection
    error above ``max_reprojection_error`` px dropped; the two tips triangulated
    together (their epipolar consistency is checked against
@@ -372,6 +377,7 @@ class StereoTracker:
         self.config = cfg
         self.pairer.tolerance = cfg.pairing_tolerance
         self._geom = {s: None for s in SIDES}
+        self._version += 1  # the search windows are computed again with the new settings
         if cfg.filter() != self.filter.settings:
             self.filter = ShapeFilter(cfg.filter())
 
