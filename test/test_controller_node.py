@@ -174,3 +174,91 @@ def test_controller_node_refuses_a_bad_parameter(ros_graph):
     node = ros_graph.start_module('needle_controller_bad', MODULE, params={'l_dc': 0.5})
     assert node.wait(timeout=30.0) == 2
     assert 'l_dc' in node.log() and '0.05' in node.log()
+
+
+def test_controller_node_ends_the_run_when_tracking_is_lost_in_the_tissue(ros_graph, cell_state):
+    """Steering, then the tip stream stops while the springs and base pose keep coming: a
+    hold (WARN) first, then after tracking_timeout a done (ERROR) whose reason starts
+    ``tracking lost:``, zero twists; not before the timeout (the core's rule, counted on
+    the node's clock), and latched when the tip comes back."""
+    model, tip, R, target = cell_state
+    lost_after = 1.0
+    node = ros_graph.start_module(
+        'needle_controller',
+        MODULE,
+        params_file=PARAMS,
+        params={'rate': 30.0, 'timeout': TIMEOUT, 'tracking_timeout': lost_after},
+    )
+    probe = ros_graph.probe()
+    twists = probe.subscribe('/viper/cmd_twist', TwistStamped, RELIABLE1)
+    diags = probe.subscribe('/diagnostics', DiagnosticArray, 50)
+    pub = {
+        'springs': probe.publisher('/needle/model/springs', PoseArray, LATCHED),
+        'k': probe.publisher('/needle/model/stiffness', Float64, LATCHED),
+        'target': probe.publisher('/needle/target', PointStamped, LATCHED),
+        'base': probe.publisher('/viper/needle_base_pose', PoseStamped, RELIABLE1),
+        'tip': probe.publisher('/needle/tracked/tip', PoseStamped, RELIABLE1),
+    }
+    for name, p in pub.items():
+        probe.wait_until(lambda p=p: p.get_subscription_count() >= 1, 20.0, f'{name} subscriber')
+    pub['k'].publish(Float64(data=float(model.k_t)))
+    tgt = PointStamped()
+    tgt.header.frame_id = 'world'
+    tgt.point.x, tgt.point.y, tgt.point.z = (float(v) for v in target)
+    pub['target'].publish(tgt)
+    q_tip = tangent_quaternion(R[:, 2])
+    state = {'tip': True}
+
+    def stream():
+        stamp = probe.stamp()
+        pub['springs'].publish(springs_message(model, stamp))
+        pub['base'].publish(pose_message(model.p_base, model.R_base, stamp))
+        if state['tip']:
+            t = PoseStamped()
+            t.header.stamp, t.header.frame_id = stamp, 'world'
+            t.pose.position.x, t.pose.position.y, t.pose.position.z = (float(v) for v in tip)
+            (t.pose.orientation.x, t.pose.orientation.y, t.pose.orientation.z, t.pose.orientation.w) = q_tip
+            pub['tip'].publish(t)
+            state['last_tip'] = time.monotonic()
+
+    end = time.monotonic() + 20.0
+    while not (len(twists) and np.any(twist_of(twists.messages[-1]))):
+        assert time.monotonic() < end, f'no steering twist\n{node.log()}'
+        probe.spin_for(PERIOD, stream, PERIOD)
+    # --- the tracker stops: holds, then the end
+    state['tip'] = False
+    n_d = len(diags)
+    t_lost = time.monotonic()
+
+    def done_status(m):
+        s = status_of(m)
+        return s is not None and values(s)['done'] == 'true'
+
+    end = time.monotonic() + 10.0
+    while not any(done_status(m) for m in diags.messages[n_d:]):
+        assert time.monotonic() < end, f'no done after the tip stopped\n{node.log()}'
+        probe.spin_for(PERIOD, stream, PERIOD)
+    t_done = time.monotonic()
+    after = diags.messages[n_d:]
+    st = status_of(next(m for m in after if done_status(m)))
+    vals = values(st)
+    assert vals['reason'].startswith('tracking lost: tracked tip stale'), vals['reason']
+    assert vals['phase'] == 'done' and st.level == b'\x02'
+    # before it: steering on the last tip (until it is stale), then holds (WARN, the stale
+    # reason), never another done
+    before = [status_of(m) for m in after if status_of(m) is not None and not done_status(m)]
+    holds = [h for h in before if values(h)['phase'] != 'steer']
+    assert holds and all(h.level == b'\x01' and values(h)['phase'] == 'hold' for h in holds), holds
+    assert all(values(h)['reason'].startswith('tracked tip stale') for h in holds)
+    # not before the timeout: the tip is stale after TIMEOUT, then lost_after of holds
+    assert t_done - state['last_tip'] >= TIMEOUT + lost_after - 0.1, t_done - state['last_tip']
+    assert t_done - t_lost < TIMEOUT + lost_after + 3.0
+    # --- the tip comes back: still done (latched), zero twists
+    state['tip'] = True
+    n_t = len(twists)
+    probe.spin_for(1.0, stream, PERIOD)
+    assert len(twists) > n_t and not any(np.any(twist_of(m)) for m in twists.messages[n_t:])
+    last = status_of(diags.messages[-1])
+    assert values(last)['done'] == 'true' and values(last)['reason'] == vals['reason']
+    assert node.stop() == 0, node.log()
+    assert 'Traceback' not in node.log()
