@@ -264,7 +264,9 @@ class StereoTrackerNode(Node):
             f'kernels loaded in {t_warm:.2f} s; '
             'waiting for /stereo/{left,right}/image_raw and camera_info'
         )
-        self._publish_diagnostics(force=True)
+        # the first diagnostic once it spins: on the graph, it is running (a signal then
+        # stops it cleanly, where one during the construction ends its start)
+        Deferred(self, lambda: self._publish_diagnostics(force=True)).trigger()
 
     # ------------------------------------------------------------------ parameters
 

@@ -43,7 +43,14 @@ from rclpy.time import Time
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
 
-from needle_model.common_node import NodeStats, declare, guarded, refuse_unknown_parameters, run_node
+from needle_model.common_node import (
+    Deferred,
+    NodeStats,
+    declare,
+    guarded,
+    refuse_unknown_parameters,
+    run_node,
+)
 from needle_model.cycles import CycleGrid
 from needle_model.edge import CONFIG_ENV, checked_file, fill_pose, find_config
 from needle_model.edge import SetupError as CommonSetupError
@@ -131,7 +138,10 @@ class ViperDriverNode(Node):
             f'{self.cfg.driver.rate:g} Hz, {"enabled" if self.viper.enabled else "disabled (call ~/enable)"}'
             f', config {self.cfg.source}'
         )
-        self._publish_state(self._last_step, force_diagnostics=True)
+        # the first state and diagnostic once it spins: on the graph, it is running (a
+        # signal then stops it cleanly, where one during the construction ends its start)
+        first = Deferred(self, lambda: self._publish_state(self._last_step, force_diagnostics=True))
+        first.trigger()
 
     # ------------------------------------------------------------------ parameters
 
