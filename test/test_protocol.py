@@ -182,3 +182,42 @@ def test_reset_clears_a_tracking_loss(steering):
     ctrl.reset()
     assert not ctrl.done and ctrl.tip_lost == 0.0
     assert ctrl.step(m, tip, R, target, DT).phase not in ('hold', 'done')
+
+
+# ============================================================================ the in-process loop
+def test_the_in_process_loop_runs_the_protocol_and_ends_on_tracking_loss():
+    """ClosedLoop (truth tracking) on the short scene, the tracking cut at 10 mm depth:
+    phases pre_insert up to 5 mm (the controller's, the loop adds none), then steering,
+    then holds, and the run ends ``tracking_timeout`` after the loss with ``tracking
+    lost``, the base still from then on."""
+    import pathlib
+
+    from sim_phantom.closed_loop import ClosedLoop, LoopSettings
+    from sim_phantom.scene import load_scene
+
+    scene = load_scene(pathlib.Path(__file__).resolve().parents[1] / 'config' / 'scenes' / 'short.yaml')
+    loop = ClosedLoop(scene, LoopSettings(truth_tracking=True, controller={'tracking_timeout': 1.0}))
+    track = loop._track
+    lost = {}
+
+    def cut():
+        if loop.truth.depth > 0.01:
+            lost.setdefault('t', loop.t)
+            return None, 'not_found'
+        return track()
+
+    loop._track = cut
+    r = loop.run()
+    assert r['exit_reason'].startswith('tracking lost: no tracked tip (tracker: not_found)'), r['exit_reason']
+    L = loop.log
+    t, depth, phase = np.array(L['t']), np.array(L['depth']), L['phase']
+    pre = depth[[p == 'pre_insert' for p in phase]]
+    assert pre.size and pre.max() < 5e-3 + 1e-4
+    first_steer = phase.index('steer')
+    assert 5e-3 - 1e-4 <= depth[first_steer] <= 5e-3 + 1e-4
+    assert set(phase[:first_steer]) == {'pre_insert'}
+    after = [p for ti, p in zip(t, phase) if ti >= lost['t']]
+    assert set(after[:-1]) == {'hold'} and after[-1] == 'done', set(after)
+    dt = 1.0 / scene.cameras.rate_hz
+    assert 1.0 - 1e-6 <= t[-1] - lost['t'] + dt <= 1.0 + 2 * dt, (t[-1], lost['t'])
+    assert not np.any(L['twist'][-1])
