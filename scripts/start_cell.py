@@ -17,9 +17,13 @@ every node is on the graph and every contract topic is flowing, enables the robo
 driver itself refuses while one of the cell's nodes is missing from its graph),
 prints the progress once a second (depth, lateral error to the target, K_T estimate,
 controller phase), and ends when the controller reports the scene done (tip past the
-target plane or at its depth cap), after --duration, on Ctrl+C / SIGTERM, or when a
-node dies. A dead node is seen within 20 ms (its process is a child of this script):
-the robot is stopped at once (~/stop over a service client matched at start-up) and
+target plane, at its depth cap, tracking lost, ...), when the phantom reports a failure
+of its physics (``solver_failures`` in its diagnostics), on an operator stop (the
+driver's ``/viper_driver/stop`` called by anyone: its diagnostics say it is disabled; or
+the supervisor's own ``/cell_supervisor/stop``, std_srvs/Trigger, which stops the robot
+and ends the run), after --duration, on Ctrl+C / SIGTERM, or when a node dies. A dead
+node is seen within 20 ms (its process is a child of this script): the robot is stopped
+at once (~/stop over a service client matched at start-up) and
 the node named; the controller stopping and the driver's watchdog (commands older than
 0.1 s) stop it too. A dead recorder does not end the run: it is reported, the bag is
 recoverable up to its last flushed chunk (``scripts/record.py BAG --recover NEW_BAG``,
@@ -36,7 +40,14 @@ refuses a parameter it does not declare or a value of the wrong type or out of r
 (exit code 2 with the parameter named), which start_cell reports as a configuration
 error. Nothing is overwritten. The final lateral and axial errors of the true tip against
 the target are printed and written with --json (keys lateral_mm, axial_mm,
-exit_reason, ...; valid JSON: a value not known, or not finite, is null).
+exit_reason, outcome, exit_code, outcome_detail, ...; valid JSON: a value not known, or
+not finite, is null).
+
+The outcome of a run is sim_phantom.outcome's, the rule of run_experiment and
+paper_table: ``reached`` only when the controller passed the target plane and the true
+tip is within the scene's ``target_tolerance`` (default 0.5 mm lateral, 0.2 mm axial);
+``exit_reason`` holds the controller's words (``scene done: ...``) or what else ended
+the run, ``outcome_detail`` why (with the errors).
 
 What the supervisor reads (the true tip, the target, K_T, /diagnostics) it checks as the
 nodes check their inputs: junk (NaN, infinite or absurd numbers, the wrong frame, K_T <=
@@ -45,11 +56,12 @@ once a second per input), the last good value kept, and counted in the JSON
 (``refused_inputs``); the live progress and the final errors use the good values only.
 
 Exit codes:
-  0  the scene ran to its end (done) or to --duration
-  2  bad arguments or configuration (scene, params file, record folder exists)
-  3  the graph did not come up (a node or a contract topic missing in time)
-  4  a node died during the run (its name and last log lines are printed)
+  2   bad arguments or configuration (scene, params file, record folder exists)
+  3   the graph did not come up (a node or a contract topic missing in time)
+  4   a node died during the run (its name and last log lines are printed)
   130 interrupted (Ctrl+C / SIGTERM)
+  and the run's outcome (sim_phantom.outcome; --duration ran out: timeout):
+{codes}
 """
 
 from __future__ import annotations
@@ -69,11 +81,15 @@ import time
 import numpy as np
 
 from needle_model import inputs, jsonsafe
+from sim_phantom import outcome as outcomes
 
+__doc__ = __doc__.replace('{codes}', outcomes.exit_codes_text())
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / 'scripts'))
 
 EXIT_OK, EXIT_CONFIG, EXIT_STARTUP, EXIT_NODE_DIED, EXIT_INTERRUPTED = 0, 2, 3, 4, 130
+#: the outcome names of the runs that never got to one (sim_phantom.outcome.CELL_EXIT_CODES)
+CELL_OUTCOMES = {code: name for name, code in outcomes.CELL_EXIT_CODES.items()}
 STRATEGIES = ('none', 'tip', 'base', 'fused')
 
 # name, python module, executable (console script) -- one process each
@@ -349,7 +365,7 @@ LOG_THROTTLE_S = 1.0
 #: diagnostic levels (diagnostic_msgs/DiagnosticStatus: OK, WARN, ERROR, STALE)
 DIAG_LEVELS = (0, 1, 2, 3)
 #: status values the supervisor reads as numbers: (status name, key)
-DIAG_NUMBERS = (('sim_phantom', 'depth_mm'),)
+DIAG_NUMBERS = (('sim_phantom', 'depth_mm'), ('sim_phantom', 'solver_failures'))
 DIAG_NUMBER_MAX = inputs.MAX_COORDINATE * 1e3  # mm
 
 
@@ -365,6 +381,12 @@ class Monitor:
     ``refused`` (per topic), logged with the topic and the reason (throttled: at most one
     line per input every ``LOG_THROTTLE_S``), and the last good value kept. A callback
     that raises anyway is logged and its input dropped (``common_node.guarded``).
+
+    What ends a run from outside, read here: ``operator_stop`` (why, or None) is set by
+    the node's own ``~/stop`` (std_srvs/Trigger) or by the driver's status saying it is
+    disabled after it was seen enabled (someone called ``/viper_driver/stop``);
+    ``world_failure`` (the phantom's message, or None) once the phantom's status counts
+    a solver failure.
     """
 
     def __init__(self, controller_name='needle_controller', frame: str = 'world'):
@@ -390,6 +412,9 @@ class Monitor:
         self.target = None
         self.k_t = None
         self.depth_mm = None  # the phantom's insertion depth (mm), from its status
+        self.operator_stop: str | None = None
+        self.world_failure: str | None = None
+        self.driver_enabled_seen = False
         self.diag: dict[str, dict] = {}
         self.ctrl = controller_name
         n = self.node
@@ -414,6 +439,15 @@ class Monitor:
         self._clients = {
             name: n.create_client(Trigger, name) for name in ('/viper_driver/enable', '/viper_driver/stop')
         }
+        n.create_service(Trigger, '~/stop', self._on_stop)
+
+    def _on_stop(self, request, response):
+        """``~/stop``: the run ends as an operator stop (the robot is stopped first)."""
+        if self.operator_stop is None:
+            self.operator_stop = 'operator stop: /cell_supervisor/stop called'
+        self.log.warning(f'{self.operator_stop}: stopping the robot and ending the run')
+        response.success, response.message = True, 'stopping: the robot is stopped and the run ends'
+        return response
 
     def _count(self, topic):
         self.seen[topic] = self.seen.get(topic, 0) + 1
@@ -468,6 +502,17 @@ class Monitor:
             self.diag[st.name] = status
             if st.name == 'sim_phantom' and 'depth_mm' in status:
                 self.depth_mm = float(status['depth_mm'])
+            if st.name == 'sim_phantom' and float(status.get('solver_failures', 0)) > 0:
+                if self.world_failure is None:
+                    self.world_failure = f"the phantom's physics failed: {status['message']}"
+            if st.name == 'viper_driver':
+                if status.get('enabled') == 'true':
+                    self.driver_enabled_seen = True
+                elif status.get('enabled') == 'false' and self.driver_enabled_seen:
+                    if self.operator_stop is None:
+                        self.operator_stop = (
+                            f'operator stop: the driver was stopped and disabled ({status["message"]})'
+                        )
 
     def _status(self, st) -> tuple[str, dict]:
         """(why refused or '', the status as a dict) of one DiagnosticStatus."""
@@ -631,6 +676,7 @@ def main(argv=None) -> int:
         return any(p.name == name and p.alive() for p in procs)
 
     t_start = time.monotonic()
+    ended = None  # (ended_by, words) of sim_phantom.outcome.classify once the run got to an end
     try:
         # ------------------------------------------------------------ start processes
         if args.record:
@@ -798,12 +844,23 @@ def main(argv=None) -> int:
                 summary['exit_reason'] = f'interrupted ({signal.Signals(stop_requested["sig"]).name})'
                 code = EXIT_INTERRUPTED
                 break
+            if mon.world_failure:
+                summary['exit_reason'] = mon.world_failure
+                ended = ('world', mon.world_failure)
+                break
+            if mon.operator_stop:
+                summary['exit_reason'] = mon.operator_stop
+                ended = ('operator', mon.operator_stop)
+                break
             ctrl = mon.diag.get('needle_controller', {})
             if ctrl.get('done') == 'true' or ctrl.get('phase') == 'done':
-                summary['exit_reason'] = f'scene done: {ctrl.get("reason") or ctrl.get("message", "")}'
+                words = ctrl.get('reason') or ctrl.get('message', '')
+                summary['exit_reason'] = f'scene done: {words}'
+                ended = ('controller', words)
                 break
             if args.duration > 0 and time.monotonic() - t_run >= args.duration:
                 summary['exit_reason'] = f'duration {args.duration:g} s reached'
+                ended = ('timeout', summary['exit_reason'])
                 break
             if not args.quiet and time.monotonic() >= next_print:
                 next_print += 1.0
@@ -835,6 +892,15 @@ def main(argv=None) -> int:
                 summary.setdefault('unclean_exits', {})[p.name] = p.popen.returncode
         if summary['exit_reason'] is None:
             summary['exit_reason'] = 'stopped'
+        if ended is not None and code == EXIT_OK:
+            tol = outcomes.Tolerance(**scene.target_tolerance)
+            result = outcomes.classify(ended[1], summary['lateral_mm'], summary['axial_mm'], tol, ended[0])
+            summary.update(result.as_dict())
+            summary['target_tolerance'] = tol.as_dict()
+            code = result.exit_code
+        else:
+            summary['outcome'] = CELL_OUTCOMES.get(code, 'stopped')
+            summary['outcome_detail'] = summary['exit_reason']
         summary['exit_code'] = code
         summary = jsonsafe.finite_or_none(summary)  # no NaN/Infinity, printed or written
         print_summary(summary)
@@ -861,7 +927,11 @@ def print_summary(s: dict) -> None:
     ax = f'{s["axial_mm"]:.2f} mm' if s.get('axial_mm') is not None else 'n/a'
     print(
         f'start_cell: {s["exit_reason"]}; final lateral error {lat}, axial {ax} '
-        f'(true tip vs target), K_T estimate {s.get("k_t_estimate")}, exit code {s.get("exit_code")}',
+        f'(true tip vs target), K_T estimate {s.get("k_t_estimate")}',
+        flush=True,
+    )
+    print(
+        f'start_cell: outcome {s.get("outcome")} (exit code {s.get("exit_code")}): {s.get("outcome_detail")}',
         flush=True,
     )
 

@@ -10,7 +10,10 @@ output is always valid JSON.
   /diagnostics) while start_cell runs the short scene: the live lines and the final
   ``--json`` stay finite (a strict parser reads the JSON), the final errors agree with
   the ones computed here from the phantom's own messages, every junk input is refused
-  with a throttled log line naming its topic, and the run goes on.
+  with a throttled log line naming its topic, and the run goes on; the run, cut by
+  ``--duration``, ends as a ``timeout`` (sim_phantom.outcome) with its exit code;
+* an operator stop on a real graph: ``/viper_driver/stop`` or ``/cell_supervisor/stop``
+  called from outside mid-insertion ends the run as ``operator stop`` with its exit code.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ from std_msgs.msg import Float64
 from needle_model import inputs, jsonsafe
 from needle_model.common_node import LATCHED
 from needle_model.edge import pose_array_cdr, quaternion_to_matrix
+from sim_phantom.outcome import EXIT_CODES
 
 pytestmark = pytest.mark.filterwarnings('ignore:module .sre_:DeprecationWarning')
 
@@ -361,12 +365,15 @@ def test_junk_on_every_supervisor_input_never_reaches_its_progress_or_json(tmp_p
                 proc.wait(10)
         probe.close()
     text = out_path.read_text(errors='replace')
-    assert proc.returncode == 0, text
     assert 'Traceback' not in text, text
 
-    # --- the final summary: strict JSON, finite errors, the junk counted
+    # --- the final summary: strict JSON, finite errors, the junk counted; the short
+    # scene takes ~35 s to its target: --duration cuts it, an honest timeout
     summary = strict_json(summary_path.read_text())
-    assert 'duration' in summary['exit_reason'] or 'scene done' in summary['exit_reason'], summary
+    assert proc.returncode == EXIT_CODES['timeout'], text
+    assert summary['outcome'] == 'timeout' and summary['exit_code'] == EXIT_CODES['timeout'], summary
+    assert 'duration' in summary['exit_reason'], summary
+    assert f'outcome timeout (exit code {EXIT_CODES["timeout"]})' in text
     for key in ('lateral_mm', 'axial_mm', 'depth_mm', 'k_t_estimate', 'run_s'):
         assert isinstance(summary[key], float) and math.isfinite(summary[key]), (key, summary)
     assert 1.0 <= summary['k_t_estimate'] <= 1e9
@@ -401,3 +408,79 @@ def test_junk_on_every_supervisor_input_never_reaches_its_progress_or_json(tmp_p
         f'\nsupervisor: junk sent {sent}; refused {refused}; lateral {summary["lateral_mm"]:.3f} mm '
         f'(here {lat:.3f}), axial {summary["axial_mm"]:.3f} mm (here {ax:.3f}); {len(live)} live lines'
     )
+
+
+# --------------------------------------------------------------------------- an operator stop
+
+
+@pytest.mark.parametrize('service', ['/viper_driver/stop', '/cell_supervisor/stop'])
+def test_an_external_stop_mid_run_ends_it_as_operator_stop(tmp_path, service):
+    """start_cell on the short scene; once the needle is 3 mm in, ``service`` is called
+    from outside (std_srvs/Trigger): the run ends within seconds as ``operator stop``,
+    its exit code, the robot stopped, the errors of the true tip when it stopped."""
+    from std_srvs.srv import Trigger
+
+    domain = domain_id()
+    out_path, summary_path = tmp_path / 'start_cell.out', tmp_path / 'summary.json'
+    probe = Probe(domain, 'operator_stop_probe')
+    depth = {'mm': 0.0}
+
+    def on_diag(m):
+        for st in m.status:
+            for kv in st.values:
+                if st.name == 'sim_phantom' and kv.key == 'depth_mm':
+                    depth['mm'] = float(kv.value)
+
+    probe.node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 50)
+    with open(out_path, 'wb') as out:
+        proc = subprocess.Popen(
+            [
+                sys.executable,
+                str(START_CELL),
+                '--scene',
+                str(SHORT),
+                '--domain-id',
+                str(domain),
+                '--json',
+                str(summary_path),
+                '--log-dir',
+                str(tmp_path / 'logs'),
+                '--quiet',
+            ],
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            env=graph_env(domain),
+            start_new_session=True,
+            cwd=str(ROOT),
+        )
+    try:
+        probe.wait_until(lambda: proc.poll() is not None or depth['mm'] >= 3.0, 240.0, 'the needle 3 mm in')
+        assert proc.poll() is None, out_path.read_text()
+        res = probe.call(Trigger, service, timeout=10.0)
+        assert res.success, res.message
+        t_stop = time.monotonic()
+        probe.wait_until(lambda: proc.poll() is not None, 60.0, 'start_cell to end')
+        ended_s = time.monotonic() - t_stop
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGINT)
+            try:
+                proc.wait(30)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait(10)
+        probe.close()
+    text = out_path.read_text(errors='replace')
+    assert 'Traceback' not in text, text
+    assert proc.returncode == EXIT_CODES['operator stop'], text
+    summary = strict_json(summary_path.read_text())
+    assert summary['outcome'] == 'operator stop', summary
+    assert summary['exit_code'] == EXIT_CODES['operator stop'], summary
+    assert summary['exit_reason'].startswith('operator stop:'), summary
+    assert ('driver was stopped' if service.startswith('/viper') else 'cell_supervisor/stop') in summary[
+        'exit_reason'
+    ], summary
+    # stopped mid-insertion, the target 30 mm deep still ahead
+    assert 3.0 <= summary['depth_mm'] < 25.0 and summary['axial_mm'] > 5.0, summary
+    assert f'outcome operator stop (exit code {EXIT_CODES["operator stop"]})' in text
+    print(f'\n{service}: start_cell ended {ended_s:.1f} s after the stop, {summary["exit_reason"]}')
