@@ -484,3 +484,42 @@ def test_an_external_stop_mid_run_ends_it_as_operator_stop(tmp_path, service):
     assert 3.0 <= summary['depth_mm'] < 25.0 and summary['axial_mm'] > 5.0, summary
     assert f'outcome operator stop (exit code {EXIT_CODES["operator stop"]})' in text
     print(f'\n{service}: start_cell ended {ended_s:.1f} s after the stop, {summary["exit_reason"]}')
+
+
+def test_the_supervisor_reads_a_stop_and_a_world_failure_off_the_diagnostics(monkeypatch):
+    """start_cell's Monitor fed constructed /diagnostics (its callback called directly):
+    the driver disabled counts as an operator stop only once it was seen enabled (it
+    starts disabled); the phantom's solver_failures > 0 is a world failure, a junk count
+    refused; its own ~/stop sets the operator stop."""
+    from std_srvs.srv import Trigger
+
+    env = graph_env(domain_id())
+    for k, v in env.items():
+        if k.startswith(('ROS_', 'FASTDDS', 'FASTRTPS')):
+            monkeypatch.setenv(k, v)
+    cell = load_script('start_cell_monitor', START_CELL)
+    mon = cell.Monitor()
+    try:
+
+        def driver(enabled):
+            return _status('viper_driver', 0, enabled=enabled, status='ok')
+
+        mon._diag(driver('false'))  # the start state, before ~/enable
+        assert mon.operator_stop is None
+        mon._diag(driver('true'))
+        assert mon.operator_stop is None
+        mon._diag(driver('false'))
+        assert mon.operator_stop == 'operator stop: the driver was stopped and disabled (junk)'
+
+        mon._diag(_status('sim_phantom', 0, depth_mm='3.0', solver_failures='0'))
+        assert mon.world_failure is None and mon.depth_mm == 3.0
+        mon._diag(_status('sim_phantom', 2, depth_mm='3.0', solver_failures='nan'))
+        assert mon.world_failure is None and mon.refused['/diagnostics'] == 1
+        mon._diag(_status('sim_phantom', 2, depth_mm='3.5', solver_failures='1'))
+        assert mon.world_failure == "the phantom's physics failed: junk"
+
+        mon.operator_stop = None
+        res = mon._on_stop(Trigger.Request(), Trigger.Response())
+        assert res.success and mon.operator_stop == 'operator stop: /cell_supervisor/stop called'
+    finally:
+        mon.close()
