@@ -10,9 +10,12 @@ stereo_tracker:
     queue_size: 2                 # stereo pairs waiting for processing (drop-oldest)
     diagnostics_period: 1.0       # s between /diagnostics status messages
     pairing_tolerance: 0.002            # max stamp difference of a left/right pair (s) [0, 1]
-    search_half_width: 0.012            # lateral search range around the insertion axis (m) [0.0001, 0.1]
+    search_half_width: 0.012            # lateral search range around the insertion axis before a track (m) [0.0001, 0.1]
     above_entry: 0.008                  # needle shaft above the entry followed for robustness (m) [0, 0.1]
     entry_tolerance: 0.006              # max needle distance from the projected entry (m) [0.0001, 0.05]; 3 mm lost the paper_shifted fused run (36 % tracked)
+    follow_margin: 0.006                # lateral margin around the predicted needle searched while tracking (m; grows with each miss) [0.0001, 0.05]
+    reacquire_half_width: 0.03          # half-width around the insertion axis searched to re-acquire a lost needle (m) [0.0001, 0.1]
+    reacquire_after: 3                  # frames without the needle before the whole region is searched [1, 1000]
     min_contrast: 20.0                  # min needle darkness (grey levels) [1, 255]
     min_snr: 6.0                        # min ridge response / noise [2, 100]
     max_gap: 2                          # missing rows tolerated while following the needle [0, 20]
