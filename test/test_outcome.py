@@ -139,6 +139,24 @@ def test_closed_loop_writes_a_world_failure_result_when_the_truth_physics_fails(
     json.loads(json.dumps(res, allow_nan=False))
 
 
+def test_closed_loop_ends_a_tracking_loss_as_tracking_lost():
+    """The tracker's answer cut past 10 mm depth (truth tracking): the controller's
+    tracking_timeout ends the run, and the outcome is tracking lost, not a timeout."""
+    from sim_phantom.closed_loop import ClosedLoop, LoopSettings
+    from sim_phantom.scene import load_scene
+
+    loop = ClosedLoop(
+        load_scene(SCENES / 'short.yaml'),
+        LoopSettings(truth_tracking=True, max_time=60.0, controller={'tracking_timeout': 1.0}),
+    )
+    track = loop._track
+    loop._track = lambda: (None, 'not_found') if loop.truth.depth > 0.01 else track()
+    res = loop.run()
+    assert res['outcome'] == 'tracking lost' and res['exit_code'] == EXIT_CODES['tracking lost'], res
+    assert res['exit_reason'].startswith('tracking lost:'), res['exit_reason']
+    assert res['axial_mm'] > 15.0  # stopped near 10 mm of the 30
+
+
 def test_closed_loop_names_max_time_a_timeout():
     from sim_phantom.closed_loop import ClosedLoop, LoopSettings
     from sim_phantom.scene import load_scene
