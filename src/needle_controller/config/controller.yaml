@@ -27,6 +27,8 @@ needle_controller:
     max_linear: 0.05           # m/s, a faster twist is refused (zero twist)
     max_angular: 1.0           # rad/s
     max_depth: 0.09            # m, stop at this depth
+    pre_insert: 0.005          # m, straight insertion before steering (the paper's protocol) [0, 0.03]
+    tracking_timeout: 3.0      # s in the tissue without a tracked tip: the run ends, tracking lost (0, 60]
     max_axis_mismatch_deg: 30.0
     frame_id: world
     base_frame: needle_base
