@@ -325,7 +325,11 @@ def bench_once(scene: str, speed: float, rate: float, executor: str, overrides: 
                     pass
             t_cpu1 = time.monotonic()
         cell_out, _ = cell.communicate(timeout=120)
-        if cell.returncode != 0:
+        from sim_phantom.outcome import EXIT_CODES
+
+        if cell.returncode not in EXIT_CODES.values():
+            # the cell did not run (configuration, start-up, a dead node): no measurement;
+            # any judged outcome of the insertion (reached, missed, ...) is a measured run
             tail = '\n'.join((cell_out or '').strip().splitlines()[-10:])
             raise SystemExit(f'start_cell exited with {cell.returncode}:\n{tail}')
     finally:

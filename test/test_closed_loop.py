@@ -37,7 +37,7 @@ def fused_shifted():
 
 def test_fused_reaches_a_shifted_target(fused_shifted):
     r = fused_shifted
-    assert r['exit_reason'].startswith('target reached'), r['exit_reason']
+    assert r['exit_reason'].startswith('target plane passed'), r['exit_reason']
     assert r['lateral_mm'] <= 1.0 and abs(r['axial_mm']) <= 1.0, (r['lateral_mm'], r['axial_mm'])
     lo, hi = r['j6_range_deg']
     assert -360.0 < lo and hi < 360.0  # the wrist never reached a limit
@@ -45,7 +45,7 @@ def test_fused_reaches_a_shifted_target(fused_shifted):
 
 def test_none_misses_the_shifted_target():
     r = ClosedLoop(short_scene(SHIFT), LoopSettings(strategy='none', truth_tracking=True)).run()
-    assert r['exit_reason'].startswith('target reached'), r['exit_reason']
+    assert r['exit_reason'].startswith('target plane passed'), r['exit_reason']
     assert r['lateral_mm'] > 2.0, r['lateral_mm']
 
 
@@ -84,7 +84,7 @@ def test_images_short_run_reaches_the_target():
     scene = short_scene()
     loop = ClosedLoop(scene, LoopSettings(strategy='fused', truth_tracking=False))
     r = loop.run()
-    assert r['exit_reason'].startswith('target reached'), r['exit_reason']
+    assert r['exit_reason'].startswith('target plane passed'), r['exit_reason']
     assert r['lateral_mm'] <= 1.0 and abs(r['axial_mm']) <= 1.0, (r['lateral_mm'], r['axial_mm'])
     assert r['tracking_ok_fraction'] > 0.9
     # the tracker took over from the odometry tip shortly after the entry

@@ -327,8 +327,10 @@ def faulty_run(tmp_path_factory):
 
 def test_the_killed_recorder_leaves_the_cell_running_and_a_recoverable_bag(faulty_run):
     r = faulty_run
-    assert r['rc'] == 0, r['out']
     s = r['summary']
+    # the scene ran to its end and was judged (its error is test_random_drops's): the
+    # recorder's death changed neither
+    assert s.get('outcome') in ('reached', 'missed') and r['rc'] == s['exit_code'], r['out']
     assert 'scene done' in s['exit_reason'], s
     assert s['recorder_died']['exit_code'] == -signal.SIGKILL
     assert 'recorder died' in r['out'] and '--recover NEW_BAG' in r['out']

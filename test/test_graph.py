@@ -182,7 +182,8 @@ def test_every_contract_topic_has_its_type_and_rate(graph_run):
     Downstream, what holds at any load: the tracker keeps at least every other frame,
     the model update follows every tracked frame, the controller computes a twist for
     every tracked tip."""
-    assert graph_run['rc'] == 0, graph_run['stdout'][-3000:]
+    # the scene ran to its end (its accuracy is the next test's)
+    assert graph_run['result'].get('outcome') in ('reached', 'missed'), graph_run['stdout'][-3000:]
     times = bag_times(graph_run['bag'])
     t0 = min(v[0] for v in times.values())
     t1 = max(v[-1] for v in times.values())

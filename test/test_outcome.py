@@ -16,7 +16,7 @@ from sim_phantom.outcome import DEFAULT_TOLERANCE, EXIT_CODES, Tolerance, classi
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / 'config' / 'scenes'
-PLANE = 'target reached: the tip passed the target plane'  # the controller core's words
+PLANE = 'target plane passed: the tip is past the target plane'  # the controller core's words
 
 
 # ------------------------------------------------------------------------------ the table
@@ -192,7 +192,7 @@ def strict_json(text):
 def test_run_experiment_a_missed_run_exits_missed(tmp_path):
     """The uncontrolled (``none``) insertion of the shifted paper scene, its target 30 mm
     deep instead of 80 (the same 10 mm offset): the tip passes the target plane ~10 mm
-    off, which the controller calls "target reached"; the outcome says missed."""
+    off, which the controller calls "target plane passed"; the outcome says missed."""
     d = yaml.safe_load((SCENES / 'paper_shifted.yaml').read_text())
     d['target'] = [0.46, 0.0, 0.19]
     scene = tmp_path / 'shifted_30mm.yaml'

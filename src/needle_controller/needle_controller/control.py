@@ -753,7 +753,7 @@ class HybridController:
         if self.done:
             return self._finish(out, self.done_reason)
         if p_tar[2] <= 0.0:
-            return self._finish(out, 'target reached: the tip passed the target plane')
+            return self._finish(out, 'target plane passed: the tip is past the target plane')
         if depth >= cfg.max_depth:
             return self._finish(out, f'maximum depth {cfg.max_depth * 1e3:.1f} mm reached')
         if not moving:

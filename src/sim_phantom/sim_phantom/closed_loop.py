@@ -445,9 +445,13 @@ def plot_result(result: dict, path) -> None:
     fig, axs = plt.subplots(3, 1, figsize=(7, 7), sharex=True)
     axs[0].plot(s['t'], s['lateral_mm'], label='lateral distance target - tip axis')
     axs[0].set_ylabel('mm')
+
+    def mm(v):
+        return 'unknown' if v is None else f'{v:.2f} mm'
+
     axs[0].set_title(
-        f'{result["scene"]}, {result["strategy"]}: final lateral '
-        f'{result["lateral_mm"]:.2f} mm, axial {result["axial_mm"]:.2f} mm'
+        f'{result["scene"]}, {result["strategy"]}: {result.get("outcome", "")}, final lateral '
+        f'{mm(result["lateral_mm"])}, axial {mm(result["axial_mm"])}'
     )
     axs[0].legend(fontsize=8)
     axs[1].plot(s['t'], s['k_t'], label='K_T estimate')

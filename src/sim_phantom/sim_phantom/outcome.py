@@ -99,7 +99,7 @@ REASON_PREFIXES = (
     ('unreachable', UNREACHABLE),
 )
 #: done reasons that say the controller's tip passed the target plane
-PLANE_PASSED = ('target reached', 'passed the target plane')
+PLANE_PASSED = ('target plane passed', 'passed the target plane', 'target reached')
 #: done reasons of the controller's depth cap
 DEPTH_CAP = ('maximum depth',)
 
