@@ -229,7 +229,15 @@ def scene_parameters(scene, scene_path, strategy: str, plan=None) -> dict:
             'needle_diameter': nd.d_out,
         },
         'model_update': {'insertion_point': point, 'insertion_direction': direction, **needle},
-        'needle_controller': {'strategy': strategy, 'max_depth': scene.physics.max_depth, **needle},
+        # the scene's controller block as the in-process loop takes it (closed_loop): its
+        # settings (numbers as doubles, the parameters' type), the strategy chosen, the
+        # physics' depth unless the block sets one
+        'needle_controller': {
+            'max_depth': scene.physics.max_depth,
+            **{k: float(v) for k, v in scene.controller.items() if k != 'strategy'},
+            'strategy': strategy,
+            **needle,
+        },
     }
     if plan is not None and (scene.model_request or {}).get('tolerance_mm') is not None:
         for name in ('model_update', 'needle_controller'):
@@ -602,6 +610,12 @@ def main(argv=None) -> int:
         strategy = args.strategy or scene.controller.get('strategy', 'fused')
         if strategy not in STRATEGIES:
             raise ConfigProblem(f'scene controller.strategy = {strategy!r}: allowed {", ".join(STRATEGIES)}')
+        from needle_controller.control import ConfigError, ControllerConfig
+
+        try:  # the scene's controller block, checked as the in-process loop checks it
+            ControllerConfig.from_dict({**scene.controller, 'strategy': strategy})
+        except ConfigError as e:
+            raise ConfigProblem(f'scene controller: {e}') from None
         if not pathlib.Path(args.params).is_file():
             raise ConfigProblem(f'--params {args.params}: no such file')
         check_params_file(args.params)

@@ -82,7 +82,32 @@ SCENES = {
         lambda d: d.__setitem__('target', [0.45, 0.0, 0.05]),
         'target: [0.45, 0.0, 0.05] is outside the phantom box',
     ),
+    'controller setting unknown': (
+        lambda d: d.__setitem__('controller', {'l_cd': 0.01}),
+        'scene controller: unknown controller setting(s) l_cd',
+    ),
+    'controller setting out of range': (
+        lambda d: d.__setitem__('controller', {'pre_insert': 0.5}),
+        'scene controller: pre_insert = 0.5 is invalid',
+    ),
 }
+
+
+def test_the_scene_controller_block_reaches_the_controller_node_as_in_process(tmp_path):
+    """What the in-process loop gives ControllerConfig (closed_loop: the scene's block,
+    the physics' depth unless it sets one) is what start_cell gives the node, numbers as
+    doubles (the parameters' type)."""
+    import start_cell as sc
+
+    from sim_phantom.scene import load_scene
+
+    path = scene_variant(tmp_path, lambda d: d.__setitem__('controller', {'pre_insert': 0, 'l_dc': 0.012}))
+    params = sc.scene_parameters(load_scene(path), path, 'fused')['needle_controller']
+    assert params['pre_insert'] == 0.0 and isinstance(params['pre_insert'], float)
+    assert params['l_dc'] == 0.012 and params['strategy'] == 'fused'
+    assert params['max_depth'] == load_scene(path).physics.max_depth
+    deep = scene_variant(tmp_path, lambda d: d.__setitem__('controller', {'max_depth': 0.05}))
+    assert sc.scene_parameters(load_scene(deep), deep, 'tip')['needle_controller']['max_depth'] == 0.05
 
 
 @pytest.mark.parametrize('case', SCENES)
