@@ -113,9 +113,10 @@ def _driver_for(scene: Scene):
 class _RoiRenderer:
     """The stereo pair as the tracker sees it, at a fraction of the cost.
 
-    The tracker's detector reads only its strip's bounding box in each image
-    (``ViewGeometry.roi``, about 105 x 445 px of 640 x 480 in the shipped scenes). Inside
-    that box (plus a 2 px margin) every pixel is what ``StereoRenderer`` gives: static
+    The tracker's detector reads only the box of the band it searches in each image this
+    frame (``StereoTracker.read_roi``: around the predicted needle while tracking, the
+    whole re-acquire region when lost; about 105 x 445 px of 640 x 480 on the axis in the
+    shipped scenes). Inside that box (plus a 2 px margin) every pixel is what ``StereoRenderer`` gives: static
     background with the box edges, the needle's exact area coverage, fresh Gaussian
     noise (``cv2.randn`` reseeded by one draw of the loop's generator per image),
     rounded and clipped. Outside it the image holds the noise-free static background
@@ -127,23 +128,20 @@ class _RoiRenderer:
     pair."""
 
     def __init__(self, renderer: StereoRenderer, tracker):
-        self.renderer = renderer
+        self.renderer, self.tracker = renderer, tracker
         self.cams = (renderer.left, renderer.right)
-        self.rois, self.out = [], []
-        for side, cr in zip(('left', 'right'), self.cams):
-            H, W = cr.static.shape
-            g = tracker._geometry(side)
-            if g.ok:
-                x0, x1, y0, y1 = g.roi
-                x0, y0 = max(x0 - 2, 0), max(y0 - 2, 0)
-                x1, y1 = min(x1 + 2, W - 1), min(y1 + 2, H - 1)
-            else:
-                x0, x1, y0, y1 = 0, W - 1, 0, H - 1
-            self.rois.append((slice(y0, y1 + 1), slice(x0, x1 + 1)))
-            self.out.append(np.clip(cr.static + 0.5, 0, 255).astype(np.uint8))
-        self.noise = [
-            np.empty((r[0].stop - r[0].start, r[1].stop - r[1].start), np.float32) for r in self.rois
-        ]
+        self.out = [np.clip(cr.static + 0.5, 0, 255).astype(np.uint8) for cr in self.cams]
+
+    def _roi(self, side: str, cr, stamp: float) -> tuple:
+        """The rows and columns a frame at ``stamp`` is read in (the tracker's
+        ``read_roi``: the band it searches this frame), plus a 2 px margin; the whole
+        image when the view is not usable."""
+        H, W = cr.static.shape
+        box = self.tracker.read_roi(side, stamp)
+        if box is None:
+            return slice(0, H), slice(0, W)
+        x0, x1, y0, y1 = box
+        return slice(max(y0 - 2, 0), min(y1 + 2, H - 1) + 1), slice(max(x0 - 2, 0), min(x1 + 2, W - 1) + 1)
 
     def _points(self, ph):
         m = ph.model
@@ -161,12 +159,14 @@ class _RoiRenderer:
                     break
         return m.point_at(s[k0:])
 
-    def render(self, ph, rng):
+    def render(self, ph, rng, stamp: float):
         pts = self._points(ph)
         images = []
-        for cr, roi, noise, out in zip(self.cams, self.rois, self.noise, self.out):
+        for side, cr, out in zip(('left', 'right'), self.cams, self.out):
+            roi = self._roi(side, cr, stamp)
             f = cr._compose(pts)[roi]
             if cr.noise_std > 0.0:
+                noise = np.empty(f.shape, np.float32)
                 cv2.setRNGSeed(int(rng.integers(0, 2**31 - 1)))
                 cv2.randn(noise, 0.0, cr.noise_std)
                 f = f + noise
@@ -289,7 +289,7 @@ class ClosedLoop:
         from stereo_tracker.pairing import Frame
 
         if self.roi is not None:
-            left, right = self.roi.render(ph, self.rng)
+            left, right = self.roi.render(ph, self.rng, self.t)
         else:
             left, right = self.renderer.render(ph.shape_points(5e-4), self.rng)
         res = self.tracker.process(Frame(left, 'mono8', self.t), Frame(right, 'mono8', self.t))
