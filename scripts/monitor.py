@@ -21,23 +21,8 @@ import sys
 import time
 from collections import deque
 
-CONTRACT = (
-    '/stereo/left/image_raw',
-    '/stereo/right/image_raw',
-    '/stereo/left/camera_info',
-    '/stereo/right/camera_info',
-    '/needle/tracked/shape',
-    '/needle/tracked/tip',
-    '/needle/model/springs',
-    '/needle/model/stiffness',
-    '/needle/model/shape',
-    '/needle/target',
-    '/viper/cmd_twist',
-    '/viper/needle_base_pose',
-    '/joint_states',
-    '/diagnostics',
-    '/phantom/needle_truth',
-)
+from needle_model.edge import CONTRACT_TOPICS
+
 LEVELS = {0: 'OK', 1: 'WARN', 2: 'ERROR', 3: 'STALE'}
 
 
@@ -127,7 +112,7 @@ def main(argv=None) -> int:
     ap.add_argument('--period', type=float, default=1.0)
     ap.add_argument('--once', type=float, default=0.0, help='watch S seconds, print once, exit')
     ap.add_argument('--json', default='')
-    ap.add_argument('--topics', nargs='+', default=list(CONTRACT))
+    ap.add_argument('--topics', nargs='+', default=list(CONTRACT_TOPICS))
     args = ap.parse_args(argv)
     if args.domain_id is not None:
         os.environ['ROS_DOMAIN_ID'] = str(args.domain_id)

@@ -72,25 +72,10 @@ import sys
 import time
 from collections import deque
 
+from needle_model.edge import CONTRACT_TOPICS
+
 TYPE_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*/msg/[A-Za-z][A-Za-z0-9_]*$')
 
-CONTRACT_TOPICS = (
-    '/stereo/left/image_raw',
-    '/stereo/right/image_raw',
-    '/stereo/left/camera_info',
-    '/stereo/right/camera_info',
-    '/needle/tracked/shape',
-    '/needle/tracked/tip',
-    '/needle/model/springs',
-    '/needle/model/stiffness',
-    '/needle/model/shape',
-    '/needle/target',
-    '/viper/cmd_twist',
-    '/viper/needle_base_pose',
-    '/joint_states',
-    '/diagnostics',
-    '/phantom/needle_truth',
-)
 #: recorded by default besides the contract topics (RViz markers of the model update, 5 Hz)
 EXTRA_TOPICS = ('/needle/model/markers',)
 DEFAULT_TOPICS = CONTRACT_TOPICS + EXTRA_TOPICS

@@ -348,7 +348,7 @@ class Soak:
     def open_window(self, timeout=60.0) -> bool:
         """Wait until the recorder records every contract topic and every continuous
         stream has reached it; then snapshot the recorder, then the nodes."""
-        from record import CONTRACT_TOPICS
+        from needle_model.edge import CONTRACT_TOPICS
 
         end = time.monotonic() + timeout
         while time.monotonic() < end:
@@ -588,7 +588,7 @@ class Soak:
         except (OSError, KeyError, TypeError, ValueError) as e:
             meta = None
             rep['bag_error'] = f'metadata.yaml unreadable: {e}'
-        from record import CONTRACT_TOPICS
+        from needle_model.edge import CONTRACT_TOPICS
 
         lost_all = {}
         for topic in CONTRACT_TOPICS:

@@ -49,6 +49,27 @@ def vector3(name: str, value) -> np.ndarray:
     return v
 
 
+#: the topics of the cell's contract (docs/architecture.md): what the recorder records and
+#: the monitor watches by default
+CONTRACT_TOPICS = (
+    '/stereo/left/image_raw',
+    '/stereo/right/image_raw',
+    '/stereo/left/camera_info',
+    '/stereo/right/camera_info',
+    '/needle/tracked/shape',
+    '/needle/tracked/tip',
+    '/needle/model/springs',
+    '/needle/model/stiffness',
+    '/needle/model/shape',
+    '/needle/target',
+    '/viper/cmd_twist',
+    '/viper/needle_base_pose',
+    '/joint_states',
+    '/diagnostics',
+    '/phantom/needle_truth',
+)
+
+
 CELL_PACKAGES = ('needle_model', 'needle_controller', 'stereo_tracker', 'viper_driver', 'sim_phantom')
 
 
