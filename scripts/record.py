@@ -76,8 +76,10 @@ from needle_model.edge import CONTRACT_TOPICS
 
 TYPE_NAME = re.compile(r'^[A-Za-z][A-Za-z0-9_]*/msg/[A-Za-z][A-Za-z0-9_]*$')
 
-#: recorded by default besides the contract topics (RViz markers of the model update, 5 Hz)
-EXTRA_TOPICS = ('/needle/model/markers',)
+#: recorded by default besides the contract topics: RViz markers of the model update
+#: (5 Hz) and its entry point (latched, sent once an insertion: the contract topics are the
+#: streams the soak's window waits for)
+EXTRA_TOPICS = ('/needle/model/markers', '/needle/model/entry')
 DEFAULT_TOPICS = CONTRACT_TOPICS + EXTRA_TOPICS
 COMPRESSIONS = ('none', 'zstd', 'lz4')
 #: the camera topics --image-every decimates (a frame = the messages of one header stamp)

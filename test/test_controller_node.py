@@ -74,6 +74,7 @@ def open_cell(ros_graph, model, target, params, shape=False):
     }
     if shape:
         pub['shape'] = probe.publisher('/needle/tracked/shape', PoseArray, RELIABLE1)
+        pub['entry'] = probe.publisher('/needle/model/entry', PointStamped, LATCHED)
     for name, p in pub.items():
         probe.wait_until(lambda p=p: p.get_subscription_count() >= 1, 20.0, f'{name} subscriber')
     assert node.poll() is None, node.log()
@@ -256,16 +257,25 @@ def test_controller_node_ends_the_run_when_tracking_is_lost_in_the_tissue(ros_gr
 
 def test_controller_node_bounds_the_tracked_surface_stretch(ros_graph, cell_state):
     """The tracked shape's first point (the needle's crossing of the entry plane) 1.9 mm
-    from the cut path's surface point, past the 1.6 mm bound while the model's needle
-    reads 0.74 mm: the node's twist is the core's with that crossing (the barrier makes it
-    shrink the stretch), its diagnostics carry the measured stretch; when the shape stops,
-    after ``timeout`` the crossing is stale and the twist is the model's alone again."""
+    from the entry point on ``/needle/model/entry`` (0.3 mm off the cut path's surface
+    point), past the 1.6 mm bound while the model's needle reads 0.74 mm: the node's twist
+    is the core's with that crossing and entry (the barrier makes it shrink the stretch),
+    its diagnostics carry the measured stretch; when the shape stops, after ``timeout``
+    the crossing is stale and the twist is the model's alone again."""
     model, tip, R, target = cell_state
     node, probe, twists, diags, pub = open_cell(
         ros_graph, model, target, {'rate': 30.0, 'timeout': TIMEOUT}, shape=True
     )
     q_tip = tangent_quaternion(R[:, 2])
-    origin = 1.5 * model.rest[0] - 0.5 * model.rest[1]
+    n = model.normals[0]
+    e1 = np.cross(n, [1.0, 0.0, 0.0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(n, e1)
+    origin = 1.5 * model.rest[0] - 0.5 * model.rest[1] + 0.3e-3 * e2
+    msg = PointStamped()
+    msg.header.frame_id = 'world'
+    msg.point.x, msg.point.y, msg.point.z = (float(v) for v in origin)
+    pub['entry'].publish(msg)
     state = {'shape': True, 'crossing': origin}
 
     def stream():
@@ -284,7 +294,7 @@ def test_controller_node_bounds_the_tracked_surface_stretch(ros_graph, cell_stat
     def core(with_crossing):
         ctrl = HybridController(ControllerConfig())
         rebuilt = ModelBuilder(spacing=2.5e-3).build(
-            model.rest, model.normals, model.k_t, model.p_base, model.R_base, tip
+            model.rest, model.normals, model.k_t, model.p_base, model.R_base, tip, origin
         )
         ctrl.surface_crossing = state['crossing'] if with_crossing else None
         return ctrl.step(rebuilt, tip, tip_frame(rebuilt.R_tip, R[:, 2]), target, PERIOD)
@@ -293,10 +303,6 @@ def test_controller_node_bounds_the_tracked_surface_stretch(ros_graph, cell_stat
     free = core(False)
     jacobian_fast(model)
     rates = np.tensordot(spring_point_rates(model)[:, :2, :], [1.5, -0.5], axes=([1], [0]))
-    n = model.normals[0]
-    e1 = np.cross(n, [1.0, 0.0, 0.0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(n, e1)
     dirs = [math.cos(a) * e1 + math.sin(a) * e2 for a in np.radians(np.arange(0.0, 360.0, 10.0))]
     u = max(dirs, key=lambda d: (rates @ d) @ free.twist)
     state['crossing'] = origin + 1.9e-3 * u

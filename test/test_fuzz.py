@@ -87,6 +87,7 @@ NODES = {
         {
             '/needle/model/springs': '/fz/ctrl/springs',
             '/needle/model/stiffness': '/fz/ctrl/stiffness',
+            '/needle/model/entry': '/fz/ctrl/entry',
             '/needle/tracked/tip': '/fz/ctrl/tracked/tip',
             '/needle/tracked/shape': '/fz/ctrl/tracked/shape',
             '/needle/target': '/fz/ctrl/target',
@@ -109,6 +110,7 @@ INPUTS = {  # remapped topic -> (node, type, qos)
     '/fz/model/target': ('model_update', PointStamped, LATCHED),
     '/fz/ctrl/springs': ('needle_controller', PoseArray, LATCHED),
     '/fz/ctrl/stiffness': ('needle_controller', Float64, LATCHED),
+    '/fz/ctrl/entry': ('needle_controller', PointStamped, LATCHED),
     '/fz/ctrl/tracked/tip': ('needle_controller', PoseStamped, RELIABLE1),
     '/fz/ctrl/tracked/shape': ('needle_controller', PoseArray, RELIABLE1),
     '/fz/ctrl/target': ('needle_controller', PointStamped, LATCHED),

@@ -34,6 +34,7 @@ from needle_controller.control import (
     safety_constraints,
     safety_state,
 )
+
 from needle_model.frames import exp_so3
 from needle_model.jacobian import jacobian_fast, jacobian_fd, spring_point_rates
 from needle_model.model import Tissue, VirtualSpringsModel
@@ -417,10 +418,12 @@ def _model_crossing(model):
 def test_the_measured_surface_stretch_is_the_models_on_its_own_needle():
     """Fed the model needle's own crossing of the entry plane, the measured stretch equals
     the springs' extrapolation 1.5 e_0 - 0.5 e_1 (the needle is nearly straight over the
-    first 1.5 spacings: 1 % of the stretch), and the state keeps the larger."""
+    first 1.5 spacings: 1 % of the stretch) when the entry point is the cut path's surface
+    point, and the state keeps the larger."""
     m = bent_model()
     m.tol = 1e-12
     m.solve()
+    m.entry_point = 1.5 * m.rest[0] - 0.5 * m.rest[1]
     _, g = jacobian_fast(m)
     model_only = safety_state(m, g)
     crossing = _model_crossing(m)
@@ -443,6 +446,7 @@ def test_a_tracked_stretch_above_the_models_is_the_one_bounded():
     J, g = jacobian_fast(m)
     base = safety_state(m, g)
     origin = 1.5 * m.rest[0] - 0.5 * m.rest[1]
+    m.entry_point = origin
     crossing = _model_crossing(m)
     far = origin + 1.6 * (crossing - origin)
     st = safety_state(m, g, far)
@@ -477,3 +481,37 @@ def test_a_tracked_stretch_above_the_models_is_the_one_bounded():
     free = HybridController(cfg).step(m, tip, R, target, 0.1)
     assert math.isnan(free.surface_measured)
     assert free.surface_stretch == pytest.approx(base.surface_stretch)
+
+
+def test_the_measured_surface_stretch_is_taken_from_the_entry_point():
+    """The measured stretch is the crossing's distance from the model's entry point (where
+    the rigid needle crossed the surface at contact), across the first spring's normal:
+    an entry moved by d across it moves the stretch vector by -d, one moved along it
+    changes nothing; without an entry point (or a non-finite one) the cut path's
+    extrapolated surface point stands in. ModelBuilder carries a given entry point into
+    the rebuilt model and refuses a non-finite one."""
+    m = bent_model()
+    assert m.entry_point is not None
+    n = m.normals[0]
+    crossing = _model_crossing(m)
+    e = measured_surface_elongation(m, crossing)
+    d = np.cross(n, [1.0, 0.0, 0.0])
+    d *= 0.3e-3 / np.linalg.norm(d)
+    entry = m.entry_point.copy()
+    m.entry_point = entry + d + 0.7e-3 * n
+    np.testing.assert_allclose(measured_surface_elongation(m, crossing), e - d, atol=1e-15)
+    origin = 1.5 * m.rest[0] - 0.5 * m.rest[1]
+    want = (crossing - origin) - ((crossing - origin) @ n) * n
+    for missing in (None, np.full(3, np.nan)):
+        m.entry_point = missing
+        np.testing.assert_allclose(measured_surface_elongation(m, crossing), want, atol=1e-15)
+    from needle_controller.state import ModelBuilder, ModelStateError
+
+    b = ModelBuilder(spacing=m.spacing)
+    tip = m.tip_position()
+    rebuilt = b.build(m.rest, m.normals, m.k_t, m.p_base, m.R_base, tip, entry)
+    np.testing.assert_array_equal(rebuilt.entry_point, entry)
+    default = b.build(m.rest, m.normals, m.k_t, m.p_base, m.R_base, tip)
+    np.testing.assert_allclose(default.entry_point, m.rest[0] - 0.5 * m.spacing * n / np.linalg.norm(n))
+    with pytest.raises(ModelStateError, match='entry point'):
+        b.build(m.rest, m.normals, m.k_t, m.p_base, m.R_base, tip, [0.0, math.nan, 0.0])

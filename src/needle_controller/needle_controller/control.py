@@ -583,16 +583,22 @@ SURFACE_EXTRAPOLATION = np.array([1.5, -0.5])
 
 def measured_surface_elongation(model, crossing) -> np.ndarray | None:
     """The surface stretch as the tracker sees it: the tracked needle's crossing of the
-    entry plane (the tracked shape's first point, ``crossing`` (3,) world) less the cut
-    path's point at the surface, extrapolated like the model's estimate from the two
-    shallowest rest points (1.5 r_0 - 0.5 r_1), its component along the first spring's
-    normal removed. None without two springs or a finite crossing."""
+    entry plane (the tracked shape's first point, ``crossing`` (3,) world) less the entry
+    point, its component along the first spring's normal removed. The entry point is the
+    model's ``entry_point`` (where the rigid needle crossed the surface at contact, from
+    odometry: the stretch's own reference); without one, the cut path's point at the
+    surface extrapolated from the two shallowest rest points (1.5 r_0 - 0.5 r_1), which
+    the first tracked cut points put 0.3-0.6 mm off the entry. None without two springs or
+    a finite crossing."""
     if crossing is None or model.n_springs < 2:
         return None
     c = np.asarray(crossing, float).reshape(-1)
     if c.shape != (3,) or not np.isfinite(c).all():
         return None
-    e = c - SURFACE_EXTRAPOLATION @ np.asarray(model.rest, float)[:2]
+    ref = getattr(model, 'entry_point', None)
+    if ref is None or not np.isfinite(ref).all():
+        ref = SURFACE_EXTRAPOLATION @ np.asarray(model.rest, float)[:2]
+    e = c - np.asarray(ref, float)
     n = np.asarray(model.normals, float)[0]
     return e - (e @ n) * n
 

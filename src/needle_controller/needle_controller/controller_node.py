@@ -4,6 +4,9 @@ In:
 ``/needle/model/springs`` (geometry_msgs/PoseArray, latched: rest points in insertion
 order, spring i at depth (i + 0.5) * ``spacing``, orientation z = spring plane normal),
 ``/needle/model/stiffness`` (std_msgs/Float64, K_T, latched),
+``/needle/model/entry`` (PointStamped, latched: where the needle entered the tissue, the
+measured surface stretch's reference; until one arrives, the first rest point less its
+depth),
 ``/needle/tracked/tip`` (PoseStamped; only its z axis is used for the orientation),
 ``/needle/tracked/shape`` (PoseArray, entry to tip: its first point, the tracked needle's
 crossing of the entry plane, is the measured surface stretch the law's bound also acts on;
@@ -247,6 +250,9 @@ class ControllerNode(Node):
         self.k_t = None
         self.tip = None  # (p, axis, stamp s)
         self.crossing = None  # (tracked surface crossing (3,), stamp s)
+        # the model update's entry point (3,) (kept over a reset: it is the model's, and a
+        # new insertion's comes before its springs)
+        self.entry = None
         self.base = None  # (p, R, stamp s)
         self.target = None
         self.last_out: ControlOutput | None = None
@@ -298,6 +304,9 @@ class ControllerNode(Node):
             ),
             'stiffness': self.create_subscription(
                 Float64, '/needle/model/stiffness', g('stiffness', self._on_stiffness), LATCHED
+            ),
+            'entry': self.create_subscription(
+                PointStamped, '/needle/model/entry', g('entry', self._on_entry), LATCHED
             ),
             'tracked tip': self.create_subscription(
                 PoseStamped, '/needle/tracked/tip', g('tracked tip', self._on_tip), RELIABLE1
@@ -443,6 +452,16 @@ class ControllerNode(Node):
             self.crossing = None
             return self._refuse('tracked shape', f'{why}: no measured surface stretch')
         self.crossing = (c, stamp_to_sec(msg.header.stamp))
+
+    def _on_entry(self, msg: PointStamped):
+        """The model update's entry point (refused, the previous one kept, if not finite)."""
+        if not self._frame_ok('entry', msg.header.frame_id):
+            return
+        e = np.array([msg.point.x, msg.point.y, msg.point.z])
+        why = point_problem('model entry point', e)
+        if why:
+            return self._refuse('entry', f'{why}: the previous entry point kept')
+        self.entry = e
 
     def _on_base(self, msg: PoseStamped):
         if not self._frame_ok('base pose', msg.header.frame_id):
@@ -604,7 +623,7 @@ class ControllerNode(Node):
                     return self.ctrl.no_tip(dt, why), ERROR  # an unusable tip is no tip
                 return self.ctrl.hold(why), ERROR
         try:
-            model = self.builder.build(rest, normals, self.k_t, p_base, R_base, tip_p)
+            model = self.builder.build(rest, normals, self.k_t, p_base, R_base, tip_p, self.entry)
         except (ModelStateError, NeedleModelError, ValueError) as e:
             return self.ctrl.hold(f'model error: {type(e).__name__}: {e}'), ERROR
         R_model = model.R_tip

@@ -79,9 +79,13 @@ class ModelBuilder:
         self.tol = tol
         self.max_iter = max_iter
 
-    def build(self, rest, normals, k_t: float, p_base, R_base, tip) -> VirtualSpringsModel:
-        """A solved model for this state. Raises ModelStateError on malformed data and the
-        model's own errors (InvalidInput, ConvergenceError) if it cannot be solved."""
+    def build(self, rest, normals, k_t: float, p_base, R_base, tip, entry_point=None) -> VirtualSpringsModel:
+        """A solved model for this state. ``entry_point`` (3,): where the needle entered the
+        tissue (the model update's ``entry_point``, from the rigid needle at contact; it
+        sets ``model.entry_point`` only, the solve does not use it); without it, the first
+        rest point less its depth along its normal. Raises ModelStateError on malformed
+        data and the model's own errors (InvalidInput, ConvergenceError) if it cannot be
+        solved."""
         rest = np.asarray(rest, float).reshape(-1, 3)
         normals = np.asarray(normals, float).reshape(-1, 3)
         if rest.shape != normals.shape:
@@ -119,6 +123,10 @@ class ModelBuilder:
         model.set_base_pose(p_base, R_base)
         if n:
             depths = (np.arange(n) + 0.5) * self.spacing
-            model.set_springs(rest, depths, D, entry_point=entry)
+            if entry_point is not None:
+                entry_point = np.asarray(entry_point, float).reshape(3)
+                if not np.isfinite(entry_point).all():
+                    raise ModelStateError('entry point contains NaN or infinite values')
+            model.set_springs(rest, depths, D, entry_point=entry if entry_point is None else entry_point)
         model.solve()
         return model

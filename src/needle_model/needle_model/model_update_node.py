@@ -7,6 +7,9 @@ Out, on every tracked frame (paired tip + shape, the base pose at hand):
 ``/needle/model/springs`` (PoseArray, latched: rest points in insertion order, spring i
 at depth (i + 0.5) * spacing along the cut path, orientation = the spring plane's
 normal), ``/needle/model/stiffness`` (std_msgs/Float64, K_T in N/m^2, latched),
+``/needle/model/entry`` (geometry_msgs/PointStamped, latched: where the needle entered
+the tissue, the rigid needle's crossing of the surface at contact; sent when it changes,
+the reference of the controller's measured surface stretch),
 ``/needle/model/shape`` (PoseArray, base to tip, orientation = tangent),
 ``/needle/model/markers`` (visualization_msgs/MarkerArray for RViz: model, tracked
 shape, springs, target; at most ``markers_rate``, 5 Hz: a viewer needs no more) and
@@ -129,6 +132,8 @@ class ModelUpdateNode(Node):
         st = self.stats
         self.pub_springs = st.publisher(PoseArray, '/needle/model/springs', LATCHED)
         self.pub_k = st.publisher(Float64, '/needle/model/stiffness', LATCHED)
+        self.pub_entry = st.publisher(PointStamped, '/needle/model/entry', LATCHED)
+        self._entry_sent = None  # the entry point last published
         self.pub_shape = st.publisher(PoseArray, '/needle/model/shape', RELIABLE1)
         self.pub_markers = st.publisher(MarkerArray, '/needle/model/markers', 10)
         self.pub_diag = st.publisher(DiagnosticArray, '/diagnostics', 10)
@@ -191,6 +196,7 @@ class ModelUpdateNode(Node):
 
     def _on_reset(self, request, response):
         self.updater = ModelUpdater(*self._updater_args)
+        self._entry_sent = None
         self.tip = self.shape = None
         self.last = None
         self.last_frame = self.last_publish = -math.inf
@@ -278,6 +284,14 @@ class ModelUpdateNode(Node):
     def _publish_model(self, stamp, res=None):
         self.last_publish = stamp_to_sec(stamp)
         m = self.updater.model
+        e = m.entry_point
+        if e is not None and (self._entry_sent is None or not np.array_equal(e, self._entry_sent)):
+            # before the springs that first show the needle in the tissue
+            self._entry_sent = np.array(e, float)
+            msg = PointStamped()
+            msg.header.stamp, msg.header.frame_id = stamp, self.frame_id
+            msg.point = Point(x=float(e[0]), y=float(e[1]), z=float(e[2]))
+            self.pub_entry.publish(msg)
         # serialized from the arrays (a PoseArray of Pose objects costs ~3 us a field)
         self.pub_springs.publish(pose_array_cdr(stamp, self.frame_id, m.rest, tangent_quaternions(m.normals)))
         self.pub_k.publish(Float64(data=float(self.updater.k_t)))
