@@ -28,6 +28,19 @@ def test_springs_is_the_scene_itself_and_the_input_is_not_modified():
     assert cont != raw
 
 
+def test_springs_turns_a_continuum_scene_back():
+    """A continuum scene in the springs world: ``physics.model: springs``, its max_depth
+    kept, the gel's E and nu gone; the rest of the scene the same."""
+    raw = apply_world(load_scene(SCENES / 'paper_shifted.yaml').raw, 'continuum')
+    raw['physics']['max_depth'] = 0.09
+    back = scene_from_dict(apply_world(raw, 'springs'))
+    assert back.physics.model == 'springs'
+    assert back.physics.max_depth == 0.09
+    cont = scene_from_dict(raw)
+    np.testing.assert_array_equal(back.target, cont.target)
+    assert back.needle == cont.needle
+
+
 def test_continuum_sets_the_gel_and_drops_the_springs_settings():
     raw = load_scene(SCENES / 'paper_shifted.yaml').raw
     sc = scene_from_dict(apply_world(raw, 'continuum'))

@@ -3,7 +3,9 @@
 ``apply_world(raw, world)`` returns a copy of a scene's raw dict (``Scene.raw`` or the
 YAML's mapping) set up for ``world``:
 
-* ``springs``: unchanged (the scene's own ``physics``).
+* ``springs``: a springs scene unchanged; a continuum scene's ``physics`` becomes
+  ``model: springs`` with its ``max_depth`` kept (E, nu and friction dropped: the
+  springs truth has none; its layers' K_T, or the phantom's, apply).
 * ``continuum``: ``physics.model: continuum`` with the gel's E and nu (defaults: 10 %
   gelatin, 15 kPa, 0.475), the scene's ``max_depth`` and ``friction`` kept, its springs
   settings (``spacing``, ``cut_rule``) dropped for the continuum's own defaults. The
@@ -40,9 +42,11 @@ def apply_world(
     if world not in WORLDS:
         raise ValueError(f'world {world!r}: allowed {", ".join(WORLDS)}')
     d = copy.deepcopy(raw)
-    if world == 'springs':
-        return d
     old = dict(d.get('physics') or {})
+    if world == 'springs':
+        if old.get('model', 'springs') != 'springs':
+            d['physics'] = {'model': 'springs', **({'max_depth': old['max_depth']} if 'max_depth' in old else {})}
+        return d
     physics = {
         'model': 'continuum',
         'young': float(CONTINUUM_GEL['young'] if young is None else young),
