@@ -258,8 +258,9 @@ def test_a_reflection_near_the_tip_in_one_view_is_bridged(scene, renderer):
     """A straight insertion tracked to 40 mm; in the next frame the left view's shaft is
     washed out over 8 rows 3.5 mm before the tip (a reflection the right view does not
     see): the first detection ends the left needle at the gap, so the two tips fail the
-    epipolar check (as without the second search); the second search bridges the gap
-    and the tip is measured to the accuracy goal."""
+    epipolar check (as without the second search, which the left tip short of the
+    prediction or the mismatch call for); the second search bridges the gap and the tip
+    is measured to the accuracy goal."""
     import copy
 
     from stereo_tracker.tracker import TIP_MISMATCH
@@ -283,7 +284,113 @@ def test_a_reflection_near_the_tip_in_one_view_is_bridged(scene, renderer):
     t = (k + 1) / 30.0
     without = copy.deepcopy(tr)
     without._remeasure = lambda monos, views, dets, stamp, res: res
+    without._short_of_prediction = lambda g, w, d: False  # the left tip 3.5 mm short
     assert without.process(Frame(left, 'mono8', t), Frame(right, 'mono8', t)).reason.startswith(TIP_MISMATCH)
     res = tr.process(Frame(left, 'mono8', t), Frame(right, 'mono8', t))
     assert res.ok, res.reason
     assert np.linalg.norm(res.tip - tip) < TIP_GOAL
+
+
+def test_a_reflection_across_the_shaft_in_both_views_is_bridged(scene, renderer):
+    """A straight insertion tracked to 40 mm, then the shaft washed out over 1.2 mm of
+    depth 3.5 mm behind the tip in both views (a reflection fixed in the world, as the
+    realism's dropouts), for 30 frames of insertion at 0.5 mm a frame: the first search
+    ends the needle at the gap in both views, the tips correspond, and without the check
+    on a tip short of the prediction the filter rejects the length (the needle past the
+    gap is too short to read as a line continuing it); with it the second search bridges
+    the gap and the tip is measured to the accuracy goal in every frame."""
+    import copy
+
+    rng = np.random.default_rng(11)
+    tr = make_tracker(scene, renderer.cameras)
+    ins = scene.insertion
+    depth, k = 0.002, 0
+    while depth < 0.040:
+        k += 1
+        depth += 5e-4
+        res = process(tr, render(renderer, [needle(scene, depth)], rng), k / 30.0)
+    assert res.ok, res.reason
+    gap = (depth - 0.0035, depth - 0.0023)  # depths of the washed-out stretch
+    without = copy.deepcopy(tr)
+    without._short_of_prediction = lambda g, w, d: False
+    errors, statuses_without = [], []
+    for j in range(30):
+        k += 1
+        depth += 5e-4
+        pts = needle(scene, depth)
+        images = []
+        for view, img in zip((renderer.left, renderer.right), render(renderer, [pts], rng)):
+            img = img.copy()
+            h = (pts - ins.point) @ ins.direction
+            uv = view.camera.project(pts[(h >= gap[0]) & (h <= gap[1])])
+            (u0, v0), (u1, v1) = np.floor(uv.min(axis=0)).astype(int), np.ceil(uv.max(axis=0)).astype(int)
+            u0, u1 = u0 - 4, u1 + 4  # across the needle's width; along it the gap's rows
+            img[v0 : v1 + 1, u0 : u1 + 1] = np.median(img[v0 - 10 : v0 - 4, u1 + 6 : u1 + 12])
+            images.append(img)
+        tip = ins.point + depth * ins.direction
+        res = process(tr, images, k / 30.0)
+        assert res.ok, (j, res.reason)
+        errors.append(np.linalg.norm(res.tip - tip))
+        r0 = process(without, images, k / 30.0)
+        statuses_without.append((r0.status, r0.reason))
+    assert max(errors) < TIP_GOAL, max(errors)
+    status, reason = statuses_without[0]
+    assert status == 'rejected' and 'length innovation -' in reason, statuses_without[:3]
+
+
+def test_the_second_search_keeps_the_needle_nearest_the_prediction(scene, renderer):
+    """After four frames missed (the margin widened to 7.5 mm), the last 5 mm of the needle at 45 % of
+    its contrast in both views (a far, dim stretch: vignetting, a reflection): at the
+    second search's highest contrast the needle ends where it dims, at the lowest it runs
+    to the tip; both tips lie within the widened margin, and the second search keeps the
+    one nearest the predicted tip (the whole needle), whose tip meets the accuracy goal."""
+    import copy
+    from dataclasses import replace
+
+    from stereo_tracker.detect import to_mono
+    from stereo_tracker.tracker import TIGHT_CONTRASTS
+
+    rng = np.random.default_rng(5)
+    tr = make_tracker(scene, renderer.cameras)
+    ins = scene.insertion
+    depth, k = 0.002, 0
+    while depth < 0.040:
+        k += 1
+        depth += 5e-4
+        res = process(tr, render(renderer, [needle(scene, depth)], rng), k / 30.0)
+    assert res.ok, res.reason
+    depth += 5e-4
+    k += 1
+    pts = needle(scene, depth)
+    h = (pts - ins.point) @ ins.direction
+    dim = h >= depth - 0.005
+    tr.misses = 4  # four frames missed before this one
+    tr._version += 1  # (the search windows are cached per tracker state)
+    stamp = k / 30.0
+    tip = ins.point + depth * ins.direction
+    for side, view, img in zip(('left', 'right'), (renderer.left, renderer.right), render(renderer, [pts], rng)):
+        img = img.astype(float)
+        uv = view.camera.project(pts[dim])
+        (u0, v0), (u1, v1) = np.floor(uv.min(axis=0)).astype(int) - 6, np.ceil(uv.max(axis=0)).astype(int) + 6
+        bg = np.median(img[v0:v1, u1 + 4 : u1 + 10])
+        img[v0:v1, u0:u1] = bg + 0.45 * (img[v0:v1, u0:u1] - bg)
+        mono = to_mono(np.clip(np.rint(img), 0, 255).astype(np.uint8), 'mono8')
+        g = tr._geometry(side)
+        _, w = tr.search_window(side, stamp)
+        wt, cut, tip_lo = tr._tight_window(g, w)
+        t_true = float(tr._project_strip(g, tip[None])[0][0])
+        tips = {}
+        for factor in (TIGHT_CONTRASTS[0], TIGHT_CONTRASTS[-1]):
+            gg = copy.copy(g)
+            gg.settings = replace(
+                g.settings, min_contrast=g.settings.min_contrast * factor, max_gap=tr.config.tight_max_gap
+            )
+            d = detect_needle(mono, gg, wt)
+            assert d.ok, (side, factor, d.reason)
+            assert tip_lo <= d.tip_t < cut - 2.0 * g.h  # both plausible within the margin
+            tips[factor] = d.tip_t - t_true
+        px_mm = g.px_per_m_axis * 1e-3
+        assert tips[TIGHT_CONTRASTS[0]] < -3.0 * px_mm, tips  # ends where it dims
+        assert abs(tips[TIGHT_CONTRASTS[-1]]) < 0.25 * px_mm, tips  # the whole needle
+        kept = tr._tight_detect(mono, g, w)
+        assert kept is not None and kept.tip_t == pytest.approx(t_true + tips[TIGHT_CONTRASTS[-1]])

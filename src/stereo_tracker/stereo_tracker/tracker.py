@@ -13,8 +13,10 @@ Pipeline per stereo pair (:meth:`StereoTracker.process`):
    ``reacquire_half_width`` around it (the tracker does not know the phantom box).
    A view found ``ambiguous`` (a second dark line in the band: an old insertion
    track, a scratch, a fibre), or, while tracking, with its tip farther than the
-   needle can have advanced (it ran on into a line continuing it in this view), is
-   searched again (:meth:`StereoTracker._tight_detect`). While tracking, in a tight
+   needle can have advanced (it ran on into a line continuing it in this view) or
+   short of the predicted tip by more than the margin (a reflection washing the shaft
+   out, taken for its end), is searched again (:meth:`StereoTracker._tight_detect`;
+   none found: the first detection stands). While tracking, in a tight
    band, ``tight_margin`` (times one plus the frames missed in a row) plus 3 sigma of
    the control points around the predicted needle, with the view cut that far past
    the predicted tip (the pixels beyond set to the local grey: a line crossing below
@@ -558,16 +560,23 @@ class StereoTracker:
         X = self._prediction()[0]
         sigma = math.sqrt(max(float(f.kf.P.diagonal().max()), 0.0))
         m = cfg.tight_margin * (1 + self.misses) + 3.0 * sigma
-        L = max(float(f.length), 1e-6)
-        grow = L + max(float(f.kf_len.x[1, 0]), 0.0) * self._frame_dt
-        tip = lagrange_basis(np.array([grow / L])) @ f.kf.x.reshape(4, 3)
-        t_tip, _ = self._project_strip(g, tip)
-        cut = float(t_tip[0]) + m * g.px_per_m_axis + 2.0 * g.h + 2.0
-        tip_lo = float(t_tip[0]) - m * g.px_per_m_axis
+        t_tip = self._predicted_tip_t(g)
+        cut = t_tip + m * g.px_per_m_axis + 2.0 * g.h + 2.0
+        tip_lo = t_tip - m * g.px_per_m_axis
         _, cols = self._project_strip(g, X)
         margin = m * g.px_per_m_lateral
         lo, hi = self._band(g, cols, margin, quantum=2)
         return SearchWindow(lo, hi, window.start_row, window.start_col, window.start_tol), cut, tip_lo
+
+    def _predicted_tip_t(self, g: ViewGeometry) -> float:
+        """The strip row of the tip predicted for this frame (the filter's needle
+        extended by the length's rate over the last frame interval; the filter
+        initialised)."""
+        f = self.filter
+        L = max(float(f.length), 1e-6)
+        grow = L + max(float(f.kf_len.x[1, 0]), 0.0) * self._frame_dt
+        tip = lagrange_basis(np.array([grow / L])) @ f.kf.x.reshape(4, 3)
+        return float(self._project_strip(g, tip)[0][0])
 
     def _past_cut(self, g: ViewGeometry, window: SearchWindow, d) -> bool:
         """Whether a detection's tip lies past the second search's cut (with a track):
@@ -576,15 +585,37 @@ class StereoTracker:
         cut = self._tight_window(g, window)[1]
         return cut is not None and d.tip_t >= cut - 2.0 * g.h
 
+    def _short_of_prediction(self, g: ViewGeometry, window: SearchWindow, d) -> bool:
+        """Whether a detection's tip lies short of the predicted tip by more than a margin
+        (with a track): a gap along the shaft
+        taken for its end (a reflection washing the shaft out where the lights meet it,
+        in both views alike, so the tips still correspond). Measured so, the length
+        innovation is rejected frame after frame until the filter restarts on the short
+        needle, and then follows the gap, a fixed depth, while the tip goes on. The margin
+        is ``tight_margin`` plus 3 sigma, not widened by missed frames (those frames may
+        be this very gap's rejections)."""
+        f = self.filter
+        if not f.initialised:
+            return False
+        sigma = math.sqrt(max(float(f.kf.P.diagonal().max()), 0.0))
+        m = self.config.tight_margin + 3.0 * sigma
+        return d.tip_t < self._predicted_tip_t(g) - m * g.px_per_m_axis
+
     def _tight_detect(self, mono: np.ndarray, g: ViewGeometry, window: SearchWindow):
         """The second search of a view (module docstring, step 2; band and cut from
-        :meth:`_tight_window`): the first detection, over ``TIGHT_CONTRASTS``, that is
-        unambiguous, keeps 2 px inside the band's columns, and with a track has its tip
-        between ``tip_lo`` and the cut; else None. The cut: the read box's pixels past
-        strip row ``cut`` set to their median grey just before it (an edge across the
-        strip, which the ridge ignores); with a track gaps of ``tight_max_gap`` rows are
-        bridged."""
+        :meth:`_tight_window`): over ``TIGHT_CONTRASTS``, the detections that are
+        unambiguous, keep 2 px inside the band's columns, and with a track have their
+        tip between ``tip_lo`` and the cut; without a track the first such, with one the
+        such whose tip is nearest the predicted tip (a washed-out stretch of the shaft
+        drops out at the higher contrasts and ends the needle there, a fainter line
+        continuing it joins at the lower ones: the prediction tells them apart while the
+        margin, widened by missed frames, lets both through); else None. The cut: the
+        read box's pixels past strip row ``cut`` set to their median grey just before it
+        (an edge across the strip, which the ridge ignores); with a track gaps of
+        ``tight_max_gap`` rows are bridged."""
         wt, cut, tip_lo = self._tight_window(g, window)
+        t_pred = self._predicted_tip_t(g) if cut is not None else None
+        best = None
         if cut is not None:
             (x0, x1, y0, y1), _, _ = g.window_maps(wt)
             mono = mono.copy()
@@ -611,10 +642,13 @@ class StereoTracker:
             cols = (uv - g.entry) @ g.perp - g.n[0]
             if not (np.all(cols >= wt.col_lo + 2.0) and np.all(cols <= wt.col_hi - 2.0)):
                 continue
-            if cut is not None and not (tip_lo <= d.tip_t < cut - 2.0 * g.h):
+            if cut is None:
+                return d
+            if not (tip_lo <= d.tip_t < cut - 2.0 * g.h):
                 continue
-            return d
-        return None
+            if best is None or abs(d.tip_t - t_pred) < abs(best.tip_t - t_pred):
+                best = d
+        return best
 
     def _region_window(self, g: ViewGeometry) -> SearchWindow:
         """The whole region (``reacquire_half_width`` around the insertion axis), the
@@ -735,8 +769,11 @@ class StereoTracker:
                 d = fr.detection[1]  # detected before the pair was complete
             else:
                 d = detect_needle(monos[side], g, w)
-            if (not d.ok and d.status == 'ambiguous') or (d.ok and self._past_cut(g, w, d)):
-                dt = self._tight_detect(monos[side], g, w)  # a distractor beside or past it?
+            if (not d.ok and d.status == 'ambiguous') or (
+                d.ok and (self._past_cut(g, w, d) or self._short_of_prediction(g, w, d))
+            ):
+                # a distractor beside or past it, or a gap taken for its tip?
+                dt = self._tight_detect(monos[side], g, w)
                 if dt is not None:
                     d = dt
             if not d.ok:
