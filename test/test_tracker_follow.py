@@ -79,6 +79,19 @@ def process(tr, images, t):
     return tr.process(Frame(a, 'mono8', t), Frame(b, 'mono8', t))
 
 
+def tracked_straight(scene, renderer, rng, to=0.040):
+    """A tracker that followed a straight insertion 0.5 mm a frame at 30 Hz to ``to``:
+    (tracker, depth, frames); its last frame tracked."""
+    tr = make_tracker(scene, renderer.cameras)
+    depth, k = 0.002, 0
+    while depth < to:
+        k += 1
+        depth += 5e-4
+        res = process(tr, render(renderer, [needle(scene, depth)], rng), k / 30.0)
+    assert res.ok, res.reason
+    return tr, depth, k
+
+
 @pytest.mark.parametrize(
     'direction', [(1.0, 0.0, 0.0), (-1.0, 1.0, 0.0)], ids=['across-the-view', 'across-and-in-depth']
 )
@@ -266,14 +279,8 @@ def test_a_reflection_near_the_tip_in_one_view_is_bridged(scene, renderer):
     from stereo_tracker.tracker import TIP_MISMATCH
 
     rng = np.random.default_rng(7)
-    tr = make_tracker(scene, renderer.cameras)
+    tr, depth, k = tracked_straight(scene, renderer, rng)
     ins = scene.insertion
-    depth, k = 0.002, 0
-    while depth < 0.040:
-        k += 1
-        depth += 5e-4
-        res = process(tr, render(renderer, [needle(scene, depth)], rng), k / 30.0)
-    assert res.ok, res.reason
     depth += 5e-4
     left, right = render(renderer, [needle(scene, depth)], rng)
     tip = ins.point + depth * ins.direction
@@ -302,14 +309,8 @@ def test_a_reflection_across_the_shaft_in_both_views_is_bridged(scene, renderer)
     import copy
 
     rng = np.random.default_rng(11)
-    tr = make_tracker(scene, renderer.cameras)
+    tr, depth, k = tracked_straight(scene, renderer, rng)
     ins = scene.insertion
-    depth, k = 0.002, 0
-    while depth < 0.040:
-        k += 1
-        depth += 5e-4
-        res = process(tr, render(renderer, [needle(scene, depth)], rng), k / 30.0)
-    assert res.ok, res.reason
     gap = (depth - 0.0035, depth - 0.0023)  # depths of the washed-out stretch
     without = copy.deepcopy(tr)
     without._short_of_prediction = lambda g, w, d: False
@@ -351,14 +352,8 @@ def test_the_second_search_keeps_the_needle_nearest_the_prediction(scene, render
     from stereo_tracker.tracker import TIGHT_CONTRASTS
 
     rng = np.random.default_rng(5)
-    tr = make_tracker(scene, renderer.cameras)
+    tr, depth, k = tracked_straight(scene, renderer, rng)
     ins = scene.insertion
-    depth, k = 0.002, 0
-    while depth < 0.040:
-        k += 1
-        depth += 5e-4
-        res = process(tr, render(renderer, [needle(scene, depth)], rng), k / 30.0)
-    assert res.ok, res.reason
     depth += 5e-4
     k += 1
     pts = needle(scene, depth)
