@@ -1,34 +1,35 @@
-# suite_s74522_004: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_004: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 2.452814751797301
-#   tilt_azimuth_deg: 16.626741471365314
-#   roll_deg: 47.06360928135089
-#   depth_mm: 79.17957218589788
-#   offset_mm: 17.281826403889028
-#   offset_angle_deg: 117.2083635525909
-#   layers: [[72.04881694702702, 26013.750182419844], [27.95118305297298, 48622.203036745974]]
-#   bevel_angle_deg: 40.120188918811714
-#   noise_std: 2.968528237432232
-#   seed: 1445971072
-name: suite_s74522_004
-seed: 1445971072
+#   tilt_deg: 3.138363143980226
+#   tilt_azimuth_deg: 193.0324994554311
+#   roll_deg: 46.10585960391148
+#   depth_mm: 89.96316987585254
+#   offset_mm: 5.818628616926029
+#   offset_angle_deg: 37.08616493756196
+#   layers: [[71.33283707090445, 13703.045225539889], [7.658752298218687, 17056.050717093134], [21.008410630876867, 19507.810816343903]]
+#   bevel_angle_deg: 33.954703760700035
+#   noise_std: 1.711375935397886
+#   seed: 1196722090
+name: suite_s91357_004
+seed: 1196722090
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.07204881694702703, k_t: 26013.750182419844}
-  - {thickness: 0.02795118305297298, k_t: 48622.203036745974}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 40.120188918811714,
+  - {thickness: 0.07133283707090445, k_t: 13703.045225539889}
+  - {thickness: 0.007658752298218687, k_t: 17056.050717093134}
+  - {thickness: 0.021008410630876866, k_t: 19507.810816343903}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 33.954703760700035,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.04100725477069285, 0.012245636599471761, -0.9990838050135961]
-  roll_deg: 47.06360928135089
+  direction: [-0.053337218085223, -0.012345737851960203, -0.9985002373178586]
+  roll_deg: 46.10585960391148
   standoff: 0.002
-target: [0.4453595723750304, -0.014398829411868826, 0.14038086713345033]
+target: [0.4498390092744177, -0.004619116851002362, 0.1299674158174038]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.968528237432232
+  noise_std: 1.711375935397886
   background: 200
   needle_grey: 40
   edge_grey: 150

@@ -1,35 +1,34 @@
-# suite_s74522_008: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_008: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 4.65263203593556
-#   tilt_azimuth_deg: 105.81142185904496
-#   roll_deg: 9.728340019556526
-#   depth_mm: 67.56038735306902
-#   offset_mm: 14.518966344789582
-#   offset_angle_deg: 262.71019017535895
-#   layers: [[34.801529397747444, 5383.648843545609], [42.89071986868527, 5218.542809059051], [22.30775073356729, 22111.90800473894]]
-#   bevel_angle_deg: 25.845695975128145
-#   noise_std: 2.4927803582018733
-#   seed: 228825604
-name: suite_s74522_008
-seed: 228825604
+#   tilt_deg: 0.4307651945258488
+#   tilt_azimuth_deg: 91.36023716908689
+#   roll_deg: 19.521240298001857
+#   depth_mm: 89.18387475823359
+#   offset_mm: 10.758069182825203
+#   offset_angle_deg: 16.830313563067417
+#   layers: [[7.132071756244689, 5047.105628078227], [92.86792824375532, 27604.217278972403]]
+#   bevel_angle_deg: 32.45626290300289
+#   noise_std: 2.582458698990994
+#   seed: 632623380
+name: suite_s91357_008
+seed: 632623380
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.034801529397747444, k_t: 5383.648843545609}
-  - {thickness: 0.04289071986868527, k_t: 5218.542809059051}
-  - {thickness: 0.022307750733567288, k_t: 22111.90800473894}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 25.845695975128145,
+  - {thickness: 0.007132071756244689, k_t: 5047.105628078227}
+  - {thickness: 0.09286792824375532, k_t: 27604.217278972403}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 32.45626290300289,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.022101444015708075, 0.07804545956222393, -0.9967047869926892]
-  roll_deg: 9.728340019556526
+  direction: [-0.00017846994526532923, 0.00751608152721277, -0.9999717379341053]
+  roll_deg: 19.521240298001857
   standoff: 0.002
-target: [0.44668990279065957, 0.01963046361850805, 0.1538267842884675]
+target: [0.4602813418519328, -0.002444471234668734, 0.13079339632324677]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.4927803582018733
+  noise_std: 2.582458698990994
   background: 200
   needle_grey: 40
   edge_grey: 150

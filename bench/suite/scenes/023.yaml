@@ -1,33 +1,35 @@
-# suite_s74522_023: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_023: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 5.473363367367099
-#   tilt_azimuth_deg: 24.207731849373417
-#   roll_deg: 72.20563249593204
-#   depth_mm: 89.43344054335778
-#   offset_mm: 15.458485769394844
-#   offset_angle_deg: 221.88200323600847
-#   layers: [[100.0, 17119.96901138229]]
-#   bevel_angle_deg: 19.460655654824595
-#   noise_std: 2.4904050191092364
-#   seed: 1905067478
-name: suite_s74522_023
-seed: 1905067478
+#   tilt_deg: 1.0492160632900234
+#   tilt_azimuth_deg: 137.60335798727888
+#   roll_deg: -40.71875189142517
+#   depth_mm: 50.821850488180814
+#   offset_mm: 0.6741520170353277
+#   offset_angle_deg: 338.1121673701939
+#   layers: [[10.505981524896384, 5103.093248786848], [10.367740562740124, 22967.950573539114], [79.12627791236349, 8296.731833755717]]
+#   bevel_angle_deg: 16.25947774781838
+#   noise_std: 2.8546516492769882
+#   seed: 1156865391
+name: suite_s91357_023
+seed: 1156865391
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 17119.96901138229}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 19.460655654824595,
+  - {thickness: 0.010505981524896384, k_t: 5103.093248786848}
+  - {thickness: 0.010367740562740124, k_t: 22967.950573539114}
+  - {thickness: 0.0791262779123635, k_t: 8296.731833755717}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 16.25947774781838,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.08699546269702403, 0.039111422871668154, -0.9954406491956637]
-  roll_deg: 72.20563249593204
+  direction: [-0.013522765028780644, 0.012346528028755936, -0.9998323349800263]
+  roll_deg: -40.71875189142517
   standoff: 0.002
-target: [0.446279692497109, 0.013810038272779815, 0.13037440530354522]
+target: [0.4499382888790927, 0.0008787718738885427, 0.16918131328225514]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.4904050191092364
+  noise_std: 2.8546516492769882
   background: 200
   needle_grey: 40
   edge_grey: 150

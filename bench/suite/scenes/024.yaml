@@ -1,33 +1,34 @@
-# suite_s74522_024: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_024: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 1.2875652956140344
-#   tilt_azimuth_deg: 278.10158779944794
-#   roll_deg: 18.851943384643874
-#   depth_mm: 87.02798686250014
-#   offset_mm: 13.126814206137809
-#   offset_angle_deg: 276.2024944858272
-#   layers: [[100.0, 7320.359901179832]]
-#   bevel_angle_deg: 41.93682854218962
-#   noise_std: 1.222454824018882
-#   seed: 1009989205
-name: suite_s74522_024
-seed: 1009989205
+#   tilt_deg: 1.5988148056016707
+#   tilt_azimuth_deg: 352.9572553741404
+#   roll_deg: 8.292621934558326
+#   depth_mm: 63.37106074139044
+#   offset_mm: 19.798734260276024
+#   offset_angle_deg: 319.541542835467
+#   layers: [[49.56891189071427, 30723.244883555537], [50.43108810928573, 12820.650166657613]]
+#   bevel_angle_deg: 15.836892383584322
+#   noise_std: 3.425490146581865
+#   seed: 322908863
+name: suite_s91357_024
+seed: 322908863
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 7320.359901179832}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 41.93682854218962,
+  - {thickness: 0.049568911890714266, k_t: 30723.244883555537}
+  - {thickness: 0.05043108810928573, k_t: 12820.650166657613}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 15.836892383584322,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.0031667182322127657, -0.022246102592944586, -0.9997475095318127]
-  roll_deg: 18.851943384643874
+  direction: [0.02769044727769801, -0.00342093080437519, -0.9996106924007929]
+  roll_deg: 8.292621934558326
   standoff: 0.002
-target: [0.45169476119345403, 0.011110710194251394, 0.1327081696146857]
+target: [0.46681460812202846, 0.012630466935166916, 0.15702681938713675]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.222454824018882
+  noise_std: 3.425490146581865
   background: 200
   needle_grey: 40
   edge_grey: 150

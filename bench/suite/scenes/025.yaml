@@ -1,33 +1,35 @@
-# suite_s74522_025: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_025: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 0.32730695934132026
-#   tilt_azimuth_deg: 36.41348094133366
-#   roll_deg: 172.86961817121534
-#   depth_mm: 67.95815153136762
-#   offset_mm: 1.9994854527743389
-#   offset_angle_deg: 244.66618962834022
-#   layers: [[100.0, 18724.723732414128]]
-#   bevel_angle_deg: 43.286282258915
-#   noise_std: 3.875609942739586
-#   seed: 1471782607
-name: suite_s74522_025
-seed: 1471782607
+#   tilt_deg: 7.400948809040626
+#   tilt_azimuth_deg: 355.0081413479016
+#   roll_deg: 112.09415167723284
+#   depth_mm: 54.116122657336106
+#   offset_mm: 15.546712112035628
+#   offset_angle_deg: 252.46649521324616
+#   layers: [[40.125276930461744, 5104.141338113914], [4.1305484908887635, 8076.056359161942], [55.74417457864949, 9109.039265703694]]
+#   bevel_angle_deg: 42.02671137890401
+#   noise_std: 2.0062619706813987
+#   seed: 1731590056
+name: suite_s91357_025
+seed: 1731590056
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 18724.723732414128}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 43.286282258915,
+  - {thickness: 0.040125276930461744, k_t: 5104.141338113914}
+  - {thickness: 0.004130548490888763, k_t: 8076.056359161942}
+  - {thickness: 0.05574417457864949, k_t: 9109.039265703694}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 42.02671137890401,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.004597200770127698, 0.0033910186161846983, -0.9999836832357936]
-  roll_deg: 172.86961817121534
+  direction: [0.1283234438023988, -0.011208473353447528, -0.9916690294124233]
+  roll_deg: 112.09415167723284
   standoff: 0.002
-target: [0.4494568357246479, 0.0020376323179411146, 0.15204515227930357]
+target: [0.4523207621468142, 0.014216936204778558, 0.16556887125030814]
 cameras:
   rate_hz: 30.0
-  noise_std: 3.875609942739586
+  noise_std: 2.0062619706813987
   background: 200
   needle_grey: 40
   edge_grey: 150

@@ -1,33 +1,33 @@
-# suite_s74522_028: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_028: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 4.030334335688123
-#   tilt_azimuth_deg: 325.9995868451042
-#   roll_deg: -94.74494207616246
-#   depth_mm: 89.50772818220634
-#   offset_mm: 2.873868555220529
-#   offset_angle_deg: 134.4182806459213
-#   layers: [[100.0, 7728.202699488325]]
-#   bevel_angle_deg: 23.316944228243038
-#   noise_std: 1.5620096274098747
-#   seed: 1469856629
-name: suite_s74522_028
-seed: 1469856629
+#   tilt_deg: 0.47521172274741286
+#   tilt_azimuth_deg: 126.66892074908614
+#   roll_deg: 132.57463496764245
+#   depth_mm: 63.92281154283156
+#   offset_mm: 19.640090308725497
+#   offset_angle_deg: 275.900795567357
+#   layers: [[100.0, 32571.73414455187]]
+#   bevel_angle_deg: 23.41383119933316
+#   noise_std: 3.7260631114000224
+#   seed: 1784895015
+name: suite_s91357_028
+seed: 1784895015
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 7728.202699488325}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 23.316944228243038,
+  - {thickness: 0.1, k_t: 32571.73414455187}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 23.41383119933316,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.05826829764556965, -0.03930307435465953, -0.99752697900145]
-  roll_deg: -94.74494207616246
+  direction: [-0.004953043795155824, 0.0066525460167915496, -0.9999656049028175]
+  roll_deg: 132.57463496764245
   standoff: 0.002
-target: [0.45320278571273626, -0.005569001801039256, 0.13067687361365626]
+target: [0.4517031324483064, 0.019960842268064195, 0.15619934875968552]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.5620096274098747
+  noise_std: 3.7260631114000224
   background: 200
   needle_grey: 40
   edge_grey: 150

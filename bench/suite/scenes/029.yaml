@@ -1,35 +1,34 @@
-# suite_s74522_029: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_029: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 5.190919778675859
-#   tilt_azimuth_deg: 57.67002238759377
-#   roll_deg: 22.367417206921004
-#   depth_mm: 82.46918748788454
-#   offset_mm: 8.186463919253455
-#   offset_angle_deg: 283.54193724181334
-#   layers: [[31.977854849333195, 43566.5487745356], [15.92226388027473, 16872.202267978544], [52.099881270392075, 21770.911064508284]]
-#   bevel_angle_deg: 44.71710672440278
-#   noise_std: 2.4297064915393793
-#   seed: 198199955
-name: suite_s74522_029
-seed: 198199955
+#   tilt_deg: 3.7316046476610225
+#   tilt_azimuth_deg: 124.02127738350055
+#   roll_deg: -47.41542904977263
+#   depth_mm: 83.3745720718858
+#   offset_mm: 16.88782701589635
+#   offset_angle_deg: 181.39632303239563
+#   layers: [[25.457043513002223, 12027.039080386481], [74.54295648699778, 12464.352525908986]]
+#   bevel_angle_deg: 28.82868381356264
+#   noise_std: 2.006955283233234
+#   seed: 49100664
+name: suite_s91357_029
+seed: 49100664
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.031977854849333194, k_t: 43566.5487745356}
-  - {thickness: 0.01592226388027473, k_t: 16872.202267978544}
-  - {thickness: 0.05209988127039208, k_t: 21770.911064508284}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 44.71710672440278,
+  - {thickness: 0.025457043513002223, k_t: 12027.039080386481}
+  - {thickness: 0.07454295648699778, k_t: 12464.352525908986}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 28.82868381356264,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.0483854016858397, 0.07644954918169587, -0.9958987495391364]
-  roll_deg: 22.367417206921004
+  direction: [-0.036413848699808814, 0.05394252929433274, -0.9978798701027081]
+  roll_deg: -47.41542904977263
   standoff: 0.002
-target: [0.45587543774027983, 0.014240310506757585, 0.13856979759054802]
+target: [0.43009323762720897, 0.004908359077620132, 0.1374400412276793]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.4297064915393793
+  noise_std: 2.006955283233234
   background: 200
   needle_grey: 40
   edge_grey: 150

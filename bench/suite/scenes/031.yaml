@@ -1,34 +1,33 @@
-# suite_s74522_031: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_031: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 7.881774776011738
-#   tilt_azimuth_deg: 359.3668940261507
-#   roll_deg: 13.29437170643871
-#   depth_mm: 54.791933696561934
-#   offset_mm: 7.427021816458026
-#   offset_angle_deg: 151.11783785692808
-#   layers: [[69.97033874194861, 26177.10028469755], [30.02966125805139, 6182.639397250637]]
-#   bevel_angle_deg: 21.02988775959911
-#   noise_std: 2.630367819700286
-#   seed: 1850628703
-name: suite_s74522_031
-seed: 1850628703
+#   tilt_deg: 4.068517703725752
+#   tilt_azimuth_deg: 267.87517744935445
+#   roll_deg: 178.471558503288
+#   depth_mm: 59.82084427455642
+#   offset_mm: 6.194344773831837
+#   offset_angle_deg: 356.8428907402393
+#   layers: [[100.0, 12759.538402257513]]
+#   bevel_angle_deg: 27.88141093562885
+#   noise_std: 2.681605620777547
+#   seed: 2102559807
+name: suite_s91357_031
+seed: 2102559807
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.0699703387419486, k_t: 26177.10028469755}
-  - {thickness: 0.030029661258051392, k_t: 6182.639397250637}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 21.02988775959911,
+  - {thickness: 0.1, k_t: 12759.538402257513}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 27.88141093562885,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.1371210962573724, -0.001515220131075184, -0.9905531328854251]
-  roll_deg: 13.29437170643871
+  direction: [-0.0026305649277116455, -0.07090058701539606, -0.997479918037969]
+  roll_deg: 178.471558503288
   standoff: 0.002
-target: [0.45107060096225593, -0.003670342060282887, 0.16483933417723534]
+target: [0.45602749553043664, -0.003901043721777906, 0.16028941071795413]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.630367819700286
+  noise_std: 2.681605620777547
   background: 200
   needle_grey: 40
   edge_grey: 150

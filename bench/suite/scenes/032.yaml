@@ -1,33 +1,34 @@
-# suite_s74522_032: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_032: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 0.32460342728598324
-#   tilt_azimuth_deg: 99.16508015766611
-#   roll_deg: -104.51043310079628
-#   depth_mm: 83.15558009111183
-#   offset_mm: 4.933732957904904
-#   offset_angle_deg: 159.62151767197176
-#   layers: [[100.0, 10026.535128739486]]
-#   bevel_angle_deg: 15.434859667851153
-#   noise_std: 1.5159205396722215
-#   seed: 31181217
-name: suite_s74522_032
-seed: 31181217
+#   tilt_deg: 4.797905402372706
+#   tilt_azimuth_deg: 42.41993791304699
+#   roll_deg: 118.2715423346325
+#   depth_mm: 53.263150618790974
+#   offset_mm: 3.542074046672281
+#   offset_angle_deg: 92.7588208885339
+#   layers: [[60.85775055545873, 5423.920680814757], [39.14224944454127, 15707.36894223223]]
+#   bevel_angle_deg: 36.0765869014715
+#   noise_std: 2.326898805227726
+#   seed: 1633394634
+name: suite_s91357_032
+seed: 1633394634
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 10026.535128739486}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 15.434859667851153,
+  - {thickness: 0.06085775055545873, k_t: 5423.920680814757}
+  - {thickness: 0.03914224944454127, k_t: 15707.36894223223}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 36.0765869014715,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.0009023772044850593, 0.005593041474204978, -0.9999839516724499]
-  roll_deg: -104.51043310079628
+  direction: [0.061745818965892624, 0.056421094932723785, -0.9964959176468431]
+  roll_deg: 118.2715423346325
   standoff: 0.002
-target: [0.44530001093216737, -0.0012529051216122725, 0.1368403189477754]
+target: [0.45313096155426974, -0.0005271676963953162, 0.1667137102402721]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.5159205396722215
+  noise_std: 2.326898805227726
   background: 200
   needle_grey: 40
   edge_grey: 150

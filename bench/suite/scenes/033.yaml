@@ -1,34 +1,35 @@
-# suite_s74522_033: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_033: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 2.638993775399155
-#   tilt_azimuth_deg: 340.21466785790903
-#   roll_deg: 175.53344517155318
-#   depth_mm: 79.39063739252487
-#   offset_mm: 17.4237193098256
-#   offset_angle_deg: 110.52213932820624
-#   layers: [[36.60909921356007, 24332.082863761574], [63.39090078643993, 30424.00433287118]]
-#   bevel_angle_deg: 28.94819193248689
-#   noise_std: 2.972678287148181
-#   seed: 1748481667
-name: suite_s74522_033
-seed: 1748481667
+#   tilt_deg: 1.991097464122002
+#   tilt_azimuth_deg: 242.11803168404282
+#   roll_deg: 89.84915980055501
+#   depth_mm: 89.76610971145377
+#   offset_mm: 18.836376144112762
+#   offset_angle_deg: 275.41225210231823
+#   layers: [[18.492810253984818, 6063.091628914586], [58.48233107321806, 7424.595904180282], [23.024858672797123, 20950.94082178585]]
+#   bevel_angle_deg: 29.35991109485484
+#   noise_std: 3.7112864752075447
+#   seed: 630593346
+name: suite_s91357_033
+seed: 630593346
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.03660909921356007, k_t: 24332.082863761574}
-  - {thickness: 0.06339090078643993, k_t: 30424.00433287118}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 28.94819193248689,
+  - {thickness: 0.018492810253984818, k_t: 6063.091628914586}
+  - {thickness: 0.05848233107321806, k_t: 7424.595904180282}
+  - {thickness: 0.023024858672797122, k_t: 20950.94082178585}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 29.35991109485484,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.043324820357556346, -0.015585367399315106, -0.9989394657655757]
-  roll_deg: 175.53344517155318
+  direction: [-0.01624818856368113, -0.030710855763221058, -0.9993962375888202]
+  roll_deg: 89.84915980055501
   standoff: 0.002
-target: [0.44732608122115647, -0.01755330457292785, 0.1406829718338292]
+target: [0.4503085364108436, 0.01598676078714015, 0.12968338024599682]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.972678287148181
+  noise_std: 3.7112864752075447
   background: 200
   needle_grey: 40
   edge_grey: 150

@@ -1,33 +1,33 @@
-# suite_s74522_034: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_034: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 3.683120938803812
-#   tilt_azimuth_deg: 58.600371986272634
-#   roll_deg: 23.49802940323883
-#   depth_mm: 71.1173964995868
-#   offset_mm: 4.698253677159244
-#   offset_angle_deg: 22.762378262662033
-#   layers: [[100.0, 14912.562110670586]]
-#   bevel_angle_deg: 36.34539763423693
-#   noise_std: 2.4863319179542556
-#   seed: 1531152202
-name: suite_s74522_034
-seed: 1531152202
+#   tilt_deg: 7.908404624419973
+#   tilt_azimuth_deg: 178.16139384441257
+#   roll_deg: -24.356468069495264
+#   depth_mm: 61.23345726207467
+#   offset_mm: 6.72304207061496
+#   offset_angle_deg: 72.77571688761454
+#   layers: [[100.0, 21170.763296660916]]
+#   bevel_angle_deg: 19.85804408149321
+#   noise_std: 1.7536235435646863
+#   seed: 1866129811
+name: suite_s91357_034
+seed: 1866129811
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 14912.562110670586}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 36.34539763423693,
+  - {thickness: 0.1, k_t: 21170.763296660916}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 19.85804408149321,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.03346842971795408, 0.054830890224314054, -0.9979345858769619]
-  roll_deg: 23.49802940323883
+  direction: [-0.13751900522692376, 0.004414463263489686, -0.9904892910655282]
+  roll_deg: -24.356468069495264
   standoff: 0.002
-target: [0.4567134355486245, 0.002084362556568662, 0.14907508978954134]
+target: [0.4435472024013836, -0.006151158044138226, 0.1590470653633731]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.4863319179542556
+  noise_std: 1.7536235435646863
   background: 200
   needle_grey: 40
   edge_grey: 150

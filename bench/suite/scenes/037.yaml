@@ -1,33 +1,35 @@
-# suite_s74522_037: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_037: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 3.867248733110606
-#   tilt_azimuth_deg: 18.105675555150643
-#   roll_deg: 11.783343401361691
-#   depth_mm: 59.8146518166663
-#   offset_mm: 0.010026322451082148
-#   offset_angle_deg: 21.68499882640048
-#   layers: [[100.0, 14045.254503161479]]
-#   bevel_angle_deg: 36.84312718423921
-#   noise_std: 1.5962800179149434
-#   seed: 1979889749
-name: suite_s74522_037
-seed: 1979889749
+#   tilt_deg: 4.104657730097899
+#   tilt_azimuth_deg: 209.55305777224788
+#   roll_deg: 88.84758251882658
+#   depth_mm: 50.85199967477378
+#   offset_mm: 15.327993923669334
+#   offset_angle_deg: 118.3899696692444
+#   layers: [[18.093710453860943, 44996.8767868405], [6.69106412688663, 7005.421136645929], [75.21522541925242, 35273.91883216794]]
+#   bevel_angle_deg: 29.501966012515954
+#   noise_std: 2.6744113996342684
+#   seed: 298930901
+name: suite_s91357_037
+seed: 298930901
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 14045.254503161479}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 36.84312718423921,
+  - {thickness: 0.018093710453860944, k_t: 44996.8767868405}
+  - {thickness: 0.00669106412688663, k_t: 7005.421136645929}
+  - {thickness: 0.07521522541925242, k_t: 35273.91883216794}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 29.501966012515954,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.06410544415482364, 0.020959917604022778, -0.9977229945649971]
-  roll_deg: 11.783343401361691
+  direction: [-0.06226611368438026, -0.035304629561172564, -0.99743496741301]
+  roll_deg: 88.84758251882658
   standoff: 0.002
-target: [0.4538437473819368, 0.0012500062264348146, 0.16032206636474508]
+target: [0.4395894598530605, -0.015271428762883574, 0.17020765735540883]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.5962800179149434
+  noise_std: 2.6744113996342684
   background: 200
   needle_grey: 40
   edge_grey: 150

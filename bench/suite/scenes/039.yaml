@@ -1,34 +1,35 @@
-# suite_s74522_039: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_039: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 7.150694369661794
-#   tilt_azimuth_deg: 208.97689483758478
-#   roll_deg: 46.66712771339911
-#   depth_mm: 73.92797198154113
-#   offset_mm: 11.940821586678315
-#   offset_angle_deg: 42.845680790077346
-#   layers: [[44.428500400096624, 32349.5375050031], [55.571499599903376, 46380.430862873305]]
-#   bevel_angle_deg: 39.73574016251541
-#   noise_std: 1.294635490799838
-#   seed: 2027478118
-name: suite_s74522_039
-seed: 2027478118
+#   tilt_deg: 4.9168981348972345
+#   tilt_azimuth_deg: 134.67745071836396
+#   roll_deg: -157.65722956258406
+#   depth_mm: 63.10456734633833
+#   offset_mm: 4.068150141043176
+#   offset_angle_deg: 184.98524410502435
+#   layers: [[28.39926214513103, 32757.821252775055], [24.429694592995926, 6416.346014613354], [47.171043261873045, 15060.758563374839]]
+#   bevel_angle_deg: 34.45985831741663
+#   noise_std: 1.0300534831916834
+#   seed: 1660298273
+name: suite_s91357_039
+seed: 1660298273
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.044428500400096625, k_t: 32349.5375050031}
-  - {thickness: 0.05557149959990338, k_t: 46380.430862873305}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 39.73574016251541,
+  - {thickness: 0.02839926214513103, k_t: 32757.821252775055}
+  - {thickness: 0.024429694592995925, k_t: 6416.346014613354}
+  - {thickness: 0.04717104326187305, k_t: 15060.758563374839}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 34.45985831741663,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.10889648776198949, -0.06030491507430326, -0.9922221889128382]
-  roll_deg: 46.66712771339911
+  direction: [-0.0602645197919899, 0.06094689233775974, -0.9963200610088158]
+  roll_deg: -157.65722956258406
   standoff: 0.002
-target: [0.45070553643100303, -0.012563511618327947, 0.14617867072702445]
+target: [0.44215296725799064, 0.004198888999158653, 0.1573938527470569]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.294635490799838
+  noise_std: 1.0300534831916834
   background: 200
   needle_grey: 40
   edge_grey: 150

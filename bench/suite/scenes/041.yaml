@@ -1,33 +1,34 @@
-# suite_s74522_041: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_041: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 5.341569484095209
-#   tilt_azimuth_deg: 253.21809372031333
-#   roll_deg: -40.69053304713756
-#   depth_mm: 59.53001150324722
-#   offset_mm: 0.5821227598643475
-#   offset_angle_deg: 61.874138824687456
-#   layers: [[100.0, 19004.342168949934]]
-#   bevel_angle_deg: 43.13717287816466
-#   noise_std: 3.369840040249661
-#   seed: 982964196
-name: suite_s74522_041
-seed: 982964196
+#   tilt_deg: 6.873184011397695
+#   tilt_azimuth_deg: 5.85436826918305
+#   roll_deg: 5.417392653894353
+#   depth_mm: 85.00370699867246
+#   offset_mm: 10.582036917238156
+#   offset_angle_deg: 69.42352697707778
+#   layers: [[27.320865063015965, 37778.87682209623], [72.67913493698404, 6862.744216664483]]
+#   bevel_angle_deg: 17.647990500276475
+#   noise_std: 2.260912540777235
+#   seed: 483031616
+name: suite_s91357_041
+seed: 483031616
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 19004.342168949934}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 43.13717287816466,
+  - {thickness: 0.027320865063015967, k_t: 37778.87682209623}
+  - {thickness: 0.07267913493698404, k_t: 6862.744216664483}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 17.647990500276475,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.026878688005692767, -0.08912822279953357, -0.9956574190110218]
-  roll_deg: -40.69053304713756
+  direction: [0.11904802207759095, 0.012206598989822692, -0.9928134605153756]
+  roll_deg: 5.417392653894353
   standoff: 0.002
-target: [0.44867546473740516, -0.005817143265082955, 0.16076683710069212]
+target: [0.4638266017704062, -0.008868600297590528, 0.1359298940105454]
 cameras:
   rate_hz: 30.0
-  noise_std: 3.369840040249661
+  noise_std: 2.260912540777235
   background: 200
   needle_grey: 40
   edge_grey: 150

@@ -1,34 +1,33 @@
-# suite_s74522_045: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_045: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 3.54374747043882
-#   tilt_azimuth_deg: 330.4684062864413
-#   roll_deg: 29.246415254054483
-#   depth_mm: 67.2227696249946
-#   offset_mm: 15.717171662814533
-#   offset_angle_deg: 276.0024729412569
-#   layers: [[80.37228903822673, 9038.12356358896], [19.627710961773275, 13241.723934755919]]
-#   bevel_angle_deg: 15.374803683798543
-#   noise_std: 3.0138085484537513
-#   seed: 1933851606
-name: suite_s74522_045
-seed: 1933851606
+#   tilt_deg: 0.18926639907303056
+#   tilt_azimuth_deg: 268.28699242360085
+#   roll_deg: -64.48734590974853
+#   depth_mm: 82.57986554811163
+#   offset_mm: 5.3973722928713785
+#   offset_angle_deg: 219.7813198256049
+#   layers: [[100.0, 7784.999410934139]]
+#   bevel_angle_deg: 24.066493484814472
+#   noise_std: 3.8402304436818957
+#   seed: 1117586632
+name: suite_s91357_045
+seed: 1117586632
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.08037228903822673, k_t: 9038.12356358896}
-  - {thickness: 0.019627710961773275, k_t: 13241.723934755919}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 15.374803683798543,
+  - {thickness: 0.1, k_t: 7784.999410934139}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 24.066493484814472,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.053780446583312595, -0.030466672835001887, -0.9980878946323637]
-  roll_deg: 29.246415254054483
+  direction: [-9.874657617905073e-05, -0.0033018395657293644, -0.9999945440374142]
+  roll_deg: -64.48734590974853
   standoff: 0.002
-target: [0.45528207968143264, 0.013575690125947552, 0.15251866544757192]
+target: [0.44584400602599483, 0.003180873924902553, 0.13740959149650633]
 cameras:
   rate_hz: 30.0
-  noise_std: 3.0138085484537513
+  noise_std: 3.8402304436818957
   background: 200
   needle_grey: 40
   edge_grey: 150

@@ -1,35 +1,33 @@
-# suite_s74522_046: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_046: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 4.971716454993582
-#   tilt_azimuth_deg: 139.7076059852271
-#   roll_deg: 65.04034688135138
-#   depth_mm: 64.81632573998363
-#   offset_mm: 15.118706125388377
-#   offset_angle_deg: 137.23204407421943
-#   layers: [[43.908332615904854, 22869.396921988904], [2.585661311320152, 6361.830266589972], [53.506006072774994, 6250.19353424284]]
-#   bevel_angle_deg: 28.845000617667537
-#   noise_std: 3.7598509949881684
-#   seed: 1093387381
-name: suite_s74522_046
-seed: 1093387381
+#   tilt_deg: 2.655001474809475
+#   tilt_azimuth_deg: 24.260902726312242
+#   roll_deg: -121.61422159477178
+#   depth_mm: 54.83152271083875
+#   offset_mm: 6.4003133299022075
+#   offset_angle_deg: 144.6174691374946
+#   layers: [[100.0, 5773.70463124974]]
+#   bevel_angle_deg: 38.70255758743286
+#   noise_std: 3.037406734003372
+#   seed: 895076211
+name: suite_s91357_046
+seed: 895076211
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.043908332615904856, k_t: 22869.396921988904}
-  - {thickness: 0.002585661311320152, k_t: 6361.830266589972}
-  - {thickness: 0.053506006072774996, k_t: 6250.19353424284}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 28.845000617667537,
+  - {thickness: 0.1, k_t: 5773.70463124974}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 38.70255758743286,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.06610330542616252, 0.05604459511416737, -0.9962376003595852]
-  roll_deg: 65.04034688135138
+  direction: [0.042230961698684656, 0.019033328691613546, -0.9989265630029673]
+  roll_deg: -121.61422159477178
   standoff: 0.002
-target: [0.4346028962452788, -0.006617327487989553, 0.15558826558599304]
+target: [0.4471050208389361, -0.0026616924473192127, 0.16493645141762983]
 cameras:
   rate_hz: 30.0
-  noise_std: 3.7598509949881684
+  noise_std: 3.037406734003372
   background: 200
   needle_grey: 40
   edge_grey: 150

@@ -1,34 +1,33 @@
-# suite_s74522_047: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_047: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 5.1146368158189786
-#   tilt_azimuth_deg: 48.48711742580646
-#   roll_deg: 28.96077895639678
-#   depth_mm: 71.08606145876101
-#   offset_mm: 5.508100646654206
-#   offset_angle_deg: 305.28384551140294
-#   layers: [[33.112209048700805, 17030.15431163238], [66.8877909512992, 8892.965996452695]]
-#   bevel_angle_deg: 19.471261237351488
-#   noise_std: 1.3991930951887392
-#   seed: 1047132950
-name: suite_s74522_047
-seed: 1047132950
+#   tilt_deg: 7.187464575623235
+#   tilt_azimuth_deg: 95.42284072932007
+#   roll_deg: 170.5058903880722
+#   depth_mm: 63.55607167390394
+#   offset_mm: 10.856412745441038
+#   offset_angle_deg: 213.29712232241945
+#   layers: [[100.0, 22651.49661406567]]
+#   bevel_angle_deg: 37.917723156514924
+#   noise_std: 2.862979334603936
+#   seed: 1828234684
+name: suite_s91357_047
+seed: 1828234684
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.033112209048700804, k_t: 17030.15431163238}
-  - {thickness: 0.0668877909512992, k_t: 8892.965996452695}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 19.471261237351488,
+  - {thickness: 0.1, k_t: 22651.49661406567}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 37.917723156514924,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.059086755493773555, 0.06675517767442626, -0.9960183239172233]
-  roll_deg: 28.96077895639678
+  direction: [-0.011824126611116424, 0.12455619757873522, -0.992142098529546]
+  roll_deg: 170.5058903880722
   standoff: 0.002
-target: [0.45735851693313145, 0.00923159845150794, 0.14968501493260947]
+target: [0.44018382680499923, 0.013829852314704653, 0.15779377946638298]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.3991930951887392
+  noise_std: 2.862979334603936
   background: 200
   needle_grey: 40
   edge_grey: 150

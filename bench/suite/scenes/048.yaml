@@ -1,34 +1,34 @@
-# suite_s74522_048: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_048: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 5.02266454591165
-#   tilt_azimuth_deg: 325.8323718914661
-#   roll_deg: -110.03364005361689
-#   depth_mm: 73.99274605476495
-#   offset_mm: 14.454461996274706
-#   offset_angle_deg: 297.8210563885561
-#   layers: [[15.478439826084793, 39358.30211582544], [84.5215601739152, 6355.355241767738]]
-#   bevel_angle_deg: 29.51521534531943
-#   noise_std: 2.8638489596111043
-#   seed: 231379800
-name: suite_s74522_048
-seed: 231379800
+#   tilt_deg: 1.45469526402354
+#   tilt_azimuth_deg: 317.1945774878548
+#   roll_deg: 171.47522303051858
+#   depth_mm: 79.26418171861548
+#   offset_mm: 5.846489820095266
+#   offset_angle_deg: 212.8906241441358
+#   layers: [[88.8372426602481, 5326.456510000721], [11.162757339751906, 46702.17058855562]]
+#   bevel_angle_deg: 28.432666489617496
+#   noise_std: 1.8270395208680306
+#   seed: 795796977
+name: suite_s91357_048
+seed: 795796977
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.015478439826084794, k_t: 39358.30211582544}
-  - {thickness: 0.08452156017391521, k_t: 6355.355241767738}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 29.51521534531943,
+  - {thickness: 0.0888372426602481, k_t: 5326.456510000721}
+  - {thickness: 0.011162757339751906, k_t: 46702.17058855562}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 28.432666489617496,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.07243853224746315, -0.04916936857683697, -0.9961601438722533]
-  roll_deg: -110.03364005361689
+  direction: [0.018625196558281716, -0.01725039561476405, -0.9996777110170555]
+  roll_deg: 171.47522303051858
   standoff: 0.002
-target: [0.4621338140834205, 0.009130024732350887, 0.14615373303610854]
+target: [0.4465688344332735, 0.0018070496618002704, 0.14061515496575136]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.8638489596111043
+  noise_std: 1.8270395208680306
   background: 200
   needle_grey: 40
   edge_grey: 150
