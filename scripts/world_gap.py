@@ -174,8 +174,15 @@ def main(argv=None) -> int:
         *table(gap['paper']),
     ]
     if args.springs_suite is not None:
-        cs = load(args.continuum_suite)
-        pairs = suite_pairs(load(args.springs_suite), cs)
+        cs, ss = load(args.continuum_suite), load(args.springs_suite)
+        seeds = [(d.get('settings') or {}).get('seed') for d in (ss, cs)]
+        if seeds[0] != seeds[1]:
+            # scene i of seed S is drawn from (S, i): other seeds, other scenes
+            ap.error(
+                f'the suites are of seeds {seeds[0]} (springs) and {seeds[1]} (continuum): '
+                'not the same scenes; run both worlds with one --seed'
+            )
+        pairs = suite_pairs(ss, cs)
         gap['suite'] = pairs
         gap['suite_summary'] = {w: summary(pairs, w) for w in ('springs', 'continuum')}
         gap['suite_command'] = cs.get('command')

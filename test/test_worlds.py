@@ -131,7 +131,10 @@ def test_the_gap_table_pairs_the_same_scenes_and_counts_by_hand(tmp_path):
             for n in ('paper_aligned', 'paper_shifted')
         }
 
-    springs = {'runs': [_record(i, 'reached', 0.1 * (i + 1), 2e4, 2e4, 1.0) for i in range(4)]}
+    springs = {
+        'runs': [_record(i, 'reached', 0.1 * (i + 1), 2e4, 2e4, 1.0) for i in range(4)],
+        'settings': {'seed': 1},
+    }
     for r in springs['runs']:
         r['reachable'] = r['index'] != 2  # the springs verdict: scene 2 out of reach
     continuum = {
@@ -141,6 +144,7 @@ def test_the_gap_table_pairs_the_same_scenes_and_counts_by_hand(tmp_path):
             _record(3, 'reached', 0.3, 1e4, 4212, 2.1, ['surface_stretch_mm']),
         ],
         'command': 'scripts/scene_suite.py --count 4 --seed 1 --world continuum',
+        'settings': {'seed': 1},
     }
     dirs = {}
     for name, data in (('sp', paper(0.1)), ('cp', paper(0.3)), ('ss', springs), ('cs', continuum)):
@@ -165,6 +169,12 @@ def test_the_gap_table_pairs_the_same_scenes_and_counts_by_hand(tmp_path):
     assert len(gap['paper']) == 4 and gap['paper'][1]['continuum']['lateral_mm'] == pytest.approx(0.3)
     md = (out / 'gap.md').read_text()
     assert '| 002 | reached / missed | 0.30 / 0.90 |' in md
+    # suites of two seeds are other scenes: refused, naming both
+    continuum['settings'] = {'seed': 2}
+    (dirs['cs'] / 'results.json').write_text(json.dumps(continuum))
+    with pytest.raises(SystemExit) as e:
+        world_gap.main([str(a) for a in argv])
+    assert e.value.code == 2
 
 
 def test_the_gap_derives_a_suite_runs_true_k_t_from_its_draw():
