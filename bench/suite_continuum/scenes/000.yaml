@@ -1,36 +1,36 @@
-# suite_s74522_000: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_000: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 4.00151878406215
-#   tilt_azimuth_deg: 179.53754411971272
-#   roll_deg: -139.99859848855377
-#   depth_mm: 81.5406961314078
-#   offset_mm: 4.047801276597283
-#   offset_angle_deg: 313.54878339825916
+#   tilt_deg: 2.845293946280548
+#   tilt_azimuth_deg: 319.6064285522531
+#   roll_deg: -165.02143396189194
+#   depth_mm: 67.93923278557355
+#   offset_mm: 2.230285846981661
+#   offset_angle_deg: 14.469945311006178
 #   layers: []
-#   bevel_angle_deg: 22.93549677076072
-#   noise_std: 2.1412208880477115
-#   seed: 23878255
+#   bevel_angle_deg: 38.77691839638154
+#   noise_std: 1.298358950522109
+#   seed: 275091139
 #   world: "continuum"
-#   young_pa: 39285.524318657786
-#   poisson: 0.4536205380258316
-name: suite_s74522_000
-seed: 23878255
+#   young_pa: 16906.343798707025
+#   poisson: 0.4796548835520393
+name: suite_s91357_000
+seed: 275091139
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 13550.745842229002}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 22.93549677076072,
+  - {thickness: 0.1, k_t: 7797.076657237721}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 38.77691839638154,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.06978064386414987, 0.0005632381678714315, -0.9975622008199142]
-  roll_deg: -139.99859848855377
+  direction: [0.03780586780030779, -0.03216800199240723, -0.9987672081159263]
+  roll_deg: -165.02143396189194
   standoff: 0.002
-target: [0.4470921763518759, 0.002979724246800942, 0.13846512632122474]
+target: [0.45472581671986717, -0.002742467229619222, 0.15224412161091638]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.1412208880477115
+  noise_std: 1.298358950522109
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 39285.524318657786, poisson: 0.4536205380258316,
+physics: {model: continuum, young: 16906.343798707025, poisson: 0.4796548835520393,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_001: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_001: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 6.357030505585336
-#   tilt_azimuth_deg: 350.9015732836003
-#   roll_deg: -52.823552269152344
-#   depth_mm: 68.58573500056225
-#   offset_mm: 19.307584075306117
-#   offset_angle_deg: 177.21456742325952
+#   tilt_deg: 4.8800403534603864
+#   tilt_azimuth_deg: 94.74000346437059
+#   roll_deg: 162.99544343769963
+#   depth_mm: 66.42027006886991
+#   offset_mm: 4.3759438047973065
+#   offset_angle_deg: 336.02264684225423
 #   layers: []
-#   bevel_angle_deg: 24.93274084814385
-#   noise_std: 2.4654126585601173
-#   seed: 773165352
+#   bevel_angle_deg: 34.08842654242932
+#   noise_std: 1.7593566431402823
+#   seed: 562866260
 #   world: "continuum"
-#   young_pa: 19226.868415638175
-#   poisson: 0.4827136161287776
-name: suite_s74522_001
-seed: 773165352
+#   young_pa: 16611.922840377072
+#   poisson: 0.45861738934409985
+name: suite_s91357_001
+seed: 562866260
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 13283.663422019108}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 24.93274084814385,
+  - {thickness: 0.1, k_t: 26214.339140253764}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 34.08842654242932,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.10933050757251105, -0.017508830941998847, -0.9938512368322442]
-  roll_deg: -52.823552269152344
+  direction: [-0.0070296886264311536, 0.08477888523035394, -0.9963749917058907]
+  roll_deg: 162.99544343769963
   standoff: 0.002
-target: [0.43832758325436877, -0.002138980134794834, 0.1497435746732612]
+target: [0.4535323770851259, 0.007402910729611204, 0.15394305195467892]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.4654126585601173
+  noise_std: 1.7593566431402823
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 19226.868415638175, poisson: 0.4827136161287776,
+physics: {model: continuum, young: 16611.922840377072, poisson: 0.45861738934409985,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_002: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_002: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 4.335919150636487
-#   tilt_azimuth_deg: 289.94414296535166
-#   roll_deg: 96.23886397001093
-#   depth_mm: 51.16386224573779
-#   offset_mm: 10.140601719029787
-#   offset_angle_deg: 181.405844824711
+#   tilt_deg: 4.990043175703818
+#   tilt_azimuth_deg: 277.2842857212401
+#   roll_deg: -78.60694325337734
+#   depth_mm: 82.12065125821582
+#   offset_mm: 13.856629800687987
+#   offset_angle_deg: 96.53275470872994
 #   layers: []
-#   bevel_angle_deg: 33.97670980424829
-#   noise_std: 1.2285034143211422
-#   seed: 625895206
+#   bevel_angle_deg: 36.54147358850544
+#   noise_std: 2.0464320738801702
+#   seed: 950420478
 #   world: "continuum"
-#   young_pa: 13525.825892984343
-#   poisson: 0.4610392000215707
-name: suite_s74522_002
-seed: 625895206
+#   young_pa: 33643.98848078778
+#   poisson: 0.4573654790838246
+name: suite_s91357_002
+seed: 950420478
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 7519.669134592345}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 33.97670980424829,
+  - {thickness: 0.1, k_t: 5023.61170975338}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 36.54147358850544,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.025788768588724014, -0.07106955945009986, -0.9971379328529458]
-  roll_deg: 96.23886397001093
+  direction: [0.011028749576835275, -0.08628060875625967, -0.9962098289192999]
+  roll_deg: -78.60694325337734
   standoff: 0.002
-target: [0.4411857495458021, -0.003388031117299802, 0.1687027989340188]
+target: [0.4493161503898182, -0.020800740586161607, 0.13936087120209767]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.2285034143211422
+  noise_std: 2.0464320738801702
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 13525.825892984343, poisson: 0.4610392000215707,
+physics: {model: continuum, young: 33643.98848078778, poisson: 0.4573654790838246,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_004: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_004: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 2.452814751797301
-#   tilt_azimuth_deg: 16.626741471365314
-#   roll_deg: 47.06360928135089
-#   depth_mm: 79.17957218589788
-#   offset_mm: 17.281826403889028
-#   offset_angle_deg: 117.2083635525909
+#   tilt_deg: 3.138363143980226
+#   tilt_azimuth_deg: 193.0324994554311
+#   roll_deg: 46.10585960391148
+#   depth_mm: 89.96316987585254
+#   offset_mm: 5.818628616926029
+#   offset_angle_deg: 37.08616493756196
 #   layers: []
-#   bevel_angle_deg: 40.120188918811714
-#   noise_std: 2.968528237432232
-#   seed: 1445971072
+#   bevel_angle_deg: 33.954703760700035
+#   noise_std: 1.711375935397886
+#   seed: 1196722090
 #   world: "continuum"
-#   young_pa: 6214.244331722562
-#   poisson: 0.48123307047896385
-name: suite_s74522_004
-seed: 1445971072
+#   young_pa: 41878.19426272738
+#   poisson: 0.48233874667118526
+name: suite_s91357_004
+seed: 1196722090
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 26013.750182419844}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 40.120188918811714,
+  - {thickness: 0.1, k_t: 13703.045225539889}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 33.954703760700035,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.04100725477069285, 0.012245636599471761, -0.9990838050135961]
-  roll_deg: 47.06360928135089
+  direction: [-0.053337218085223, -0.012345737851960203, -0.9985002373178586]
+  roll_deg: 46.10585960391148
   standoff: 0.002
-target: [0.4453595723750304, -0.014398829411868826, 0.14038086713345033]
+target: [0.4498390092744177, -0.004619116851002362, 0.1299674158174038]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.968528237432232
+  noise_std: 1.711375935397886
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 6214.244331722562, poisson: 0.48123307047896385,
+physics: {model: continuum, young: 41878.19426272738, poisson: 0.48233874667118526,
   max_depth: 0.095}
 controller: {}

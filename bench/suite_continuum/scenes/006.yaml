@@ -1,36 +1,36 @@
-# suite_s74522_006: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_006: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 4.562779785565887
-#   tilt_azimuth_deg: 252.55145897108724
-#   roll_deg: -52.587991397294246
-#   depth_mm: 60.52579876629633
-#   offset_mm: 9.256351983497579
-#   offset_angle_deg: 94.79371549047198
+#   tilt_deg: 3.9987902752285844
+#   tilt_azimuth_deg: 3.64589641743418
+#   roll_deg: 105.26651875824359
+#   depth_mm: 59.38784806429441
+#   offset_mm: 5.214820835776262
+#   offset_angle_deg: 62.36292407768716
 #   layers: []
-#   bevel_angle_deg: 26.190357225277697
-#   noise_std: 1.5547935753767725
-#   seed: 1717321193
+#   bevel_angle_deg: 27.852137140846317
+#   noise_std: 2.3115198242850408
+#   seed: 1094077679
 #   world: "continuum"
-#   young_pa: 17934.362198581683
-#   poisson: 0.4567452746909463
-name: suite_s74522_006
-seed: 1717321193
+#   young_pa: 11544.60870986423
+#   poisson: 0.4728461331948198
+name: suite_s91357_006
+seed: 1094077679
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 38902.794762913276}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 26.190357225277697,
+  - {thickness: 0.1, k_t: 10908.308077283104}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 27.852137140846317,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.02385341252271222, -0.07589095803243907, -0.9968307665797339]
-  roll_deg: -52.587991397294246
+  direction: [0.06959427469825293, 0.004434472181482819, -0.9975655228533591]
+  roll_deg: 105.26651875824359
   standoff: 0.002
-target: [0.44779968075450444, -0.013790733603430388, 0.16038434240706795]
+target: [0.45654761050593595, -0.004356429348546189, 0.16090464337995206]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.5547935753767725
+  noise_std: 2.3115198242850408
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 17934.362198581683, poisson: 0.4567452746909463,
+physics: {model: continuum, young: 11544.60870986423, poisson: 0.4728461331948198,
   max_depth: 0.095}
 controller: {}

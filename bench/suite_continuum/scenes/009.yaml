@@ -1,36 +1,36 @@
-# suite_s74522_009: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_009: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 1.5551408335234704
-#   tilt_azimuth_deg: 69.15877499956967
-#   roll_deg: 127.51507471083846
-#   depth_mm: 85.05899878669595
-#   offset_mm: 14.237440511835363
-#   offset_angle_deg: 145.80851531166095
+#   tilt_deg: 2.6504878885472207
+#   tilt_azimuth_deg: 281.066196410714
+#   roll_deg: -45.73938188848612
+#   depth_mm: 71.72868031071847
+#   offset_mm: 1.7891566933794434
+#   offset_angle_deg: 326.17477553661473
 #   layers: []
-#   bevel_angle_deg: 33.6483788018718
-#   noise_std: 3.2711576810134444
-#   seed: 552360506
+#   bevel_angle_deg: 40.586671844331086
+#   noise_std: 2.1442547151585125
+#   seed: 508360240
 #   world: "continuum"
-#   young_pa: 41101.79486720594
-#   poisson: 0.4604722277536227
-name: suite_s74522_009
-seed: 552360506
+#   young_pa: 11385.58852913682
+#   poisson: 0.4605047976319987
+name: suite_s91357_009
+seed: 508360240
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 9719.791231192808}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 33.6483788018718,
+  - {thickness: 0.1, k_t: 32615.019488564332}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 40.586671844331086,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.009655497888977667, 0.025363289001760683, -0.9996316696321346]
-  roll_deg: 127.51507471083846
+  direction: [0.008876066184774028, -0.0453833999244443, -0.9989302090038029]
+  roll_deg: -45.73938188848612
   standoff: 0.002
-target: [0.439047096622243, -0.005840928636750571, 0.13465566540665336]
+target: [0.4521233345528114, -0.0022603630994493993, 0.1483160626791036]
 cameras:
   rate_hz: 30.0
-  noise_std: 3.2711576810134444
+  noise_std: 2.1442547151585125
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 41101.79486720594, poisson: 0.4604722277536227,
+physics: {model: continuum, young: 11385.58852913682, poisson: 0.4605047976319987,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_012: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_012: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 7.491248356103738
-#   tilt_azimuth_deg: 145.36546215131543
-#   roll_deg: 92.3755807609287
-#   depth_mm: 68.08882017819101
-#   offset_mm: 3.7239571151050055
-#   offset_angle_deg: 77.49495626817577
+#   tilt_deg: 6.184638664941869
+#   tilt_azimuth_deg: 27.97655037533277
+#   roll_deg: -103.35618616455102
+#   depth_mm: 52.99401358332238
+#   offset_mm: 18.49385043783778
+#   offset_angle_deg: 332.81464681863605
 #   layers: []
-#   bevel_angle_deg: 30.078799572226483
-#   noise_std: 2.491335822061834
-#   seed: 705842120
+#   bevel_angle_deg: 23.739608818294094
+#   noise_std: 2.594255472819364
+#   seed: 1083600806
 #   world: "continuum"
-#   young_pa: 7072.523068806487
-#   poisson: 0.4527881626161926
-name: suite_s74522_012
-seed: 705842120
+#   young_pa: 7797.451911499285
+#   poisson: 0.4748714663653265
+name: suite_s91357_012
+seed: 1083600806
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 26571.553759498638}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 30.078799572226483,
+  - {thickness: 0.1, k_t: 8630.03413811753}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 23.739608818294094,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.10727155406420423, 0.074097164355258, -0.9914647870313703]
-  roll_deg: 92.3755807609287
+  direction: [0.09514312093703227, 0.050538557313737555, -0.9941798835034872]
+  roll_deg: -103.35618616455102
   standoff: 0.002
-target: [0.4434686824427128, 0.001419569208888109, 0.1521377718898044]
+target: [0.47137741085255297, 0.011116739274531771, 0.16930668295692514]
 cameras:
   rate_hz: 30.0
-  noise_std: 2.491335822061834
+  noise_std: 2.594255472819364
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 7072.523068806487, poisson: 0.4527881626161926,
+physics: {model: continuum, young: 7797.451911499285, poisson: 0.4748714663653265,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_013: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_013: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 5.9801096924249
-#   tilt_azimuth_deg: 126.03066031006865
-#   roll_deg: -147.34947691852815
-#   depth_mm: 56.83327142233985
-#   offset_mm: 5.590740756325725
-#   offset_angle_deg: 190.4923430048645
+#   tilt_deg: 7.370087002386269
+#   tilt_azimuth_deg: 3.4370735789645757
+#   roll_deg: 18.991932264301596
+#   depth_mm: 87.74145288358666
+#   offset_mm: 18.651772393226118
+#   offset_angle_deg: 104.10099891078481
 #   layers: []
-#   bevel_angle_deg: 20.554155000281796
-#   noise_std: 1.3686747479120691
-#   seed: 1424543152
+#   bevel_angle_deg: 21.72808718683899
+#   noise_std: 2.7469846346683857
+#   seed: 765665411
 #   world: "continuum"
-#   young_pa: 6116.30863077355
-#   poisson: 0.46956097266818003
-name: suite_s74522_013
-seed: 1424543152
+#   young_pa: 46486.10638226899
+#   poisson: 0.46390169810569926
+name: suite_s91357_013
+seed: 765665411
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 10921.897187077675}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 20.554155000281796,
+  - {thickness: 0.1, k_t: 8491.28427247617}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 21.72808718683899,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.06128244744712261, 0.08425320367108818, -0.9945581226384151]
-  roll_deg: -147.34947691852815
+  direction: [0.1280471065781113, 0.007690549175139181, -0.9917382688745849]
+  roll_deg: 18.991932264301596
   standoff: 0.002
-target: [0.44103554031026565, 0.005802862160378893, 0.1638997114446943]
+target: [0.45674609590219645, -0.017414437936982878, 0.13226358390640344]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.3686747479120691
+  noise_std: 2.7469846346683857
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 6116.30863077355, poisson: 0.46956097266818003,
+physics: {model: continuum, young: 46486.10638226899, poisson: 0.46390169810569926,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_016: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_016: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 0.0876535381410326
-#   tilt_azimuth_deg: 177.88970297287548
-#   roll_deg: 176.60386705819525
-#   depth_mm: 66.85427389951931
-#   offset_mm: 0.6257556630661187
-#   offset_angle_deg: 176.6634965254785
+#   tilt_deg: 5.454925386779705
+#   tilt_azimuth_deg: 58.21205796447856
+#   roll_deg: 32.89144487580489
+#   depth_mm: 61.590758069066865
+#   offset_mm: 19.753653707575175
+#   offset_angle_deg: 288.0755299163191
 #   layers: []
-#   bevel_angle_deg: 27.653248891814986
-#   noise_std: 1.3246621364658684
-#   seed: 1529266014
+#   bevel_angle_deg: 38.72523635691888
+#   noise_std: 3.6717941683696607
+#   seed: 1903414997
 #   world: "continuum"
-#   young_pa: 13508.525359330823
-#   poisson: 0.4512038401696292
-name: suite_s74522_016
-seed: 1529266014
+#   young_pa: 10395.571927896393
+#   poisson: 0.48817021664990445
+name: suite_s91357_016
+seed: 1903414997
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 5225.734577373842}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 27.653248891814986,
+  - {thickness: 0.1, k_t: 9459.852356461106}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 38.72523635691888,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.001528804693806095, 5.6333846728742735e-05, -0.9999988297906682]
-  roll_deg: 176.60386705819525
+  direction: [0.05007680727125586, 0.08080358731696811, -0.9954712922280715]
+  roll_deg: 32.89144487580489
   standoff: 0.002
-target: [0.4492730986297206, -3.265286154643454e-05, 0.15314675731895777]
+target: [0.4591292679484226, 0.023694126319934405, 0.16051157121774]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.3246621364658684
+  noise_std: 3.6717941683696607
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 13508.525359330823, poisson: 0.4512038401696292,
+physics: {model: continuum, young: 10395.571927896393, poisson: 0.48817021664990445,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_017: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_017: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 0.7522277161689246
-#   tilt_azimuth_deg: 329.93995554690866
-#   roll_deg: -134.98394969620807
-#   depth_mm: 81.12085595880143
-#   offset_mm: 18.38732889471752
-#   offset_angle_deg: 138.50183590557867
+#   tilt_deg: 5.754538754717271
+#   tilt_azimuth_deg: 66.20045930186163
+#   roll_deg: 13.802445013364007
+#   depth_mm: 88.28252003214847
+#   offset_mm: 9.488790479552158
+#   offset_angle_deg: 107.64230572055898
 #   layers: []
-#   bevel_angle_deg: 33.96382755655954
-#   noise_std: 1.3444782165923699
-#   seed: 1295770780
+#   bevel_angle_deg: 17.95036197559466
+#   noise_std: 3.0890465401089946
+#   seed: 848239672
 #   world: "continuum"
-#   young_pa: 19102.048767005414
-#   poisson: 0.48851635598751714
-name: suite_s74522_017
-seed: 1295770780
+#   young_pa: 28441.448506902125
+#   poisson: 0.4712385445637264
+name: suite_s91357_017
+seed: 848239672
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 5784.626108783955}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 33.96382755655954,
+  - {thickness: 0.1, k_t: 19373.52998501972}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 17.95036197559466,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [0.011362705927369458, -0.0065761480287311255, -0.9999138178818774]
-  roll_deg: -134.98394969620807
+  direction: [0.04046149195415016, 0.0917404746036571, -0.994960578610198]
+  roll_deg: 13.802445013364007
   standoff: 0.002
-target: [0.4371500455812065, -0.012716570799259756, 0.13880976269332954]
+target: [0.45073232292681875, -0.0009052926041944517, 0.13121664212014064]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.3444782165923699
+  noise_std: 3.0890465401089946
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 19102.048767005414, poisson: 0.48851635598751714,
+physics: {model: continuum, young: 28441.448506902125, poisson: 0.4712385445637264,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_018: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_018: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 4.966130036629213
-#   tilt_azimuth_deg: 133.30841340769797
-#   roll_deg: -126.67937890553958
-#   depth_mm: 72.2908896488306
-#   offset_mm: 14.961668147766638
-#   offset_angle_deg: 55.91557270171401
+#   tilt_deg: 6.491372650512978
+#   tilt_azimuth_deg: 190.45713686339474
+#   roll_deg: 2.56460558308126
+#   depth_mm: 52.86384195734138
+#   offset_mm: 7.6723049595089465
+#   offset_angle_deg: 267.3084144348854
 #   layers: []
-#   bevel_angle_deg: 43.40805935572607
-#   noise_std: 3.0063506191249085
-#   seed: 857230578
+#   bevel_angle_deg: 37.58575868824424
+#   noise_std: 1.287172679269247
+#   seed: 914084260
 #   world: "continuum"
-#   young_pa: 9047.156130815958
-#   poisson: 0.4656184239140457
-name: suite_s74522_018
-seed: 857230578
+#   young_pa: 8796.837635152724
+#   poisson: 0.4823386381830375
+name: suite_s91357_018
+seed: 914084260
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 16372.679339859778}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 43.40805935572607,
+  - {thickness: 0.1, k_t: 19207.90034837382}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 37.58575868824424,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.05937837448750844, 0.06299226543505397, -0.996246045482029]
-  roll_deg: -126.67937890553958
+  direction: [-0.11117589328545906, -0.020519217816660905, -0.9935888900608605]
+  roll_deg: 2.56460558308126
   standoff: 0.002
-target: [0.45403091708928045, -0.00781306718917405, 0.14670244254751666]
+target: [0.4437472733077729, 0.006577502493451579, 0.1673588571577001]
 cameras:
   rate_hz: 30.0
-  noise_std: 3.0063506191249085
+  noise_std: 1.287172679269247
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 9047.156130815958, poisson: 0.4656184239140457,
+physics: {model: continuum, young: 8796.837635152724, poisson: 0.4823386381830375,
   max_depth: 0.095}
 controller: {}

@@ -1,36 +1,36 @@
-# suite_s74522_019: a scene of scripts/scene_suite.py (drawn parameters below).
+# suite_s91357_019: a scene of scripts/scene_suite.py (drawn parameters below).
 # Re-run: scripts/run_experiment.py --scene THIS_FILE, or scripts/start_cell.py --scene THIS_FILE
-#   tilt_deg: 5.457035347412107
-#   tilt_azimuth_deg: 202.88541313661253
-#   roll_deg: -1.9656525354792223
-#   depth_mm: 72.71018604796899
-#   offset_mm: 2.716897969867671
-#   offset_angle_deg: 218.44415133333487
+#   tilt_deg: 4.6368906129157645
+#   tilt_azimuth_deg: 196.05959561316328
+#   roll_deg: 175.1967798043654
+#   depth_mm: 67.23198745940837
+#   offset_mm: 14.566151755034145
+#   offset_angle_deg: 283.4431145683984
 #   layers: []
-#   bevel_angle_deg: 40.37934397042273
-#   noise_std: 1.6349288909078
-#   seed: 461223571
+#   bevel_angle_deg: 23.45186358320968
+#   noise_std: 1.4121635149319984
+#   seed: 400853429
 #   world: "continuum"
-#   young_pa: 48665.18384375343
-#   poisson: 0.4717197718654493
-name: suite_s74522_019
-seed: 461223571
+#   young_pa: 40441.08602012822
+#   poisson: 0.46583008724723385
+name: suite_s91357_019
+seed: 400853429
 phantom:
   box_min: [0.4, -0.05, 0.12]
   box_max: [0.5, 0.05, 0.22]
   layers:
-  - {thickness: 0.1, k_t: 34770.30623664996}
-needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 40.37934397042273,
+  - {thickness: 0.1, k_t: 15954.863842953657}
+needle: {length: 0.126, d_out: 0.0007, d_in: 0.00048, young: 200000000000.0, bevel_angle_deg: 23.45186358320968,
   beveled: true}
 insertion:
   point: [0.45, 0.0, 0.22]
-  direction: [-0.08761350857430132, -0.03698311232418913, -0.9954677907989375]
-  roll_deg: -1.9656525354792223
+  direction: [-0.07768584571456391, -0.022363531999694125, -0.9967270347553093]
+  roll_deg: 175.1967798043654
   standoff: 0.002
-target: [0.441504408187423, -0.0010009692136652107, 0.1477436807601141]
+target: [0.44812850484388095, 0.0126599690745826, 0.15240905679305872]
 cameras:
   rate_hz: 30.0
-  noise_std: 1.6349288909078
+  noise_std: 1.4121635149319984
   background: 200
   needle_grey: 40
   edge_grey: 150
@@ -57,6 +57,6 @@ cameras:
     look_at: [0.45, 0.0, 0.172]
     up: [0.0, 0.0, 1.0]
   realism: {enabled: true}
-physics: {model: continuum, young: 48665.18384375343, poisson: 0.4717197718654493,
+physics: {model: continuum, young: 40441.08602012822, poisson: 0.46583008724723385,
   max_depth: 0.095}
 controller: {}
