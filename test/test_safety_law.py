@@ -34,7 +34,6 @@ from needle_controller.control import (
     safety_constraints,
     safety_state,
 )
-
 from needle_model.frames import exp_so3
 from needle_model.jacobian import jacobian_fast, jacobian_fd, spring_point_rates
 from needle_model.model import Tissue, VirtualSpringsModel

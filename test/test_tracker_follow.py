@@ -363,7 +363,8 @@ def test_the_second_search_keeps_the_needle_nearest_the_prediction(scene, render
     tr._version += 1  # (the search windows are cached per tracker state)
     stamp = k / 30.0
     tip = ins.point + depth * ins.direction
-    for side, view, img in zip(('left', 'right'), (renderer.left, renderer.right), render(renderer, [pts], rng)):
+    views = (renderer.left, renderer.right)
+    for side, view, img in zip(('left', 'right'), views, render(renderer, [pts], rng)):
         img = img.astype(float)
         uv = view.camera.project(pts[dim])
         (u0, v0), (u1, v1) = np.floor(uv.min(axis=0)).astype(int) - 6, np.ceil(uv.max(axis=0)).astype(int) + 6

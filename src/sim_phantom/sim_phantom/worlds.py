@@ -45,7 +45,8 @@ def apply_world(
     old = dict(d.get('physics') or {})
     if world == 'springs':
         if old.get('model', 'springs') != 'springs':
-            d['physics'] = {'model': 'springs', **({'max_depth': old['max_depth']} if 'max_depth' in old else {})}
+            keep = {'max_depth': old['max_depth']} if 'max_depth' in old else {}
+            d['physics'] = {'model': 'springs', **keep}
         return d
     physics = {
         'model': 'continuum',
