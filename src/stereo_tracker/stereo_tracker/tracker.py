@@ -587,9 +587,9 @@ class StereoTracker:
 
     def _short_of_prediction(self, g: ViewGeometry, window: SearchWindow, d) -> bool:
         """Whether a detection's tip lies short of the predicted tip by more than a margin
-        (with a track): a gap along the shaft
-        taken for its end (a reflection washing the shaft out where the lights meet it,
-        in both views alike, so the tips still correspond). Measured so, the length
+        (with a track): a gap along the shaft taken for its end (a reflection washing the
+        shaft out where the lights meet it, in both views alike, so the tips still
+        correspond). Measured so, the length
         innovation is rejected frame after frame until the filter restarts on the short
         needle, and then follows the gap, a fixed depth, while the tip goes on. The margin
         is ``tight_margin`` plus 3 sigma, not widened by missed frames (those frames may
