@@ -453,15 +453,23 @@ class ControllerNode(Node):
             return self._refuse('tracked shape', f'{why}: no measured surface stretch')
         self.crossing = (c, stamp_to_sec(msg.header.stamp))
 
+    def _point(self, what: str, msg: PointStamped, name: str, kept: str):
+        """A PointStamped input as (3,), or None when refused (its frame, or not a point:
+        ``point_problem`` naming it ``name``, the refusal ending in ``kept``)."""
+        if not self._frame_ok(what, msg.header.frame_id):
+            return None
+        p = np.array([msg.point.x, msg.point.y, msg.point.z])
+        why = point_problem(name, p)
+        if why:
+            self._refuse(what, f'{why}: {kept}')
+            return None
+        return p
+
     def _on_entry(self, msg: PointStamped):
         """The model update's entry point (refused, the previous one kept, if not finite)."""
-        if not self._frame_ok('entry', msg.header.frame_id):
-            return
-        e = np.array([msg.point.x, msg.point.y, msg.point.z])
-        why = point_problem('model entry point', e)
-        if why:
-            return self._refuse('entry', f'{why}: the previous entry point kept')
-        self.entry = e
+        e = self._point('entry', msg, 'model entry point', 'the previous entry point kept')
+        if e is not None:
+            self.entry = e
 
     def _on_base(self, msg: PoseStamped):
         if not self._frame_ok('base pose', msg.header.frame_id):
@@ -487,12 +495,9 @@ class ControllerNode(Node):
         self.q_wrist = q
 
     def _on_target(self, msg: PointStamped):
-        if not self._frame_ok('target', msg.header.frame_id):
+        t = self._point('target', msg, 'target', 'ignored (previous kept)')
+        if t is None:
             return
-        t = np.array([msg.point.x, msg.point.y, msg.point.z])
-        why = point_problem('target', t)
-        if why:
-            return self._refuse('target', f'{why}: ignored (previous kept)')
         ahead = stamp_to_sec(msg.header.stamp) - self._now()
         if self._now() > 0 and ahead > 1.0:
             # a latched target may be old; one from the future says the clocks disagree

@@ -525,8 +525,7 @@ class StereoTracker:
         X[1 : len(FOLLOW_U) + 1] = lagrange_basis(FOLLOW_U * ratio) @ C
         X[-2] = C[0] - (0.5 * cfg.above_entry) * tan0
         X[-1] = C[0] - cfg.above_entry * tan0
-        sigma = math.sqrt(max(float(f.kf.P.diagonal().max()), 0.0))
-        tol = cfg.follow_margin + 3.0 * sigma
+        tol = cfg.follow_margin + 3.0 * self._control_sigma()
         out = (X, tol + cfg.follow_margin * self.misses, tol)
         self._predicted = (self._version, out)
         return out
@@ -558,8 +557,7 @@ class StereoTracker:
         if not f.initialised:
             return window, None, -math.inf
         X = self._prediction()[0]
-        sigma = math.sqrt(max(float(f.kf.P.diagonal().max()), 0.0))
-        m = cfg.tight_margin * (1 + self.misses) + 3.0 * sigma
+        m = cfg.tight_margin * (1 + self.misses) + 3.0 * self._control_sigma()
         t_tip = self._predicted_tip_t(g)
         cut = t_tip + m * g.px_per_m_axis + 2.0 * g.h + 2.0
         tip_lo = t_tip - m * g.px_per_m_axis
@@ -594,12 +592,14 @@ class StereoTracker:
         needle, and then follows the gap, a fixed depth, while the tip goes on. The margin
         is ``tight_margin`` plus 3 sigma, not widened by missed frames (those frames may
         be this very gap's rejections)."""
-        f = self.filter
-        if not f.initialised:
+        if not self.filter.initialised:
             return False
-        sigma = math.sqrt(max(float(f.kf.P.diagonal().max()), 0.0))
-        m = self.config.tight_margin + 3.0 * sigma
+        m = self.config.tight_margin + 3.0 * self._control_sigma()
         return d.tip_t < self._predicted_tip_t(g) - m * g.px_per_m_axis
+
+    def _control_sigma(self) -> float:
+        """The largest standard deviation of the filter's control points (m)."""
+        return math.sqrt(max(float(self.filter.kf.P.diagonal().max()), 0.0))
 
     def _tight_detect(self, mono: np.ndarray, g: ViewGeometry, window: SearchWindow):
         """The second search of a view (module docstring, step 2; band and cut from
