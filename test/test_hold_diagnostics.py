@@ -230,7 +230,7 @@ def test_junk_camera_info_gives_a_bounded_number_of_log_lines(ros_graph):
         lambda: 'waiting for /stereo' in node.log() or node.poll() is not None, 60.0, 'the tracker ready'
     )
     n0 = len(node.log().splitlines())
-    sent = 0
+    sent = junk_sent = 0
     end = time.monotonic() + JUNK_S
     k = 0
     while time.monotonic() < end:
@@ -239,6 +239,7 @@ def test_junk_camera_info_gives_a_bounded_number_of_log_lines(ros_graph):
             junk = {'p': [NAN] + list(cam.camera_info_dict()['p'])[1:]} if k % 2 == 0 else {}
             pubs[side].publish(camera_info_message(cam, probe.stamp(), f'{cam.name}_camera', **junk))
             sent += 1
+        junk_sent += k % 2 == 0  # junk per camera (the first round is junk: ceil(rounds / 2))
         k += 1
         probe.spin_for(1 / 60)
     probe.spin_for(0.5)
@@ -246,7 +247,7 @@ def test_junk_camera_info_gives_a_bounded_number_of_log_lines(ros_graph):
     lines = [ln for ln in node.log().splitlines()[n0:] if 'camera' in ln]
     refused = {s: stats['refused_inputs'].get(f'{s} camera_info', 0) for s in cams}
     # the junk arrived (best effort: most of it) and was refused ...
-    junk_per_camera = sent // 4
+    junk_per_camera = junk_sent
     assert all(junk_per_camera >= r >= 0.5 * junk_per_camera for r in refused.values()), (refused, sent)
     # ... and logged at most once per THROTTLE_S per camera and kind (refused, usable)
     bound = 2 * len(cams) * (math.floor(JUNK_S / THROTTLE_S) + 1)
