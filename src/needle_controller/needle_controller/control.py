@@ -1207,12 +1207,13 @@ class HybridController:
         return np.array([0, 0, v, 0, 0, w], float), phase
 
 
-WRIST_MARGIN = math.radians(60.0)  # a turn may not end closer than this to a J6 limit
+WRIST_MARGIN = math.radians(60.0)  # the steer roll towards a J6 limit unwinds within this
+WRIST_TURN_MARGIN = math.radians(90.0)  # a duty-cycle turn may not end closer than this
 WRIST_UNWIND_DONE = math.radians(5.0)  # |sigma| that ends a steer-phase unwind
 WRIST_UNWIND_WRONG = math.radians(10.0)  # J6 this far against an unwind's sense reverses it
 
 
-def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
+def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN, turn_margin=WRIST_TURN_MARGIN):
     """Keep the controller's duty-cycle turns within the wrist's range: ``wrist()`` gives
     the roll joint's angle now (rad; None: not known yet, the controller's own rule is
     kept), ``q_min``/``q_max`` its limits. Used by the in-process loop (the driver's J6)
@@ -1226,18 +1227,22 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
     arm stopped on J6's -360 deg limit, the rotation phase never ended (4 of 12 paper
     runs stuck). Here, with ``wrist()`` the driver's J6 now, a full turn (DC > 0) goes
     the sense that ends nearer J6 = 0 (the two end with the same bevel orientation,
-    2 pi apart). If even that one ends within ``margin`` of a limit (J6 near the bevel's
-    target angle mod 2 pi: a full turn from J6 = 0 ends on +-360 deg), the cycle is run
+    2 pi apart). If even that one ends within ``turn_margin`` of a limit (J6 near the
+    bevel's target angle mod 2 pi: a full turn from J6 = 0 ends on +-360 deg), the cycle is run
     at DC = 0 instead: the bevel-only turn, then ``l_dc`` inserted with the bevel towards
     the target, the controller's own cycle for theta_d >= theta_DC (the path curves
     towards the target: K_nat l_dc^2 / 2 = 0.05 mm over the cycle). A bevel-only turn
-    takes the shortest of -sigma, +-2 pi - sigma that ends at least ``margin`` inside the
-    range (else the one ending farthest inside). The cycle's speeds are recomputed as
+    takes the shortest of -sigma, +-2 pi - sigma that ends at least ``turn_margin`` inside
+    the range (else the one ending farthest inside). The cycle's speeds are recomputed as
     the controller does. Replacements are counted in ``ctrl.wrist_flips``. The steer
     phase's roll (eq. 15, the short way to sigma = 0) is guarded too: within ``margin``
     of a limit a roll towards it becomes a turn the long way round, in place (phase
     ``wrist_unwind``, counted in ``ctrl.wrist_unwinds``), until sigma is back within
-    5 deg after at least half a turn."""
+    5 deg after at least half a turn. ``turn_margin`` > ``margin`` is a hysteresis: a turn
+    that ended just outside ``margin`` left the steer roll that follows (eq. 15, a few
+    degrees) to decide on an unwind; in the short scene off axis a turn ended 76 deg from
+    +360 deg and the steer roll took J6 to 62 deg from it, so a graph run's few degrees of
+    delay unwound where the in-process run did not."""
     orig = ctrl._new_cycle
     ctrl.wrist_flips = 0
 
@@ -1253,11 +1258,11 @@ def wrist_guard(ctrl, wrist, q_min, q_max, margin=WRIST_MARGIN):
         dc = c.dc
         if dc > 0.0:
             alt = min((base + TWO_PI, base - TWO_PI), key=lambda a: abs(q6 + a))
-            if room(q6 + alt) < margin:
+            if room(q6 + alt) < turn_margin:
                 dc = 0.0
         if dc <= 0.0:
             cands = (base, base + TWO_PI, base - TWO_PI)
-            ok = [a for a in cands if room(q6 + a) >= margin]
+            ok = [a for a in cands if room(q6 + a) >= turn_margin]
             alt = min(ok, key=abs) if ok else max(cands, key=lambda a: room(q6 + a))
         if abs(alt - c.angle) < 1e-9 and dc == c.dc:
             return c
