@@ -190,6 +190,37 @@ def test_reset_clears_a_tracking_loss(steering):
     assert ctrl.step(m, tip, R, target, DT).phase not in ('hold', 'done')
 
 
+@pytest.mark.parametrize('along', [-3e-3, 3e-3], ids=['short', 'beyond'])
+def test_a_tracked_tip_off_the_model_along_the_needle_is_a_lost_tip(steering, along):
+    """A tracked tip 3 mm along the needle from the model's tip (its inserted length from
+    the base's odometry; max_track_gap 2 mm) is not steered on: a hold, counted as a step
+    without a tip, the run ended ``tracking lost`` after tracking_timeout. The same tip
+    moved 3 mm across the needle (where the model may be off in an unknown world) or
+    1.5 mm along it is used."""
+    ctrl, m, tip, R, target = steering
+    off = tip + along * R[:, 2]
+    out = ctrl.step(m, off, R, target, DT)
+    assert out.phase == 'hold' and not out.twist.any() and not out.done
+    assert ctrl.tip_lost == pytest.approx(DT)
+    where = 'short of' if along < 0 else 'beyond'
+    assert out.reason.startswith(f'tracked tip 3.0 mm {where} the model'), out.reason
+    assert 'max_track_gap 2 mm' in out.reason
+    for _ in range(20):
+        out = ctrl.step(m, off, R, target, DT)
+        if out.done:
+            break
+    assert out.done and out.reason.startswith('tracking lost: tracked tip 3.0 mm'), out.reason
+    assert ctrl.tip_lost == pytest.approx(1.0)  # tracking_timeout of the fixture
+
+    for tip_used in (tip + 3e-3 * R[:, 0], tip + 1.5e-3 * np.sign(along) * R[:, 2]):
+        ctrl.reset()
+        out = ctrl.step(m, tip_used, R, target, DT)
+        assert out.phase not in ('hold', 'done') and out.twist.any(), out.reason
+    # 0 turns the check off
+    ctrl = HybridController(ControllerConfig(max_track_gap=0.0))
+    assert ctrl.step(m, off, R, target, DT).twist.any()
+
+
 # ============================================================================ the in-process loop
 def test_the_in_process_loop_runs_the_protocol_and_ends_on_tracking_loss():
     """ClosedLoop (truth tracking) on the short scene, the tracking cut at 10 mm depth:

@@ -29,6 +29,7 @@ needle_controller:
     max_depth: 0.09            # m, stop at this depth
     pre_insert: 0.005          # m, straight insertion before steering (the paper's protocol) [0, 0.03]
     tracking_timeout: 3.0      # s in the tissue without a tracked tip: the run ends, tracking lost (0, 60]
+    max_track_gap: 0.002       # m, a tracked tip this far along the needle from the model's tip is not used [0, 0.05]
     # tissue-safety bounds, constraints of the law on the model's estimates (0 = off):
     max_surface_stretch: 0.0016 # m, needle's distance from its cut path at the surface (judged: 2 mm) [0, 0.02]
     max_d_m: 0.001             # m, d_m of eq. 16 [0, 0.02]

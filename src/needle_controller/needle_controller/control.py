@@ -90,6 +90,7 @@ RANGES = {
     'max_depth': _range(0.0, 0.2, lo_open=True),
     'pre_insert': _range(0.0, 0.03),
     'tracking_timeout': _range(0.0, 60.0, lo_open=True),
+    'max_track_gap': _range(0.0, 0.05),
     'max_surface_stretch': _range(0.0, 0.02),
     'max_d_m': _range(0.0, 0.02),
     'max_lateral_speed': _range(0.0, 0.05),
@@ -113,6 +114,7 @@ UNITS = {
     'max_depth': 'm',
     'pre_insert': 'm',
     'tracking_timeout': 's',
+    'max_track_gap': 'm',
     'max_surface_stretch': 'm',
     'max_d_m': 'm',
     'max_lateral_speed': 'm/s',
@@ -182,6 +184,12 @@ class ControllerConfig:
     #: in the tissue without a tracked tip the robot holds; after this long without one
     #: the run ends (``done``, reason ``tracking lost: ...``) with the robot halted
     tracking_timeout: float = 3.0
+    #: a tracked tip farther than this along the needle from the model's tip (its inserted
+    #: length from the base's odometry) is not used (a step without a tip: hold, then
+    #: ``tracking lost``; 0 = off). In the continuum world a tracked tip stuck 6 mm short,
+    #: on the shaft's gap, let the base insert 64 mm on it, to the depth limit 22 mm past
+    #: the target; the model's tip stayed within 0.3 mm of the truth along the needle
+    max_track_gap: float = 2e-3
     #: tissue-safety bounds on the controller's own model estimates, constraints of the
     #: law (``admissible_twist``; 0 = that bound off): the surface stretch (elongation of
     #: the shallowest spring: the needle's distance from its cut path at the surface),
@@ -948,6 +956,27 @@ class HybridController:
             )
         return self._hold(out, reason)
 
+    def _track_gap(self, model, p, R) -> str:
+        """The reason a tracked tip at ``p`` (tip frame ``R``) disagrees with the model's
+        tip along the needle by more than ``max_track_gap``, else ''. Along the needle the
+        model is odometry (the inserted length follows the base); across it the model
+        may be millimetres off in a world it does not know, so only the axial part counts."""
+        bound = self.config.max_track_gap
+        if bound <= 0.0:
+            return ''
+        try:
+            m_tip = np.asarray(model.tip_pose()[0], float)
+        except Exception:  # noqa: BLE001 - the step's own model checks report it
+            return ''
+        gap = float((m_tip - p) @ R[:, 2])
+        if not (math.isfinite(gap) and abs(gap) > bound):
+            return ''
+        where = 'short of' if gap > 0.0 else 'beyond'
+        return (
+            f'tracked tip {abs(gap) * 1e3:.1f} mm {where} the model\'s tip along the needle '
+            f'(max_track_gap {bound * 1e3:g} mm): not used'
+        )
+
     def _hold(self, out: ControlOutput, reason: str) -> ControlOutput:
         out.twist = np.zeros(6)
         out.phase = 'hold'
@@ -1022,6 +1051,9 @@ class HybridController:
             return self._hold(out, why)
         if not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
             return self._hold(out, f'non-finite input: dt = {dt!r} (must be > 0)')
+        gap = self._track_gap(model, p, R)
+        if gap:
+            return self.no_tip(dt, gap)
         self.tip_lost = 0.0  # a tracked tip: the tracking is back
         if self.start_axis is None:
             R_b = getattr(model, 'R_base', None)

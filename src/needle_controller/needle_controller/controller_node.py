@@ -152,6 +152,7 @@ DESCRIPTIONS = {
     'max_depth': 'stop at this insertion depth (m)',
     'pre_insert': 'straight insertion up to this model depth before steering, the paper protocol (m)',
     'tracking_timeout': 'in the tissue without a tracked tip this long: the run ends, robot halted (s)',
+    'max_track_gap': 'a tracked tip this far along the needle from the model tip is not used; 0 = off (m)',
     'max_surface_stretch': 'bound on the surface stretch (model or tracked), a law constraint; 0 = off (m)',
     'max_d_m': 'bound on the model d_m (eq. 16), a constraint of the law; 0 = off (m)',
     'max_lateral_speed': 'bound on the base speed across its axis, a constraint of the law; 0 = off (m/s)',
