@@ -17,7 +17,7 @@ stereo_tracker:
     reacquire_half_width: 0.03          # half-width around the insertion axis searched to re-acquire a lost needle (m) [0.0001, 0.1]
     reacquire_after: 3                  # frames without the needle before the whole region is searched [1, 1000]
     tight_margin: 0.0015                # lateral margin of the second search around the predicted needle when the follow band holds a second dark line (m) [0.0001, 0.05]
-    tight_max_gap: 8                    # missing rows the second, tight search bridges (a stretch of the shaft washed out by a reflection) [0, 50]
+    tight_max_gap: 16                   # missing rows the second, tight search bridges (a stretch of the shaft washed out by a reflection) [0, 50]
     min_contrast: 20.0                  # min needle darkness (grey levels) [1, 255]
     min_snr: 6.0                        # min ridge response / noise [2, 100]
     max_gap: 2                          # missing rows tolerated while following the needle [0, 20]

@@ -188,7 +188,7 @@ class TrackerConfig:
     reacquire_half_width: float = 0.03
     reacquire_after: int = 3
     tight_margin: float = 0.0015
-    tight_max_gap: int = 8
+    tight_max_gap: int = 16
 
     def __post_init__(self):
         for name, (kind, lo, hi, _) in PARAMETERS.items():
