@@ -783,6 +783,42 @@ def test_duty_cycle_turns_alternate_so_the_roll_stays_bounded(model30):
     assert worst <= 2 * math.pi + 0.5
 
 
+@pytest.mark.parametrize(
+    'q6_deg, sigma_deg, dc_kept',
+    [(-66.0, 10.0, False), (-150.0, 10.0, True), (100.0, -20.0, True), (40.0, -30.0, False)],
+)
+def test_a_duty_cycle_turn_ends_at_least_the_turn_margin_inside_the_wrist_range(q6_deg, sigma_deg, dc_kept):
+    """A full turn (DC > 0) goes the sense that ends nearer J6 = 0; when even that one
+    ends within the turn margin (90 deg) of a J6 limit the cycle runs bevel-only (DC = 0).
+    The first case is the short scene off axis: J6 -66 deg, a turn of +350 deg would end
+    at 284 deg, 76 deg from +360 deg, outside the steer roll's 60 deg margin but inside the
+    turn margin, so the cycle turns the bevel alone by -10 deg. Every accepted turn ends
+    with the bevel at sigma = 0 (angle = -sigma mod 2 pi)."""
+    from needle_controller.control import WRIST_MARGIN, WRIST_TURN_MARGIN, _Cycle, wrist_guard
+
+    assert WRIST_TURN_MARGIN > WRIST_MARGIN  # the hysteresis
+    lim = math.radians(360.0)
+    ctrl = HybridController(ControllerConfig())
+    sigma = math.radians(sigma_deg)
+    ctrl._new_cycle = lambda s, th, k: _Cycle(
+        dc=0.5, angle=2 * math.pi - s, rot_speed=0.5, rot_ins_speed=1e-3, ins_length=1e-3
+    )
+    q6 = math.radians(q6_deg)
+    wrist_guard(ctrl, lambda: q6, -lim, lim)
+    c = ctrl._new_cycle(sigma, 0.1, 3.0)
+    end = q6 + c.angle
+    assert min(end + lim, lim - end) >= WRIST_TURN_MARGIN - 1e-9
+    assert math.remainder(c.angle + sigma, 2 * math.pi) == pytest.approx(0.0, abs=1e-9)
+    if dc_kept:
+        assert c.dc > 0.0 and abs(abs(c.angle) - 2 * math.pi) < math.pi
+    else:
+        assert (
+            c.dc == 0.0
+            and c.angle == pytest.approx(-sigma)
+            and c.ins_length == pytest.approx(ctrl.config.l_dc)
+        )
+
+
 class _SteerOnly:
     """A controller stand-in in the steer phase: the roll of eq. 15 (sliding mode, the
     short way to sigma = 0) and a constant insertion; the bevel error follows the roll."""
