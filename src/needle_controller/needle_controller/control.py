@@ -973,7 +973,7 @@ class HybridController:
             return ''
         where = 'short of' if gap > 0.0 else 'beyond'
         return (
-            f'tracked tip {abs(gap) * 1e3:.1f} mm {where} the model\'s tip along the needle '
+            f"tracked tip {abs(gap) * 1e3:.1f} mm {where} the model's tip along the needle "
             f'(max_track_gap {bound * 1e3:g} mm): not used'
         )
 
