@@ -346,7 +346,11 @@ def _replay(args, path: pathlib.Path, reader) -> int:
 
     localhost_defaults()  # this host only, unless the environment says otherwise
     signal.signal(signal.SIGTERM, _on_sigterm)
-    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)  # Ctrl+C: KeyboardInterrupt
+    # Ctrl+C: KeyboardInterrupt, set here: a process started with SIGINT ignored (a
+    # background job of a non-interactive shell, and its children) keeps it ignored, and
+    # a --loop replay then ran until SIGTERM
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     node = rclpy.create_node('bag_replay')
     pubs = {}
     try:

@@ -5,6 +5,7 @@ fake clock); the QoS rules; and clear errors (exit 2) for a missing, unreadable 
 killed bag, an unknown topic and bad options, exit 130 on Ctrl+C."""
 
 import importlib.util
+import os
 import pathlib
 import signal
 import subprocess
@@ -229,6 +230,36 @@ def test_the_latched_target_is_replayed_latched_and_from_start(ros_graph, tmp_pa
     looping._signal(signal.SIGINT)
     assert looping.wait(15.0) == 130, looping.log()
     assert 'interrupted' in looping.log() and 'Traceback' not in looping.log()
+
+
+def test_ctrl_c_ends_a_looping_replay_started_with_sigint_ignored(ros_graph, tmp_path):
+    """A background job of a non-interactive shell starts with SIGINT ignored, and its
+    children inherit that: a looping replay started so still ends on Ctrl+C (exit 130),
+    not only on SIGTERM."""
+    bag = tmp_path / 'bag'
+    _point_bag(bag, n=3, n_twists=3)
+    log = tmp_path / 'loop.log'
+    with open(log, 'wb') as out:
+        proc = subprocess.Popen(
+            [*REPLAY, str(bag), '--rate', '4', '--loop'],
+            stdin=subprocess.DEVNULL,
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            env=ros_graph.env,
+            start_new_session=True,
+            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN),
+        )
+        try:
+            probe = ros_graph.probe()
+            probe.wait_until(lambda: 'looping' in log.read_text(errors='replace'), 30.0, 'the looping replay')
+            probe.spin_for(1.0)
+            os.killpg(proc.pid, signal.SIGINT)
+            assert proc.wait(timeout=15.0) == 130, log.read_text(errors='replace')
+        finally:
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait(timeout=5.0)
+    assert 'interrupted' in log.read_text(errors='replace')
 
 
 def _tips(messages):
